@@ -1,0 +1,32 @@
+using XPrimeRay.RendererCore.Common;
+
+namespace XPrimeRay.RendererCore.Scene;
+
+/// <summary>What an escaping ray sees, looked up along its final direction.</summary>
+public enum BackgroundKind : byte { Solid = 0, Gradient = 1, Celestial = 2, Equirect = 3 }
+
+/// <summary>Background description. Fields not used by <see cref="Kind"/> are ignored.</summary>
+public sealed class BackgroundDesc
+{
+    public BackgroundKind Kind { get; init; } = BackgroundKind.Celestial;
+    /// <summary>Solid colour; also the gradient's horizon colour.</summary>
+    public Double3 Color { get; init; } = new(0.02, 0.02, 0.03);
+    /// <summary>Gradient: colour towards +Y (zenith).</summary>
+    public Double3 Top { get; init; } = new(0.3, 0.5, 0.9);
+    /// <summary>Gradient: colour towards −Y (nadir).</summary>
+    public Double3 Bottom { get; init; } = new(0.05, 0.05, 0.05);
+    /// <summary>Celestial: spacing of the latitude/longitude grid in degrees (0 = no grid).</summary>
+    public double GridSpacingDegrees { get; init; } = 15;
+    public Double3 GridColor { get; init; } = new(0.15, 0.35, 0.6);
+    /// <summary>Celestial: expected number of stars per steradian.</summary>
+    public double StarDensity { get; init; } = 400;
+    public double StarBrightness { get; init; } = 4;
+    /// <summary>Equirect: decoded linear RGB pixels, row-major, 3 floats per pixel, top row = +Y.</summary>
+    public float[]? ImagePixels { get; init; }
+    public int ImageWidth { get; init; }
+    public int ImageHeight { get; init; }
+    /// <summary>Equirect: rotation about +Y in degrees.</summary>
+    public double RotationDegrees { get; init; }
+    /// <summary>Multiplier on the background radiance.</summary>
+    public double Intensity { get; init; } = 1;
+}

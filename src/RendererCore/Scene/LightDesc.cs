@@ -1,0 +1,13 @@
+using XPrimeRay.RendererCore.Common;
+
+namespace XPrimeRay.RendererCore.Scene;
+
+/// <summary>One directional light plus a constant ambient term.</summary>
+public sealed class LightDesc
+{
+    /// <summary>Direction the light travels (from the light towards the scene).</summary>
+    public Double3 Direction { get; init; } = new Double3(-0.4, -1, -0.3).Normalized();
+    public Double3 Color { get; init; } = new(1, 1, 1);
+    public double Intensity { get; init; } = 1;
+    public double Ambient { get; init; } = 0.15;
+}

@@ -1,0 +1,15 @@
+using XPrimeRay.RendererCore.Common;
+
+namespace XPrimeRay.RendererCore.Scene;
+
+/// <summary>Surface material: Lambert base colour, emission, optional checker pattern (linear RGB).</summary>
+public sealed class MaterialDesc
+{
+    public string Name { get; init; } = "default";
+    public Double3 BaseColor { get; init; } = new(0.8, 0.8, 0.8);
+    public Double3 Emission { get; init; }
+    /// <summary>Second colour of the checker; null means no checker.</summary>
+    public Double3? CheckerColor { get; init; }
+    /// <summary>Checker cell size in world units (3-D checker over the hit point).</summary>
+    public double CheckerScale { get; init; } = 1;
+}

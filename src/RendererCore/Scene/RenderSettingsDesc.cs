@@ -1,0 +1,43 @@
+using XPrimeRay.RendererCore.Integrators;
+
+namespace XPrimeRay.RendererCore.Scene;
+
+/// <summary>How rays are advanced in Tier 0.</summary>
+public enum TransportMode : byte
+{
+    /// <summary>Integrate the ray equation through the fields' refractive index.</summary>
+    IntegratedField = 0,
+    /// <summary>Charter §8.2 analytic-bend preview: parametric deflection β·t^γ·bendScale, no field evaluation.</summary>
+    AnalyticBend = 1,
+}
+
+/// <summary>Tier-0 render settings (charter §8.2–§8.3).</summary>
+public sealed class RenderSettingsDesc
+{
+    public TransportMode Transport { get; init; } = TransportMode.IntegratedField;
+    public IntegratorKind Integrator { get; init; } = IntegratorKind.RK4;
+    /// <summary>Absolute and relative local-error tolerance of the adaptive integrators.</summary>
+    public double Tolerance { get; init; } = 1e-6;
+    /// <summary>Nominal step length (world units of arc length) for fixed-step integrators.</summary>
+    public double StepLength { get; init; } = 0.05;
+    public double MinStepLength { get; init; } = 1e-4;
+    public double MaxStepLength { get; init; } = 0.5;
+    /// <summary>Shrinks steps where the ray bends: h = StepLength / (1 + gain·κ·StepLength).</summary>
+    public double StepAdaptGain { get; init; } = 4;
+    /// <summary>Factor by which steps grow where the field is negligible (outside all fields: up to MaxStepLength).</summary>
+    public double LowCurvatureBoost { get; init; } = 4;
+    /// <summary>A RaySeg is emitted every this many integration steps.</summary>
+    public int CollisionEveryNSteps { get; init; } = 4;
+    public int MaxSteps { get; init; } = 4000;
+    /// <summary>Rays farther than this from the origin, leaving, with no field ahead, escape.</summary>
+    public double EscapeRadius { get; init; } = 200;
+    public ulong Seed { get; init; }
+    public double Exposure { get; init; } = 1;
+    /// <summary>Analytic bend: deflection angle β·t^γ·bendScale at travelled distance t.</summary>
+    public double BendBeta { get; init; } = 0.05;
+    public double BendGamma { get; init; } = 1;
+    public double BendScale { get; init; } = 1;
+    /// <summary>Use the cached FieldGrid3D of n and ∇n instead of analytic evaluation.</summary>
+    public bool UseFieldGrid { get; init; }
+    public int FieldGridResolution { get; init; } = 64;
+}

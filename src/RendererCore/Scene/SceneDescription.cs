@@ -1,0 +1,20 @@
+using System.Collections.Generic;
+
+namespace XPrimeRay.RendererCore.Scene;
+
+/// <summary>
+/// Host-independent authored scene: what a scene file or a Godot tree says. Snapshot building turns it
+/// into the immutable, data-oriented <c>SceneSnapshot</c>.
+/// </summary>
+public sealed class SceneDescription
+{
+    public string Name { get; init; } = "scene";
+    public CameraDesc Camera { get; init; } = new();
+    public IReadOnlyList<FieldSourceDesc> Fields { get; init; } = [];
+    public IReadOnlyList<PrimitiveDesc> Primitives { get; init; } = [];
+    /// <summary>Materials by index; index 0 always exists.</summary>
+    public IReadOnlyList<MaterialDesc> Materials { get; init; } = [new MaterialDesc()];
+    public LightDesc Light { get; init; } = new();
+    public BackgroundDesc Background { get; init; } = new();
+    public RenderSettingsDesc Render { get; init; } = new();
+}
