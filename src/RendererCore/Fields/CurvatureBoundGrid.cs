@@ -1,0 +1,104 @@
+using System;
+using XPrimeRay.RendererCore.Common;
+
+namespace XPrimeRay.RendererCore.Fields;
+
+/// <summary>
+/// Per-cell upper bounds Kmax of |∇n|/n — which bounds the curvature of any ray through the cell, since
+/// a ray's curvature is |∇n − (∇n·t)t|/n ≤ |∇n|/n. Built over the union of field supports; outside it
+/// n ≡ 1 and rays are straight, so the bound there is exactly 0.
+/// </summary>
+/// <remarks>
+/// Each cell's bound is the maximum over a 3×3×3 lattice of samples plus a Lipschitz margin (the largest
+/// change between neighbouring samples, which covers the half-spacing to any unsampled point if the field
+/// varies no faster than between samples), times <see cref="SafetyFactor"/>. It is a sampled bound, not a
+/// proof; the RadiusBound property test checks it against densely sampled true paths.
+/// </remarks>
+public sealed class CurvatureBoundGrid
+{
+    public const double SafetyFactor = 1.25;
+    private const int SamplesPerAxis = 3;
+
+    private readonly double[] _kmax;
+
+    public Aabb3 Bounds { get; }
+    public int NX { get; }
+    public int NY { get; }
+    public int NZ { get; }
+    public Double3 CellSize { get; }
+
+    /// <summary>The largest cell bound (0 for a field-free scene).</summary>
+    public double GlobalMax { get; }
+
+    private CurvatureBoundGrid(Aabb3 bounds, int nx, int ny, int nz, double[] kmax)
+    {
+        Bounds = bounds; NX = nx; NY = ny; NZ = nz; _kmax = kmax;
+        CellSize = bounds.IsEmpty ? default : new Double3(bounds.Extent.X / nx, bounds.Extent.Y / ny, bounds.Extent.Z / nz);
+        double g = 0;
+        foreach (double k in kmax) g = Math.Max(g, k);
+        GlobalMax = g;
+    }
+
+    /// <summary>A grid for a scene without fields: every bound is 0.</summary>
+    public static CurvatureBoundGrid Empty { get; } = new(Aabb3.Empty, 0, 0, 0, []);
+
+    /// <summary>Builds the grid over <paramref name="bounds"/> with at most <paramref name="maxCellsPerAxis"/> cells on the longest axis.</summary>
+    public static CurvatureBoundGrid Build<TField>(in TField field, Aabb3 bounds, int maxCellsPerAxis = 24)
+        where TField : struct, IRefractiveIndexField
+    {
+        if (bounds.IsEmpty || !bounds.Min.IsFinite() || !bounds.Max.IsFinite()) return Empty;
+        Double3 e = bounds.Extent;
+        double longest = Math.Max(e.MaxComponent(), 1e-12);
+        int Cells(double len) => Math.Clamp((int)Math.Ceiling(maxCellsPerAxis * len / longest), 1, maxCellsPerAxis);
+        int nx = Cells(e.X), ny = Cells(e.Y), nz = Cells(e.Z);
+        var cell = new Double3(e.X / nx, e.Y / ny, e.Z / nz);
+        var kmax = new double[nx * ny * nz];
+        Span<double> samples = stackalloc double[SamplesPerAxis * SamplesPerAxis * SamplesPerAxis];
+
+        for (int iz = 0; iz < nz; iz++)
+        for (int iy = 0; iy < ny; iy++)
+        for (int ix = 0; ix < nx; ix++)
+        {
+            Double3 origin = bounds.Min + Double3.Mul(new Double3(ix, iy, iz), cell);
+            double max = 0, lipschitz = 0;
+            for (int sz = 0; sz < SamplesPerAxis; sz++)
+            for (int sy = 0; sy < SamplesPerAxis; sy++)
+            for (int sx = 0; sx < SamplesPerAxis; sx++)
+            {
+                var f = new Double3(sx, sy, sz) / (SamplesPerAxis - 1);
+                double n = field.IndexAt(origin + Double3.Mul(f, cell), out Double3 g);
+                double k = n > 0 ? g.Length() / n : double.PositiveInfinity;
+                int s = (sz * SamplesPerAxis + sy) * SamplesPerAxis + sx;
+                samples[s] = k;
+                max = Math.Max(max, k);
+                if (sx > 0) lipschitz = Math.Max(lipschitz, Math.Abs(k - samples[s - 1]));
+                if (sy > 0) lipschitz = Math.Max(lipschitz, Math.Abs(k - samples[s - SamplesPerAxis]));
+                if (sz > 0) lipschitz = Math.Max(lipschitz, Math.Abs(k - samples[s - SamplesPerAxis * SamplesPerAxis]));
+            }
+            // Any point is within half a spacing of a sample; one full neighbour change over-covers that.
+            kmax[(iz * ny + iy) * nx + ix] = (max + lipschitz) * SafetyFactor;
+        }
+        return new CurvatureBoundGrid(bounds, nx, ny, nz, kmax);
+    }
+
+    /// <summary>Upper bound of ray curvature anywhere in <paramref name="region"/> (0 where the region misses the grid).</summary>
+    public double MaxCurvatureIn(in Aabb3 region)
+    {
+        if (_kmax.Length == 0 || !region.Overlaps(Bounds)) return 0;
+        int x0 = CellIndex(region.Min.X, Bounds.Min.X, CellSize.X, NX), x1 = CellIndex(region.Max.X, Bounds.Min.X, CellSize.X, NX);
+        int y0 = CellIndex(region.Min.Y, Bounds.Min.Y, CellSize.Y, NY), y1 = CellIndex(region.Max.Y, Bounds.Min.Y, CellSize.Y, NY);
+        int z0 = CellIndex(region.Min.Z, Bounds.Min.Z, CellSize.Z, NZ), z1 = CellIndex(region.Max.Z, Bounds.Min.Z, CellSize.Z, NZ);
+        double k = 0;
+        for (int iz = z0; iz <= z1; iz++)
+        for (int iy = y0; iy <= y1; iy++)
+        for (int ix = x0; ix <= x1; ix++)
+            k = Math.Max(k, _kmax[(iz * NY + iy) * NX + ix]);
+        return k;
+    }
+
+    /// <summary>Bound of the cell containing <paramref name="p"/> (0 outside the grid).</summary>
+    public double MaxCurvatureAt(Double3 p) => Bounds.Contains(p) ? MaxCurvatureIn(new Aabb3(p, p)) : 0;
+
+    private static int CellIndex(double v, double min, double size, int n) =>
+        Math.Clamp((int)Math.Floor((v - min) / size), 0, n - 1);
+}

@@ -1,0 +1,10 @@
+using XPrimeRay.RendererCore.Transport;
+
+namespace XPrimeRay.RendererCore.Film;
+
+/// <summary>Where a ray's chain lies in its row buffer, and how its transport ended.</summary>
+internal struct RayRecord
+{
+    public int Start, Count;
+    public TransportResult Result;
+}

@@ -1,0 +1,20 @@
+using System;
+using System.Threading;
+
+namespace XPrimeRay.RendererCore.Film;
+
+/// <summary>Progress after a band: rows finished out of the frame's height.</summary>
+public readonly record struct RenderProgress(int RowsDone, int Rows);
+
+/// <summary>How a frame is executed (not what it shows: that is the snapshot).</summary>
+public sealed class RenderOptions
+{
+    /// <summary>Worker threads; results are identical for any value.</summary>
+    public int Threads { get; init; } = Environment.ProcessorCount;
+    /// <summary>Rows integrated (Pass-1) and then shaded (Pass-2) together; bounds chain-buffer memory.</summary>
+    public int RowsPerBand { get; init; } = 8;
+    /// <summary>Segments kept per ray; a ray that produces more stops (termination Stopped).</summary>
+    public int MaxSegmentsPerRay { get; init; } = 1 << 16;
+    public CancellationToken Cancellation { get; init; }
+    public IProgress<RenderProgress>? Progress { get; init; }
+}

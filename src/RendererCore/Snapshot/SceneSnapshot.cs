@@ -1,0 +1,34 @@
+using XPrimeRay.RendererCore.Fields;
+using XPrimeRay.RendererCore.Geometry;
+using XPrimeRay.RendererCore.Scene;
+
+namespace XPrimeRay.RendererCore.Snapshot;
+
+/// <summary>
+/// Everything a frame's rendering stages read, immutable for the frame (charter §3.1, §5.1). Arrays are
+/// shared, not copied: consumers must treat them as read-only.
+/// </summary>
+public sealed class SceneSnapshot
+{
+    public InstanceSOA Instances { get; init; } = InstanceSOA.Empty();
+    public FieldEntitySOA Fields { get; init; } = FieldEntitySOA.Empty();
+    public PackedParamBuffer FieldParams { get; init; } = PackedParamBuffer.Empty;
+    public FieldTLAS? FieldTLAS { get; init; }
+    public GeometryEntitySOA Geometry { get; init; } = GeometryEntitySOA.Empty();
+    public GeometryTLAS? GeometryTLAS { get; init; }
+    public CurvatureBoundGrid CurvatureGrid { get; init; } = CurvatureBoundGrid.Empty;
+    /// <summary>Cached n/∇n grid when the render settings ask for one.</summary>
+    public FieldGrid3D? FieldGrid { get; init; }
+    public MaterialTable Materials { get; init; } = new();
+    public CameraDesc Camera { get; init; } = new();
+    public LightDesc Light { get; init; } = new();
+    public BackgroundDesc Background { get; init; } = new();
+    public RenderSettingsDesc Render { get; init; } = new();
+    public string Name { get; init; } = "scene";
+
+    /// <summary>The refractive index of this snapshot's fields.</summary>
+    public FieldSystem FieldSystem => new(Fields, FieldParams, FieldTLAS);
+
+    /// <summary>Union of all enabled fields' world boxes (empty without fields): outside it n ≡ 1.</summary>
+    public Common.Aabb3 FieldRegion { get; init; } = Common.Aabb3.Empty;
+}

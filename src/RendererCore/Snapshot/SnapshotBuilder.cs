@@ -1,0 +1,167 @@
+using System;
+using System.Collections.Generic;
+using System.Linq;
+using XPrimeRay.RendererCore.Common;
+using XPrimeRay.RendererCore.Fields;
+using XPrimeRay.RendererCore.Fields.Expressions;
+using XPrimeRay.RendererCore.Geometry;
+using XPrimeRay.RendererCore.Geometry.Primitives;
+using XPrimeRay.RendererCore.Scene;
+
+namespace XPrimeRay.RendererCore.Snapshot;
+
+/// <summary>
+/// Turns a host-independent <see cref="SceneDescription"/> into an immutable <see cref="SceneSnapshot"/>:
+/// the one builder behind every front door (scene files, the Godot tree).
+/// </summary>
+public static class SnapshotBuilder
+{
+    /// <summary>Cells on the longest axis of the curvature grid.</summary>
+    public const int CurvatureGridCells = 24;
+
+    public static SceneSnapshot Build(SceneDescription scene)
+    {
+        var fieldOrder = scene.Fields.OrderBy(f => f.Path, StringComparer.Ordinal).ToArray();
+        var primOrder = scene.Primitives.OrderBy(p => p.Path, StringComparer.Ordinal).ToArray();
+        var (fields, parameters) = BuildFields(fieldOrder);
+        FieldTLAS? fieldTlas = fields.Count > 0 ? new FieldTLAS(fields.WorldBounds) : null;
+        var instances = BuildInstances(primOrder, scene.Materials.Count);
+        var geometry = new GeometryEntitySOA
+        {
+            Paths = primOrder.Select(p => p.Path).ToArray(),
+            WorldBounds = Enumerable.Range(0, instances.Count).Select(i => WorldBounds(instances, i)).ToArray(),
+            InstanceIndex = Enumerable.Range(0, instances.Count).ToArray(),
+        };
+        GeometryTLAS? geometryTlas = geometry.Count > 0 ? new GeometryTLAS(geometry.WorldBounds) : null;
+
+        Aabb3 region = Aabb3.Empty;
+        for (int i = 0; i < fields.Count; i++)
+            if ((fields.Flags[i] & FieldFlags.Disabled) == 0) region = Aabb3.Union(region, fields.WorldBounds[i]);
+
+        var fieldSystem = new FieldSystem(fields, parameters, fieldTlas);
+        // A hair of padding so that points on a support boundary fall inside the grid.
+        Aabb3 gridRegion = region.IsEmpty ? region : region.Expanded(1e-9 * (1 + region.Extent.MaxComponent()));
+        var curvature = CurvatureBoundGrid.Build(fieldSystem, gridRegion, CurvatureGridCells);
+        FieldGrid3D? fieldGrid = scene.Render.UseFieldGrid && !region.IsEmpty
+            ? FieldGrid3D.Build(fieldSystem, gridRegion, scene.Render.FieldGridResolution)
+            : null;
+
+        return new SceneSnapshot
+        {
+            Name = scene.Name,
+            Fields = fields,
+            FieldParams = parameters,
+            FieldTLAS = fieldTlas,
+            FieldRegion = region,
+            Instances = instances,
+            Geometry = geometry,
+            GeometryTLAS = geometryTlas,
+            CurvatureGrid = curvature,
+            FieldGrid = fieldGrid,
+            Materials = BuildMaterials(scene.Materials),
+            Camera = scene.Camera,
+            Light = scene.Light,
+            Background = scene.Background,
+            Render = scene.Render,
+        };
+    }
+
+    private static (FieldEntitySOA, PackedParamBuffer) BuildFields(FieldSourceDesc[] src)
+    {
+        int n = src.Length;
+        var data = new float[n * PackedParamBuffer.BlockSize];
+        var expressions = new List<CompiledIndexExpression>();
+        var exprIndex = new int[n];
+        var worldFromLocal = new Affine3[n];
+        var localFromWorld = new Affine3[n];
+        var bounds = new Aabb3[n];
+        for (int i = 0; i < n; i++)
+        {
+            FieldSourceDesc f = src[i];
+            Validate(f);
+            int o = i * PackedParamBuffer.BlockSize;
+            data[o + PackedParamBuffer.RInner] = (float)f.RInner;
+            data[o + PackedParamBuffer.ROuter] = (float)f.ROuter;
+            data[o + PackedParamBuffer.Amplitude] = (float)f.Amplitude;
+            data[o + PackedParamBuffer.A] = (float)f.A;
+            data[o + PackedParamBuffer.B] = (float)f.B;
+            data[o + PackedParamBuffer.C] = (float)f.C;
+            data[o + PackedParamBuffer.ProfileRadius] = (float)f.ProfileRadius;
+            exprIndex[i] = -1;
+            if (f.Curve == FieldCurveType.Expression)
+            {
+                try { expressions.Add(CompiledIndexExpression.Compile(f.Expression!)); }
+                catch (Exception e) { throw new SnapshotBuildException(f.Path, $"expression \"{f.Expression}\" does not compile: {e.Message}"); }
+                exprIndex[i] = expressions.Count - 1;
+            }
+            worldFromLocal[i] = f.WorldFromLocal;
+            try { localFromWorld[i] = f.WorldFromLocal.Inverse(); }
+            catch (InvalidOperationException) { throw new SnapshotBuildException(f.Path, "transform is singular (zero scale?); give every axis a non-zero scale."); }
+            double r = (float)f.ROuter;
+            bounds[i] = f.WorldFromLocal.TransformBox(new Aabb3(new Double3(-r, -r, -r), new Double3(r, r, r)));
+        }
+        var soa = new FieldEntitySOA
+        {
+            Paths = src.Select(f => f.Path).ToArray(),
+            Model = src.Select(f => f.Model).ToArray(),
+            Shape = src.Select(f => f.Shape).ToArray(),
+            Curve = src.Select(f => f.Curve).ToArray(),
+            Flags = src.Select(f => f.Flags).ToArray(),
+            WorldFromLocal = worldFromLocal,
+            LocalFromWorld = localFromWorld,
+            WorldBounds = bounds,
+            ParamOffset = Enumerable.Range(0, n).Select(i => i * PackedParamBuffer.BlockSize).ToArray(),
+            ExpressionIndex = exprIndex,
+            Expressions = expressions.ToArray(),
+        };
+        return (soa, new PackedParamBuffer(data));
+    }
+
+    private static void Validate(FieldSourceDesc f)
+    {
+        if (!(f.ROuter > 0) || !double.IsFinite(f.ROuter)) throw new SnapshotBuildException(f.Path, $"rOuter must be a positive finite number (got {f.ROuter}).");
+        if (!(f.RInner >= 0) || !(f.RInner < f.ROuter)) throw new SnapshotBuildException(f.Path, $"rInner must satisfy 0 ≤ rInner < rOuter (got rInner={f.RInner}, rOuter={f.ROuter}).");
+        if (f.Curve == FieldCurveType.Expression && string.IsNullOrWhiteSpace(f.Expression))
+            throw new SnapshotBuildException(f.Path, "curve is Expression but no formula \"n\" is given.");
+        foreach (double v in new[] { f.A, f.B, f.C, f.Amplitude, f.ProfileRadius })
+            if (!double.IsFinite(v)) throw new SnapshotBuildException(f.Path, "field parameters must be finite numbers.");
+    }
+
+    private static InstanceSOA BuildInstances(PrimitiveDesc[] src, int materialCount)
+    {
+        var localFromWorld = new Affine3[src.Length];
+        for (int i = 0; i < src.Length; i++)
+        {
+            if (src[i].MaterialIndex < 0 || src[i].MaterialIndex >= materialCount)
+                throw new SnapshotBuildException(src[i].Path, $"material index {src[i].MaterialIndex} is out of range (0..{materialCount - 1}).");
+            try { localFromWorld[i] = src[i].WorldFromLocal.Inverse(); }
+            catch (InvalidOperationException) { throw new SnapshotBuildException(src[i].Path, "transform is singular (zero size?); give the object a non-zero size."); }
+        }
+        return new InstanceSOA
+        {
+            Kind = src.Select(p => p.Kind).ToArray(),
+            MeshId = src.Select(_ => -1).ToArray(),
+            MaterialIndex = src.Select(p => p.MaterialIndex).ToArray(),
+            WorldFromLocal = src.Select(p => p.WorldFromLocal).ToArray(),
+            LocalFromWorld = localFromWorld,
+            ShapeParam = src.Select(p => p.InnerRadius).ToArray(),
+        };
+    }
+
+    private static Aabb3 WorldBounds(InstanceSOA instances, int i)
+    {
+        Aabb3 box = LocalPrimitive.WorldBounds(instances.Kind[i], instances.WorldFromLocal[i]);
+        // Pad flat shapes (disk) so zero-thickness boxes still overlap segments that cross them.
+        return box.Min.IsFinite() && box.Max.IsFinite() ? box.Expanded(1e-9 * (1 + box.Extent.MaxComponent())) : box;
+    }
+
+    private static MaterialTable BuildMaterials(IReadOnlyList<MaterialDesc> src) => new()
+    {
+        Names = src.Select(m => m.Name).ToArray(),
+        BaseColor = src.Select(m => m.BaseColor).ToArray(),
+        Emission = src.Select(m => m.Emission).ToArray(),
+        HasChecker = src.Select(m => m.CheckerColor.HasValue).ToArray(),
+        CheckerColor = src.Select(m => m.CheckerColor ?? m.BaseColor).ToArray(),
+        CheckerScale = src.Select(m => m.CheckerScale).ToArray(),
+    };
+}

@@ -1,0 +1,54 @@
+using System.Collections.Generic;
+using System.Threading;
+
+namespace XPrimeRay.RendererCore.Telemetry;
+
+/// <summary>Counters and per-stage timings of one render (charter §12 PerfScope/FramePerf). Thread-safe adds.</summary>
+public sealed class RenderStats
+{
+    private long _rays, _steps, _segments, _candidates, _hits, _rejectedSteps, _escaped, _maxSteps, _failures;
+    private readonly object _gate = new();
+    private readonly Dictionary<string, double> _stageMs = new();
+
+    public long Rays => Interlocked.Read(ref _rays);
+    public long Steps => Interlocked.Read(ref _steps);
+    public long Segments => Interlocked.Read(ref _segments);
+    /// <summary>Broadphase candidates handed to the narrowphase.</summary>
+    public long Candidates => Interlocked.Read(ref _candidates);
+    public long Hits => Interlocked.Read(ref _hits);
+    public long RejectedSteps => Interlocked.Read(ref _rejectedSteps);
+    public long Escaped => Interlocked.Read(ref _escaped);
+    public long MaxStepsReached => Interlocked.Read(ref _maxSteps);
+    public long NumericalFailures => Interlocked.Read(ref _failures);
+
+    /// <summary>Milliseconds per stage, in the order stages first reported.</summary>
+    public IReadOnlyList<KeyValuePair<string, double>> StageMilliseconds
+    {
+        get { lock (_gate) return new List<KeyValuePair<string, double>>(_stageMs); }
+    }
+
+    public void AddStage(string stage, double milliseconds)
+    {
+        lock (_gate) _stageMs[stage] = (_stageMs.TryGetValue(stage, out double v) ? v : 0) + milliseconds;
+    }
+
+    /// <summary>Merges a worker's local counts (one call per row, never per ray or step).</summary>
+    public void Add(in RowCounters c)
+    {
+        Interlocked.Add(ref _rays, c.Rays);
+        Interlocked.Add(ref _steps, c.Steps);
+        Interlocked.Add(ref _segments, c.Segments);
+        Interlocked.Add(ref _candidates, c.Candidates);
+        Interlocked.Add(ref _hits, c.Hits);
+        Interlocked.Add(ref _rejectedSteps, c.RejectedSteps);
+        Interlocked.Add(ref _escaped, c.Escaped);
+        Interlocked.Add(ref _maxSteps, c.MaxSteps);
+        Interlocked.Add(ref _failures, c.Failures);
+    }
+}
+
+/// <summary>Counts kept locally by one worker for one row.</summary>
+public struct RowCounters
+{
+    public long Rays, Steps, Segments, Candidates, Hits, RejectedSteps, Escaped, MaxSteps, Failures;
+}

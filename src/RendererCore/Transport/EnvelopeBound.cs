@@ -1,0 +1,27 @@
+using XPrimeRay.RendererCore.Common;
+using XPrimeRay.RendererCore.Fields;
+
+namespace XPrimeRay.RendererCore.Transport;
+
+/// <summary>
+/// The RadiusBound of a curved segment. If a path of arc length L has curvature ≤ K everywhere, then its
+/// deviation g(s) from the uniformly parameterised chord point satisfies g(0) = g(L) = 0 and |g''| ≤ K,
+/// so |g(s)| ≤ K·s(L − s)/2 ≤ K·L²/8: the path lies in the capsule of radius K·L²/8 around the chord.
+/// A path that starts at A and ends at B after length L cannot leave the box around A and B grown by L/2,
+/// so K is taken from the curvature grid over that box (and from the curvatures seen at the steps).
+/// </summary>
+public static class EnvelopeBound
+{
+    /// <summary>Relative and absolute slack for the integrator's own local error and rounding.</summary>
+    public const double RelativeSlack = 1e-3, AbsoluteSlack = 1e-9;
+
+    public static double Radius(Double3 a, Double3 b, double arcLength, double sampledCurvature, CurvatureBoundGrid grid)
+    {
+        if (arcLength <= 0) return 0;
+        Aabb3 region = Aabb3.FromPoints(a, b).Expanded(0.5 * arcLength);
+        double k = System.Math.Max(sampledCurvature, grid.MaxCurvatureIn(region));
+        // Vacuum segments are exactly straight: keep their bound exactly 0.
+        if (k == 0) return 0;
+        return k * arcLength * arcLength / 8 * (1 + RelativeSlack) + AbsoluteSlack * (1 + arcLength);
+    }
+}

@@ -1,0 +1,25 @@
+using XPrimeRay.RendererCore.Fields;
+using XPrimeRay.RendererCore.Integrators;
+
+namespace XPrimeRay.RendererCore.Transport.Grin;
+
+/// <summary>Tier-0 GRIN transport for one field representation and one integrator (a fresh integrator per ray).</summary>
+public readonly struct GrinRayTransport<TField, TIntegrator> : IRayTransport
+    where TField : struct, IRefractiveIndexField
+    where TIntegrator : struct, IIntegrator<GrinState>
+{
+    private readonly TField _field;
+    private readonly TransportSettings _settings;
+    private readonly FieldVolumes _volumes;
+
+    public GrinRayTransport(TField field, TransportSettings settings, FieldVolumes volumes)
+    {
+        _field = field; _settings = settings; _volumes = volumes;
+    }
+
+    public TransportResult Advance<TSink>(RayState3 start, ref TSink sink) where TSink : struct, ISegmentSink
+    {
+        TIntegrator integrator = default;
+        return GrinTransport.Advance(in _field, ref integrator, start, in _settings, in _volumes, ref sink);
+    }
+}

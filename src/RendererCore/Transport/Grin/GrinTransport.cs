@@ -1,0 +1,140 @@
+using System;
+using XPrimeRay.RendererCore.Common;
+using XPrimeRay.RendererCore.Fields;
+using XPrimeRay.RendererCore.Integrators;
+
+namespace XPrimeRay.RendererCore.Transport.Grin;
+
+/// <summary>
+/// Tier-0 transport: integrates the ray equation through a refractive-index field and emits RaySeg chains
+/// into a sink as it goes. Static and generic over struct field, integrator and sink, so each combination
+/// is specialised by the JIT with no allocation or dispatch per step.
+/// </summary>
+public static class GrinTransport
+{
+    /// <summary>How far past a field box's face a free-flying ray is placed so that it is inside.</summary>
+    private const double EntryNudge = 1e-9;
+    /// <summary>Adaptive step growth and shrink limits and safety factor (Hairer–Nørsett–Wanner's usual values).</summary>
+    private const double Safety = 0.9, MinFactor = 0.2, MaxFactor = 5;
+
+    public static TransportResult Advance<TField, TIntegrator, TSink>(in TField field, ref TIntegrator integrator,
+        RayState3 start, in TransportSettings settings, in FieldVolumes volumes, ref TSink sink)
+        where TField : struct, IRefractiveIndexField
+        where TIntegrator : struct, IIntegrator<GrinState>
+        where TSink : struct, ISegmentSink
+    {
+        var result = new TransportResult();
+        Double3 x = start.Position, d = start.Direction;
+        double s = start.PathLength;
+        var system = new GrinRaySystem<TField>(field);
+        bool adaptive = integrator.HasErrorEstimate;
+        double hSigmaNext = 0;
+
+        while (true)
+        {
+            if (!volumes.Contains(x))
+            {
+                // Vacuum: exact straight flight to the next field box, or out of the scene.
+                double tEntry = volumes.EntryDistance(x, d);
+                double tEscape = EscapeDistance(x, d, settings.EscapeRadius);
+                bool escapes = !(tEntry < tEscape);
+                double t = escapes ? tEscape : tEntry + EntryNudge * (1 + tEntry);
+                Double3 xn = x + d * t;
+                result.Steps++;
+                if (!Emit(ref sink, ref result, new RaySeg(x, xn, s + t, 0)))
+                    return Finish(ref result, TerminationCode.Stopped, xn, d, s + t);
+                x = xn; s += t;
+                if (escapes) return Finish(ref result, TerminationCode.Escaped, x, d, s);
+                if (result.Steps >= settings.MaxSteps) return Finish(ref result, TerminationCode.MaxSteps, x, d, s);
+                continue;
+            }
+
+            double n = field.IndexAt(x, out Double3 g);
+            if (!(n > 0) || !double.IsFinite(n)) return Finish(ref result, TerminationCode.NumericalFailure, x, d, s);
+            var y = new GrinState(x, d * n, s);
+            integrator.Reset();
+            Double3 segA = x;
+            double segS = s, segK = g.Length() / n;
+            int stepsInSeg = 0;
+            if (hSigmaNext <= 0) hSigmaNext = settings.StepLength / n;
+
+            while (true)
+            {
+                if (result.Steps >= settings.MaxSteps)
+                {
+                    FlushSegment(ref sink, ref result, segA, y, segS, segK, volumes);
+                    return Finish(ref result, TerminationCode.MaxSteps, y.X, y.P.Normalized(), y.S);
+                }
+                double pLen = y.P.Length();
+                double hMin = settings.MinStepLength / pLen, hMax = settings.MaxStepLength / pLen;
+                double h;
+                if (adaptive) h = Math.Clamp(hSigmaNext, hMin, hMax);
+                else
+                {
+                    Double3 t = y.P / pLen;
+                    double kappa = (g - Double3.Dot(g, t) * t).Length() / n;
+                    h = StepPolicy.ComputeStep(settings.StepLength, settings.MinStepLength, settings.MaxStepLength,
+                        settings.StepAdaptGain, settings.LowCurvatureBoost, kappa) / pLen;
+                }
+
+                GrinState next = integrator.Step(ref system, in y, h, settings.Tolerance, settings.Tolerance, out double err);
+                if (adaptive)
+                {
+                    double factor = err > 0 ? Math.Clamp(Safety * Math.Pow(err, -0.2), MinFactor, MaxFactor) : MaxFactor;
+                    hSigmaNext = h * factor;
+                    if (err > 1 && h > hMin * (1 + 1e-12)) { result.RejectedSteps++; continue; }
+                }
+                if (!next.IsFinite()) return Finish(ref result, TerminationCode.NumericalFailure, y.X, y.P.Normalized(), y.S);
+                y = next;
+                result.Steps++;
+                stepsInSeg++;
+                n = field.IndexAt(y.X, out g);
+                if (!(n > 0)) return Finish(ref result, TerminationCode.NumericalFailure, y.X, y.P.Normalized(), y.S);
+                segK = Math.Max(segK, g.Length() / n);
+
+                bool leaving = !volumes.Contains(y.X);
+                bool escaped = y.X.LengthSquared() > settings.EscapeRadius * settings.EscapeRadius;
+                if (stepsInSeg >= settings.CollisionEveryNSteps || leaving || escaped)
+                {
+                    if (!FlushSegment(ref sink, ref result, segA, y, segS, segK, volumes))
+                        return Finish(ref result, TerminationCode.Stopped, y.X, y.P.Normalized(), y.S);
+                    segA = y.X; segS = y.S; segK = g.Length() / n; stepsInSeg = 0;
+                }
+                if (escaped) return Finish(ref result, TerminationCode.Escaped, y.X, y.P.Normalized(), y.S);
+                if (leaving) { x = y.X; d = y.P.Normalized(); s = y.S; break; }
+            }
+        }
+    }
+
+    private static bool FlushSegment<TSink>(ref TSink sink, ref TransportResult result, Double3 a, in GrinState y,
+        double segS, double segK, in FieldVolumes volumes) where TSink : struct, ISegmentSink
+    {
+        double length = y.S - segS;
+        if (length <= 0) return true;
+        double radius = EnvelopeBound.Radius(a, y.X, length, segK, volumes.Curvature);
+        return Emit(ref sink, ref result, new RaySeg(a, y.X, y.S, radius));
+    }
+
+    private static bool Emit<TSink>(ref TSink sink, ref TransportResult result, in RaySeg seg) where TSink : struct, ISegmentSink
+    {
+        result.Segments++;
+        return sink.Accept(in seg);
+    }
+
+    private static TransportResult Finish(ref TransportResult result, TerminationCode code, Double3 x, Double3 d, double s)
+    {
+        result.Termination = code;
+        result.Final = new RayState3(x, d, s);
+        return result;
+    }
+
+    /// <summary>Distance along d to the escape sphere |x| = R (ahead); R itself if the ray is already outside and leaving.</summary>
+    internal static double EscapeDistance(Double3 x, Double3 d, double radius)
+    {
+        double b = Double3.Dot(x, d), c = x.LengthSquared() - radius * radius;
+        double disc = b * b - c;
+        if (disc < 0) return radius;
+        double t = -b + Math.Sqrt(disc);
+        return t > 0 ? t : radius;
+    }
+}

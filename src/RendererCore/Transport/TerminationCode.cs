@@ -1,0 +1,18 @@
+namespace XPrimeRay.RendererCore.Transport;
+
+/// <summary>Why a ray stopped. Values are stable: they are written to the termination AOV.</summary>
+public enum TerminationCode : byte
+{
+    /// <summary>Left the scene (beyond the escape radius, or no field and no geometry ahead).</summary>
+    Escaped = 0,
+    /// <summary>Hit scene geometry.</summary>
+    Hit = 1,
+    /// <summary>Ran out of integration steps.</summary>
+    MaxSteps = 2,
+    /// <summary>Non-finite state or n ≤ 0.</summary>
+    NumericalFailure = 3,
+    /// <summary>Reserved for relativistic transport: crossed a horizon.</summary>
+    Horizon = 4,
+    /// <summary>The segment consumer asked the transport to stop (e.g. a segment budget).</summary>
+    Stopped = 5,
+}
