@@ -13,8 +13,8 @@ public static class Annulus
     /// Crossing of origin + t·delta, t ∈ [tMin, tMax], with the ring ri ≤ √(x² + z²) ≤ 1 (both edges
     /// included). Normal and parallel rules as <see cref="GroundPlane"/> (always +y; parallel never hits).
     /// U = φ/2π with φ = atan2(z, x) ∈ [0, 2π); V = (r − ri)/(1 − ri), 0 on the inner edge, 1 on the outer.
+    /// innerRadius must lie in [0, 1); the scene loader validates it, not this hot path.
     /// </summary>
-    /// <param name="innerRadius">ri ∈ [0, 1); validated by the scene loader, not here (hot path).</param>
     public static bool Intersect(Double3 origin, Double3 delta, double innerRadius, double tMin, double tMax,
                                  out PrimitiveHit hit)
     {

@@ -15,8 +15,10 @@ namespace XPrimeRay.RendererCore.Geometry.Primitives;
 /// </remarks>
 public static class LocalPrimitive
 {
-    /// <summary>Intersects the local segment with a primitive of the given kind (see each primitive's contract).</summary>
-    /// <param name="innerRadius">Used by <see cref="PrimitiveKind.Disk"/> only.</param>
+    /// <summary>
+    /// Intersects the local segment with a primitive of the given kind (see each primitive's contract);
+    /// innerRadius is used by <see cref="PrimitiveKind.Disk"/> only.
+    /// </summary>
     public static bool Intersect(PrimitiveKind kind, double innerRadius, Double3 origin, Double3 delta,
                                  double tMin, double tMax, out PrimitiveHit hit) => kind switch
     {
