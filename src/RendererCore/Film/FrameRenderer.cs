@@ -139,23 +139,22 @@ public static class FrameRenderer
             in TransportResult result, out bool hit, out GeometryHit h, out Double3 facingNormal, out double pathToHit,
             ref RowCounters counters)
         {
-            double traveledA = 0;
+            var sink = new FirstHitSink<AnalyticGeometryQuery, NullSink>(geometry, default);
             foreach (ref readonly RaySeg seg in chain)
             {
-                bool found = geometry.ClosestHit(seg, out h, out int candidates);
-                counters.Candidates += candidates;
-                if (found)
-                {
-                    hit = true;
-                    counters.Hits++;
-                    pathToHit = traveledA + h.T * (seg.TraveledB - traveledA);
-                    Double3 dir = seg.B - seg.A;
-                    facingNormal = Double3.Dot(h.Normal, dir) > 0 ? -h.Normal : h.Normal;
-                    int material = _snapshot.Instances.MaterialIndex[h.InstanceIndex];
-                    return SurfaceShading.Shade(_snapshot.Materials, material, _snapshot.Light, h.Position, facingNormal);
-                }
-                traveledA = seg.TraveledB;
+                if (sink.Accept(in seg)) continue;
+                if (!sink.Hit) break;
+                counters.Candidates += sink.Candidates;
+                counters.Hits++;
+                hit = true;
+                h = sink.HitInfo;
+                pathToHit = sink.PathToHit;
+                Double3 dir = seg.B - seg.A;
+                facingNormal = Double3.Dot(h.Normal, dir) > 0 ? -h.Normal : h.Normal;
+                int material = _snapshot.Instances.MaterialIndex[h.InstanceIndex];
+                return SurfaceShading.Shade(_snapshot.Materials, material, _snapshot.Light, h.Position, facingNormal);
             }
+            counters.Candidates += sink.Candidates;
             hit = false; h = default; facingNormal = default; pathToHit = -1;
             switch (result.Termination)
             {

@@ -6,7 +6,7 @@ namespace XPrimeRay.RendererCore.Scene;
 public enum BackgroundKind : byte { Solid = 0, Gradient = 1, Celestial = 2, Equirect = 3 }
 
 /// <summary>Background description. Fields not used by <see cref="Kind"/> are ignored.</summary>
-public sealed class BackgroundDesc
+public sealed record BackgroundDesc
 {
     public BackgroundKind Kind { get; init; } = BackgroundKind.Celestial;
     /// <summary>Solid colour; also the gradient's horizon colour.</summary>

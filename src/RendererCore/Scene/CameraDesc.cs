@@ -3,7 +3,7 @@ using XPrimeRay.RendererCore.Common;
 namespace XPrimeRay.RendererCore.Scene;
 
 /// <summary>Pinhole camera. Forward is −Z of <see cref="WorldFromCamera"/> (Godot convention), up is +Y.</summary>
-public sealed class CameraDesc
+public sealed record CameraDesc
 {
     public Affine3 WorldFromCamera { get; init; } = Affine3.Identity;
     /// <summary>Vertical field of view in degrees, in (0, 180).</summary>

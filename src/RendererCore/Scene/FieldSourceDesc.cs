@@ -7,7 +7,7 @@ namespace XPrimeRay.RendererCore.Scene;
 /// One authored field (the charter's FieldSource3D), host-independent: the scene file and the Godot
 /// node both fill this and hand it to the snapshot builder.
 /// </summary>
-public sealed class FieldSourceDesc
+public sealed record FieldSourceDesc
 {
     /// <summary>Entity path; snapshot order is the ordinal order of these paths.</summary>
     public string Path { get; init; } = "";

@@ -3,7 +3,7 @@ using XPrimeRay.RendererCore.Common;
 namespace XPrimeRay.RendererCore.Scene;
 
 /// <summary>One directional light plus a constant ambient term.</summary>
-public sealed class LightDesc
+public sealed record LightDesc
 {
     /// <summary>Direction the light travels (from the light towards the scene).</summary>
     public Double3 Direction { get; init; } = new Double3(-0.4, -1, -0.3).Normalized();

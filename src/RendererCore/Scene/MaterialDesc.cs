@@ -3,7 +3,7 @@ using XPrimeRay.RendererCore.Common;
 namespace XPrimeRay.RendererCore.Scene;
 
 /// <summary>Surface material: Lambert base colour, emission, optional checker pattern (linear RGB).</summary>
-public sealed class MaterialDesc
+public sealed record MaterialDesc
 {
     public string Name { get; init; } = "default";
     public Double3 BaseColor { get; init; } = new(0.8, 0.8, 0.8);

@@ -16,7 +16,7 @@ public enum PrimitiveKind : byte
 }
 
 /// <summary>An analytic primitive placed in the world by a local-to-world transform.</summary>
-public sealed class PrimitiveDesc
+public sealed record PrimitiveDesc
 {
     public string Path { get; init; } = "";
     public PrimitiveKind Kind { get; init; }

@@ -12,7 +12,7 @@ public enum TransportMode : byte
 }
 
 /// <summary>Tier-0 render settings (charter §8.2–§8.3).</summary>
-public sealed class RenderSettingsDesc
+public sealed record RenderSettingsDesc
 {
     public TransportMode Transport { get; init; } = TransportMode.IntegratedField;
     public IntegratorKind Integrator { get; init; } = IntegratorKind.RK4;

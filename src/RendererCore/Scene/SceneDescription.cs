@@ -6,7 +6,7 @@ namespace XPrimeRay.RendererCore.Scene;
 /// Host-independent authored scene: what a scene file or a Godot tree says. Snapshot building turns it
 /// into the immutable, data-oriented <c>SceneSnapshot</c>.
 /// </summary>
-public sealed class SceneDescription
+public sealed record SceneDescription
 {
     public string Name { get; init; } = "scene";
     public CameraDesc Camera { get; init; } = new();

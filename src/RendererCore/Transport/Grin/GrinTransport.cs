@@ -14,8 +14,6 @@ public static class GrinTransport
 {
     /// <summary>How far past a field box's face a free-flying ray is placed so that it is inside.</summary>
     private const double EntryNudge = 1e-9;
-    /// <summary>Adaptive step growth and shrink limits and safety factor (Hairer–Nørsett–Wanner's usual values).</summary>
-    private const double Safety = 0.9, MinFactor = 0.2, MaxFactor = 5;
 
     public static TransportResult Advance<TField, TIntegrator, TSink>(in TField field, ref TIntegrator integrator,
         RayState3 start, in TransportSettings settings, in FieldVolumes volumes, ref TSink sink)
@@ -57,6 +55,10 @@ public static class GrinTransport
             double segS = s, segK = g.Length() / n;
             int stepsInSeg = 0;
             if (hSigmaNext <= 0) hSigmaNext = settings.StepLength / n;
+            // σ-step bounds from the index at entry: Δs = |p|·Δσ stays within [min, max]·(n_max/n_entry).
+            var controller = adaptive
+                ? new AdaptiveStepController(settings.MinStepLength / n, settings.MaxStepLength / n, settings.Tolerance, settings.Tolerance)
+                : default;
 
             while (true)
             {
@@ -65,24 +67,22 @@ public static class GrinTransport
                     FlushSegment(ref sink, ref result, segA, y, segS, segK, volumes);
                     return Finish(ref result, TerminationCode.MaxSteps, y.X, y.P.Normalized(), y.S);
                 }
-                double pLen = y.P.Length();
-                double hMin = settings.MinStepLength / pLen, hMax = settings.MaxStepLength / pLen;
-                double h;
-                if (adaptive) h = Math.Clamp(hSigmaNext, hMin, hMax);
-                else
-                {
-                    Double3 t = y.P / pLen;
-                    double kappa = (g - Double3.Dot(g, t) * t).Length() / n;
-                    h = StepPolicy.ComputeStep(settings.StepLength, settings.MinStepLength, settings.MaxStepLength,
-                        settings.StepAdaptGain, settings.LowCurvatureBoost, kappa) / pLen;
-                }
-
-                GrinState next = integrator.Step(ref system, in y, h, settings.Tolerance, settings.Tolerance, out double err);
+                GrinState next;
                 if (adaptive)
                 {
-                    double factor = err > 0 ? Math.Clamp(Safety * Math.Pow(err, -0.2), MinFactor, MaxFactor) : MaxFactor;
-                    hSigmaNext = h * factor;
-                    if (err > 1 && h > hMin * (1 + 1e-12)) { result.RejectedSteps++; continue; }
+                    next = controller.Advance<GrinState, TIntegrator, GrinRaySystem<TField>>(ref integrator, ref system, in y,
+                        hSigmaNext, out AdaptiveStepReport report);
+                    hSigmaNext = report.NextStep;
+                    result.RejectedSteps += report.Rejections;
+                }
+                else
+                {
+                    double pLen = y.P.Length();
+                    Double3 t = y.P / pLen;
+                    double kappa = (g - Double3.Dot(g, t) * t).Length() / n;
+                    double h = StepPolicy.ComputeStep(settings.StepLength, settings.MinStepLength, settings.MaxStepLength,
+                        settings.StepAdaptGain, settings.LowCurvatureBoost, kappa) / pLen;
+                    next = integrator.Step(ref system, in y, h, settings.Tolerance, settings.Tolerance, out _);
                 }
                 if (!next.IsFinite()) return Finish(ref result, TerminationCode.NumericalFailure, y.X, y.P.Normalized(), y.S);
                 y = next;
