@@ -47,6 +47,8 @@ public readonly struct Aabb3
     /// </summary>
     public bool OverlapsSegment(Double3 a, Double3 b, double radius)
     {
+        // An empty box's ±∞ bounds would give inverted slabs that the swap below turns into a pass.
+        if (IsEmpty) return false;
         Double3 lo = Min - new Double3(radius, radius, radius);
         Double3 hi = Max + new Double3(radius, radius, radius);
         Double3 d = b - a;

@@ -52,7 +52,7 @@ public readonly struct Affine3
         M01 * v.X + M11 * v.Y + M21 * v.Z,
         M02 * v.X + M12 * v.Y + M22 * v.Z);
 
-    /// <summary>this ∘ other: first apply <paramref name="other"/>, then this.</summary>
+    /// <summary>this ∘ o: first apply <paramref name="o"/>, then this.</summary>
     public Affine3 Compose(in Affine3 o) => new(
         M00 * o.M00 + M01 * o.M10 + M02 * o.M20, M00 * o.M01 + M01 * o.M11 + M02 * o.M21, M00 * o.M02 + M01 * o.M12 + M02 * o.M22,
         M10 * o.M00 + M11 * o.M10 + M12 * o.M20, M10 * o.M01 + M11 * o.M11 + M12 * o.M21, M10 * o.M02 + M11 * o.M12 + M12 * o.M22,
