@@ -7,12 +7,14 @@ namespace XPrimeRay.RendererCore.Fields;
 /// <summary>One field's share of the index at a probed point.</summary>
 public readonly record struct FieldContribution(int FieldIndex, string Path, MetricModel Model, double DeltaN, Double3 Gradient);
 
-/// <summary>What the fields are doing at one point (charter §12 FieldProbe3D, as a library call).</summary>
+/// <summary>
+/// What the fields are doing at one point (charter §12 FieldProbe3D, as a library call). Acceleration is the
+/// ray equation's (∇n − (∇n·t)t)/n for the probed direction t, or ∇n/n when none was given.
+/// </summary>
 public sealed record FieldProbeResult(
     Double3 Position,
     double N,
     Double3 Gradient,
-    /// <summary>Ray acceleration (∇n − (∇n·t)t)/n for the probed direction, or ∇n/n when none was given.</summary>
     Double3 Acceleration,
     double CurvatureBound,
     IReadOnlyList<FieldContribution> Candidates);

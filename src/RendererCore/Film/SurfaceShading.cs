@@ -8,7 +8,7 @@ namespace XPrimeRay.RendererCore.Film;
 /// <summary>Lambert under one directional light plus ambient, plus emission. No shadow rays in Tier 0.</summary>
 public static class SurfaceShading
 {
-    /// <param name="normal">Unit normal facing the incoming ray.</param>
+    /// <summary>Outgoing radiance at a hit; <paramref name="normal"/> is the unit normal facing the incoming ray.</summary>
     public static Double3 Shade(MaterialTable materials, int material, LightDesc light, Double3 position, Double3 normal)
     {
         Double3 albedo = materials.BaseColor[material];
