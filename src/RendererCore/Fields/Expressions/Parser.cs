@@ -18,6 +18,9 @@ internal sealed class Parser
     /// <summary>Deep enough for any hand-written formula, shallow enough never to overflow the stack.</summary>
     private const int MaxDepth = 200;
 
+    /// <summary>Bounds the length of operator chains, which later passes walk recursively.</summary>
+    private const int MaxTokens = 4000;
+
     private readonly string _formula;
     private readonly IReadOnlyList<string> _variables;
     private readonly List<Token> _tokens;
@@ -29,6 +32,8 @@ internal sealed class Parser
         _formula = formula;
         _variables = variables;
         _tokens = Tokenizer.Tokenize(formula);
+        if (_tokens.Count - 1 > MaxTokens) // the End marker does not count
+            throw Error(_tokens[MaxTokens], $"formula too long at column {_tokens[MaxTokens].Column}; at most {MaxTokens} numbers, names and symbols are allowed");
     }
 
     /// <summary>Parses <paramref name="formula"/> over <paramref name="variables"/> (index = position in the list).</summary>

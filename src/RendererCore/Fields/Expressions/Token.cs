@@ -23,7 +23,6 @@ internal readonly record struct Token(TokenKind Kind, int Column, string Text, d
     {
         TokenKind.End => "end of formula",
         TokenKind.Number => $"number '{Text}'",
-        TokenKind.Identifier => $"'{Text}'",
         _ => $"'{Text}'",
     };
 }

@@ -59,6 +59,19 @@ public class ExpressionErrorTests
     }
 
     [Fact]
+    public void OverlongFormulaIsAnError()
+    {
+        // "x+x+…": 2001 x's and 2000 '+' make 4001 tokens, so the first refused token (number 4001) is the last x.
+        string formula = "x" + string.Concat(System.Linq.Enumerable.Repeat("+x", 2000));
+        var error = Assert.Throws<ExpressionException>(() => CompiledIndexExpression.Compile(formula));
+        Assert.StartsWith("formula too long", error.Message);
+        Assert.Equal(formula.Length, error.Column);
+        // Exactly at the limit ("-x+x…": 1 + 1 + 2·1999 = 4000 tokens) still compiles, and deep chains do not overflow.
+        string longest = "-x" + string.Concat(System.Linq.Enumerable.Repeat("+x", 1999));
+        Assert.Equal(-2 + 1999 * 2.0, CompiledIndexExpression.Compile(longest).Evaluate(new(2, 0, 0), out _));
+    }
+
+    [Fact]
     public void TryValidateReportsInsteadOfThrowing()
     {
         Assert.True(ExpressionCompiler.TryValidate("t*x + y", ["t", "x", "y", "z"], out ExpressionException? none));
