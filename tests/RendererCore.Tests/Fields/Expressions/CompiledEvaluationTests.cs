@@ -122,6 +122,18 @@ public class CompiledEvaluationTests
         Assert.Equal(0, allocated);
     }
 
+    [Theory]
+    [InlineData("1.5", 1.5)]
+    [InlineData("2*pi", 2 * Math.PI)]
+    [InlineData("e^2 - 1", 6.38905609893065)]
+    public void ConstantFormulasHaveZeroGradient(string formula, double expected)
+    {
+        double n = CompiledIndexExpression.Compile(formula).Evaluate(new Double3(0.3, -2, 5), out Double3 gradient);
+        // Folded with the same double operations as written; e^2 − 1 is compared at its printed 15 digits.
+        Assert.Equal(expected, n, 14);
+        Assert.Equal(Double3.Zero, gradient);
+    }
+
     [Fact]
     public void SourceIsKept()
     {
