@@ -1,0 +1,113 @@
+using System;
+using System.Collections.Generic;
+using System.Diagnostics;
+using System.IO;
+using System.Linq;
+using System.Threading;
+using XPrimeRay.RendererCore.Film;
+using XPrimeRay.RendererCore.Scene;
+using XPrimeRay.RendererCore.Snapshot;
+using XPrimeRay.RendererCore.Telemetry;
+using XPrimeRay.SceneHost.Output;
+
+namespace XPrimeRay.SceneHost.Rendering;
+
+/// <summary>
+/// Scene file → snapshot → film → files, for the CLI and tests. Every output path is checked before the
+/// render starts and every file is written atomically, so bad input never leaves a partial or clobbered file.
+/// </summary>
+public static class HeadlessRenderer
+{
+    public const string Software = "xPRIMEray";
+
+    public static RenderOutcome Run(RenderRequest request, IProgress<RenderProgress>? progress = null,
+        CancellationToken cancellation = default)
+    {
+        var outputs = OutputPaths(request);
+        foreach (string path in outputs) OutputPathCheck.EnsureWritable(path);
+        var duplicate = outputs.GroupBy(p => Path.GetFullPath(p), StringComparer.Ordinal).FirstOrDefault(g => g.Count() > 1);
+        if (duplicate is not null) throw new UsageException($"two outputs would both be written to '{duplicate.Key}'; give each output its own path.");
+        if (request.OutputLinear is { } linear && !LinearImageWriter.IsSupported(linear))
+            throw new UsageException($"linear image '{linear}' must end in .pfm or .hdr.");
+        foreach (string name in request.Aovs.Keys)
+            if (!AovWriter.Names.ContainsKey(name))
+                throw new UsageException($"unknown AOV '{name}'; known AOVs: {string.Join(", ", AovWriter.Names.Keys)}.");
+        if (request.Threads < 1) throw new UsageException($"--threads must be at least 1 (got {request.Threads}).");
+
+        var stats = new RenderStats();
+        var clock = Stopwatch.StartNew();
+        SceneDescription scene;
+        SceneSnapshot snapshot;
+        using (new PerfScope(stats, "load"))
+            scene = ApplyOverrides(SceneLoading.Load(request.ScenePath), request);
+        using (new PerfScope(stats, "snapshot"))
+            snapshot = SnapshotBuilder.Build(scene);
+
+        var options = new RenderOptions { Threads = request.Threads, Progress = progress, Cancellation = cancellation };
+        FilmBuffer film = FrameRenderer.Render(snapshot, options, stats);
+
+        var written = new List<string>();
+        int nanPixels;
+        using (new PerfScope(stats, "output"))
+        {
+            var tone = new ToneMapSettings(scene.Render.Exposure, request.ToneCurve);
+            byte[] rgb = ToneMapper.Map(film.Radiance, tone, out nanPixels);
+            PngEncoder.WriteFile(request.OutputPng, rgb, film.Width, film.Height, 3, PngMetadata(scene, request, film));
+            written.Add(request.OutputPng);
+            if (request.OutputLinear is { } linearPath)
+            {
+                LinearImageWriter.Write(linearPath, film.Radiance, film.Width, film.Height);
+                written.Add(linearPath);
+            }
+            foreach (var (name, path) in request.Aovs.OrderBy(a => a.Key, StringComparer.Ordinal))
+            {
+                AovWriter.Write(name, path, film);
+                written.Add(path);
+            }
+        }
+        clock.Stop();
+        var outcome = new RenderOutcome(scene, film, stats, clock.Elapsed.TotalSeconds, nanPixels, written);
+        if (request.StatsJson is { } statsPath)
+        {
+            AtomicFileWriter.WriteAllBytes(statsPath, StatsReport.ToJson(outcome, request));
+            written.Add(statsPath);
+        }
+        return outcome;
+    }
+
+    /// <summary>The scene with the request's resolution, sample count and seed applied (validated here).</summary>
+    public static SceneDescription ApplyOverrides(SceneDescription scene, RenderRequest r)
+    {
+        if (r.Width is <= 0 or > 16384) throw new UsageException($"--width must be in 1..16384 (got {r.Width}).");
+        if (r.Height is <= 0 or > 16384) throw new UsageException($"--height must be in 1..16384 (got {r.Height}).");
+        if (r.SamplesPerPixel is < 1) throw new UsageException($"--spp must be at least 1 (got {r.SamplesPerPixel}).");
+        var camera = scene.Camera with
+        {
+            Width = r.Width ?? scene.Camera.Width,
+            Height = r.Height ?? scene.Camera.Height,
+            SamplesPerPixel = r.SamplesPerPixel ?? scene.Camera.SamplesPerPixel,
+        };
+        var render = scene.Render with { Seed = r.Seed ?? scene.Render.Seed };
+        return scene with { Camera = camera, Render = render };
+    }
+
+    private static List<string> OutputPaths(RenderRequest r)
+    {
+        var list = new List<string> { r.OutputPng };
+        if (r.OutputLinear is not null) list.Add(r.OutputLinear);
+        list.AddRange(r.Aovs.Values);
+        if (r.StatsJson is not null) list.Add(r.StatsJson);
+        return list;
+    }
+
+    private static List<KeyValuePair<string, string>> PngMetadata(SceneDescription scene, RenderRequest r, FilmBuffer film) =>
+    [
+        new("Software", $"{Software} {typeof(HeadlessRenderer).Assembly.GetName().Version}"),
+        new("Source", Path.GetFileName(r.ScenePath)),
+        new("xprimeray.scene", scene.Name),
+        new("xprimeray.integrator", scene.Render.Transport == TransportMode.AnalyticBend ? "AnalyticBend" : scene.Render.Integrator.ToString()),
+        new("xprimeray.spp", scene.Camera.SamplesPerPixel.ToString(System.Globalization.CultureInfo.InvariantCulture)),
+        new("xprimeray.seed", scene.Render.Seed.ToString(System.Globalization.CultureInfo.InvariantCulture)),
+        new("xprimeray.rows", $"{film.RowsDone}/{film.Height}"),
+    ];
+}

@@ -1,0 +1,15 @@
+using System.Collections.Generic;
+using XPrimeRay.RendererCore.Film;
+using XPrimeRay.RendererCore.Scene;
+using XPrimeRay.RendererCore.Telemetry;
+
+namespace XPrimeRay.SceneHost.Rendering;
+
+/// <summary>What a headless render produced.</summary>
+public sealed record RenderOutcome(
+    SceneDescription Scene,
+    FilmBuffer Film,
+    RenderStats Stats,
+    double WallSeconds,
+    int NanPixels,
+    IReadOnlyList<string> WrittenFiles);

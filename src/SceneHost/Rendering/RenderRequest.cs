@@ -1,0 +1,23 @@
+using System.Collections.Generic;
+using XPrimeRay.SceneHost.Output;
+
+namespace XPrimeRay.SceneHost.Rendering;
+
+/// <summary>One headless render: the scene, overrides of its settings, and where each output goes.</summary>
+public sealed record RenderRequest
+{
+    public required string ScenePath { get; init; }
+    /// <summary>8-bit sRGB PNG.</summary>
+    public required string OutputPng { get; init; }
+    /// <summary>Optional linear float image (.pfm or .hdr).</summary>
+    public string? OutputLinear { get; init; }
+    /// <summary>AOV name → .npy path; names in <see cref="AovWriter.Names"/>.</summary>
+    public IReadOnlyDictionary<string, string> Aovs { get; init; } = new Dictionary<string, string>();
+    public string? StatsJson { get; init; }
+    public int? Width { get; init; }
+    public int? Height { get; init; }
+    public int? SamplesPerPixel { get; init; }
+    public ulong? Seed { get; init; }
+    public int Threads { get; init; } = System.Environment.ProcessorCount;
+    public ToneCurve ToneCurve { get; init; } = ToneCurve.Aces;
+}

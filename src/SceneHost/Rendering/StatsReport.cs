@@ -1,0 +1,57 @@
+using System.IO;
+using System.Text.Json;
+using XPrimeRay.RendererCore.Telemetry;
+
+namespace XPrimeRay.SceneHost.Rendering;
+
+/// <summary>The <c>--stats</c> JSON: counters, per-stage milliseconds and derived rates.</summary>
+public static class StatsReport
+{
+    public static byte[] ToJson(RenderOutcome o, RenderRequest r)
+    {
+        using var stream = new MemoryStream();
+        using (var w = new Utf8JsonWriter(stream, new JsonWriterOptions { Indented = true }))
+        {
+            RenderStats s = o.Stats;
+            w.WriteStartObject();
+            w.WriteString("scene", r.ScenePath);
+            w.WriteString("name", o.Scene.Name);
+            w.WriteNumber("width", o.Film.Width);
+            w.WriteNumber("height", o.Film.Height);
+            w.WriteNumber("samples_per_pixel", o.Scene.Camera.SamplesPerPixel);
+            w.WriteNumber("seed", o.Scene.Render.Seed);
+            w.WriteNumber("threads", r.Threads);
+            w.WriteString("integrator", o.Scene.Render.Integrator.ToString());
+            w.WriteString("transport", o.Scene.Render.Transport.ToString());
+            w.WriteNumber("rows_done", o.Film.RowsDone);
+            w.WriteNumber("wall_seconds", o.WallSeconds);
+            w.WriteNumber("nan_pixels", o.NanPixels);
+            w.WriteStartObject("counters");
+            w.WriteNumber("rays", s.Rays);
+            w.WriteNumber("steps", s.Steps);
+            w.WriteNumber("segments", s.Segments);
+            w.WriteNumber("candidates", s.Candidates);
+            w.WriteNumber("hits", s.Hits);
+            w.WriteNumber("escaped", s.Escaped);
+            w.WriteNumber("max_steps", s.MaxStepsReached);
+            w.WriteNumber("numerical_failures", s.NumericalFailures);
+            w.WriteNumber("rejected_steps", s.RejectedSteps);
+            w.WriteEndObject();
+            w.WriteStartObject("stage_ms");
+            foreach (var (stage, ms) in s.StageMilliseconds) w.WriteNumber(stage, ms);
+            w.WriteEndObject();
+            double pass1 = 0;
+            foreach (var (stage, ms) in s.StageMilliseconds) if (stage == "pass1") pass1 = ms;
+            w.WriteStartObject("rates");
+            w.WriteNumber("rays_per_second", o.WallSeconds > 0 ? s.Rays / o.WallSeconds : 0);
+            w.WriteNumber("steps_per_second_pass1", pass1 > 0 ? s.Steps / (pass1 / 1000) : 0);
+            w.WriteNumber("segments_per_ray", s.Rays > 0 ? (double)s.Segments / s.Rays : 0);
+            w.WriteEndObject();
+            w.WriteStartArray("outputs");
+            foreach (string f in o.WrittenFiles) w.WriteStringValue(f);
+            w.WriteEndArray();
+            w.WriteEndObject();
+        }
+        return stream.ToArray();
+    }
+}

@@ -1,0 +1,68 @@
+using System.Collections.Generic;
+using XPrimeRay.RendererCore.Geometry;
+using XPrimeRay.RendererCore.Scene;
+using XPrimeRay.RendererCore.Snapshot;
+using XPrimeRay.RendererCore.Transport;
+
+namespace XPrimeRay.SceneHost.Tracing;
+
+/// <summary>Traces one chosen ray through a scene's fields, stopping at the first geometry hit.</summary>
+public static class SingleRayTracer
+{
+    public static TraceReport Trace(TraceRequest request)
+    {
+        if (!request.From.IsFinite()) throw new UsageException("--from must be three finite numbers x,y,z.");
+        if (!request.Direction.IsFinite() || request.Direction.LengthSquared() == 0)
+            throw new UsageException("--dir must be a non-zero vector dx,dy,dz.");
+        if (request.EscapeRadius is { } er && !(er > 0)) throw new UsageException($"--escape-radius must be positive (got {er}).");
+        if (request.Tolerance is { } tol && !(tol > 0)) throw new UsageException($"--tol must be positive (got {tol}).");
+        if (request.StepLength is { } st && !(st > 0)) throw new UsageException($"--step must be positive (got {st}).");
+        if (request.MaxSteps is < 1) throw new UsageException($"--max-steps must be at least 1 (got {request.MaxSteps}).");
+
+        SceneDescription scene = SceneLoading.Load(request.ScenePath);
+        RenderSettingsDesc r = scene.Render;
+        r = r with
+        {
+            EscapeRadius = request.EscapeRadius ?? r.EscapeRadius,
+            Integrator = request.Integrator ?? r.Integrator,
+            Tolerance = request.Tolerance ?? r.Tolerance,
+            StepLength = request.StepLength ?? r.StepLength,
+            MaxSteps = request.MaxSteps ?? r.MaxSteps,
+        };
+        SceneSnapshot snapshot = SnapshotBuilder.Build(scene with { Render = r });
+        var runner = new OneRay(snapshot, new RayState3(request.From, request.Direction));
+        TransportSelector.Run(snapshot, runner);
+        TerminationCode termination = runner.Hit is not null ? TerminationCode.Hit : runner.Result.Termination;
+        return new TraceReport(runner.Result, termination, runner.Segments, runner.Hit,
+            runner.Hit is { } h ? snapshot.Geometry.Paths[h.InstanceIndex] : null,
+            runner.Hit is not null ? runner.PathToHit : runner.Result.Final.PathLength,
+            r.Transport == TransportMode.AnalyticBend ? "AnalyticBend" : r.Integrator.ToString(), r.Tolerance);
+    }
+
+    private sealed class OneRay : ITransportConsumer
+    {
+        private readonly SceneSnapshot _snapshot;
+        private readonly RayState3 _start;
+        public TransportResult Result;
+        public readonly List<RaySeg> Segments = new();
+        public GeometryHit? Hit;
+        public double PathToHit;
+
+        public OneRay(SceneSnapshot snapshot, RayState3 start) { _snapshot = snapshot; _start = start; }
+
+        public void Run<TTransport>(TTransport transport) where TTransport : struct, IRayTransport
+        {
+            var sink = new FirstHitSink<AnalyticGeometryQuery, ListSink>(new AnalyticGeometryQuery(_snapshot), new ListSink(Segments));
+            Result = transport.Advance(_start, ref sink);
+            if (sink.Hit) { Hit = sink.HitInfo; PathToHit = sink.PathToHit; }
+        }
+    }
+
+    /// <summary>Keeps every segment (one ray only, so a list is fine here).</summary>
+    private readonly struct ListSink : ISegmentSink
+    {
+        private readonly List<RaySeg> _list;
+        public ListSink(List<RaySeg> list) { _list = list; }
+        public bool Accept(in RaySeg segment) { _list.Add(segment); return true; }
+    }
+}

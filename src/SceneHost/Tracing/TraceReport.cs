@@ -1,0 +1,16 @@
+using System.Collections.Generic;
+using XPrimeRay.RendererCore.Geometry;
+using XPrimeRay.RendererCore.Transport;
+
+namespace XPrimeRay.SceneHost.Tracing;
+
+/// <summary>The result of one traced ray: how it ended, where, and its full segment chain.</summary>
+public sealed record TraceReport(
+    TransportResult Transport,
+    TerminationCode Termination,
+    IReadOnlyList<RaySeg> Segments,
+    GeometryHit? Hit,
+    string? HitPath,
+    double PathLength,
+    string Integrator,
+    double Tolerance);
