@@ -1,0 +1,34 @@
+using System;
+using System.IO;
+
+namespace XPrimeRay.SceneHost.Output;
+
+/// <summary>Writes linear float RGB in the format named by the file extension: .pfm or .hdr (case-insensitive).</summary>
+public static class LinearImageWriter
+{
+    /// <summary>True when <paramref name="path"/> has an extension this writer understands.</summary>
+    public static bool IsSupported(string path) => FormatOf(path) != null;
+
+    /// <summary>Atomically writes top-to-bottom interleaved linear RGB to <paramref name="path"/>.</summary>
+    /// <exception cref="OutputException">Unsupported extension, or the file system refused the write.</exception>
+    public static void Write(string path, float[] rgb, int width, int height)
+    {
+        switch (FormatOf(path))
+        {
+            case ".pfm":
+                PfmWriter.WriteFile(path, rgb, width, height);
+                break;
+            case ".hdr":
+                RadianceHdrWriter.WriteFile(path, rgb, width, height);
+                break;
+            default:
+                throw new OutputException($"Cannot write linear image '{path}': unsupported extension '{Path.GetExtension(path)}' (use .pfm or .hdr).");
+        }
+    }
+
+    private static string? FormatOf(string path)
+    {
+        string extension = Path.GetExtension(path ?? string.Empty).ToLowerInvariant();
+        return extension is ".pfm" or ".hdr" ? extension : null;
+    }
+}

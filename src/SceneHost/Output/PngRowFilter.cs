@@ -1,0 +1,71 @@
+using System;
+
+namespace XPrimeRay.SceneHost.Output;
+
+/// <summary>
+/// PNG scanline filters (None, Sub, Up, Average, Paeth) and the usual choice heuristic:
+/// per row, the filter whose output has the smallest sum of absolute values read as signed bytes.
+/// </summary>
+internal static class PngRowFilter
+{
+    public const byte None = 0, Sub = 1, Up = 2, Average = 3, Paeth = 4;
+
+    /// <summary>Writes the filter-type byte followed by the filtered row into <paramref name="output"/> (length row+1).</summary>
+    public static void FilterBest(ReadOnlySpan<byte> row, ReadOnlySpan<byte> above, int bytesPerPixel, Span<byte> output)
+    {
+        Span<byte> candidate = output.Slice(1);
+        byte bestType = None;
+        long bestScore = long.MaxValue;
+        // Try each filter; keep the winner's bytes by re-running it at the end (cheaper than a second buffer copy per try).
+        for (byte type = None; type <= Paeth; type++)
+        {
+            Apply(type, row, above, bytesPerPixel, candidate);
+            long score = Score(candidate);
+            if (score < bestScore)
+            {
+                bestScore = score;
+                bestType = type;
+            }
+        }
+        Apply(bestType, row, above, bytesPerPixel, candidate);
+        output[0] = bestType;
+    }
+
+    /// <summary>Applies one filter type to <paramref name="row"/>, given the unfiltered previous row.</summary>
+    public static void Apply(byte type, ReadOnlySpan<byte> row, ReadOnlySpan<byte> above, int bpp, Span<byte> output)
+    {
+        for (int i = 0; i < row.Length; i++)
+        {
+            int left = i >= bpp ? row[i - bpp] : 0;
+            int up = above[i];
+            int upLeft = i >= bpp ? above[i - bpp] : 0;
+            int predictor = type switch
+            {
+                None => 0,
+                Sub => left,
+                Up => up,
+                Average => (left + up) >> 1,
+                Paeth => PaethPredictor(left, up, upLeft),
+                _ => throw new ArgumentOutOfRangeException(nameof(type)),
+            };
+            output[i] = unchecked((byte)(row[i] - predictor));
+        }
+    }
+
+    /// <summary>The PNG Paeth predictor: whichever of left, up, up-left is closest to left+up-upLeft (ties in that order).</summary>
+    public static int PaethPredictor(int a, int b, int c)
+    {
+        int p = a + b - c;
+        int pa = Math.Abs(p - a), pb = Math.Abs(p - b), pc = Math.Abs(p - c);
+        if (pa <= pb && pa <= pc) return a;
+        return pb <= pc ? b : c;
+    }
+
+    private static long Score(ReadOnlySpan<byte> filtered)
+    {
+        long sum = 0;
+        foreach (byte b in filtered)
+            sum += Math.Abs((int)(sbyte)b);
+        return sum;
+    }
+}
