@@ -1,0 +1,86 @@
+using System;
+using System.Collections.Generic;
+using System.Linq;
+using XPrimeRay.RendererCore.Common;
+using XPrimeRay.RendererCore.Scene;
+
+namespace XPrimeRay.SceneHost.SceneFile;
+
+/// <summary>
+/// The scene's materials by index: 0 is "default" (replaceable by a material named "default"), then the
+/// named "materials" in file order, then inline materials of objects in object order.
+/// </summary>
+internal sealed class MaterialTable
+{
+    public const string DefaultName = "default";
+    private readonly List<MaterialDesc> _materials = [new MaterialDesc()];
+    private readonly Dictionary<string, int> _byName = new(StringComparer.Ordinal) { [DefaultName] = 0 };
+    private readonly SceneDiagnostics _d;
+
+    private MaterialTable(SceneDiagnostics d) { _d = d; }
+
+    public IReadOnlyList<MaterialDesc> Materials => _materials;
+
+    public static MaterialTable Read(JsonNode? map, SceneDiagnostics d)
+    {
+        var table = new MaterialTable(d);
+        if (map is null) return table;
+        if (map.Kind != JsonKind.Object)
+        {
+            JsonValueReader.TypeErrorRef<MaterialTable>(map, d, "an object mapping material names to materials",
+                "write { \"red\": { \"baseColor\": [0.8, 0.1, 0.1] } }");
+            return table;
+        }
+        foreach (JsonMember m in map.Members)
+        {
+            if (m.Key.Trim().Length == 0)
+            {
+                d.Error(m.Line, m.Column, m.Path, "a material name is empty", "give the material a non-empty name");
+                continue;
+            }
+            MaterialDesc material = ReadMaterial(ObjectReader.Open(m.Value, "material", $"material '{m.Key}'", d), m.Key);
+            if (m.Key == DefaultName) table._materials[0] = material;
+            else { table._byName[m.Key] = table._materials.Count; table._materials.Add(material); }
+        }
+        return table;
+    }
+
+    /// <summary>Index for an object's "material": a name, an inline material object, or absent (0).</summary>
+    public int Resolve(JsonNode? reference, string ownerPath)
+    {
+        if (reference is null) return 0;
+        if (reference.Kind == JsonKind.String)
+        {
+            if (_byName.TryGetValue(reference.Text, out int index)) return index;
+            string? close = KeySuggester.Closest(reference.Text, _byName.Keys);
+            _d.Error(reference, $"unknown material '{reference.Text}'",
+                (close is null ? "" : $"did you mean '{close}'? ") + $"known materials: {string.Join(", ", _byName.Keys.OrderBy(k => _byName[k]))}" +
+                "; define it under \"materials\" or write the material inline as an object");
+            return 0;
+        }
+        if (reference.Kind == JsonKind.Object)
+        {
+            _materials.Add(ReadMaterial(ObjectReader.Open(reference, "material", "an inline material", _d), ownerPath + "/material"));
+            return _materials.Count - 1;
+        }
+        JsonValueReader.TypeError<int>(reference, _d, "a material name or a material object",
+            "write \"material\": \"checker\" or \"material\": { \"baseColor\": [0.8, 0.2, 0.2] }");
+        return 0;
+    }
+
+    private static MaterialDesc ReadMaterial(ObjectReader? m, string name)
+    {
+        var defaults = new MaterialDesc();
+        if (m is null) return new MaterialDesc { Name = name };
+        ObjectReader? checker = m.Object("checker", "checker", "the checker pattern");
+        Double3? checkerColor = checker is null ? null : checker.Color("color") ?? new Double3(0.1, 0.1, 0.1);
+        return new MaterialDesc
+        {
+            Name = name,
+            BaseColor = m.Color("baseColor") ?? defaults.BaseColor,
+            Emission = m.Color("emission") ?? defaults.Emission,
+            CheckerColor = checkerColor,
+            CheckerScale = checker?.Number("scale", NumberRule.Positive) ?? defaults.CheckerScale,
+        };
+    }
+}

@@ -1,0 +1,51 @@
+using XPrimeRay.RendererCore.Integrators;
+using XPrimeRay.RendererCore.Scene;
+
+namespace XPrimeRay.SceneHost.SceneFile;
+
+/// <summary>Reads "render" with its nested "stepPolicy", "analyticBend" and "fieldGrid".</summary>
+internal static class RenderSettingsReader
+{
+    /// <summary>512³ grid samples of n and ∇n already take about 2 GiB.</summary>
+    public const int MaxFieldGridResolution = 512;
+
+    private static readonly IntegratorKind[] Integrators =
+        [IntegratorKind.Euler, IntegratorKind.Midpoint, IntegratorKind.RK4, IntegratorKind.RKF45, IntegratorKind.DOPRI5, IntegratorKind.Verlet];
+
+    public static RenderSettingsDesc Read(ObjectReader? r)
+    {
+        var defaults = new RenderSettingsDesc();
+        if (r is null) return defaults;
+        ObjectReader? step = r.Object("stepPolicy", "stepPolicy", "the step policy");
+        ObjectReader? bend = r.Object("analyticBend", "analyticBend", "the analytic-bend settings");
+        ObjectReader? grid = r.Object("fieldGrid", "fieldGrid", "the field-grid settings");
+
+        double minStep = step?.Number("minStepLength", NumberRule.Positive) ?? defaults.MinStepLength;
+        double maxStep = step?.Number("maxStepLength", NumberRule.Positive) ?? defaults.MaxStepLength;
+        if (minStep > maxStep)
+            step!.Error(step.Has("minStepLength") ? "minStepLength" : "maxStepLength",
+                $"minStepLength ({minStep}) is larger than maxStepLength ({maxStep})", "make minStepLength ≤ maxStepLength");
+
+        return new RenderSettingsDesc
+        {
+            Integrator = r.Enum("integrator", "integrator", Integrators) ?? defaults.Integrator,
+            Transport = r.Enum("transport", "transport mode", [TransportMode.IntegratedField, TransportMode.AnalyticBend]) ?? defaults.Transport,
+            Tolerance = r.Number("tolerance", NumberRule.Positive) ?? defaults.Tolerance,
+            StepLength = step?.Number("stepLength", NumberRule.Positive) ?? defaults.StepLength,
+            MinStepLength = minStep,
+            MaxStepLength = maxStep,
+            StepAdaptGain = step?.Number("stepAdaptGain", NumberRule.NonNegative) ?? defaults.StepAdaptGain,
+            LowCurvatureBoost = step?.Number("lowCurvatureBoost", NumberRule.AtLeastOne) ?? defaults.LowCurvatureBoost,
+            CollisionEveryNSteps = r.Integer("collisionEveryNSteps", 1) ?? defaults.CollisionEveryNSteps,
+            MaxSteps = r.Integer("maxSteps", 1) ?? defaults.MaxSteps,
+            EscapeRadius = r.Number("escapeRadius", NumberRule.Positive) ?? defaults.EscapeRadius,
+            Seed = r.UInt64("seed") ?? defaults.Seed,
+            Exposure = r.Number("exposure", NumberRule.Positive) ?? defaults.Exposure,
+            BendBeta = bend?.Number("beta") ?? defaults.BendBeta,
+            BendGamma = bend?.Number("gamma", NumberRule.NonNegative) ?? defaults.BendGamma,
+            BendScale = bend?.Number("bendScale") ?? defaults.BendScale,
+            UseFieldGrid = grid?.Bool("enabled") ?? defaults.UseFieldGrid,
+            FieldGridResolution = grid?.Integer("resolution", 2, MaxFieldGridResolution) ?? defaults.FieldGridResolution,
+        };
+    }
+}

@@ -1,0 +1,36 @@
+using System.Collections.Generic;
+
+namespace XPrimeRay.SceneHost.SceneFile;
+
+/// <summary>
+/// The keys each kind of scene-file object may contain. Table names equal the <c>$defs</c> names of
+/// schema/xprimeray-scene-1.schema.json ("scene" is the schema's root); a test keeps the two identical.
+/// </summary>
+public static class SceneFileKeys
+{
+    /// <summary>Table name → allowed keys, in documentation order.</summary>
+    public static IReadOnlyDictionary<string, IReadOnlyList<string>> Tables { get; } = new Dictionary<string, IReadOnlyList<string>>
+    {
+        ["scene"] = ["$schema", "format", "name", "camera", "fields", "materials", "objects", "light", "background", "render"],
+        ["camera"] = ["position", "lookAt", "rotation", "up", "fovY", "resolution", "samplesPerPixel"],
+        ["field"] = ["name", "model", "shape", "curve", "profile", "a", "b", "c", "rInner", "rOuter", "amplitude",
+                     "profileRadius", "n", "flags", "transform"],
+        ["transform"] = ["position", "rotation", "scale"],
+        ["material"] = ["baseColor", "emission", "checker"],
+        ["checker"] = ["color", "scale"],
+        ["sphere"] = ["type", "name", "center", "radius", "material"],
+        ["box"] = ["type", "name", "center", "size", "rotation", "material"],
+        ["plane"] = ["type", "name", "point", "normal", "material"],
+        ["disk"] = ["type", "name", "center", "normal", "radius", "innerRadius", "material"],
+        ["light"] = ["direction", "color", "intensity", "ambient"],
+        ["solidBackground"] = ["type", "color", "intensity"],
+        ["gradientBackground"] = ["type", "top", "bottom", "horizon", "intensity"],
+        ["celestialBackground"] = ["type", "gridSpacing", "gridColor", "starDensity", "starBrightness", "intensity"],
+        ["equirectBackground"] = ["type", "file", "rotation", "intensity"],
+        ["render"] = ["integrator", "transport", "tolerance", "stepPolicy", "collisionEveryNSteps", "maxSteps",
+                      "escapeRadius", "seed", "exposure", "analyticBend", "fieldGrid"],
+        ["stepPolicy"] = ["stepLength", "minStepLength", "maxStepLength", "stepAdaptGain", "lowCurvatureBoost"],
+        ["analyticBend"] = ["beta", "gamma", "bendScale"],
+        ["fieldGrid"] = ["enabled", "resolution"],
+    };
+}

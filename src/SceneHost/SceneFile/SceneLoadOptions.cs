@@ -1,0 +1,19 @@
+using System;
+
+namespace XPrimeRay.SceneHost.SceneFile;
+
+/// <summary>Hooks the scene loader calls for checks it cannot do itself.</summary>
+public sealed class SceneLoadOptions
+{
+    /// <summary>
+    /// Checks a field's <c>"n"</c> formula: returns null when it compiles, else a message (naming the column
+    /// inside the formula). Null accepts every formula.
+    /// </summary>
+    public Func<string, string?>? ValidateExpression { get; init; }
+
+    /// <summary>
+    /// Decodes an equirect background image given its full path into linear RGB (3 floats per pixel,
+    /// row-major, top row first). Null only checks that the file exists and leaves the pixels empty.
+    /// </summary>
+    public Func<string, (float[] rgb, int width, int height)>? LoadImage { get; init; }
+}
