@@ -14,15 +14,17 @@ internal static class NormalFrame
     {
         Double3 n = normal.Normalized();
         double c = n.Y; // cos of the angle between +Y and n
+        double s2 = n.X * n.X + n.Z * n.Z; // sin² of that angle, accurate even when n is near −Y
         Double3 x, y = n, z;
-        if (c < -1 + 1e-12)
+        if (c < 0 && s2 < 1e-300)
         {
             x = Double3.UnitX; z = -Double3.UnitZ;
         }
         else
         {
             // Rodrigues with axis v = +Y × n = (n.Z, 0, −n.X): R = I + [v]× + [v]×² / (1 + c).
-            double k = 1 / (1 + c);
+            // Near −Y, 1 + c cancels; (1 − c)/sin² is the same number without the cancellation.
+            double k = c >= 0 ? 1 / (1 + c) : (1 - c) / s2;
             x = new Double3(1 - n.X * n.X * k, -n.X, -n.X * n.Z * k);
             z = new Double3(-n.X * n.Z * k, -n.Z, 1 - n.Z * n.Z * k);
         }
