@@ -19,5 +19,5 @@ public sealed record RenderRequest
     public int? SamplesPerPixel { get; init; }
     public ulong? Seed { get; init; }
     public int Threads { get; init; } = System.Environment.ProcessorCount;
-    public ToneCurve ToneCurve { get; init; } = ToneCurve.Aces;
+    public ToneCurve ToneCurve { get; init; } = ToneCurve.AcesFitted;
 }

@@ -1,0 +1,122 @@
+using System;
+using System.Collections.Generic;
+using System.CommandLine;
+using System.Globalization;
+using System.IO;
+using System.Threading;
+using System.Threading.Tasks;
+using Spectre.Console;
+using XPrimeRay.RendererCore.Film;
+using XPrimeRay.SceneHost;
+using XPrimeRay.SceneHost.Output;
+using XPrimeRay.SceneHost.Rendering;
+
+namespace XPrimeRay.Cli.Commands;
+
+/// <summary><c>xprimeray render [SCENE.json] …</c>: renders a scene file to PNG (and optional float image, AOVs, stats).</summary>
+internal static class RenderCommand
+{
+    public static Command Create()
+    {
+        var scene = new Argument<string?>("scene") { Description = "Scene file (xprimeray-scene/1 JSON). Default: the bundled demo scene.", Arity = ArgumentArity.ZeroOrOne };
+        var output = new Option<string?>("--output", "-o") { Description = "PNG to write (8-bit sRGB). Default: <scene name>.png in the current folder." };
+        var width = new Option<int?>("--width") { Description = "Film width in pixels (overrides the scene)." };
+        var height = new Option<int?>("--height") { Description = "Film height in pixels (overrides the scene)." };
+        var spp = new Option<int?>("--spp") { Description = "Samples per pixel (overrides the scene)." };
+        var threads = new Option<int>("--threads") { Description = "Worker threads; the image is identical for any count.", DefaultValueFactory = _ => Environment.ProcessorCount };
+        var seed = new Option<ulong?>("--seed") { Description = "Seed of the per-pixel sample streams (overrides the scene)." };
+        var aov = new Option<string[]>("--aov") { Description = "Write an AOV: NAME=FILE.npy, repeatable. Names: " + string.Join(", ", AovWriter.Names.Keys) + ".", AllowMultipleArgumentsPerToken = false };
+        var stats = new Option<string?>("--stats") { Description = "Write counters and per-stage timings as JSON." };
+        var linear = new Option<string?>("--linear") { Description = "Also write the linear radiance as a float image (.pfm or .hdr)." };
+        var tone = new Option<ToneCurve>("--tonemap") { Description = "Tone curve for the PNG: Clamp, Reinhard or AcesFitted.", DefaultValueFactory = _ => ToneCurve.AcesFitted };
+        var quiet = new Option<bool>("--quiet", "-q") { Description = "No progress bar or summary." };
+
+        var command = new Command("render", "Render a scene to a PNG.") { scene, output, width, height, spp, threads, seed, aov, stats, linear, tone, quiet };
+        command.SetAction(parse => ErrorReporting.Run(() =>
+        {
+            string scenePath = parse.GetValue(scene) ?? SceneLoading.DefaultScenePath;
+            if (!File.Exists(scenePath)) throw new UsageException($"scene file '{scenePath}' does not exist.");
+            string png = parse.GetValue(output) ?? Path.GetFileNameWithoutExtension(scenePath) + ".png";
+            var request = new RenderRequest
+            {
+                ScenePath = scenePath,
+                OutputPng = png,
+                OutputLinear = parse.GetValue(linear),
+                Aovs = ParseAovs(parse.GetValue(aov) ?? []),
+                StatsJson = parse.GetValue(stats),
+                Width = parse.GetValue(width),
+                Height = parse.GetValue(height),
+                SamplesPerPixel = parse.GetValue(spp),
+                Seed = parse.GetValue(seed),
+                Threads = parse.GetValue(threads),
+                ToneCurve = parse.GetValue(tone),
+            };
+            return Execute(request, parse.GetValue(quiet));
+        }));
+        return command;
+    }
+
+    private static Dictionary<string, string> ParseAovs(string[] items)
+    {
+        var map = new Dictionary<string, string>(StringComparer.Ordinal);
+        foreach (string item in items)
+        {
+            int eq = item.IndexOf('=');
+            if (eq <= 0 || eq == item.Length - 1) throw new UsageException($"--aov '{item}' must look like NAME=FILE.npy (names: {string.Join(", ", AovWriter.Names.Keys)}).");
+            string name = item[..eq], path = item[(eq + 1)..];
+            if (!map.TryAdd(name, path)) throw new UsageException($"--aov {name} is given twice.");
+        }
+        return map;
+    }
+
+    private static int Execute(RenderRequest request, bool quiet)
+    {
+        using var cancel = new CancellationTokenSource();
+        ConsoleCancelEventHandler onCancel = (_, e) => { e.Cancel = true; cancel.Cancel(); };
+        Console.CancelKeyPress += onCancel;
+        try
+        {
+            int rowsDone = 0, rows = 1;
+            var progress = new Progress(p => { Volatile.Write(ref rows, p.Rows); Volatile.Write(ref rowsDone, p.RowsDone); });
+            var task = Task.Run(() => HeadlessRenderer.Run(request, progress, cancel.Token));
+            bool interactive = !quiet && !Console.IsErrorRedirected && AnsiConsole.Profile.Capabilities.Interactive;
+            // Only renders that outlast a second get a bar: short ones would just flicker.
+            if (interactive && !task.Wait(TimeSpan.FromSeconds(1)))
+            {
+                AnsiConsole.Progress().AutoClear(true).Start(ctx =>
+                {
+                    var bar = ctx.AddTask("rendering", maxValue: 1);
+                    while (!task.IsCompleted)
+                    {
+                        bar.MaxValue = Math.Max(1, Volatile.Read(ref rows));
+                        bar.Value = Volatile.Read(ref rowsDone);
+                        Thread.Sleep(100);
+                    }
+                    bar.Value = bar.MaxValue;
+                });
+            }
+            RenderOutcome outcome = task.GetAwaiter().GetResult();
+            if (!quiet) PrintSummary(outcome);
+            return outcome.Film.RowsDone < outcome.Film.Height ? ExitCodes.Interrupted : ExitCodes.Ok;
+        }
+        finally { Console.CancelKeyPress -= onCancel; }
+    }
+
+    private static void PrintSummary(RenderOutcome o)
+    {
+        var s = o.Stats;
+        var inv = CultureInfo.InvariantCulture;
+        Console.Error.WriteLine(string.Create(inv,
+            $"rendered {o.Scene.Name}: {o.Film.Width}x{o.Film.Height}, {o.Scene.Camera.SamplesPerPixel} spp, rows {o.Film.RowsDone}/{o.Film.Height} in {o.WallSeconds:F2} s — {s.Rays} rays, {s.Steps} steps, {s.Segments} segments, {s.Hits} hits"));
+        if (o.NanPixels > 0) Console.Error.WriteLine($"warning: {o.NanPixels} pixels had NaN radiance and were written black.");
+        foreach (string f in o.WrittenFiles) Console.Error.WriteLine($"wrote {f}");
+    }
+
+    /// <summary>Synchronous IProgress (Progress&lt;T&gt; would post to a sync context that a console app lacks).</summary>
+    private sealed class Progress : IProgress<RenderProgress>
+    {
+        private readonly Action<RenderProgress> _report;
+        public Progress(Action<RenderProgress> report) { _report = report; }
+        public void Report(RenderProgress value) => _report(value);
+    }
+}

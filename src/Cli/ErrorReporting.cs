@@ -1,0 +1,36 @@
+using System;
+using System.IO;
+using XPrimeRay.RendererCore.Fields.Expressions;
+using XPrimeRay.RendererCore.Snapshot;
+using XPrimeRay.SceneHost;
+using XPrimeRay.SceneHost.Images;
+using XPrimeRay.SceneHost.Output;
+using XPrimeRay.SceneHost.SceneFile;
+
+namespace XPrimeRay.Cli;
+
+/// <summary>Turns failures into one clear message on stderr and an exit code.</summary>
+internal static class ErrorReporting
+{
+    public static int Run(Func<int> action)
+    {
+        try
+        {
+            return action();
+        }
+        catch (SceneFileException e) { return Fail(e.Message, ExitCodes.BadInput); }
+        catch (SnapshotBuildException e) { return Fail($"error: {e.Message}", ExitCodes.BadInput); }
+        catch (UsageException e) { return Fail($"error: {e.Message}", ExitCodes.BadInput); }
+        catch (ExpressionException e) { return Fail($"error: {e.Message}", ExitCodes.BadInput); }
+        catch (ImageLoadException e) { return Fail($"error: {e.Message}", ExitCodes.BadInput); }
+        catch (FileNotFoundException e) { return Fail($"error: {e.Message}", ExitCodes.BadInput); }
+        catch (OutputException e) { return Fail($"error: {e.Message}", ExitCodes.OutputError); }
+        catch (Exception e) { return Fail($"internal error: {e}", ExitCodes.InternalError); }
+    }
+
+    private static int Fail(string message, int code)
+    {
+        Console.Error.WriteLine(message);
+        return code;
+    }
+}

@@ -1,0 +1,15 @@
+namespace XPrimeRay.Cli;
+
+/// <summary>Process exit codes (documented in README.md).</summary>
+internal static class ExitCodes
+{
+    public const int Ok = 0;
+    /// <summary>An unexpected failure inside the renderer.</summary>
+    public const int InternalError = 1;
+    /// <summary>Bad input: scene file, command-line value or missing file.</summary>
+    public const int BadInput = 2;
+    /// <summary>An output could not be written.</summary>
+    public const int OutputError = 3;
+    /// <summary>Interrupted (Ctrl-C); a valid partial image was written.</summary>
+    public const int Interrupted = 130;
+}

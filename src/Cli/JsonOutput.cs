@@ -1,0 +1,40 @@
+using System;
+using System.IO;
+using System.Text.Json;
+using XPrimeRay.RendererCore.Common;
+
+namespace XPrimeRay.Cli;
+
+/// <summary>Small helpers for the commands' JSON output (stdout, indented, invariant numbers).</summary>
+internal static class JsonOutput
+{
+    public static void Write(Action<Utf8JsonWriter> body)
+    {
+        using var stream = new MemoryStream();
+        using (var w = new Utf8JsonWriter(stream, new JsonWriterOptions { Indented = true }))
+            body(w);
+        using Stream stdout = Console.OpenStandardOutput();
+        stdout.Write(stream.GetBuffer(), 0, (int)stream.Length);
+        stdout.WriteByte((byte)'\n');
+    }
+
+    public static void Vector(this Utf8JsonWriter w, string name, Double3 v)
+    {
+        w.WriteStartArray(name);
+        w.WriteNumberValue(v.X); w.WriteNumberValue(v.Y); w.WriteNumberValue(v.Z);
+        w.WriteEndArray();
+    }
+
+    /// <summary>snake_case of an enum member name (MaxSteps → max_steps).</summary>
+    public static string Snake<T>(T value) where T : struct, Enum
+    {
+        string s = value.ToString();
+        var b = new System.Text.StringBuilder();
+        for (int i = 0; i < s.Length; i++)
+        {
+            if (char.IsUpper(s[i]) && i > 0 && !char.IsUpper(s[i - 1])) b.Append('_');
+            b.Append(char.ToLowerInvariant(s[i]));
+        }
+        return b.ToString();
+    }
+}
