@@ -20,7 +20,7 @@ internal static class BackgroundReader
             d.Error(node, "the background has no 'type'", "add \"type\": one of solid, gradient, celestial, equirect");
             return defaults;
         }
-        if (JsonValueReader.Enum(typeNode, d, "background type", Kinds) is not { } kind) return defaults;
+        if (JsonValueReader.Enum(typeNode, d, "background type", Kinds, lowerCase: true) is not { } kind) return defaults;
         string table = kind.ToString().ToLowerInvariant() + "Background";
         ObjectReader b = ObjectReader.Open(node, table, $"a '{kind.ToString().ToLowerInvariant()}' background", d)!;
         double intensity = b.Number("intensity", NumberRule.NonNegative) ?? defaults.Intensity;

@@ -14,12 +14,13 @@ internal static class CameraReader
         var defaults = new CameraDesc();
         if (c is null) return defaults;
 
-        Double3 position = c.Vec3("position", example: "[0, 1, 5]") ?? Double3.Zero;
+        Double3? positionRead = c.Vec3("position", example: "[0, 1, 5]");
+        Double3 position = positionRead ?? Double3.Zero;
         Affine3 worldFromCamera = Affine3.Translation(position);
         if (c.Has("lookAt") && c.Has("rotation"))
             c.Error("rotation", "the camera gives both 'lookAt' and 'rotation'",
                 "keep one: 'lookAt' aims at a point, 'rotation' gives Euler angles in degrees");
-        else if (c.Has("lookAt"))
+        else if (c.Has("lookAt") && ObjectReader.Usable(c, "position", positionRead))
             worldFromCamera = LookAt(c, position) ?? worldFromCamera;
         else if (c.Vec3("rotation", example: "[-10, 0, 0]") is { } rotation)
             worldFromCamera = Affine3.FromTrs(position, rotation, Double3.One);

@@ -31,9 +31,9 @@ internal static class FieldReader
         var defaults = new FieldSourceDesc();
         FieldShapeType shape = f.Enum("shape", "field shape", [FieldShapeType.SphereRadial, FieldShapeType.BoxVolume]) ?? defaults.Shape;
         FieldCurveType curve = Curve(f) ?? defaults.Curve;
-        double rInner = f.Number("rInner", NumberRule.NonNegative) ?? defaults.RInner;
-        double rOuter = f.Number("rOuter", NumberRule.Positive) ?? defaults.ROuter;
-        if (rInner >= rOuter)
+        double? rInnerRead = f.Number("rInner", NumberRule.NonNegative), rOuterRead = f.Number("rOuter", NumberRule.Positive);
+        double rInner = rInnerRead ?? defaults.RInner, rOuter = rOuterRead ?? defaults.ROuter;
+        if (rInner >= rOuter && ObjectReader.Usable(f, "rInner", rInnerRead) && ObjectReader.Usable(f, "rOuter", rOuterRead))
             f.Error(f.Has("rInner") ? "rInner" : "rOuter", $"rInner ({rInner}) must be smaller than rOuter ({rOuter})",
                 "the profile runs from rInner to rOuter: make rOuter larger or rInner smaller");
         FieldFlags flags = Flags(f);

@@ -40,7 +40,7 @@ internal static class JsonValueReader
         }
         if (x < min || x > max)
         {
-            string range = max == int.MaxValue ? $"at least {min}" : $"between {min} and {max}";
+            string range = max == int.MaxValue ? (x < min ? $"at least {min}" : $"at most {max}") : $"between {min} and {max}";
             d.Error(n, $"{name} must be {range} but is {n.Text}", $"use a whole number {range}");
             return null;
         }
@@ -85,13 +85,14 @@ internal static class JsonValueReader
         Vec3(n, d, name, NumberRule.NonNegative, "[0.8, 0.8, 0.8]");
 
     /// <summary>One of <paramref name="allowed"/>, matched by name ignoring case.</summary>
-    public static T? Enum<T>(JsonNode n, SceneDiagnostics d, string what, IReadOnlyList<T> allowed) where T : struct, Enum
+    /// <param name="lowerCase">List the names in lower case, the spelling the format uses for "type" values.</param>
+    public static T? Enum<T>(JsonNode n, SceneDiagnostics d, string what, IReadOnlyList<T> allowed, bool lowerCase = false) where T : struct, Enum
     {
-        string names = string.Join(", ", allowed);
+        string names = string.Join(", ", allowed.Select(a => lowerCase ? a.ToString().ToLowerInvariant() : a.ToString()));
         if (n.Kind != JsonKind.String) return TypeError<T>(n, d, $"a {what} name", $"write one of: {names} (in double quotes)");
         foreach (T value in allowed)
             if (string.Equals(value.ToString(), n.Text, StringComparison.OrdinalIgnoreCase)) return value;
-        string? close = KeySuggester.Closest(n.Text, allowed.Select(a => a.ToString()));
+        string? close = KeySuggester.Closest(n.Text, allowed.Select(a => lowerCase ? a.ToString().ToLowerInvariant() : a.ToString()));
         d.Error(n, $"unknown {what} '{n.Text}'", (close is null ? "" : $"did you mean '{close}'? ") + $"allowed values: {names}");
         return null;
     }

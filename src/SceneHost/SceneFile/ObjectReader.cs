@@ -45,6 +45,9 @@ internal sealed class ObjectReader
 
     public bool Has(string key) => Get(key) is not null;
 
+    /// <summary>True when <paramref name="key"/> is absent or was read without error, so cross-key checks do not pile onto a reported value.</summary>
+    public static bool Usable<T>(ObjectReader? o, string key, T? value) where T : struct => o is null || value.HasValue || !o.Has(key);
+
     public double? Number(string key, NumberRule rule = NumberRule.Any) =>
         Get(key) is { } n ? JsonValueReader.Number(n, Diagnostics, key, rule) : null;
 

@@ -27,6 +27,7 @@ internal static class PositionedJsonParser
         var map = new LineMap(utf8);
         int start = utf8.Length >= 3 && utf8[0] == 0xEF && utf8[1] == 0xBB && utf8[2] == 0xBF ? 3 : 0;
         var reader = new Utf8JsonReader(utf8.AsSpan(start), isFinalBlock: true, new JsonReaderState(ReaderOptions));
+        var container = new OpenContainer();
         try
         {
             if (!reader.Read())
@@ -35,7 +36,7 @@ internal static class PositionedJsonParser
                     "start the file with { \"format\": \"" + SceneFileLoader.SupportedFormat + "\" }");
                 return null;
             }
-            JsonNode root = ReadValue(ref reader, map, start, "$", diagnostics);
+            JsonNode root = ReadValue(ref reader, map, start, "$", diagnostics, container);
             while (reader.Read()) { } // lets the reader reject anything after the root value
             return root;
         }
@@ -43,12 +44,19 @@ internal static class PositionedJsonParser
         {
             (int line, int column) = map.FromReaderPosition(e.LineNumber ?? 0, e.BytePositionInLine ?? 0);
             string what = ReaderPositionSuffix.Replace(e.Message, "").TrimEnd('.', ' ');
-            diagnostics.Error(line, column, "$", "malformed JSON: " + what, HintFor(utf8, map, line, column));
+            diagnostics.Error(line, column, container.Path, "malformed JSON: " + what, HintFor(utf8, map, line, column));
             return null;
         }
     }
 
-    private static JsonNode ReadValue(ref Utf8JsonReader r, LineMap map, int start, string path, SceneDiagnostics diagnostics)
+    /// <summary>The innermost object or array being read: where a syntax error sits.</summary>
+    private sealed class OpenContainer
+    {
+        public string Path { get; set; } = "$";
+    }
+
+    private static JsonNode ReadValue(ref Utf8JsonReader r, LineMap map, int start, string path, SceneDiagnostics diagnostics,
+        OpenContainer container)
     {
         (int line, int column) = map.At(r.TokenStartIndex + start);
         switch (r.TokenType)
@@ -56,13 +64,15 @@ internal static class PositionedJsonParser
             case JsonTokenType.StartObject:
             {
                 var node = new JsonNode(JsonKind.Object, line, column, path);
+                container.Path = path;
                 while (r.Read() && r.TokenType == JsonTokenType.PropertyName)
                 {
                     string key = r.GetString()!;
                     (int kl, int kc) = map.At(r.TokenStartIndex + start);
                     string childPath = JsonNode.ChildPath(path, key);
                     r.Read();
-                    JsonNode value = ReadValue(ref r, map, start, childPath, diagnostics);
+                    JsonNode value = ReadValue(ref r, map, start, childPath, diagnostics, container);
+                    container.Path = path;
                     if (node.Find(key) is { } earlier)
                         diagnostics.Error(kl, kc, childPath, $"duplicate key '{key}' (first written at line {earlier.Line})",
                             "remove one of the two; JSON objects may name a key only once");
@@ -74,8 +84,12 @@ internal static class PositionedJsonParser
             case JsonTokenType.StartArray:
             {
                 var node = new JsonNode(JsonKind.Array, line, column, path);
+                container.Path = path;
                 while (r.Read() && r.TokenType != JsonTokenType.EndArray)
-                    node.Items.Add(ReadValue(ref r, map, start, JsonNode.ItemPath(path, node.Items.Count), diagnostics));
+                {
+                    node.Items.Add(ReadValue(ref r, map, start, JsonNode.ItemPath(path, node.Items.Count), diagnostics, container));
+                    container.Path = path;
+                }
                 return node;
             }
             case JsonTokenType.String:

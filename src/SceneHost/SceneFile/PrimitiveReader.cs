@@ -41,7 +41,7 @@ internal static class PrimitiveReader
 
     private static PrimitiveKind? Kind(JsonNode item, SceneDiagnostics d)
     {
-        if (item.Find("type")?.Value is { } type) return JsonValueReader.Enum(type, d, "object type", Kinds);
+        if (item.Find("type")?.Value is { } type) return JsonValueReader.Enum(type, d, "object type", Kinds, lowerCase: true);
         d.Error(item, "the object has no 'type'", "add \"type\": one of sphere, box, plane, disk");
         return null;
     }
@@ -73,9 +73,9 @@ internal static class PrimitiveReader
             {
                 Double3 center = o.Vec3("center", example: "[0, 0, 0]") ?? Double3.Zero;
                 Double3 normal = o.Direction("normal", "[0, 1, 0]") ?? Double3.UnitY;
-                double radius = o.Number("radius", NumberRule.Positive) ?? 1;
-                double inner = o.Number("innerRadius", NumberRule.NonNegative) ?? 0;
-                if (inner >= radius)
+                double? radiusRead = o.Number("radius", NumberRule.Positive), innerRead = o.Number("innerRadius", NumberRule.NonNegative);
+                double radius = radiusRead ?? 1, inner = innerRead ?? 0;
+                if (inner >= radius && ObjectReader.Usable(o, "radius", radiusRead) && ObjectReader.Usable(o, "innerRadius", innerRead))
                     o.Error("innerRadius", $"innerRadius ({inner}) must be smaller than radius ({radius})",
                         "a disk with a hole needs innerRadius < radius; use 0 for a full disk");
                 return (NormalFrame.FromNormal(center, normal, radius), inner / radius);

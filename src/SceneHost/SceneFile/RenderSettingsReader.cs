@@ -20,9 +20,9 @@ internal static class RenderSettingsReader
         ObjectReader? bend = r.Object("analyticBend", "analyticBend", "the analytic-bend settings");
         ObjectReader? grid = r.Object("fieldGrid", "fieldGrid", "the field-grid settings");
 
-        double minStep = step?.Number("minStepLength", NumberRule.Positive) ?? defaults.MinStepLength;
-        double maxStep = step?.Number("maxStepLength", NumberRule.Positive) ?? defaults.MaxStepLength;
-        if (minStep > maxStep)
+        double? minRead = step?.Number("minStepLength", NumberRule.Positive), maxRead = step?.Number("maxStepLength", NumberRule.Positive);
+        double minStep = minRead ?? defaults.MinStepLength, maxStep = maxRead ?? defaults.MaxStepLength;
+        if (minStep > maxStep && ObjectReader.Usable(step, "minStepLength", minRead) && ObjectReader.Usable(step, "maxStepLength", maxRead))
             step!.Error(step.Has("minStepLength") ? "minStepLength" : "maxStepLength",
                 $"minStepLength ({minStep}) is larger than maxStepLength ({maxStep})", "make minStepLength ≤ maxStepLength");
 

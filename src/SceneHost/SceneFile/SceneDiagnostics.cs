@@ -1,4 +1,5 @@
 using System.Collections.Generic;
+using System.Linq;
 
 namespace XPrimeRay.SceneHost.SceneFile;
 
@@ -20,6 +21,7 @@ internal sealed class SceneDiagnostics
 
     public void ThrowIfAny()
     {
-        if (_errors.Count > 0) throw new SceneFileException(_errors.ToArray());
+        // Sections are checked in dependency order (materials before objects); authors read top to bottom.
+        if (_errors.Count > 0) throw new SceneFileException(_errors.OrderBy(e => e.Line).ThenBy(e => e.Column).ToArray());
     }
 }

@@ -17,7 +17,7 @@ public sealed class SceneFileException : Exception
         Errors = errors;
     }
 
-    /// <summary>All errors found, in the order they were detected (mostly file order).</summary>
+    /// <summary>All errors found, in file order (by line, then column).</summary>
     public IReadOnlyList<SceneFileError> Errors { get; }
 
     public string File => Errors[0].File;

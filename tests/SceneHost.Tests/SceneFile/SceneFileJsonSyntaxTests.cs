@@ -9,14 +9,16 @@ namespace XPrimeRay.SceneHost.Tests.SceneFile;
 public class SceneFileJsonSyntaxTests
 {
     [Theory]
-    [InlineData("{ \"format\": \"xprimeray-scene/1\"\n  §\"name\": \"x\" }", "comma")]
-    [InlineData("{ \"format\": \"xprimeray-scene/1\",\n  \"fields\": [ { \"rOuter\": §NaN } ] }", "NaN or Infinity")]
-    [InlineData("{ \"format\": \"xprimeray-scene/1\",\n  §name: \"x\" }", "double quotes")]
-    [InlineData("{ \"format\": \"xprimeray-scene/1\",\n  \"name\": §'x' }", "double quotes")]
-    [InlineData("{ \"format\": \"xprimeray-scene/1\",\n  \"name\": \"é→x\" §\"y\" }", "comma")] // columns count code points, not UTF-8 bytes
-    public void MalformedJsonIsLocated(string marked, string fixFragment)
+    [InlineData("{ \"format\": \"xprimeray-scene/1\"\n  §\"name\": \"x\" }", "$", "comma")]
+    [InlineData("{ \"format\": \"xprimeray-scene/1\",\n  \"fields\": [ { \"rOuter\": §NaN } ] }", "$.fields[0]", "NaN or Infinity")]
+    [InlineData("{ \"format\": \"xprimeray-scene/1\",\n  \"camera\": { \"fovY\": 60 §\"up\": [0, 1, 0] } }", "$.camera", "comma")]
+    [InlineData("{ \"format\": \"xprimeray-scene/1\",\n  \"camera\": { \"position\": [0, 1 §2] } }", "$.camera.position", "comma")]
+    [InlineData("{ \"format\": \"xprimeray-scene/1\",\n  §name: \"x\" }", "$", "double quotes")]
+    [InlineData("{ \"format\": \"xprimeray-scene/1\",\n  \"name\": §'x' }", "$", "double quotes")]
+    [InlineData("{ \"format\": \"xprimeray-scene/1\",\n  \"name\": \"é→x\" §\"y\" }", "$", "comma")] // columns count code points, not UTF-8 bytes
+    public void MalformedJsonIsLocatedInItsInnermostContainer(string marked, string container, string fixFragment)
     {
-        SceneFileError e = ExpectSingleError(marked, "$", "malformed JSON");
+        SceneFileError e = ExpectSingleError(marked, container, "malformed JSON");
         Assert.Contains(fixFragment, e.Fix);
         Assert.DoesNotContain("LineNumber", e.Problem); // the reader's 0-based position suffix is replaced by ours
     }

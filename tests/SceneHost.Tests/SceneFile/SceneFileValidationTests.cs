@@ -46,6 +46,7 @@ public class SceneFileValidationTests
     [InlineData("\"camera\": { \"position\": [0, 5, 0], \"lookAt\": [0, 0, 0], \"up\": §[0, 2, 0] } }", "$.camera.up", "parallel to 'up'", "")]
     [InlineData("\"camera\": { \"position\": [0, 5, 0], \"lookAt\": §[0, 0, 0] } }", "$.camera.lookAt", "parallel to 'up'", "")]
     [InlineData("\"camera\": { \"lookAt\": [0, 0, -1], \"rotation\": §[0, 0, 0] } }", "$.camera.rotation", "both 'lookAt' and 'rotation'", "")]
+    [InlineData("\"camera\": { \"position\": §[0, 0], \"lookAt\": [0, 0, 0] } }", "$.camera.position", "needs exactly 3 numbers", "")]
     [InlineData("\"camera\": { \"up\": §[0, 1, 0] } }", "$.camera.up", "'up' is used only together with 'lookAt'", "")]
     // zero vectors and scales
     [InlineData("\"objects\": [ { \"type\": \"plane\", \"normal\": §[0, 0, 0] } ] }", "$.objects[0].normal", "normal is the zero vector", "")]
@@ -58,13 +59,18 @@ public class SceneFileValidationTests
     [InlineData("\"render\": { \"stepPolicy\": { \"minStepLength\": §0.5, \"maxStepLength\": 0.1 } } }", "$.render.stepPolicy.minStepLength", "minStepLength (0.5) is larger than maxStepLength (0.1)", "")]
     [InlineData("\"render\": { \"maxSteps\": §0 } }", "$.render.maxSteps", "maxSteps must be at least 1 but is 0", "")]
     [InlineData("\"render\": { \"collisionEveryNSteps\": §0 } }", "$.render.collisionEveryNSteps", "collisionEveryNSteps must be at least 1 but is 0", "")]
+    [InlineData("\"render\": { \"maxSteps\": §3e9 } }", "$.render.maxSteps", "maxSteps must be at most 2147483647 but is 3e9", "")]
+    // a bad value is reported once, not again by the cross-key rule it feeds
+    [InlineData("\"fields\": [ { \"rInner\": 2, \"rOuter\": §-1 } ] }", "$.fields[0].rOuter", "rOuter must be greater than 0", "")]
+    [InlineData("\"objects\": [ { \"type\": \"disk\", \"radius\": §-3, \"innerRadius\": 1 } ] }", "$.objects[0].radius", "radius must be greater than 0", "")]
+    [InlineData("\"render\": { \"stepPolicy\": { \"minStepLength\": 1, \"maxStepLength\": §0 } } }", "$.render.stepPolicy.maxStepLength", "maxStepLength must be greater than 0", "")]
     [InlineData("\"render\": { \"seed\": §-1 } }", "$.render.seed", "seed must be a whole number from 0", "")]
     // enums
     [InlineData("\"render\": { \"integrator\": §\"RK5\" } }", "$.render.integrator", "unknown integrator 'RK5'", "did you mean 'RK4'? allowed values: Euler, Midpoint, RK4, RKF45, DOPRI5, Verlet")]
     [InlineData("\"fields\": [ { \"shape\": §\"Cube\" } ] }", "$.fields[0].shape", "unknown field shape 'Cube'", "allowed values: SphereRadial, BoxVolume")]
     [InlineData("\"fields\": [ { \"flags\": [\"Disabled\", §\"Hidden\"] } ] }", "$.fields[0].flags[1]", "unknown field flag 'Hidden'", "allowed values: Disabled, SlabY")]
-    [InlineData("\"objects\": [ { \"type\": §\"cone\" } ] }", "$.objects[0].type", "unknown object type 'cone'", "allowed values: Sphere, Box, Plane, Disk")]
-    [InlineData("\"background\": { \"type\": §\"sky\" } }", "$.background.type", "unknown background type 'sky'", "Solid, Gradient, Celestial, Equirect")]
+    [InlineData("\"objects\": [ { \"type\": §\"cone\" } ] }", "$.objects[0].type", "unknown object type 'cone'", "allowed values: sphere, box, plane, disk")]
+    [InlineData("\"background\": { \"type\": §\"sky\" } }", "$.background.type", "unknown background type 'sky'", "solid, gradient, celestial, equirect")]
     [InlineData("\"objects\": [ §{ \"radius\": 1 } ] }", "$.objects[0]", "the object has no 'type'", "sphere, box, plane, disk")]
     // curves, profiles and expressions
     [InlineData("\"fields\": [ { \"curve\": \"Linear\", \"profile\": §\"Eaton\" } ] }", "$.fields[0].profile", "both 'curve' and 'profile'", "")]
@@ -136,12 +142,14 @@ public class SceneFileValidationTests
     [Fact]
     public void AllErrorsOfAFileAreReportedInFileOrder()
     {
+        // Materials are checked before objects, so the materials error (line 4) is found before the object error (line 3);
+        // the list still follows the file.
         string json = Header +
             "\"camera\": { \"fovY\": 200 },\n" +
-            "\"fields\": [ { \"rOutr\": 1 } ],\n" +
-            "\"render\": { \"maxSteps\": 0 } }";
+            "\"objects\": [ { \"type\": \"sphere\", \"radius\": 0 } ],\n" +
+            "\"materials\": { \"m\": { \"baseColor\": 1 } } }";
         SceneFileException e = Fail(json);
-        Assert.Equal(["$.camera.fovY", "$.fields[0].rOutr", "$.render.maxSteps"], [e.Errors[0].JsonPath, e.Errors[1].JsonPath, e.Errors[2].JsonPath]);
+        Assert.Equal(["$.camera.fovY", "$.objects[0].radius", "$.materials.m.baseColor"], [e.Errors[0].JsonPath, e.Errors[1].JsonPath, e.Errors[2].JsonPath]);
         Assert.Equal(3, e.Errors.Count);
         Assert.Equal([2, 3, 4], [e.Errors[0].Line, e.Errors[1].Line, e.Errors[2].Line]);
         Assert.Equal((VirtualPath, 2, e.Errors[0].Column, "$.camera.fovY"), (e.File, e.Line, e.Column, e.JsonPath));
