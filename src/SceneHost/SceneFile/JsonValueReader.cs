@@ -84,8 +84,10 @@ internal static class JsonValueReader
     public static Double3? Color(JsonNode n, SceneDiagnostics d, string name) =>
         Vec3(n, d, name, NumberRule.NonNegative, "[0.8, 0.8, 0.8]");
 
-    /// <summary>One of <paramref name="allowed"/>, matched by name ignoring case.</summary>
-    /// <param name="lowerCase">List the names in lower case, the spelling the format uses for "type" values.</param>
+    /// <summary>
+    /// One of <paramref name="allowed"/>, matched by name ignoring case; <paramref name="lowerCase"/> lists the names in
+    /// lower case, the spelling the format uses for "type" values.
+    /// </summary>
     public static T? Enum<T>(JsonNode n, SceneDiagnostics d, string what, IReadOnlyList<T> allowed, bool lowerCase = false) where T : struct, Enum
     {
         string names = string.Join(", ", allowed.Select(a => lowerCase ? a.ToString().ToLowerInvariant() : a.ToString()));
