@@ -1,6 +1,9 @@
+using BenchmarkDotNet.Running;
+
 namespace XPrimeRay.Benchmarks;
 
+/// <summary>BenchmarkDotNet entry: <c>dotnet run -c Release --project bench/Benchmarks -- --filter '*'</c>.</summary>
 internal static class Program
 {
-    private static int Main(string[] args) => 0;
+    private static void Main(string[] args) => BenchmarkSwitcher.FromAssembly(typeof(Program).Assembly).Run(args);
 }
