@@ -5,7 +5,7 @@ namespace XPrimeRay.RendererCore.Transport.AnalyticBend;
 
 /// <summary>
 /// Charter §8.2's analytic-bend preview: no field evaluation; the direction turns by θ(t) = bendScale·β·t^γ
-/// after travelled distance t, in the plane of the initial direction and the direction towards
+/// after travelled distance t (up to the escape radius), in the plane of the initial direction and the direction towards
 /// <see cref="_attractor"/> (the centroid of the scene's fields; −Y when there are none).
 /// </summary>
 public readonly struct AnalyticBendTransport : IRayTransport
@@ -33,11 +33,11 @@ public readonly struct AnalyticBendTransport : IRayTransport
         var result = new TransportResult();
         Double3 x = start.Position, segA = x;
         double t = 0, segT = 0;
-        double h = _settings.StepLength;
-        double maxLength = 2 * _settings.EscapeRadius;
+        double maxLength = _settings.EscapeRadius;
         int inSeg = 0;
         while (true)
         {
+            double h = StepAt(t);
             // Midpoint rule on the direction: exact to O(h³) per step for this smooth parametric curve.
             double theta = Theta(t + 0.5 * h);
             x += (d0 * Math.Cos(theta) + e2 * Math.Sin(theta)) * h;
@@ -63,6 +63,16 @@ public readonly struct AnalyticBendTransport : IRayTransport
             if (escaped) return Done(ref result, TerminationCode.Escaped, x, t, d0, e2, start.PathLength);
             if (result.Steps >= _settings.MaxSteps) return Done(ref result, TerminationCode.MaxSteps, x, t, d0, e2, start.PathLength);
         }
+    }
+
+    /// <summary>Sagitta of one step, κh²/8, kept near this length (world units) so weak bends take long steps.</summary>
+    private const double StepSagitta = 1e-3;
+
+    private double StepAt(double t)
+    {
+        double k = Curvature(t);
+        double h = k > 0 && double.IsFinite(k) ? Math.Sqrt(8 * StepSagitta / k) : _settings.MaxStepLength;
+        return Math.Clamp(h, _settings.StepLength, Math.Max(_settings.StepLength, _settings.MaxStepLength));
     }
 
     private double Theta(double t) => _scale * _beta * Math.Pow(t, _gamma);
