@@ -1,4 +1,5 @@
 using System;
+using XPrimeRay.RendererCore.Common;
 
 namespace XPrimeRay.RendererCore.Film;
 
@@ -22,8 +23,12 @@ public sealed class FilmBuffer
     public int[] InstanceId { get; }
     /// <summary>Integration steps taken by the ray.</summary>
     public int[] StepCount { get; }
-    /// <summary>Rows completed so far (progressive and partial renders).</summary>
+    /// <summary>Rows that hold at least one sample (the valid part of a partial render).</summary>
     public int RowsDone { get; internal set; }
+    /// <summary>Samples accumulated per pixel.</summary>
+    public int[] SampleCount { get; }
+    /// <summary>Per-pixel radiance sums in double (3 per pixel), accumulated in sample order.</summary>
+    internal double[] RadianceSum { get; }
 
     public FilmBuffer(int width, int height)
     {
@@ -36,7 +41,31 @@ public sealed class FilmBuffer
         Normal = new float[n * 3];
         InstanceId = new int[n];
         StepCount = new int[n];
+        SampleCount = new int[n];
+        RadianceSum = new double[n * 3];
         Array.Fill(HitDistance, -1f);
         Array.Fill(InstanceId, -1);
+    }
+
+    /// <summary>Adds one sample's radiance to a pixel.</summary>
+    internal void AddSample(int pixel, Double3 radiance)
+    {
+        int o = pixel * 3;
+        RadianceSum[o] += radiance.X; RadianceSum[o + 1] += radiance.Y; RadianceSum[o + 2] += radiance.Z;
+        SampleCount[pixel]++;
+    }
+
+    /// <summary>Recomputes <see cref="Radiance"/> (the per-pixel mean) for a row.</summary>
+    internal void ResolveRow(int y)
+    {
+        for (int x = 0, p = y * Width; x < Width; x++, p++)
+        {
+            int n = SampleCount[p];
+            if (n == 0) continue;
+            int o = p * 3;
+            Radiance[o] = (float)(RadianceSum[o] / n);
+            Radiance[o + 1] = (float)(RadianceSum[o + 1] / n);
+            Radiance[o + 2] = (float)(RadianceSum[o + 2] / n);
+        }
     }
 }

@@ -15,6 +15,10 @@ public sealed class RenderOptions
     public int RowsPerBand { get; init; } = 8;
     /// <summary>Segments kept per ray; a ray that produces more stops (termination Stopped).</summary>
     public int MaxSegmentsPerRay { get; init; } = 1 << 16;
+    /// <summary>Run Pass-2 on the calling thread (Legacy backend: host physics engines are not thread-safe).</summary>
+    public bool SerialPass2 { get; init; }
+    /// <summary>Records chosen pixels' chains and hits when set.</summary>
+    public Common.DebugOverlayBus? Overlay { get; init; }
     public CancellationToken Cancellation { get; init; }
     public IProgress<RenderProgress>? Progress { get; init; }
 }

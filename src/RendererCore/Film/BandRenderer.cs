@@ -1,0 +1,179 @@
+using System;
+using System.Threading.Tasks;
+using XPrimeRay.RendererCore.CameraModel;
+using XPrimeRay.RendererCore.Common;
+using XPrimeRay.RendererCore.Geometry;
+using XPrimeRay.RendererCore.Snapshot;
+using XPrimeRay.RendererCore.Telemetry;
+using XPrimeRay.RendererCore.Transport;
+
+namespace XPrimeRay.RendererCore.Film;
+
+/// <summary>What one band of rows did (guard exits and budgets read this).</summary>
+public readonly record struct BandResult(int Rows, long Rays, long Segments, long Candidates, long Hits, double Milliseconds);
+
+/// <summary>
+/// Renders bands of rows for one concrete transport and geometry provider: Pass-1 integrates every ray of
+/// the band into per-row segment chains (parallel over rows); Pass-2 runs the geometry queries and shading,
+/// in parallel or — for host physics engines that are not thread-safe — serially on the calling thread.
+/// Each row is written by exactly one worker and samples are added in sample order, so results do not
+/// depend on threads, band sizes or how samples are split across calls.
+/// </summary>
+public sealed class BandRenderer<TTransport, TGeometry>
+    where TTransport : struct, IRayTransport
+    where TGeometry : struct, IGeometryQueryProvider
+{
+    private readonly SceneSnapshot _snapshot;
+    private readonly TTransport _transport;
+    private readonly TGeometry _geometry;
+    private readonly FilmBuffer _film;
+    private readonly PinholeCamera _camera;
+    private readonly Background _background;
+    private readonly int _maxSegmentsPerRay;
+    private SegmentChainBuffer[] _buffers = [];
+    private RayRecord[][] _records = [];
+
+    /// <summary>Optional recorder of chosen pixels' chains and hits (charter §12 DebugOverlayBus).</summary>
+    public DebugOverlayBus? Overlay { get; init; }
+
+    public BandRenderer(SceneSnapshot snapshot, TTransport transport, TGeometry geometry, FilmBuffer film, int maxSegmentsPerRay)
+    {
+        _snapshot = snapshot; _transport = transport; _geometry = geometry; _film = film;
+        _camera = new PinholeCamera(snapshot.Camera);
+        _background = new Background(snapshot.Background);
+        _maxSegmentsPerRay = maxSegmentsPerRay;
+    }
+
+    public FilmBuffer Film => _film;
+
+    /// <summary>
+    /// Adds samples [<paramref name="sample0"/>, sample0 + <paramref name="samples"/>) to rows
+    /// [<paramref name="y0"/>, y0 + <paramref name="rows"/>).
+    /// </summary>
+    public BandResult RenderBand(int y0, int rows, int sample0, int samples, int threads, bool serialPass2, RenderStats stats)
+    {
+        long start = System.Diagnostics.Stopwatch.GetTimestamp();
+        rows = Math.Min(rows, _film.Height - y0);
+        EnsureBuffers(rows, _film.Width * samples);
+        var parallel = new ParallelOptions { MaxDegreeOfParallelism = Math.Max(1, threads) };
+        var band = new RowCounters[rows];
+        using (new PerfScope(stats, "pass1"))
+            Parallel.For(0, rows, parallel, r => Pass1Row(y0 + r, sample0, samples, _buffers[r], _records[r], ref band[r]));
+        using (new PerfScope(stats, "pass2"))
+        {
+            if (serialPass2) for (int r = 0; r < rows; r++) Pass2Row(y0 + r, sample0, samples, _buffers[r], _records[r], ref band[r]);
+            else Parallel.For(0, rows, parallel, r => Pass2Row(y0 + r, sample0, samples, _buffers[r], _records[r], ref band[r]));
+        }
+        long rays = 0, segments = 0, candidates = 0, hits = 0;
+        foreach (ref readonly RowCounters c in band.AsSpan())
+        {
+            stats.Add(c);
+            rays += c.Rays; segments += c.Segments; candidates += c.Candidates; hits += c.Hits;
+        }
+        if (sample0 == 0) _film.RowsDone = Math.Max(_film.RowsDone, y0 + rows);
+        return new BandResult(rows, rays, segments, candidates, hits, System.Diagnostics.Stopwatch.GetElapsedTime(start).TotalMilliseconds);
+    }
+
+    private void EnsureBuffers(int rows, int raysPerRow)
+    {
+        if (_buffers.Length < rows)
+        {
+            Array.Resize(ref _buffers, rows);
+            Array.Resize(ref _records, rows);
+        }
+        for (int i = 0; i < rows; i++)
+        {
+            _buffers[i] ??= new SegmentChainBuffer();
+            if (_records[i] is null || _records[i].Length < raysPerRow) _records[i] = new RayRecord[raysPerRow];
+        }
+    }
+
+    private void Pass1Row(int py, int sample0, int samples, SegmentChainBuffer buffer, RayRecord[] records, ref RowCounters counters)
+    {
+        buffer.Clear();
+        int width = _film.Width;
+        int spp = Math.Max(1, _snapshot.Camera.SamplesPerPixel);
+        ulong seed = _snapshot.Render.Seed;
+        for (int px = 0; px < width; px++)
+        for (int k = 0; k < samples; k++)
+        {
+            int s = sample0 + k;
+            double u = 0.5, v = 0.5;
+            if (spp > 1)
+            {
+                ulong state = Hashing.PixelSeed(px, py, s, seed);
+                u = Hashing.NextUnit(ref state);
+                v = Hashing.NextUnit(ref state);
+            }
+            RayState3 ray = _camera.GenerateRay(px, py, u, v);
+            var sink = new ChainSink(buffer, _maxSegmentsPerRay);
+            int start = buffer.Count;
+            TransportResult result = _transport.Advance(ray, ref sink);
+            records[px * samples + k] = new RayRecord { Start = start, Count = buffer.Count - start, Result = result };
+            counters.Rays++;
+            counters.Steps += result.Steps;
+            counters.Segments += result.Segments;
+            counters.RejectedSteps += result.RejectedSteps;
+        }
+    }
+
+    private void Pass2Row(int py, int sample0, int samples, SegmentChainBuffer buffer, RayRecord[] records, ref RowCounters counters)
+    {
+        int width = _film.Width;
+        for (int px = 0; px < width; px++)
+        {
+            int pixel = py * width + px;
+            for (int k = 0; k < samples; k++)
+            {
+                ref RayRecord rec = ref records[px * samples + k];
+                ReadOnlySpan<RaySeg> chain = buffer.Slice(rec.Start, rec.Count);
+                Double3 radiance = ShadeRay(chain, rec.Result, out bool hit, out GeometryHit h, out Double3 normal, out double pathToHit, ref counters);
+                _film.AddSample(pixel, radiance);
+                if (sample0 + k == 0)
+                {
+                    WriteAovs(pixel, rec.Result, hit, h, normal, pathToHit);
+                    Overlay?.Offer(px, py, chain, hit, h.Position, normal);
+                }
+            }
+        }
+        _film.ResolveRow(py);
+    }
+
+    private Double3 ShadeRay(ReadOnlySpan<RaySeg> chain, in TransportResult result, out bool hit, out GeometryHit h,
+        out Double3 facingNormal, out double pathToHit, ref RowCounters counters)
+    {
+        var sink = new FirstHitSink<TGeometry, NullSink>(_geometry, default);
+        foreach (ref readonly RaySeg seg in chain)
+        {
+            if (sink.Accept(in seg)) continue;
+            if (!sink.Hit) break;
+            counters.Candidates += sink.Candidates;
+            counters.Hits++;
+            hit = true;
+            h = sink.HitInfo;
+            pathToHit = sink.PathToHit;
+            facingNormal = Double3.Dot(h.Normal, seg.B - seg.A) > 0 ? -h.Normal : h.Normal;
+            int material = _snapshot.Instances.MaterialIndex[h.InstanceIndex];
+            return SurfaceShading.Shade(_snapshot.Materials, material, _snapshot.Light, h.Position, facingNormal);
+        }
+        counters.Candidates += sink.Candidates;
+        hit = false; h = default; facingNormal = default; pathToHit = -1;
+        switch (result.Termination)
+        {
+            case TerminationCode.Escaped: counters.Escaped++; return _background.Radiance(result.Final.Direction);
+            case TerminationCode.MaxSteps: counters.MaxSteps++; return default;
+            case TerminationCode.NumericalFailure: counters.Failures++; return default;
+            default: return default;
+        }
+    }
+
+    private void WriteAovs(int pixel, in TransportResult result, bool hit, in GeometryHit h, Double3 normal, double pathToHit)
+    {
+        _film.Termination[pixel] = (byte)(hit ? TerminationCode.Hit : result.Termination);
+        _film.StepCount[pixel] = result.Steps;
+        if (!hit) return;
+        _film.HitDistance[pixel] = (float)pathToHit;
+        _film.InstanceId[pixel] = h.InstanceIndex;
+        _film.Normal[pixel * 3] = (float)normal.X; _film.Normal[pixel * 3 + 1] = (float)normal.Y; _film.Normal[pixel * 3 + 2] = (float)normal.Z;
+    }
+}
