@@ -19,7 +19,7 @@ public readonly record struct BandResult(int Rows, long Rays, long Segments, lon
 /// Each row is written by exactly one worker and samples are added in sample order, so results do not
 /// depend on threads, band sizes or how samples are split across calls.
 /// </summary>
-public sealed class BandRenderer<TTransport, TGeometry>
+public sealed class BandRenderer<TTransport, TGeometry> : IBandRenderer
     where TTransport : struct, IRayTransport
     where TGeometry : struct, IGeometryQueryProvider
 {
@@ -30,8 +30,8 @@ public sealed class BandRenderer<TTransport, TGeometry>
     private readonly PinholeCamera _camera;
     private readonly Background _background;
     private readonly int _maxSegmentsPerRay;
-    private SegmentChainBuffer[] _buffers = [];
-    private RayRecord[][] _records = [];
+    private readonly object _slotGate = new();
+    private readonly System.Collections.Generic.Dictionary<int, BandSlot> _slots = new();
 
     /// <summary>Optional recorder of chosen pixels' chains and hits (charter §12 DebugOverlayBus).</summary>
     public DebugOverlayBus? Overlay { get; init; }
@@ -48,43 +48,79 @@ public sealed class BandRenderer<TTransport, TGeometry>
 
     /// <summary>
     /// Adds samples [<paramref name="sample0"/>, sample0 + <paramref name="samples"/>) to rows
-    /// [<paramref name="y0"/>, y0 + <paramref name="rows"/>).
+    /// [<paramref name="y0"/>, y0 + <paramref name="rows"/>): Pass-1 then Pass-2 in one call.
     /// </summary>
     public BandResult RenderBand(int y0, int rows, int sample0, int samples, int threads, bool serialPass2, RenderStats stats)
     {
         long start = System.Diagnostics.Stopwatch.GetTimestamp();
-        rows = Math.Min(rows, _film.Height - y0);
-        EnsureBuffers(rows, _film.Width * samples);
-        var parallel = new ParallelOptions { MaxDegreeOfParallelism = Math.Max(1, threads) };
-        var band = new RowCounters[rows];
-        using (new PerfScope(stats, "pass1"))
-            Parallel.For(0, rows, parallel, r => Pass1Row(y0 + r, sample0, samples, _buffers[r], _records[r], ref band[r]));
-        using (new PerfScope(stats, "pass2"))
-        {
-            if (serialPass2) for (int r = 0; r < rows; r++) Pass2Row(y0 + r, sample0, samples, _buffers[r], _records[r], ref band[r]);
-            else Parallel.For(0, rows, parallel, r => Pass2Row(y0 + r, sample0, samples, _buffers[r], _records[r], ref band[r]));
-        }
-        long rays = 0, segments = 0, candidates = 0, hits = 0;
-        foreach (ref readonly RowCounters c in band.AsSpan())
-        {
-            stats.Add(c);
-            rays += c.Rays; segments += c.Segments; candidates += c.Candidates; hits += c.Hits;
-        }
-        if (sample0 == 0) _film.RowsDone = Math.Max(_film.RowsDone, y0 + rows);
-        return new BandResult(rows, rays, segments, candidates, hits, System.Diagnostics.Stopwatch.GetElapsedTime(start).TotalMilliseconds);
+        Pass1(0, y0, rows, sample0, samples, threads, stats);
+        BandResult r = Pass2(0, threads, serialPass2, stats);
+        return r with { Milliseconds = System.Diagnostics.Stopwatch.GetElapsedTime(start).TotalMilliseconds };
     }
 
-    private void EnsureBuffers(int rows, int raysPerRow)
+    /// <summary>Pass-1 of a band into buffer slot <paramref name="slot"/> (one slot per band in flight).</summary>
+    public void Pass1(int slot, int y0, int rows, int sample0, int samples, int threads, RenderStats stats)
     {
-        if (_buffers.Length < rows)
+        rows = Math.Min(rows, _film.Height - y0);
+        BandSlot b = Slot(slot, rows, _film.Width * samples);
+        b.Y0 = y0; b.Rows = rows; b.Sample0 = sample0; b.Samples = samples;
+        var parallel = new ParallelOptions { MaxDegreeOfParallelism = Math.Max(1, threads) };
+        using (new PerfScope(stats, "pass1"))
+            Parallel.For(0, rows, parallel, r => Pass1Row(y0 + r, sample0, samples, b.Buffers[r], b.Records[r], ref b.Counters[r]));
+    }
+
+    /// <summary>Pass-2 of the band last integrated into <paramref name="slot"/>; merges its counters into <paramref name="stats"/>.</summary>
+    public BandResult Pass2(int slot, int threads, bool serialPass2, RenderStats stats)
+    {
+        long start = System.Diagnostics.Stopwatch.GetTimestamp();
+        BandSlot b;
+        lock (_slotGate) b = _slots[slot];
+        var parallel = new ParallelOptions { MaxDegreeOfParallelism = Math.Max(1, threads) };
+        using (new PerfScope(stats, "pass2"))
         {
-            Array.Resize(ref _buffers, rows);
-            Array.Resize(ref _records, rows);
+            if (serialPass2) for (int r = 0; r < b.Rows; r++) Pass2Row(b.Y0 + r, b.Sample0, b.Samples, b.Buffers[r], b.Records[r], ref b.Counters[r]);
+            else Parallel.For(0, b.Rows, parallel, r => Pass2Row(b.Y0 + r, b.Sample0, b.Samples, b.Buffers[r], b.Records[r], ref b.Counters[r]));
         }
-        for (int i = 0; i < rows; i++)
+        long rays = 0, segments = 0, candidates = 0, hits = 0;
+        for (int r = 0; r < b.Rows; r++)
         {
-            _buffers[i] ??= new SegmentChainBuffer();
-            if (_records[i] is null || _records[i].Length < raysPerRow) _records[i] = new RayRecord[raysPerRow];
+            ref RowCounters c = ref b.Counters[r];
+            stats.Add(c);
+            rays += c.Rays; segments += c.Segments; candidates += c.Candidates; hits += c.Hits;
+            c = default;
+        }
+        if (b.Sample0 == 0) lock (_slotGate) _film.RowsDone = Math.Max(_film.RowsDone, b.Y0 + b.Rows);
+        return new BandResult(b.Rows, rays, segments, candidates, hits, System.Diagnostics.Stopwatch.GetElapsedTime(start).TotalMilliseconds);
+    }
+
+    private BandSlot Slot(int slot, int rows, int raysPerRow)
+    {
+        BandSlot? b;
+        lock (_slotGate)
+        {
+            if (!_slots.TryGetValue(slot, out b)) _slots[slot] = b = new BandSlot();
+        }
+        b.Ensure(rows, raysPerRow);
+        return b;
+    }
+
+    /// <summary>Chain buffers, ray records and counters of one band in flight.</summary>
+    private sealed class BandSlot
+    {
+        public SegmentChainBuffer[] Buffers = [];
+        public RayRecord[][] Records = [];
+        public RowCounters[] Counters = [];
+        public int Y0, Rows, Sample0, Samples;
+
+        public void Ensure(int rows, int raysPerRow)
+        {
+            if (Buffers.Length < rows) { Array.Resize(ref Buffers, rows); Array.Resize(ref Records, rows); Array.Resize(ref Counters, rows); }
+            for (int i = 0; i < rows; i++)
+            {
+                Buffers[i] ??= new SegmentChainBuffer();
+                if (Records[i] is null || Records[i].Length < raysPerRow) Records[i] = new RayRecord[raysPerRow];
+                Counters[i] = default;
+            }
         }
     }
 

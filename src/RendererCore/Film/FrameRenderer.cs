@@ -1,57 +1,33 @@
-using XPrimeRay.RendererCore.Geometry;
 using XPrimeRay.RendererCore.Snapshot;
 using XPrimeRay.RendererCore.Telemetry;
-using XPrimeRay.RendererCore.Transport;
 
 namespace XPrimeRay.RendererCore.Film;
 
 /// <summary>
-/// One-shot frames (charter §10–§11): every band, every sample, as fast as the machine allows. Interactive
-/// hosts use <c>Scheduler.FrameOrchestrator</c>, which renders the same bands under budgets.
+/// One-shot frames (charter §10–§11): every band, every sample, on the calling thread's band loop with
+/// parallel rows. <c>Scheduler.FrameTaskGraph</c> overlaps bands; <c>Scheduler.FrameOrchestrator</c> renders
+/// the same bands under per-step budgets for interactive hosts.
 /// </summary>
 public static class FrameRenderer
 {
-    /// <summary>Renders the snapshot's camera view with the transport its render settings select.</summary>
     public static FilmBuffer Render(SceneSnapshot snapshot, RenderOptions options, RenderStats stats)
     {
         var film = new FilmBuffer(snapshot.Camera.Width, snapshot.Camera.Height);
-        TransportSelector.Run(snapshot, new OneShot(snapshot, options, stats, film));
+        Render(BandRenderers.Create(snapshot, film, options.MaxSegmentsPerRay, options.Overlay), snapshot, options, stats);
         return film;
     }
 
-    /// <summary>Renders with an explicit transport (tests, custom tiers).</summary>
-    public static FilmBuffer Render<TTransport>(SceneSnapshot snapshot, in TTransport transport, RenderOptions options, RenderStats stats)
-        where TTransport : struct, IRayTransport
+    /// <summary>Renders every band of <paramref name="bands"/>' film with all of the camera's samples.</summary>
+    public static void Render(IBandRenderer bands, SceneSnapshot snapshot, RenderOptions options, RenderStats stats)
     {
-        var film = new FilmBuffer(snapshot.Camera.Width, snapshot.Camera.Height);
-        new OneShot(snapshot, options, stats, film).Run(transport);
-        return film;
-    }
-
-    private sealed class OneShot : ITransportConsumer
-    {
-        private readonly SceneSnapshot _snapshot;
-        private readonly RenderOptions _options;
-        private readonly RenderStats _stats;
-        private readonly FilmBuffer _film;
-
-        public OneShot(SceneSnapshot snapshot, RenderOptions options, RenderStats stats, FilmBuffer film)
+        FilmBuffer film = bands.Film;
+        int spp = System.Math.Max(1, snapshot.Camera.SamplesPerPixel);
+        int rowsPerBand = System.Math.Max(1, options.RowsPerBand);
+        for (int y0 = 0; y0 < film.Height; y0 += rowsPerBand)
         {
-            _snapshot = snapshot; _options = options; _stats = stats; _film = film;
-        }
-
-        public void Run<TTransport>(TTransport transport) where TTransport : struct, IRayTransport
-        {
-            var bands = new BandRenderer<TTransport, AnalyticGeometryQuery>(_snapshot, transport,
-                new AnalyticGeometryQuery(_snapshot), _film, _options.MaxSegmentsPerRay) { Overlay = _options.Overlay };
-            int spp = System.Math.Max(1, _snapshot.Camera.SamplesPerPixel);
-            int rowsPerBand = System.Math.Max(1, _options.RowsPerBand);
-            for (int y0 = 0; y0 < _film.Height; y0 += rowsPerBand)
-            {
-                if (_options.Cancellation.IsCancellationRequested) break;
-                bands.RenderBand(y0, rowsPerBand, 0, spp, _options.Threads, _options.SerialPass2, _stats);
-                _options.Progress?.Report(new RenderProgress(_film.RowsDone, _film.Height));
-            }
+            if (options.Cancellation.IsCancellationRequested) break;
+            bands.RenderBand(y0, rowsPerBand, 0, spp, options.Threads, options.SerialPass2, stats);
+            options.Progress?.Report(new RenderProgress(film.RowsDone, film.Height));
         }
     }
 }

@@ -16,15 +16,27 @@ namespace XPrimeRay.RendererCore.Snapshot;
 /// </summary>
 public static class SnapshotBuilder
 {
-    /// <summary>Cells on the longest axis of the curvature grid.</summary>
-    public const int CurvatureGridCells = 24;
 
+    /// <summary>Builds every stage in order on the calling thread.</summary>
     public static SceneSnapshot Build(SceneDescription scene)
+    {
+        SnapshotStages stages = Entities(scene);
+        stages.BuildFieldTlas();
+        stages.BuildGeometryTlas();
+        stages.BuildCurvatureGrid();
+        stages.BuildFieldGrid();
+        return stages.Assemble();
+    }
+
+    /// <summary>
+    /// The first stage: entity SOAs, parameters, materials, in ordinal path order. The acceleration
+    /// structures are separate stages (<see cref="SnapshotStages"/>) so a task graph can build them in parallel.
+    /// </summary>
+    public static SnapshotStages Entities(SceneDescription scene)
     {
         var fieldOrder = scene.Fields.OrderBy(f => f.Path, StringComparer.Ordinal).ToArray();
         var primOrder = scene.Primitives.OrderBy(p => p.Path, StringComparer.Ordinal).ToArray();
         var (fields, parameters) = BuildFields(fieldOrder);
-        FieldTLAS? fieldTlas = fields.Count > 0 ? new FieldTLAS(fields.WorldBounds) : null;
         var instances = BuildInstances(primOrder, scene.Materials.Count);
         var geometry = new GeometryEntitySOA
         {
@@ -32,38 +44,10 @@ public static class SnapshotBuilder
             WorldBounds = Enumerable.Range(0, instances.Count).Select(i => WorldBounds(instances, i)).ToArray(),
             InstanceIndex = Enumerable.Range(0, instances.Count).ToArray(),
         };
-        GeometryTLAS? geometryTlas = geometry.Count > 0 ? new GeometryTLAS(geometry.WorldBounds) : null;
-
         Aabb3 region = Aabb3.Empty;
         for (int i = 0; i < fields.Count; i++)
             if ((fields.Flags[i] & FieldFlags.Disabled) == 0) region = Aabb3.Union(region, fields.WorldBounds[i]);
-
-        var fieldSystem = new FieldSystem(fields, parameters, fieldTlas);
-        // A hair of padding so that points on a support boundary fall inside the grid.
-        Aabb3 gridRegion = region.IsEmpty ? region : region.Expanded(1e-9 * (1 + region.Extent.MaxComponent()));
-        var curvature = CurvatureBoundGrid.Build(fieldSystem, gridRegion, CurvatureGridCells);
-        FieldGrid3D? fieldGrid = scene.Render.UseFieldGrid && !region.IsEmpty
-            ? FieldGrid3D.Build(fieldSystem, gridRegion, scene.Render.FieldGridResolution)
-            : null;
-
-        return new SceneSnapshot
-        {
-            Name = scene.Name,
-            Fields = fields,
-            FieldParams = parameters,
-            FieldTLAS = fieldTlas,
-            FieldRegion = region,
-            Instances = instances,
-            Geometry = geometry,
-            GeometryTLAS = geometryTlas,
-            CurvatureGrid = curvature,
-            FieldGrid = fieldGrid,
-            Materials = BuildMaterials(scene.Materials),
-            Camera = scene.Camera,
-            Light = scene.Light,
-            Background = scene.Background,
-            Render = scene.Render,
-        };
+        return new SnapshotStages(scene, fields, parameters, instances, geometry, BuildMaterials(scene.Materials), region);
     }
 
     private static (FieldEntitySOA, PackedParamBuffer) BuildFields(FieldSourceDesc[] src)

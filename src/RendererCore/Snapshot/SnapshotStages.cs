@@ -1,0 +1,71 @@
+using XPrimeRay.RendererCore.Common;
+using XPrimeRay.RendererCore.Fields;
+using XPrimeRay.RendererCore.Geometry;
+using XPrimeRay.RendererCore.Scene;
+
+namespace XPrimeRay.RendererCore.Snapshot;
+
+/// <summary>
+/// A snapshot under construction: the entity arrays from <see cref="SnapshotBuilder.Entities"/> plus the
+/// acceleration structures, each built by its own stage. The TLAS stages are independent of each other;
+/// the curvature and field grids read the fields (and use the field TLAS when it is already built).
+/// </summary>
+public sealed class SnapshotStages
+{
+    /// <summary>Cells on the longest axis of the curvature grid.</summary>
+    public const int CurvatureGridCells = 24;
+
+    private readonly SceneDescription _scene;
+    private readonly FieldEntitySOA _fields;
+    private readonly PackedParamBuffer _parameters;
+    private readonly InstanceSOA _instances;
+    private readonly GeometryEntitySOA _geometry;
+    private readonly MaterialTable _materials;
+    private readonly Aabb3 _region;
+    private FieldTLAS? _fieldTlas;
+    private GeometryTLAS? _geometryTlas;
+    private CurvatureBoundGrid _curvature = CurvatureBoundGrid.Empty;
+    private FieldGrid3D? _fieldGrid;
+
+    internal SnapshotStages(SceneDescription scene, FieldEntitySOA fields, PackedParamBuffer parameters,
+        InstanceSOA instances, GeometryEntitySOA geometry, MaterialTable materials, Aabb3 region)
+    {
+        _scene = scene; _fields = fields; _parameters = parameters; _instances = instances;
+        _geometry = geometry; _materials = materials; _region = region;
+    }
+
+    private FieldSystem Fields => new(_fields, _parameters, _fieldTlas);
+
+    // A hair of padding so that points on a support boundary fall inside the grids.
+    private Aabb3 GridRegion => _region.IsEmpty ? _region : _region.Expanded(1e-9 * (1 + _region.Extent.MaxComponent()));
+
+    public void BuildFieldTlas() => _fieldTlas = _fields.Count > 0 ? new FieldTLAS(_fields.WorldBounds) : null;
+
+    public void BuildGeometryTlas() => _geometryTlas = _geometry.Count > 0 ? new GeometryTLAS(_geometry.WorldBounds) : null;
+
+    public void BuildCurvatureGrid() => _curvature = CurvatureBoundGrid.Build(Fields, GridRegion, CurvatureGridCells);
+
+    public void BuildFieldGrid() => _fieldGrid = _scene.Render.UseFieldGrid && !_region.IsEmpty
+        ? FieldGrid3D.Build(Fields, GridRegion, _scene.Render.FieldGridResolution)
+        : null;
+
+    /// <summary>The immutable snapshot from every stage built so far.</summary>
+    public SceneSnapshot Assemble() => new()
+    {
+        Name = _scene.Name,
+        Fields = _fields,
+        FieldParams = _parameters,
+        FieldTLAS = _fieldTlas,
+        FieldRegion = _region,
+        Instances = _instances,
+        Geometry = _geometry,
+        GeometryTLAS = _geometryTlas,
+        CurvatureGrid = _curvature,
+        FieldGrid = _fieldGrid,
+        Materials = _materials,
+        Camera = _scene.Camera,
+        Light = _scene.Light,
+        Background = _scene.Background,
+        Render = _scene.Render,
+    };
+}
