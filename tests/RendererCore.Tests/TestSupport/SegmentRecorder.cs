@@ -9,7 +9,9 @@ public struct SegmentRecorder : ISegmentSink
     public readonly List<RaySeg> Segments;
     private readonly double _stopAfterLength;
 
-    public SegmentRecorder(double stopAfterLength = double.PositiveInfinity)
+    public SegmentRecorder() : this(double.PositiveInfinity) { }
+
+    public SegmentRecorder(double stopAfterLength)
     {
         Segments = new List<RaySeg>();
         _stopAfterLength = stopAfterLength;
