@@ -9,10 +9,11 @@ namespace XPrimeRay.RendererCore.Fields;
 /// n ≡ 1 and rays are straight, so the bound there is exactly 0.
 /// </summary>
 /// <remarks>
-/// Each cell's bound is the maximum over a 3×3×3 lattice of samples plus a Lipschitz margin (the largest
-/// change between neighbouring samples, which covers the half-spacing to any unsampled point if the field
-/// varies no faster than between samples), times <see cref="SafetyFactor"/>. It is a sampled bound, not a
-/// proof; the RadiusBound property test checks it against densely sampled true paths.
+/// For a <see cref="FieldSystem"/> each cell's bound is analytic: max|∇n| / min n over the cell from every
+/// touching field's profile range (<see cref="FieldSystem.TryBoundIn"/>), a true upper bound. Otherwise (any
+/// other field type, or a cell touched by an Expression or Eaton field) it is the maximum over a 3×3×3 lattice
+/// of samples plus a Lipschitz margin (the largest change between neighbouring samples), times
+/// <see cref="SafetyFactor"/>: an estimate, not a proof — it misses fields smaller than the sample spacing.
 /// </remarks>
 public sealed class CurvatureBoundGrid
 {
@@ -44,6 +45,17 @@ public sealed class CurvatureBoundGrid
 
     /// <summary>Builds the grid over <paramref name="bounds"/> with at most <paramref name="maxCellsPerAxis"/> cells on the longest axis.</summary>
     public static CurvatureBoundGrid Build<TField>(in TField field, Aabb3 bounds, int maxCellsPerAxis = 24)
+        where TField : struct, IRefractiveIndexField => BuildCore(in field, bounds, maxCellsPerAxis, null);
+
+    /// <summary>
+    /// Builds the grid for a snapshot's <see cref="FieldSystem"/>: each cell's Kmax is the rigorous
+    /// max|∇n| / min n of <see cref="FieldSystem.TryBoundIn"/>, and only cells touched by fields without an
+    /// analytic bound (Expression, Eaton) fall back to the sampled estimate.
+    /// </summary>
+    public static CurvatureBoundGrid Build(in FieldSystem field, Aabb3 bounds, int maxCellsPerAxis = 24) =>
+        BuildCore(in field, bounds, maxCellsPerAxis, field);
+
+    private static CurvatureBoundGrid BuildCore<TField>(in TField field, Aabb3 bounds, int maxCellsPerAxis, FieldSystem? analytic)
         where TField : struct, IRefractiveIndexField
     {
         if (bounds.IsEmpty || !bounds.Min.IsFinite() || !bounds.Max.IsFinite()) return Empty;
@@ -76,7 +88,11 @@ public sealed class CurvatureBoundGrid
                 if (sz > 0) lipschitz = Math.Max(lipschitz, Math.Abs(k - samples[s - SamplesPerAxis * SamplesPerAxis]));
             }
             // Any point is within half a spacing of a sample; one full neighbour change over-covers that.
-            kmax[(iz * ny + iy) * nx + ix] = (max + lipschitz) * SafetyFactor;
+            double bound = (max + lipschitz) * SafetyFactor;
+            // The analytic bound holds everywhere in the cell by construction; the tiny factor covers rounding.
+            if (analytic is { } fs && fs.TryBoundIn(new Aabb3(origin, origin + cell), out double gMax, out double nMin) && nMin > 0)
+                bound = gMax / nMin * (1 + 1e-9);
+            kmax[(iz * ny + iy) * nx + ix] = bound;
         }
         return new CurvatureBoundGrid(bounds, nx, ny, nz, kmax);
     }

@@ -38,4 +38,35 @@ public static class FieldCurves
                 return 0;
         }
     }
+
+    /// <summary>
+    /// Range [<paramref name="fMin"/>, <paramref name="fMax"/>] of f and the largest |df/du| over [u0, u1] ⊆ [0, 1],
+    /// from the endpoints and interior critical points (each law's f and |f′| are monotone between those).
+    /// False when |df/du| is unbounded on the interval (a Power law with exponent below 1 reaching u = 1).
+    /// </summary>
+    public static bool Bounds(FieldCurveType curve, double u0, double u1, double a, double b, double c,
+        out double fMin, out double fMax, out double maxSlope)
+    {
+        fMin = double.PositiveInfinity; fMax = double.NegativeInfinity; maxSlope = 0;
+        if (curve is not (FieldCurveType.Linear or FieldCurveType.Polynomial or FieldCurveType.Power or FieldCurveType.Exponential))
+            return false;
+        if (curve == FieldCurveType.Power && u1 >= 1 && b < 1 && b != 0 && a != 0) return false;
+        Include(curve, u0, a, b, c, ref fMin, ref fMax, ref maxSlope);
+        Include(curve, u1, a, b, c, ref fMin, ref fMax, ref maxSlope);
+        // A quadratic's extremum (its slope is linear, so the endpoints already bound |f′|).
+        if (curve == FieldCurveType.Polynomial && c != 0)
+        {
+            double vertex = -b / (2 * c);
+            if (vertex > u0 && vertex < u1) Include(curve, vertex, a, b, c, ref fMin, ref fMax, ref maxSlope);
+        }
+        return true;
+    }
+
+    private static void Include(FieldCurveType curve, double u, double a, double b, double c,
+        ref double fMin, ref double fMax, ref double maxSlope)
+    {
+        double f = Eval(curve, u, a, b, c, out double dfdu);
+        fMin = Math.Min(fMin, f); fMax = Math.Max(fMax, f);
+        maxSlope = Math.Max(maxSlope, Math.Abs(dfdu));
+    }
 }

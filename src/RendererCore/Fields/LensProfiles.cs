@@ -44,4 +44,30 @@ public static class LensProfiles
                 return false;
         }
     }
+
+    /// <summary>
+    /// Range of n and the largest |dn/dρ| over ρ ∈ [rho0, rho1] (Luneburg: rho1 ≤ R). Luneburg's n and |n′| are
+    /// monotone in ρ; the fish-eye's n is monotone and |n′| ∝ x/(1 + x²)² peaks at x = 1/√3. False for Eaton,
+    /// whose |∇n|/n is unbounded at the rim where n → 0.
+    /// </summary>
+    public static bool Bounds(FieldCurveType profile, double rho0, double rho1, double radius, double n0,
+        out double nMin, out double nMax, out double maxSlope)
+    {
+        nMin = double.PositiveInfinity; nMax = double.NegativeInfinity; maxSlope = 0;
+        if (profile is not (FieldCurveType.Luneburg or FieldCurveType.MaxwellFishEye)) return false;
+        Include(profile, rho0, radius, n0, ref nMin, ref nMax, ref maxSlope);
+        Include(profile, rho1, radius, n0, ref nMin, ref nMax, ref maxSlope);
+        double peak = radius / Math.Sqrt(3);
+        if (profile == FieldCurveType.MaxwellFishEye && peak > rho0 && peak < rho1)
+            Include(profile, peak, radius, n0, ref nMin, ref nMax, ref maxSlope);
+        return true;
+    }
+
+    private static void Include(FieldCurveType profile, double rho, double radius, double n0,
+        ref double nMin, ref double nMax, ref double maxSlope)
+    {
+        TryEval(profile, rho, radius, n0, out double n, out double dndrho);
+        nMin = Math.Min(nMin, n); nMax = Math.Max(nMax, n);
+        maxSlope = Math.Max(maxSlope, Math.Abs(dndrho));
+    }
 }
