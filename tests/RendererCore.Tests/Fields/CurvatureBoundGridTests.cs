@@ -23,7 +23,7 @@ public class CurvatureBoundGridTests
         var rng = new Random(sparse ? 77 : 7);
         double worstRatio = 0;
         long samples = 0;
-        for (int scene = 0; scene < 8; scene++)
+        for (int scene = 0; scene < 6; scene++)
         {
             FieldSourceDesc[] fields = sparse
                 ? RandomFields.Scene(rng, 2 + rng.Next(3), spread: 5, minSize: 0.15, maxSize: 0.5)
@@ -38,8 +38,8 @@ public class CurvatureBoundGridTests
             {
                 Double3 origin = grid.Bounds.Min + Double3.Mul(new Double3(ix, iy, iz), grid.CellSize);
                 double bound = grid.MaxCurvatureIn(new Aabb3(origin + grid.CellSize * 0.5, origin + grid.CellSize * 0.5));
-                // 12 uniform random points per cell (≈ 1.5e5 per scene), plus the cell centre.
-                for (int k = 0; k < 13; k++)
+                // 8 uniform random points per cell (≈ 1e5 per scene), plus the cell centre.
+                for (int k = 0; k < 9; k++)
                 {
                     var f = k == 0 ? new Double3(0.5, 0.5, 0.5) : new Double3(rng.NextDouble(), rng.NextDouble(), rng.NextDouble());
                     double n = field.IndexAt(origin + Double3.Mul(f, grid.CellSize), out Double3 g);

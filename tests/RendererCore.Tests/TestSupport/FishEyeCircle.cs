@@ -58,6 +58,16 @@ public readonly struct FishEyeCircle
         return Math.Sqrt(h * h + (inPlane - Radius) * (inPlane - Radius));
     }
 
+    /// <summary>Arc length from the start, in the direction of travel, to the point of the circle nearest <paramref name="x"/>.</summary>
+    public double ArcLengthTo(Double3 x)
+    {
+        Double3 u0 = _start - Center, u1 = x - Center;
+        Double3 axis = Double3.Cross(u0, _direction).Normalized(); // the sense of travel
+        double phi = Math.Atan2(Double3.Dot(Double3.Cross(u0, u1), axis), Double3.Dot(u0, u1));
+        if (phi < 0) phi += 2 * Math.PI;
+        return phi * Radius;
+    }
+
     /// <summary>Largest distance of the circle from <paramref name="point"/>.</summary>
     public double FarthestFrom(Double3 point) => (Center - point).Length() + Radius;
 }

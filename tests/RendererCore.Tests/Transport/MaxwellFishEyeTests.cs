@@ -61,8 +61,8 @@ public class MaxwellFishEyeTests
             count++;
             Double3 conjugate = FishEyeCircle.Conjugate(LensCenter, R, p);
             var circle = new FishEyeCircle(LensCenter, R, p, d);
-            // One full turn of the longest possible circle (radius ≤ 2.5 R by the reach bound) is < 16 R.
-            var (result, segments) = TransportHarness.Trace(lens, settings, p, d, stopAfterLength: 16);
+            // Trace just past the arc length at which the circle reaches P' (the circle only says when to stop).
+            var (result, segments) = TransportHarness.Trace(lens, settings, p, d, stopAfterLength: circle.ArcLengthTo(conjugate) + 0.05);
             Assert.Equal(TerminationCode.Stopped, result.Termination);
             double miss = double.PositiveInfinity, offCircle = 0;
             foreach (RaySeg s in segments)

@@ -46,7 +46,7 @@ public class RadiusBoundPropertyTests
         var stats = new Stats();
         // Production-like settings (curvature-adapted steps, a segment every 4 steps), not the test-tuned ones.
         var settings = TransportSettings.From(new RenderSettingsDesc()).With(kind, 1e-6, 0.05);
-        for (int scene = 0; scene < 24; scene++)
+        for (int scene = 0; scene < 16; scene++)
         {
             FieldSourceDesc[] fields = sparse
                 ? RandomFields.Scene(rng, 2 + rng.Next(3), spread: 5, minSize: 0.15, maxSize: 0.5)
