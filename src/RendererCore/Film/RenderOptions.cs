@@ -7,7 +7,7 @@ namespace XPrimeRay.RendererCore.Film;
 public readonly record struct RenderProgress(int RowsDone, int Rows);
 
 /// <summary>How a frame is executed (not what it shows: that is the snapshot).</summary>
-public sealed class RenderOptions
+public sealed record RenderOptions
 {
     /// <summary>Worker threads; results are identical for any value.</summary>
     public int Threads { get; init; } = Environment.ProcessorCount;

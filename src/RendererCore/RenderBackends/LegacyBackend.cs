@@ -1,0 +1,27 @@
+using XPrimeRay.RendererCore.Film;
+using XPrimeRay.RendererCore.Scene;
+using XPrimeRay.RendererCore.Snapshot;
+using XPrimeRay.RendererCore.Telemetry;
+
+namespace XPrimeRay.RendererCore.RenderBackends;
+
+/// <summary>
+/// The charter's Legacy path: snapshot on the calling thread, Pass-1 parallel per band, Pass-2 serialised on
+/// the calling thread through an <see cref="Geometry.IGeometryQueryProvider"/> — what a host physics engine
+/// that is not thread-safe (Godot's DirectSpaceState) needs. Headless it uses the internal analytic
+/// geometry, so its image equals Core's bit for bit.
+/// </summary>
+public sealed class LegacyBackend : IRenderBackend
+{
+    public BackendMode Mode => BackendMode.Legacy;
+
+    public FilmBuffer RenderFrame(SceneDescription scene, RenderOptions options, RenderStats stats)
+    {
+        SceneSnapshot snapshot;
+        using (new PerfScope(stats, "snapshot")) snapshot = SnapshotBuilder.Build(scene);
+        var film = new FilmBuffer(snapshot.Camera.Width, snapshot.Camera.Height);
+        IBandRenderer bands = BandRenderers.Create(snapshot, film, options.MaxSegmentsPerRay, options.Overlay);
+        FrameRenderer.Render(bands, snapshot, options with { SerialPass2 = true }, stats);
+        return film;
+    }
+}
