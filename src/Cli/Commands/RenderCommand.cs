@@ -30,8 +30,13 @@ internal static class RenderCommand
         var linear = new Option<string?>("--linear") { Description = "Also write the linear radiance as a float image (.pfm or .hdr)." };
         var tone = new Option<ToneCurve>("--tonemap") { Description = "Tone curve for the PNG: Clamp, Reinhard or AcesFitted.", DefaultValueFactory = _ => ToneCurve.AcesFitted };
         var quiet = new Option<bool>("--quiet", "-q") { Description = "No progress bar or summary." };
+        var backend = new Option<string>("--backend") { Description = "core (task graph, all parallel) or legacy (Pass-2 on one thread, as a host physics engine needs).", DefaultValueFactory = _ => "core" };
+        var budget = new Option<double?>("--time-budget") { Description = "Stop after SECONDS with a valid progressive image (the sample passes finished so far)." };
+        var debugPixel = new Option<Double2Arg[]>("--debug-pixel") { Description = "Record the ray of pixel x,y for --overlay/--polylines; repeatable.", CustomParser = ParsePixels };
+        var overlay = new Option<string?>("--overlay") { Description = "PNG of the image with the debug rays (green), hits (yellow) and hit normals (magenta) drawn on it." };
+        var polylines = new Option<string?>("--polylines") { Description = "The debug rays as polylines: FILE.json or FILE.obj." };
 
-        var command = new Command("render", "Render a scene to a PNG.") { scene, output, width, height, spp, threads, seed, aov, stats, linear, tone, quiet };
+        var command = new Command("render", "Render a scene to a PNG.") { scene, output, width, height, spp, threads, seed, aov, stats, linear, tone, quiet, backend, budget, debugPixel, overlay, polylines };
         command.SetAction(parse => ErrorReporting.Run(() =>
         {
             string scenePath = parse.GetValue(scene) ?? SceneLoading.DefaultScenePath;
@@ -50,10 +55,38 @@ internal static class RenderCommand
                 Seed = parse.GetValue(seed),
                 Threads = parse.GetValue(threads),
                 ToneCurve = parse.GetValue(tone),
+                Backend = ParseBackend(parse.GetValue(backend)!),
+                TimeBudgetSeconds = parse.GetValue(budget),
+                DebugPixels = Array.ConvertAll(parse.GetValue(debugPixel) ?? [], p => (p.X, p.Y)),
+                OverlayPng = parse.GetValue(overlay),
+                Polylines = parse.GetValue(polylines),
             };
             return Execute(request, parse.GetValue(quiet));
         }));
         return command;
+    }
+
+    /// <summary>A pixel coordinate from --debug-pixel.</summary>
+    internal readonly record struct Double2Arg(int X, int Y);
+
+    private static Double2Arg[] ParsePixels(System.CommandLine.Parsing.ArgumentResult result)
+    {
+        var list = new List<Double2Arg>();
+        foreach (var token in result.Tokens)
+        {
+            string[] parts = token.Value.Split(',');
+            if (parts.Length == 2 && int.TryParse(parts[0], NumberStyles.Integer, CultureInfo.InvariantCulture, out int x)
+                && int.TryParse(parts[1], NumberStyles.Integer, CultureInfo.InvariantCulture, out int y))
+                list.Add(new Double2Arg(x, y));
+            else result.AddError($"--debug-pixel '{token.Value}' must be two whole numbers x,y (pixel column and row, 0-based from the top left).");
+        }
+        return list.ToArray();
+    }
+
+    private static XPrimeRay.RendererCore.RenderBackends.BackendMode ParseBackend(string text)
+    {
+        try { return XPrimeRay.RendererCore.RenderBackends.BackendSelector.Parse(text); }
+        catch (FormatException e) { throw new UsageException(e.Message); }
     }
 
     private static Dictionary<string, string> ParseAovs(string[] items)
@@ -96,16 +129,24 @@ internal static class RenderCommand
                 });
             }
             RenderOutcome outcome = task.GetAwaiter().GetResult();
-            if (!quiet) PrintSummary(outcome);
-            return outcome.Film.RowsDone < outcome.Film.Height ? ExitCodes.Interrupted : ExitCodes.Ok;
+            if (!quiet) PrintSummary(outcome, request);
+            if (cancel.IsCancellationRequested) return ExitCodes.Interrupted;
+            return ExitCodes.Ok;
         }
         finally { Console.CancelKeyPress -= onCancel; }
     }
 
-    private static void PrintSummary(RenderOutcome o)
+    private static void PrintSummary(RenderOutcome o, RenderRequest request)
     {
         var s = o.Stats;
         var inv = CultureInfo.InvariantCulture;
+        if (!o.Complete)
+        {
+            string why = request.TimeBudgetSeconds is { } b ? string.Create(inv, $"time budget of {b:G} s reached") : "interrupted";
+            Console.Error.WriteLine(string.Create(inv,
+                $"{why}: {o.SamplePassesDone}/{o.Scene.Camera.SamplesPerPixel} sample passes complete, {o.Film.RowsDone}/{o.Film.Height} rows have at least one sample; the image written is valid."));
+        }
+        foreach (var v in o.Violations) Console.Error.WriteLine($"warning: invariant '{v.Check}' failed: {v.Detail}");
         Console.Error.WriteLine(string.Create(inv,
             $"rendered {o.Scene.Name}: {o.Film.Width}x{o.Film.Height}, {o.Scene.Camera.SamplesPerPixel} spp, rows {o.Film.RowsDone}/{o.Film.Height} in {o.WallSeconds:F2} s — {s.Rays} rays, {s.Steps} steps, {s.Segments} segments, {s.Hits} hits"));
         if (o.NanPixels > 0) Console.Error.WriteLine($"warning: {o.NanPixels} pixels had NaN radiance and were written black.");

@@ -33,11 +33,13 @@ public sealed class DebugOverlayBus
         }
     }
 
-    /// <summary>Records the chain of pixel (x, y) if it is watched.</summary>
+    /// <summary>Records the chain of pixel (x, y) if it is watched; a hit cuts the last segment at the hit point.</summary>
     public void Offer(int x, int y, ReadOnlySpan<RaySeg> chain, bool hit, Double3 hitPosition, Double3 hitNormal)
     {
         if (!_watched.Contains((x, y))) return;
-        var ray = new DebugRay(x, y, chain.ToArray(), hit, hitPosition, hitNormal);
+        RaySeg[] copy = chain.ToArray();
+        if (hit && copy.Length > 0) copy[^1].B = hitPosition;
+        var ray = new DebugRay(x, y, copy, hit, hitPosition, hitNormal);
         lock (_gate) _rays.Add(ray);
     }
 }

@@ -163,12 +163,12 @@ public sealed class BandRenderer<TTransport, TGeometry> : IBandRenderer
             {
                 ref RayRecord rec = ref records[px * samples + k];
                 ReadOnlySpan<RaySeg> chain = buffer.Slice(rec.Start, rec.Count);
-                Double3 radiance = ShadeRay(chain, rec.Result, out bool hit, out GeometryHit h, out Double3 normal, out double pathToHit, ref counters);
+                Double3 radiance = ShadeRay(chain, rec.Result, out bool hit, out GeometryHit h, out Double3 normal, out double pathToHit, out int hitSegment, ref counters);
                 _film.AddSample(pixel, radiance);
                 if (sample0 + k == 0)
                 {
                     WriteAovs(pixel, rec.Result, hit, h, normal, pathToHit);
-                    Overlay?.Offer(px, py, chain, hit, h.Position, normal);
+                    Overlay?.Offer(px, py, hit ? chain[..(hitSegment + 1)] : chain, hit, h.Position, normal);
                 }
             }
         }
@@ -176,11 +176,13 @@ public sealed class BandRenderer<TTransport, TGeometry> : IBandRenderer
     }
 
     private Double3 ShadeRay(ReadOnlySpan<RaySeg> chain, in TransportResult result, out bool hit, out GeometryHit h,
-        out Double3 facingNormal, out double pathToHit, ref RowCounters counters)
+        out Double3 facingNormal, out double pathToHit, out int hitSegment, ref RowCounters counters)
     {
         var sink = new FirstHitSink<TGeometry, NullSink>(_geometry, default);
+        hitSegment = -1;
         foreach (ref readonly RaySeg seg in chain)
         {
+            hitSegment++;
             if (sink.Accept(in seg)) continue;
             if (!sink.Hit) break;
             counters.Candidates += sink.Candidates;
@@ -193,6 +195,7 @@ public sealed class BandRenderer<TTransport, TGeometry> : IBandRenderer
             return SurfaceShading.Shade(_snapshot.Materials, material, _snapshot.Light, h.Position, facingNormal);
         }
         counters.Candidates += sink.Candidates;
+        hitSegment = -1;
         hit = false; h = default; facingNormal = default; pathToHit = -1;
         switch (result.Termination)
         {

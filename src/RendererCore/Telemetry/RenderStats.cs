@@ -32,6 +32,17 @@ public sealed class RenderStats
         lock (_gate) _stageMs[stage] = (_stageMs.TryGetValue(stage, out double v) ? v : 0) + milliseconds;
     }
 
+    /// <summary>Adds another render's counters and stage times to these.</summary>
+    public void Merge(RenderStats other)
+    {
+        Add(new RowCounters
+        {
+            Rays = other.Rays, Steps = other.Steps, Segments = other.Segments, Candidates = other.Candidates, Hits = other.Hits,
+            RejectedSteps = other.RejectedSteps, Escaped = other.Escaped, MaxSteps = other.MaxStepsReached, Failures = other.NumericalFailures,
+        });
+        foreach (var (stage, ms) in other.StageMilliseconds) AddStage(stage, ms);
+    }
+
     /// <summary>Merges a worker's local counts (one call per row, never per ray or step).</summary>
     public void Add(in RowCounters c)
     {

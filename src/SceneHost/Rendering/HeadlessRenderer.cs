@@ -4,7 +4,10 @@ using System.Diagnostics;
 using System.IO;
 using System.Linq;
 using System.Threading;
+using XPrimeRay.RendererCore.Common;
 using XPrimeRay.RendererCore.Film;
+using XPrimeRay.RendererCore.RenderBackends;
+using XPrimeRay.RendererCore.Scheduler;
 using XPrimeRay.RendererCore.Scene;
 using XPrimeRay.RendererCore.Snapshot;
 using XPrimeRay.RendererCore.Telemetry;
@@ -34,17 +37,45 @@ public static class HeadlessRenderer
                 throw new UsageException($"unknown AOV '{name}'; known AOVs: {string.Join(", ", AovWriter.Names.Keys)}.");
         if (request.Threads < 1) throw new UsageException($"--threads must be at least 1 (got {request.Threads}).");
 
+        if (request.TimeBudgetSeconds is { } budget && !(budget > 0)) throw new UsageException($"--time-budget must be a positive number of seconds (got {budget}).");
+        if ((request.OverlayPng is not null || request.Polylines is not null) && request.DebugPixels.Count == 0)
+            throw new UsageException("--overlay and --polylines need at least one --debug-pixel x,y to record.");
+        if (request.Polylines is { } poly && !poly.EndsWith(".json", StringComparison.OrdinalIgnoreCase) && !poly.EndsWith(".obj", StringComparison.OrdinalIgnoreCase))
+            throw new UsageException($"--polylines '{poly}' must end in .json or .obj.");
+
         var stats = new RenderStats();
         var clock = Stopwatch.StartNew();
         SceneDescription scene;
-        SceneSnapshot snapshot;
         using (new PerfScope(stats, "load"))
             scene = ApplyOverrides(SceneLoading.Load(request.ScenePath), request);
-        using (new PerfScope(stats, "snapshot"))
-            snapshot = SnapshotBuilder.Build(scene);
+        foreach (var (x, y) in request.DebugPixels)
+            if (x < 0 || y < 0 || x >= scene.Camera.Width || y >= scene.Camera.Height)
+                throw new UsageException($"--debug-pixel {x},{y} is outside the {scene.Camera.Width}x{scene.Camera.Height} film.");
+        var overlay = request.DebugPixels.Count > 0 ? new DebugOverlayBus(request.DebugPixels) : null;
+        var options = new RenderOptions { Threads = request.Threads, Progress = progress, Cancellation = cancellation, Overlay = overlay };
 
-        var options = new RenderOptions { Threads = request.Threads, Progress = progress, Cancellation = cancellation };
-        FilmBuffer film = FrameRenderer.Render(snapshot, options, stats);
+        FilmBuffer film;
+        int passes;
+        bool complete;
+        if (request.TimeBudgetSeconds is { } seconds)
+        {
+            SceneSnapshot snapshot;
+            using (new PerfScope(stats, "snapshot")) snapshot = SnapshotBuilder.Build(scene);
+            var bands = BandRenderers.Create(snapshot, new FilmBuffer(scene.Camera.Width, scene.Camera.Height), options.MaxSegmentsPerRay, overlay);
+            var orchestrator = new FrameOrchestrator(snapshot, new FrameBudgets { UpdateEveryFrameBudgetMs = 100, UpdateEveryFrameMaxRowsPerStep = 1 << 20 }, request.Threads, bands);
+            orchestrator.RunUntil(TimeSpan.FromSeconds(seconds), cancellation, progress);
+            film = orchestrator.Film;
+            stats.Merge(orchestrator.Stats);
+            passes = orchestrator.SamplePassesDone;
+            complete = orchestrator.IsComplete;
+        }
+        else
+        {
+            film = BackendSelector.Create(request.Backend).RenderFrame(scene, options, stats);
+            complete = film.RowsDone == film.Height;
+            passes = complete ? scene.Camera.SamplesPerPixel : 0;
+        }
+        var violations = PerfStats.Check(film, stats, options.MaxSegmentsPerRay);
 
         var written = new List<string>();
         int nanPixels;
@@ -65,8 +96,28 @@ public static class HeadlessRenderer
                 written.Add(path);
             }
         }
+        if (overlay is not null)
+        {
+            if (request.OverlayPng is { } overlayPath)
+            {
+                byte[] rgb = ToneMapper.Map(film.Radiance, new ToneMapSettings(scene.Render.Exposure, request.ToneCurve), out _);
+                OverlayPainter.Paint(rgb, film.Width, film.Height, scene.Camera, overlay.Rays);
+                PngEncoder.WriteFile(overlayPath, rgb, film.Width, film.Height, 3);
+                written.Add(overlayPath);
+            }
+            if (request.Polylines is { } polyPath)
+            {
+                PolylineExport.Write(polyPath, overlay.Rays);
+                written.Add(polyPath);
+            }
+        }
         clock.Stop();
-        var outcome = new RenderOutcome(scene, film, stats, clock.Elapsed.TotalSeconds, nanPixels, written);
+        var outcome = new RenderOutcome(scene, film, stats, clock.Elapsed.TotalSeconds, nanPixels, written)
+        {
+            SamplePassesDone = passes,
+            Complete = complete,
+            Violations = violations,
+        };
         if (request.StatsJson is { } statsPath)
         {
             AtomicFileWriter.WriteAllBytes(statsPath, StatsReport.ToJson(outcome, request));
@@ -94,6 +145,8 @@ public static class HeadlessRenderer
     private static List<string> OutputPaths(RenderRequest r)
     {
         var list = new List<string> { r.OutputPng };
+        if (r.OverlayPng is not null) list.Add(r.OverlayPng);
+        if (r.Polylines is not null) list.Add(r.Polylines);
         if (r.OutputLinear is not null) list.Add(r.OutputLinear);
         list.AddRange(r.Aovs.Values);
         if (r.StatsJson is not null) list.Add(r.StatsJson);

@@ -12,4 +12,12 @@ public sealed record RenderOutcome(
     RenderStats Stats,
     double WallSeconds,
     int NanPixels,
-    IReadOnlyList<string> WrittenFiles);
+    IReadOnlyList<string> WrittenFiles)
+{
+    /// <summary>Sample passes finished over the whole film (all of them for a complete render).</summary>
+    public int SamplePassesDone { get; init; }
+    /// <summary>Whether every row got every sample.</summary>
+    public bool Complete { get; init; } = true;
+    /// <summary>Failed invariant checks (NaN radiance, segment bound).</summary>
+    public IReadOnlyList<InvariantViolation> Violations { get; init; } = [];
+}

@@ -1,4 +1,5 @@
 using System.Collections.Generic;
+using XPrimeRay.RendererCore.RenderBackends;
 using XPrimeRay.SceneHost.Output;
 
 namespace XPrimeRay.SceneHost.Rendering;
@@ -20,4 +21,14 @@ public sealed record RenderRequest
     public ulong? Seed { get; init; }
     public int Threads { get; init; } = System.Environment.ProcessorCount;
     public ToneCurve ToneCurve { get; init; } = ToneCurve.AcesFitted;
+    /// <summary>Legacy or Core (identical images headless; Legacy runs Pass-2 on one thread).</summary>
+    public BackendMode Backend { get; init; } = BackendMode.Core;
+    /// <summary>Stop after this many seconds with a valid progressive image (sample passes done so far).</summary>
+    public double? TimeBudgetSeconds { get; init; }
+    /// <summary>Pixels whose ray chains and hits are recorded for the overlay and polyline exports.</summary>
+    public IReadOnlyList<(int X, int Y)> DebugPixels { get; init; } = [];
+    /// <summary>Overlay PNG: the image with the debug rays and hit normals drawn on it.</summary>
+    public string? OverlayPng { get; init; }
+    /// <summary>Debug rays as polylines: .json or .obj.</summary>
+    public string? Polylines { get; init; }
 }
