@@ -17,8 +17,14 @@ public sealed class LegacyBackend : IRenderBackend
 
     public FilmBuffer RenderFrame(SceneDescription scene, RenderOptions options, RenderStats stats)
     {
-        SceneSnapshot snapshot;
-        using (new PerfScope(stats, "snapshot")) snapshot = SnapshotBuilder.Build(scene);
+        // Same stages and stage names as the Core task graph, so Compare's stage ratios line up.
+        SnapshotStages stages;
+        using (new PerfScope(stats, "snapshot")) stages = SnapshotBuilder.Entities(scene);
+        stages.BuildFieldTlas();
+        stages.BuildGeometryTlas();
+        using (new PerfScope(stats, "curvatureGrid")) stages.BuildCurvatureGrid();
+        stages.BuildFieldGrid();
+        SceneSnapshot snapshot = stages.Assemble();
         var film = new FilmBuffer(snapshot.Camera.Width, snapshot.Camera.Height);
         IBandRenderer bands = BandRenderers.Create(snapshot, film, options.MaxSegmentsPerRay, options.Overlay);
         FrameRenderer.Render(bands, snapshot, options with { SerialPass2 = true }, stats);
