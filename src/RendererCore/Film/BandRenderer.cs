@@ -150,6 +150,7 @@ public sealed class BandRenderer<TTransport, TGeometry> : IBandRenderer
             counters.Steps += result.Steps;
             counters.Segments += result.Segments;
             counters.RejectedSteps += result.RejectedSteps;
+            counters.MaxConstraintDrift = Math.Max(counters.MaxConstraintDrift, result.MaxConstraintDrift);
         }
     }
 

@@ -20,6 +20,9 @@ public sealed class RenderStats
     public long Escaped => Interlocked.Read(ref _escaped);
     public long MaxStepsReached => Interlocked.Read(ref _maxSteps);
     public long NumericalFailures => Interlocked.Read(ref _failures);
+    /// <summary>Largest constraint drift of any ray (see TransportResult.MaxConstraintDrift).</summary>
+    public double MaxConstraintDrift => Volatile.Read(ref _maxDrift);
+    private double _maxDrift;
 
     /// <summary>Milliseconds per stage, in the order stages first reported.</summary>
     public IReadOnlyList<KeyValuePair<string, double>> StageMilliseconds
@@ -39,6 +42,7 @@ public sealed class RenderStats
         {
             Rays = other.Rays, Steps = other.Steps, Segments = other.Segments, Candidates = other.Candidates, Hits = other.Hits,
             RejectedSteps = other.RejectedSteps, Escaped = other.Escaped, MaxSteps = other.MaxStepsReached, Failures = other.NumericalFailures,
+            MaxConstraintDrift = other.MaxConstraintDrift,
         });
         foreach (var (stage, ms) in other.StageMilliseconds) AddStage(stage, ms);
     }
@@ -55,6 +59,13 @@ public sealed class RenderStats
         Interlocked.Add(ref _escaped, c.Escaped);
         Interlocked.Add(ref _maxSteps, c.MaxSteps);
         Interlocked.Add(ref _failures, c.Failures);
+        double seen = Volatile.Read(ref _maxDrift);
+        while (c.MaxConstraintDrift > seen)
+        {
+            double prior = Interlocked.CompareExchange(ref _maxDrift, c.MaxConstraintDrift, seen);
+            if (prior == seen) break;
+            seen = prior;
+        }
     }
 }
 
@@ -62,4 +73,5 @@ public sealed class RenderStats
 public struct RowCounters
 {
     public long Rays, Steps, Segments, Candidates, Hits, RejectedSteps, Escaped, MaxSteps, Failures;
+    public double MaxConstraintDrift;
 }

@@ -10,4 +10,6 @@ public struct TransportResult
     public int Segments;
     /// <summary>Adaptive steps rejected by the error controller.</summary>
     public int RejectedSteps;
+    /// <summary>Largest relative violation of the ray's constraint seen after a step (GRIN: | |p| − n | / n; 0 for vacuum flight).</summary>
+    public double MaxConstraintDrift;
 }

@@ -90,6 +90,10 @@ public static class GrinTransport
                 stepsInSeg++;
                 n = field.IndexAt(y.X, out g);
                 if (!(n > 0)) return Finish(ref result, TerminationCode.NumericalFailure, y.X, y.P.Normalized(), y.S);
+                // The σ-form keeps H = (|p|² − n²)/2 = 0 only up to integration error: track it, optionally project.
+                double pNorm = y.P.Length();
+                result.MaxConstraintDrift = Math.Max(result.MaxConstraintDrift, Math.Abs(pNorm - n) / n);
+                if (settings.ConstraintProjection && pNorm > 0) y.P *= n / pNorm;
                 segK = Math.Max(segK, g.Length() / n);
 
                 bool leaving = !volumes.Contains(y.X);

@@ -1,0 +1,180 @@
+using System;
+using System.Collections.Generic;
+using System.Globalization;
+using XPrimeRay.RendererCore.Integrators;
+using XPrimeRay.RendererCore.Scene;
+
+namespace XPrimeRay.RendererCore.Config;
+
+/// <summary>
+/// ResolveEffectiveConfig (charter §14.2). Precedence, lowest first: built-in defaults → scene file →
+/// preset → Research Mode overrides → CLI flags. Each later layer replaces only the values it sets. The
+/// tier is then checked against the result and refuses settings that would break its promise.
+/// </summary>
+public static class ConfigResolver
+{
+    public const int DefaultRowsPerBand = 8;
+    public const int DefaultMaxSegmentsPerRay = 1 << 16;
+    /// <summary>Tier-1 caps: steps per ray and the loosest tolerance that still counts as error-bounded.</summary>
+    public const int Tier1MaxStepsCap = 1_000_000;
+    public const double Tier1LoosestTolerance = 1e-4;
+
+    public static EffectiveConfig Resolve(SceneDescription scene, string sceneContentHash, ResearchModeConfig research,
+        ResearchModeOverrides? overrides = null, ResearchModeOverrides? cliFlags = null)
+    {
+        var layers = new List<ResearchModeOverrides>();
+        IntegratorTier tier = IntegratorTier.Tier0_Preview;
+        bool deterministic = research.DeterministicMode;
+        if (research.Enabled)
+        {
+            (ResearchModeOverrides preset, IntegratorTier presetTier, bool presetDeterministic) = Preset(research.Preset, scene.Render);
+            layers.Add(preset);
+            tier = research.Tier ?? presetTier;
+            deterministic |= presetDeterministic;
+        }
+        if (overrides is not null) layers.Add(overrides);
+        if (cliFlags is not null) layers.Add(cliFlags);
+
+        CameraDesc cam = scene.Camera;
+        RenderSettingsDesc r = scene.Render;
+        int rowsPerBand = DefaultRowsPerBand, maxSegments = DefaultMaxSegmentsPerRay;
+        double? timeBudget = null;
+        bool projection = false, strict = false, softGate = false;
+        double probeChance = 0;
+        int maxProbes = 0;
+        foreach (var o in layers)
+        {
+            cam = cam with
+            {
+                Width = o.Film.Width ?? cam.Width, Height = o.Film.Height ?? cam.Height,
+                SamplesPerPixel = o.Film.SamplesPerPixel ?? cam.SamplesPerPixel,
+            };
+            r = r with
+            {
+                Seed = o.Film.Seed ?? r.Seed, Exposure = o.Film.Exposure ?? r.Exposure,
+                Integrator = o.RayMarch.Integrator ?? r.Integrator, Tolerance = o.RayMarch.Tolerance ?? r.Tolerance,
+                StepLength = o.RayMarch.StepLength ?? r.StepLength, MinStepLength = o.RayMarch.DtMin ?? r.MinStepLength,
+                MaxStepLength = o.RayMarch.DtMax ?? r.MaxStepLength, MaxSteps = o.RayMarch.MaxStepsPerRay ?? r.MaxSteps,
+                CollisionEveryNSteps = o.RayMarch.CollisionEveryNSteps ?? r.CollisionEveryNSteps,
+                EscapeRadius = o.RayMarch.EscapeRadius ?? r.EscapeRadius,
+            };
+            projection = o.RayMarch.ConstraintProjection ?? projection;
+            maxSegments = o.Broadphase.MaxSegmentsPerRay ?? maxSegments;
+            softGate = o.SoftGate.Enabled ?? softGate;
+            probeChance = o.SoftGate.RandomProbeChance ?? probeChance;
+            maxProbes = o.SoftGate.MaxProbesPerPixel ?? maxProbes;
+            rowsPerBand = o.Budget.RowsPerBand ?? rowsPerBand;
+            timeBudget = o.Budget.TimeBudgetSeconds ?? timeBudget;
+            strict = o.Debug.StrictInvariants ?? strict;
+        }
+        // §14.4: no unseeded randomness in deterministic mode.
+        if (deterministic) probeChance = 0;
+        ValidateRanges(cam, r, rowsPerBand, maxSegments, timeBudget, probeChance);
+        CheckTier(tier, r, deterministic, projection, timeBudget);
+        r = r with { ConstraintProjection = projection };
+
+        var values = new Dictionary<string, string>(StringComparer.Ordinal)
+        {
+            ["scene.sha256"] = sceneContentHash,
+            ["research.enabled"] = B(research.Enabled),
+            ["research.preset"] = research.Enabled ? research.Preset.ToString() : nameof(ResearchPreset.Off),
+            ["research.tier"] = tier.ToString(),
+            ["research.deterministic"] = B(deterministic),
+            ["film.width"] = I(cam.Width), ["film.height"] = I(cam.Height), ["film.spp"] = I(cam.SamplesPerPixel),
+            ["film.seed"] = r.Seed.ToString(CultureInfo.InvariantCulture), ["film.exposure"] = D(r.Exposure),
+            ["raymarch.transport"] = r.Transport.ToString(), ["raymarch.integrator"] = r.Integrator.ToString(),
+            ["raymarch.tolerance"] = D(r.Tolerance), ["raymarch.stepLength"] = D(r.StepLength),
+            ["raymarch.dtMin"] = D(r.MinStepLength), ["raymarch.dtMax"] = D(r.MaxStepLength),
+            ["raymarch.stepAdaptGain"] = D(r.StepAdaptGain), ["raymarch.lowCurvatureBoost"] = D(r.LowCurvatureBoost),
+            ["raymarch.maxStepsPerRay"] = I(r.MaxSteps), ["raymarch.collisionEveryNSteps"] = I(r.CollisionEveryNSteps),
+            ["raymarch.escapeRadius"] = D(r.EscapeRadius), ["raymarch.constraintProjection"] = B(projection),
+            ["raymarch.fieldGrid"] = r.UseFieldGrid ? I(r.FieldGridResolution) : "off",
+            ["raymarch.analyticBend"] = $"{D(r.BendBeta)},{D(r.BendGamma)},{D(r.BendScale)}",
+            ["broadphase.maxSegmentsPerRay"] = I(maxSegments),
+            ["softgate.enabled"] = B(softGate), ["softgate.randomProbeChance"] = D(probeChance), ["softgate.maxProbesPerPixel"] = I(maxProbes),
+            ["budget.rowsPerBand"] = I(rowsPerBand), ["budget.timeBudgetSeconds"] = timeBudget is { } t ? D(t) : "none",
+            ["debug.strictInvariants"] = B(strict),
+        };
+        return new EffectiveConfig
+        {
+            Scene = scene with { Camera = cam, Render = r },
+            Values = values,
+            Tier = tier,
+            DeterministicMode = deterministic,
+            ConstraintProjection = projection,
+            RowsPerBand = rowsPerBand,
+            MaxSegmentsPerRay = maxSegments,
+            TimeBudgetSeconds = timeBudget,
+            StrictInvariants = strict,
+            SoftGateRandomProbeChance = probeChance,
+        };
+    }
+
+    private static (ResearchModeOverrides, IntegratorTier, bool) Preset(ResearchPreset preset, RenderSettingsDesc r)
+    {
+        bool adaptive = r.Integrator is IntegratorKind.RKF45 or IntegratorKind.DOPRI5;
+        return preset switch
+        {
+            ResearchPreset.Validate => (new ResearchModeOverrides
+            {
+                RayMarch = new RayMarchOverrides { Integrator = adaptive ? null : IntegratorKind.DOPRI5, Tolerance = Math.Min(r.Tolerance, 1e-8) },
+                Debug = new DebugOverrides { StrictInvariants = true },
+            }, IntegratorTier.Tier1_ErrorBounded, true),
+            ResearchPreset.PaperMatch => (new ResearchModeOverrides
+            {
+                RayMarch = new RayMarchOverrides { Integrator = IntegratorKind.DOPRI5, Tolerance = Math.Min(r.Tolerance, 1e-10), ConstraintProjection = true },
+                Debug = new DebugOverrides { StrictInvariants = true },
+            }, IntegratorTier.Tier2_InvariantPreserving, true),
+            ResearchPreset.StressTest => (new ResearchModeOverrides
+            {
+                RayMarch = new RayMarchOverrides { Integrator = adaptive ? null : IntegratorKind.RKF45, MaxStepsPerRay = 200, CollisionEveryNSteps = 1 },
+                Debug = new DebugOverrides { StrictInvariants = true },
+            }, IntegratorTier.Tier1_ErrorBounded, true),
+            _ => (new ResearchModeOverrides(), IntegratorTier.Tier0_Preview, false),
+        };
+    }
+
+    private static void ValidateRanges(CameraDesc c, RenderSettingsDesc r, int rows, int maxSegments, double? budget, double chance)
+    {
+        if (c.Width is < 1 or > 16384 || c.Height is < 1 or > 16384) throw new ConfigRefusedException($"film size {c.Width}x{c.Height} is outside 1..16384.");
+        if (c.SamplesPerPixel < 1) throw new ConfigRefusedException("film.spp must be at least 1.");
+        if (!(r.Tolerance > 0)) throw new ConfigRefusedException("raymarch.tolerance must be positive.");
+        if (!(r.StepLength > 0) || !(r.MinStepLength > 0) || r.MinStepLength > r.MaxStepLength)
+            throw new ConfigRefusedException($"steps must satisfy 0 < dtMin ≤ dtMax and stepLength > 0 (got dtMin={r.MinStepLength}, dtMax={r.MaxStepLength}, stepLength={r.StepLength}).");
+        if (r.MaxSteps < 1 || r.CollisionEveryNSteps < 1) throw new ConfigRefusedException("maxStepsPerRay and collisionEveryNSteps must be at least 1.");
+        if (rows < 1 || maxSegments < 1) throw new ConfigRefusedException("budget.rowsPerBand and broadphase.maxSegmentsPerRay must be at least 1.");
+        if (budget is { } b && !(b > 0)) throw new ConfigRefusedException("budget.timeBudgetSeconds must be positive.");
+        if (!(chance >= 0 && chance <= 1)) throw new ConfigRefusedException("softgate.randomProbeChance must be in [0, 1].");
+    }
+
+    private static void CheckTier(IntegratorTier tier, RenderSettingsDesc r, bool deterministic, bool projection, double? budget)
+    {
+        if (tier == IntegratorTier.Tier0_Preview) return;
+        string name = tier.ToString();
+        if (r.Transport == TransportMode.AnalyticBend)
+            throw new ConfigRefusedException($"{name} refuses transport AnalyticBend: it is a parametric preview with no error bound; use IntegratedField.");
+        if (budget is not null)
+            throw new ConfigRefusedException($"{name} refuses a time budget: a render stopped part-way does not meet the tier's sample count; drop budget.timeBudgetSeconds.");
+        if (tier == IntegratorTier.Tier1_ErrorBounded)
+        {
+            if (r.Integrator is not (IntegratorKind.RKF45 or IntegratorKind.DOPRI5))
+                throw new ConfigRefusedException($"{name} needs an embedded error estimate: integrator {r.Integrator} has none; use RKF45 or DOPRI5.");
+            if (r.Tolerance > Tier1LoosestTolerance)
+                throw new ConfigRefusedException($"{name} refuses tolerance {r.Tolerance.ToString("G", CultureInfo.InvariantCulture)}: above {Tier1LoosestTolerance:G} the per-ray error goal is not meaningful.");
+            if (r.MaxSteps > Tier1MaxStepsCap)
+                throw new ConfigRefusedException($"{name} caps maxStepsPerRay at {Tier1MaxStepsCap} (got {r.MaxSteps}).");
+        }
+        else
+        {
+            if (!deterministic) throw new ConfigRefusedException($"{name} needs DeterministicMode: its scheduling must be deterministic; turn it on.");
+            bool symplectic = r.Integrator == IntegratorKind.Verlet;
+            bool adaptive = r.Integrator is IntegratorKind.RKF45 or IntegratorKind.DOPRI5;
+            if (!symplectic && !(adaptive && projection))
+                throw new ConfigRefusedException($"{name} needs the constraint bounded: use the symplectic Verlet integrator, or RKF45/DOPRI5 with raymarch.constraintProjection on (integrator is {r.Integrator}, projection {(projection ? "on" : "off")}).");
+        }
+    }
+
+    private static string B(bool v) => v ? "true" : "false";
+    private static string I(int v) => v.ToString(CultureInfo.InvariantCulture);
+    private static string D(double v) => v.ToString("R", CultureInfo.InvariantCulture);
+}

@@ -1,0 +1,72 @@
+namespace XPrimeRay.RendererCore.Config;
+
+/// <summary>Film group: what is rendered.</summary>
+public sealed record FilmOverrides
+{
+    public int? Width { get; init; }
+    public int? Height { get; init; }
+    public int? SamplesPerPixel { get; init; }
+    public ulong? Seed { get; init; }
+    public double? Exposure { get; init; }
+}
+
+/// <summary>Broadphase group: how segments find geometry candidates.</summary>
+public sealed record BroadphaseOverrides
+{
+    /// <summary>Segments per ray kept for Pass-2.</summary>
+    public int? MaxSegmentsPerRay { get; init; }
+}
+
+/// <summary>RayMarch group: how rays are integrated.</summary>
+public sealed record RayMarchOverrides
+{
+    public Integrators.IntegratorKind? Integrator { get; init; }
+    public double? Tolerance { get; init; }
+    public double? StepLength { get; init; }
+    /// <summary>DtMin: the smallest step (world units of arc length).</summary>
+    public double? DtMin { get; init; }
+    /// <summary>DtMax: the largest step.</summary>
+    public double? DtMax { get; init; }
+    public int? MaxStepsPerRay { get; init; }
+    public int? CollisionEveryNSteps { get; init; }
+    public double? EscapeRadius { get; init; }
+    /// <summary>Project the optical momentum back onto |p| = n after every step (the GRIN null constraint).</summary>
+    public bool? ConstraintProjection { get; init; }
+}
+
+/// <summary>
+/// SoftGate group (charter §3.3, §9.2): extra probing of uncertain misses. Carried and hashed now; the
+/// narrowphase that consumes it arrives with curved-segment refinement (meshes issue).
+/// </summary>
+public sealed record SoftGateOverrides
+{
+    public bool? Enabled { get; init; }
+    /// <summary>Chance of a random extra probe; forced to 0 in DeterministicMode.</summary>
+    public double? RandomProbeChance { get; init; }
+    public int? MaxProbesPerPixel { get; init; }
+}
+
+/// <summary>Budget group: how much work a frame or step may do.</summary>
+public sealed record BudgetOverrides
+{
+    public int? RowsPerBand { get; init; }
+    public double? TimeBudgetSeconds { get; init; }
+}
+
+/// <summary>Debug group: checks and recordings.</summary>
+public sealed record DebugOverrides
+{
+    /// <summary>Run the film invariant checks (no NaN, segment bound) and fail on violation.</summary>
+    public bool? StrictInvariants { get; init; }
+}
+
+/// <summary>Typed Research Mode overrides, one record per charter group (§14.2).</summary>
+public sealed record ResearchModeOverrides
+{
+    public FilmOverrides Film { get; init; } = new();
+    public BroadphaseOverrides Broadphase { get; init; } = new();
+    public RayMarchOverrides RayMarch { get; init; } = new();
+    public SoftGateOverrides SoftGate { get; init; } = new();
+    public BudgetOverrides Budget { get; init; } = new();
+    public DebugOverrides Debug { get; init; } = new();
+}
