@@ -25,6 +25,7 @@ internal static class ErrorReporting
         catch (ImageLoadException e) { return Fail($"error: {e.Message}", ExitCodes.BadInput); }
         catch (FileNotFoundException e) { return Fail($"error: {e.Message}", ExitCodes.BadInput); }
         catch (OutputException e) { return Fail($"error: {e.Message}", ExitCodes.OutputError); }
+        catch (XPrimeRay.RendererCore.Config.ConfigRefusedException e) { return Fail($"error: {e.Message}", ExitCodes.BadInput); }
         catch (Exception e) { return Fail($"internal error: {e}", ExitCodes.InternalError); }
     }
 

@@ -10,6 +10,8 @@ internal static class ExitCodes
     public const int BadInput = 2;
     /// <summary>An output could not be written.</summary>
     public const int OutputError = 3;
+    /// <summary>A strict invariant check failed (Research Mode); the outputs were still written for inspection.</summary>
+    public const int InvariantFailed = 4;
     /// <summary>Interrupted (Ctrl-C); a valid partial image was written.</summary>
     public const int Interrupted = 130;
 }

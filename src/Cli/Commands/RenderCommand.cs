@@ -6,6 +6,7 @@ using System.IO;
 using System.Threading;
 using System.Threading.Tasks;
 using Spectre.Console;
+using XPrimeRay.RendererCore.Config;
 using XPrimeRay.RendererCore.Film;
 using XPrimeRay.SceneHost;
 using XPrimeRay.SceneHost.Output;
@@ -36,7 +37,12 @@ internal static class RenderCommand
         var overlay = new Option<string?>("--overlay") { Description = "PNG of the image with the debug rays (green), hits (yellow) and hit normals (magenta) drawn on it." };
         var polylines = new Option<string?>("--polylines") { Description = "The debug rays as polylines: FILE.json or FILE.obj." };
 
-        var command = new Command("render", "Render a scene to a PNG.") { scene, output, width, height, spp, threads, seed, aov, stats, linear, tone, quiet, backend, budget, debugPixel, overlay, polylines };
+        var preset = new Option<ResearchPreset?>("--preset") { Description = "Research Mode preset: Off, Validate (Tier 1), PaperMatch (Tier 2) or StressTest." };
+        var tier = new Option<IntegratorTier?>("--tier") { Description = "Tier to enforce: Tier0_Preview, Tier1_ErrorBounded or Tier2_InvariantPreserving (refuses settings that break it)." };
+        var deterministic = new Option<bool>("--deterministic") { Description = "DeterministicMode: no unseeded randomness, fixed work order." };
+        var set = new Option<string[]>("--set") { Description = "Research Mode override GROUP.KEY=VALUE, repeatable (e.g. raymarch.tolerance=1e-9). Keys: " + string.Join(", ", ResearchOverrideParser.Keys.Keys) + ".", AllowMultipleArgumentsPerToken = false };
+
+        var command = new Command("render", "Render a scene to a PNG.") { scene, output, width, height, spp, threads, seed, aov, stats, linear, tone, quiet, backend, budget, debugPixel, overlay, polylines, preset, tier, deterministic, set };
         command.SetAction(parse => ErrorReporting.Run(() =>
         {
             string scenePath = parse.GetValue(scene) ?? SceneLoading.DefaultScenePath;
@@ -60,6 +66,15 @@ internal static class RenderCommand
                 DebugPixels = Array.ConvertAll(parse.GetValue(debugPixel) ?? [], p => (p.X, p.Y)),
                 OverlayPng = parse.GetValue(overlay),
                 Polylines = parse.GetValue(polylines),
+                Research = new ResearchModeConfig
+                {
+                    Enabled = parse.GetValue(preset) is { } p && p != ResearchPreset.Off || parse.GetValue(tier) is not null,
+                    Preset = parse.GetValue(preset) ?? ResearchPreset.Off,
+                    Tier = parse.GetValue(tier),
+                    DeterministicMode = parse.GetValue(deterministic),
+                },
+                Overrides = ResearchOverrideParser.Parse(parse.GetValue(set) ?? []),
+                Log = parse.GetValue(quiet) ? null : line => Console.Error.WriteLine(line),
             };
             return Execute(request, parse.GetValue(quiet));
         }));
@@ -131,6 +146,7 @@ internal static class RenderCommand
             RenderOutcome outcome = task.GetAwaiter().GetResult();
             if (!quiet) PrintSummary(outcome, request);
             if (cancel.IsCancellationRequested) return ExitCodes.Interrupted;
+            if (outcome.Violations.Count > 0 && outcome.Config?.StrictInvariants == true) return ExitCodes.InvariantFailed;
             return ExitCodes.Ok;
         }
         finally { Console.CancelKeyPress -= onCancel; }
@@ -146,7 +162,7 @@ internal static class RenderCommand
             Console.Error.WriteLine(string.Create(inv,
                 $"{why}: {o.SamplePassesDone}/{o.Scene.Camera.SamplesPerPixel} sample passes complete, {o.Film.RowsDone}/{o.Film.Height} rows have at least one sample; the image written is valid."));
         }
-        foreach (var v in o.Violations) Console.Error.WriteLine($"warning: invariant '{v.Check}' failed: {v.Detail}");
+        foreach (var v in o.Violations) Console.Error.WriteLine($"{(o.Config?.StrictInvariants == true ? "error" : "warning")}: invariant '{v.Check}' failed: {v.Detail}");
         Console.Error.WriteLine(string.Create(inv,
             $"rendered {o.Scene.Name}: {o.Film.Width}x{o.Film.Height}, {o.Scene.Camera.SamplesPerPixel} spp, rows {o.Film.RowsDone}/{o.Film.Height} in {o.WallSeconds:F2} s — {s.Rays} rays, {s.Steps} steps, {s.Segments} segments, {s.Hits} hits"));
         if (o.NanPixels > 0) Console.Error.WriteLine($"warning: {o.NanPixels} pixels had NaN radiance and were written black.");

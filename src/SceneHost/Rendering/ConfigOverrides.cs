@@ -1,6 +1,5 @@
 using System;
 using System.Collections.Generic;
-using System.Globalization;
 using XPrimeRay.RendererCore.Integrators;
 using XPrimeRay.RendererCore.RenderBackends;
 using XPrimeRay.RendererCore.Scene;
@@ -40,9 +39,7 @@ public static class ConfigOverrides
         CameraDesc c = scene.Camera;
         foreach (string item in assignments)
         {
-            int eq = item.IndexOf('=');
-            if (eq <= 0) throw new UsageException($"--{label} '{item}' must look like KEY=VALUE; keys: {string.Join(", ", Keys.Keys)}.");
-            string key = item[..eq].Trim(), value = item[(eq + 1)..].Trim();
+            var (key, value) = ValueParsing.Split(item, $"--{label}", string.Join(", ", Keys.Keys));
             switch (key)
             {
                 case "backend": backend = Parse(key, value, v => BackendSelector.Parse(v)); break;
@@ -59,7 +56,7 @@ public static class ConfigOverrides
                 case "fieldGrid": r = r with { UseFieldGrid = Parse(key, value, bool.Parse) }; break;
                 case "fieldGridResolution": r = r with { FieldGridResolution = Positive(key, value) }; break;
                 case "spp": c = c with { SamplesPerPixel = Positive(key, value) }; break;
-                case "seed": r = r with { Seed = Parse(key, value, v => ulong.Parse(v, CultureInfo.InvariantCulture)) }; break;
+                case "seed": r = r with { Seed = ValueParsing.Seed(key, value, Keys[key]) }; break;
                 case "width": c = c with { Width = Positive(key, value) }; break;
                 case "height": c = c with { Height = Positive(key, value) }; break;
                 default: throw new UsageException($"--{label}: unknown key '{key}'; keys: {string.Join(", ", Keys.Keys)}.");
@@ -69,24 +66,9 @@ public static class ConfigOverrides
         return new ConfiguredRender(scene with { Render = r, Camera = c }, backend, threads, label);
     }
 
-    private static T Parse<T>(string key, string value, Func<string, T> parse)
-    {
-        try { return parse(value); }
-        catch (Exception e) when (e is FormatException or ArgumentException or OverflowException)
-        {
-            throw new UsageException($"'{value}' is not a valid value for {key} ({Keys[key]}).");
-        }
-    }
+    private static T Parse<T>(string key, string value, Func<string, T> parse) => ValueParsing.Parse(key, value, Keys[key], parse);
 
-    private static int Positive(string key, string value)
-    {
-        int v = Parse(key, value, s => int.Parse(s, NumberStyles.Integer, CultureInfo.InvariantCulture));
-        return v >= 1 ? v : throw new UsageException($"{key} must be at least 1 (got {value}).");
-    }
+    private static int Positive(string key, string value) => ValueParsing.Positive(key, value, Keys[key]);
 
-    private static double PositiveReal(string key, string value)
-    {
-        double v = Parse(key, value, s => double.Parse(s, NumberStyles.Float, CultureInfo.InvariantCulture));
-        return v > 0 && double.IsFinite(v) ? v : throw new UsageException($"{key} must be a positive number (got {value}).");
-    }
+    private static double PositiveReal(string key, string value) => ValueParsing.PositiveReal(key, value, Keys[key]);
 }

@@ -4,7 +4,9 @@ using System.Diagnostics;
 using System.IO;
 using System.Linq;
 using System.Threading;
+using System.Security.Cryptography;
 using XPrimeRay.RendererCore.Common;
+using XPrimeRay.RendererCore.Config;
 using XPrimeRay.RendererCore.Film;
 using XPrimeRay.RendererCore.RenderBackends;
 using XPrimeRay.RendererCore.Scheduler;
@@ -45,19 +47,25 @@ public static class HeadlessRenderer
 
         var stats = new RenderStats();
         var clock = Stopwatch.StartNew();
-        SceneDescription scene;
+        EffectiveConfig config;
         using (new PerfScope(stats, "load"))
-            scene = ApplyOverrides(SceneLoading.Load(request.ScenePath), request);
+            config = ResolveConfig(request);
+        SceneDescription scene = config.Scene;
+        request.Log?.Invoke(config.Banner);
         foreach (var (x, y) in request.DebugPixels)
             if (x < 0 || y < 0 || x >= scene.Camera.Width || y >= scene.Camera.Height)
                 throw new UsageException($"--debug-pixel {x},{y} is outside the {scene.Camera.Width}x{scene.Camera.Height} film.");
         var overlay = request.DebugPixels.Count > 0 ? new DebugOverlayBus(request.DebugPixels) : null;
-        var options = new RenderOptions { Threads = request.Threads, Progress = progress, Cancellation = cancellation, Overlay = overlay };
+        var options = new RenderOptions
+        {
+            Threads = request.Threads, Progress = progress, Cancellation = cancellation, Overlay = overlay,
+            RowsPerBand = config.RowsPerBand, MaxSegmentsPerRay = config.MaxSegmentsPerRay,
+        };
 
         FilmBuffer film;
         int passes;
         bool complete;
-        if (request.TimeBudgetSeconds is { } seconds)
+        if (config.TimeBudgetSeconds is { } seconds)
         {
             SceneSnapshot snapshot;
             using (new PerfScope(stats, "snapshot")) snapshot = SnapshotBuilder.Build(scene);
@@ -83,7 +91,7 @@ public static class HeadlessRenderer
         {
             var tone = new ToneMapSettings(scene.Render.Exposure, request.ToneCurve);
             byte[] rgb = ToneMapper.Map(film.Radiance, tone, out nanPixels);
-            PngEncoder.WriteFile(request.OutputPng, rgb, film.Width, film.Height, 3, PngMetadata(scene, request, film));
+            PngEncoder.WriteFile(request.OutputPng, rgb, film.Width, film.Height, 3, PngMetadata(config, request, film));
             written.Add(request.OutputPng);
             if (request.OutputLinear is { } linearPath)
             {
@@ -117,6 +125,7 @@ public static class HeadlessRenderer
             SamplePassesDone = passes,
             Complete = complete,
             Violations = violations,
+            Config = config,
         };
         if (request.StatsJson is { } statsPath)
         {
@@ -126,20 +135,24 @@ public static class HeadlessRenderer
         return outcome;
     }
 
-    /// <summary>The scene with the request's resolution, sample count and seed applied (validated here).</summary>
-    public static SceneDescription ApplyOverrides(SceneDescription scene, RenderRequest r)
+    /// <summary>
+    /// Loads the scene and resolves the effective configuration: scene file, then the Research Mode preset,
+    /// then <see cref="RenderRequest.Overrides"/>, then the command-line flags (resolution, samples, seed, budget).
+    /// </summary>
+    public static EffectiveConfig ResolveConfig(RenderRequest r)
     {
         if (r.Width is <= 0 or > 16384) throw new UsageException($"--width must be in 1..16384 (got {r.Width}).");
         if (r.Height is <= 0 or > 16384) throw new UsageException($"--height must be in 1..16384 (got {r.Height}).");
         if (r.SamplesPerPixel is < 1) throw new UsageException($"--spp must be at least 1 (got {r.SamplesPerPixel}).");
-        var camera = scene.Camera with
+        SceneDescription scene = SceneLoading.Load(r.ScenePath);
+        string sceneHash = Convert.ToHexString(SHA256.HashData(File.ReadAllBytes(r.ScenePath))).ToLowerInvariant();
+        var flags = new ResearchModeOverrides
         {
-            Width = r.Width ?? scene.Camera.Width,
-            Height = r.Height ?? scene.Camera.Height,
-            SamplesPerPixel = r.SamplesPerPixel ?? scene.Camera.SamplesPerPixel,
+            Film = new FilmOverrides { Width = r.Width, Height = r.Height, SamplesPerPixel = r.SamplesPerPixel, Seed = r.Seed },
+            Budget = new BudgetOverrides { TimeBudgetSeconds = r.TimeBudgetSeconds },
         };
-        var render = scene.Render with { Seed = r.Seed ?? scene.Render.Seed };
-        return scene with { Camera = camera, Render = render };
+        try { return ConfigResolver.Resolve(scene, sceneHash, r.Research, r.Overrides, flags); }
+        catch (ConfigRefusedException e) { throw new UsageException(e.Message); }
     }
 
     private static List<string> OutputPaths(RenderRequest r)
@@ -153,14 +166,13 @@ public static class HeadlessRenderer
         return list;
     }
 
-    private static List<KeyValuePair<string, string>> PngMetadata(SceneDescription scene, RenderRequest r, FilmBuffer film) =>
+    private static List<KeyValuePair<string, string>> PngMetadata(EffectiveConfig config, RenderRequest r, FilmBuffer film) =>
     [
         new("Software", $"{Software} {typeof(HeadlessRenderer).Assembly.GetName().Version}"),
         new("Source", Path.GetFileName(r.ScenePath)),
-        new("xprimeray.scene", scene.Name),
-        new("xprimeray.integrator", scene.Render.Transport == TransportMode.AnalyticBend ? "AnalyticBend" : scene.Render.Integrator.ToString()),
-        new("xprimeray.spp", scene.Camera.SamplesPerPixel.ToString(System.Globalization.CultureInfo.InvariantCulture)),
-        new("xprimeray.seed", scene.Render.Seed.ToString(System.Globalization.CultureInfo.InvariantCulture)),
+        new("xprimeray.scene", config.Scene.Name),
+        new("xprimeray.config_hash", config.Hash),
+        new("xprimeray.config", config.CanonicalText),
         new("xprimeray.rows", $"{film.RowsDone}/{film.Height}"),
     ];
 }

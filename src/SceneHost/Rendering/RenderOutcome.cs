@@ -20,4 +20,6 @@ public sealed record RenderOutcome(
     public bool Complete { get; init; } = true;
     /// <summary>Failed invariant checks (NaN radiance, segment bound).</summary>
     public IReadOnlyList<InvariantViolation> Violations { get; init; } = [];
+    /// <summary>The effective configuration the render used (its hash goes into every output).</summary>
+    public XPrimeRay.RendererCore.Config.EffectiveConfig? Config { get; init; }
 }

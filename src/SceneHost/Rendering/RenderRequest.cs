@@ -1,4 +1,5 @@
 using System.Collections.Generic;
+using XPrimeRay.RendererCore.Config;
 using XPrimeRay.RendererCore.RenderBackends;
 using XPrimeRay.SceneHost.Output;
 
@@ -31,4 +32,10 @@ public sealed record RenderRequest
     public string? OverlayPng { get; init; }
     /// <summary>Debug rays as polylines: .json or .obj.</summary>
     public string? Polylines { get; init; }
+    /// <summary>Research Mode switchboard (preset, tier, determinism).</summary>
+    public ResearchModeConfig Research { get; init; } = new();
+    /// <summary>Typed overrides applied after the preset and before the command-line flags.</summary>
+    public ResearchModeOverrides? Overrides { get; init; }
+    /// <summary>Receives the one-line effective-configuration banner.</summary>
+    public System.Action<string>? Log { get; init; }
 }

@@ -47,6 +47,14 @@ public static class StatsReport
             w.WriteNumber("steps_per_second_pass1", pass1 > 0 ? s.Steps / (pass1 / 1000) : 0);
             w.WriteNumber("segments_per_ray", s.Rays > 0 ? (double)s.Segments / s.Rays : 0);
             w.WriteEndObject();
+            if (o.Config is { } config)
+            {
+                w.WriteString("config_hash", config.Hash);
+                w.WriteStartObject("effective_config");
+                foreach (var key in System.Linq.Enumerable.OrderBy(config.Values.Keys, k => k, System.StringComparer.Ordinal)) w.WriteString(key, config.Values[key]);
+                w.WriteEndObject();
+            }
+            w.WriteNumber("max_constraint_drift", s.MaxConstraintDrift);
             w.WriteStartArray("outputs");
             foreach (string f in o.WrittenFiles) w.WriteStringValue(f);
             w.WriteEndArray();

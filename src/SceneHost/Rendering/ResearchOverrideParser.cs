@@ -1,0 +1,61 @@
+using System;
+using System.Collections.Generic;
+using XPrimeRay.RendererCore.Config;
+using XPrimeRay.RendererCore.Integrators;
+
+namespace XPrimeRay.SceneHost.Rendering;
+
+/// <summary>Parses <c>--set GROUP.KEY=VALUE</c> into <see cref="ResearchModeOverrides"/> (group and key names as in the effective config).</summary>
+public static class ResearchOverrideParser
+{
+    public static IReadOnlyDictionary<string, string> Keys { get; } = new Dictionary<string, string>(StringComparer.Ordinal)
+    {
+        ["film.width"] = "pixels", ["film.height"] = "pixels", ["film.spp"] = "samples per pixel", ["film.seed"] = "whole number ≥ 0",
+        ["film.exposure"] = "positive number",
+        ["broadphase.maxSegmentsPerRay"] = "whole number ≥ 1",
+        ["raymarch.integrator"] = "Euler | Midpoint | RK4 | RKF45 | DOPRI5 | Verlet", ["raymarch.tolerance"] = "positive number",
+        ["raymarch.stepLength"] = "positive number", ["raymarch.dtMin"] = "positive number", ["raymarch.dtMax"] = "positive number",
+        ["raymarch.maxStepsPerRay"] = "whole number ≥ 1", ["raymarch.collisionEveryNSteps"] = "whole number ≥ 1",
+        ["raymarch.escapeRadius"] = "positive number", ["raymarch.constraintProjection"] = "true | false",
+        ["softgate.enabled"] = "true | false", ["softgate.randomProbeChance"] = "number in [0, 1]", ["softgate.maxProbesPerPixel"] = "whole number ≥ 1",
+        ["budget.rowsPerBand"] = "whole number ≥ 1", ["budget.timeBudgetSeconds"] = "positive number",
+        ["debug.strictInvariants"] = "true | false",
+    };
+
+    public static ResearchModeOverrides Parse(IEnumerable<string> assignments)
+    {
+        var o = new ResearchModeOverrides();
+        string hint = string.Join(", ", Keys.Keys);
+        foreach (string item in assignments)
+        {
+            var (key, value) = ValueParsing.Split(item, "--set", hint);
+            if (!Keys.TryGetValue(key, out string? expected)) throw new UsageException($"--set: unknown key '{key}'; keys: {hint}.");
+            o = key switch
+            {
+                "film.width" => o with { Film = o.Film with { Width = ValueParsing.Positive(key, value, expected) } },
+                "film.height" => o with { Film = o.Film with { Height = ValueParsing.Positive(key, value, expected) } },
+                "film.spp" => o with { Film = o.Film with { SamplesPerPixel = ValueParsing.Positive(key, value, expected) } },
+                "film.seed" => o with { Film = o.Film with { Seed = ValueParsing.Seed(key, value, expected) } },
+                "film.exposure" => o with { Film = o.Film with { Exposure = ValueParsing.PositiveReal(key, value, expected) } },
+                "broadphase.maxSegmentsPerRay" => o with { Broadphase = o.Broadphase with { MaxSegmentsPerRay = ValueParsing.Positive(key, value, expected) } },
+                "raymarch.integrator" => o with { RayMarch = o.RayMarch with { Integrator = ValueParsing.Parse(key, value, expected, v => Enum.Parse<IntegratorKind>(v, true)) } },
+                "raymarch.tolerance" => o with { RayMarch = o.RayMarch with { Tolerance = ValueParsing.PositiveReal(key, value, expected) } },
+                "raymarch.stepLength" => o with { RayMarch = o.RayMarch with { StepLength = ValueParsing.PositiveReal(key, value, expected) } },
+                "raymarch.dtMin" => o with { RayMarch = o.RayMarch with { DtMin = ValueParsing.PositiveReal(key, value, expected) } },
+                "raymarch.dtMax" => o with { RayMarch = o.RayMarch with { DtMax = ValueParsing.PositiveReal(key, value, expected) } },
+                "raymarch.maxStepsPerRay" => o with { RayMarch = o.RayMarch with { MaxStepsPerRay = ValueParsing.Positive(key, value, expected) } },
+                "raymarch.collisionEveryNSteps" => o with { RayMarch = o.RayMarch with { CollisionEveryNSteps = ValueParsing.Positive(key, value, expected) } },
+                "raymarch.escapeRadius" => o with { RayMarch = o.RayMarch with { EscapeRadius = ValueParsing.PositiveReal(key, value, expected) } },
+                "raymarch.constraintProjection" => o with { RayMarch = o.RayMarch with { ConstraintProjection = ValueParsing.Parse(key, value, expected, bool.Parse) } },
+                "softgate.enabled" => o with { SoftGate = o.SoftGate with { Enabled = ValueParsing.Parse(key, value, expected, bool.Parse) } },
+                "softgate.randomProbeChance" => o with { SoftGate = o.SoftGate with { RandomProbeChance = ValueParsing.Real(key, value, expected) } },
+                "softgate.maxProbesPerPixel" => o with { SoftGate = o.SoftGate with { MaxProbesPerPixel = ValueParsing.Positive(key, value, expected) } },
+                "budget.rowsPerBand" => o with { Budget = o.Budget with { RowsPerBand = ValueParsing.Positive(key, value, expected) } },
+                "budget.timeBudgetSeconds" => o with { Budget = o.Budget with { TimeBudgetSeconds = ValueParsing.PositiveReal(key, value, expected) } },
+                "debug.strictInvariants" => o with { Debug = o.Debug with { StrictInvariants = ValueParsing.Parse(key, value, expected, bool.Parse) } },
+                _ => throw new UsageException($"--set: unknown key '{key}'."),
+            };
+        }
+        return o;
+    }
+}
