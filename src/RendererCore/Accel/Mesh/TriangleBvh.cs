@@ -1,0 +1,287 @@
+using System;
+using System.Runtime.CompilerServices;
+using System.Runtime.InteropServices;
+using XPrimeRay.RendererCore.Common;
+
+namespace XPrimeRay.RendererCore.Accel.Mesh;
+
+/// <summary>
+/// The bottom-level acceleration structure over one <see cref="TriangleMesh"/>: a binned-SAH binary BVH of
+/// 32-byte <see cref="BlasNode"/>s with triangle corners copied into leaf-slot order, and watertight,
+/// allocation-free queries on bounded segments A→B (t ∈ [0, 1]).
+/// </summary>
+/// <remarks>
+/// <para><b>Contents.</b> Only <see cref="TriangleStatus.Valid"/> triangles enter the tree; the others are
+/// counted in <see cref="Validation"/> and never reported.</para>
+/// <para><b>Exactness.</b> <see cref="ClosestHit"/> returns what a brute-force loop of
+/// <see cref="WatertightTriangle.Intersect(Double3, Double3, TriangleMesh, int, double, out double, out double, out double)"/>
+/// over all triangles would, keeping the smallest t and, among equal t, the lowest triangle index: boxes are
+/// grown conservatively (<see cref="SlabTest"/>), so no accepted triangle is culled. <see cref="AnyHit"/> is
+/// true iff that loop finds any hit. <see cref="QueryCapsule{TVisitor}"/> reports exactly the triangles whose
+/// box passes <see cref="Aabb3.OverlapsSegment"/>.</para>
+/// <para><b>Traversal.</b> Near child first (smaller entry t), the other pushed on a fixed stack of
+/// <see cref="MaxDepth"/> entries with its entry t, and skipped on pop once a closer hit is known.</para>
+/// </remarks>
+public sealed class TriangleBvh
+{
+    /// <summary>Upper bound on leaf depth (root = 0) and the traversal stack size.</summary>
+    public const int MaxDepth = 64;
+    /// <summary>Most triangles in one leaf.</summary>
+    public const int MaxLeafSize = 8;
+    /// <summary>Nodes with at most this many triangles are always leaves.</summary>
+    public const int MinLeafSize = 1;
+
+    private readonly BlasNode[] _nodes;
+    private readonly float[] _corners;   // 9 floats per leaf slot: v0, v1, v2
+    private readonly int[] _slotTriangle;
+    private readonly double _scale;
+
+    private TriangleBvh(TriangleMesh mesh, BlasNode[] nodes, float[] corners, int[] slotTriangle, int depth,
+        MeshValidationReport validation)
+    {
+        Mesh = mesh;
+        _nodes = nodes;
+        _corners = corners;
+        _slotTriangle = slotTriangle;
+        Depth = depth;
+        Validation = validation;
+        Bounds = nodes.Length > 0 ? nodes[0].Bounds : Aabb3.Empty;
+        _scale = nodes.Length > 0 ? Math.Max(Bounds.Min.MaxAbsComponent(), Bounds.Max.MaxAbsComponent()) : 0;
+    }
+
+    /// <summary>Builds the BLAS; the tree is identical for every <see cref="TriangleBvhBuildOptions"/>.</summary>
+    public static TriangleBvh Build(TriangleMesh mesh, TriangleBvhBuildOptions? options = null)
+    {
+        options ??= TriangleBvhBuildOptions.Default;
+        MeshValidationReport report = mesh.Validate();
+        var valid = new int[report.ValidCount];
+        int n = 0;
+        for (int t = 0; t < mesh.TriangleCount; t++)
+            if (mesh.Classify(t) == TriangleStatus.Valid) valid[n++] = t;
+
+        ReadOnlySpan<float> pos = mesh.Positions;
+        ReadOnlySpan<int> idx = mesh.Indices;
+        var corners = new float[9 * n];
+        var boxes = new float[6 * n];
+        for (int k = 0; k < n; k++)
+        {
+            int t = valid[k];
+            for (int c = 0; c < 3; c++)
+            {
+                int v = 3 * idx[3 * t + c];
+                corners[9 * k + 3 * c] = pos[v];
+                corners[9 * k + 3 * c + 1] = pos[v + 1];
+                corners[9 * k + 3 * c + 2] = pos[v + 2];
+            }
+            for (int a = 0; a < 3; a++)
+            {
+                float p0 = corners[9 * k + a], p1 = corners[9 * k + 3 + a], p2 = corners[9 * k + 6 + a];
+                boxes[6 * k + a] = MathF.Min(p0, MathF.Min(p1, p2));
+                boxes[6 * k + 3 + a] = MathF.Max(p0, MathF.Max(p1, p2));
+            }
+        }
+
+        (BlasNode[] nodes, int[] slotItems, int depth) = TriangleBvhBuilder.Build(boxes, options);
+        var slotCorners = new float[9 * n];
+        var slotTriangle = new int[n];
+        for (int s = 0; s < n; s++)
+        {
+            int k = slotItems[s];
+            slotTriangle[s] = valid[k];
+            Array.Copy(corners, 9 * k, slotCorners, 9 * s, 9);
+        }
+        return new TriangleBvh(mesh, nodes, slotCorners, slotTriangle, depth, report);
+    }
+
+    /// <summary>The mesh this BLAS indexes (triangle indices in hits refer to it).</summary>
+    public TriangleMesh Mesh { get; }
+    /// <summary>What <see cref="TriangleMesh.Validate"/> reported at build time; skipped triangles are not in the tree.</summary>
+    public MeshValidationReport Validation { get; }
+    /// <summary>Depth of the deepest leaf (root = 0), ≤ <see cref="MaxDepth"/>.</summary>
+    public int Depth { get; }
+    /// <summary>Box of every valid triangle (empty if none).</summary>
+    public Aabb3 Bounds { get; }
+    /// <summary>Packed nodes, root at 0; empty when the mesh has no valid triangle.</summary>
+    public ReadOnlySpan<BlasNode> Nodes => _nodes;
+    /// <summary>Mesh triangle index of every leaf slot.</summary>
+    public ReadOnlySpan<int> TriangleOrder => _slotTriangle;
+
+    /// <summary>
+    /// The first hit on the segment a→b (smallest t ∈ [0, 1], ties to the lowest triangle index), both faces.
+    /// </summary>
+    [SkipLocalsInit]
+    public bool ClosestHit(Double3 a, Double3 b, out MeshHit hit)
+    {
+        hit = default;
+        if (_nodes.Length == 0) return false;
+        var slab = new SlabTest(a, b, _scale);
+        var seg = new WatertightSegment(a, b);
+        ref BlasNode nodes = ref MemoryMarshal.GetArrayDataReference(_nodes);
+        ref float corners = ref MemoryMarshal.GetArrayDataReference(_corners);
+        if (!slab.Hit(ref nodes, 1.0, out _)) return false;
+
+        Span<int> stackNode = stackalloc int[MaxDepth];
+        Span<double> stackT = stackalloc double[MaxDepth];
+        int sp = 0, current = 0;
+        double best = 1.0, bu = 0, bv = 0;
+        int bestTri = -1;
+        while (true)
+        {
+            ref BlasNode node = ref Unsafe.Add(ref nodes, current);
+            if (node.Count > 0)
+            {
+                int end = node.LeftOrFirst + node.Count;
+                for (int s = node.LeftOrFirst; s < end; s++)
+                {
+                    if (!seg.Intersect(ref Unsafe.Add(ref corners, 9 * s), best, out double t, out double u, out double v)) continue;
+                    int tri = _slotTriangle[s];
+                    if (t < best || bestTri < 0 || tri < bestTri) { best = t; bu = u; bv = v; bestTri = tri; }
+                }
+            }
+            else
+            {
+                int left = node.LeftOrFirst;
+                bool hitL = slab.Hit(ref Unsafe.Add(ref nodes, left), best, out double tl);
+                bool hitR = slab.Hit(ref Unsafe.Add(ref nodes, left + 1), best, out double tr);
+                if (hitL && hitR)
+                {
+                    bool rightFirst = tr < tl;
+                    stackNode[sp] = rightFirst ? left : left + 1;
+                    stackT[sp++] = rightFirst ? tl : tr;
+                    current = rightFirst ? left + 1 : left;
+                    continue;
+                }
+                if (hitL) { current = left; continue; }
+                if (hitR) { current = left + 1; continue; }
+            }
+            while (true)
+            {
+                if (sp == 0)
+                {
+                    if (bestTri < 0) return false;
+                    hit = new MeshHit(bestTri, best, bu, bv);
+                    return true;
+                }
+                --sp;
+                if (stackT[sp] <= best) { current = stackNode[sp]; break; }
+            }
+        }
+    }
+
+    /// <summary>Whether the segment a→b hits any triangle (t ∈ [0, 1]); stops at the first one found.</summary>
+    [SkipLocalsInit]
+    public bool AnyHit(Double3 a, Double3 b)
+    {
+        if (_nodes.Length == 0) return false;
+        var slab = new SlabTest(a, b, _scale);
+        var seg = new WatertightSegment(a, b);
+        ref BlasNode nodes = ref MemoryMarshal.GetArrayDataReference(_nodes);
+        ref float corners = ref MemoryMarshal.GetArrayDataReference(_corners);
+        if (!slab.Hit(ref nodes, 1.0, out _)) return false;
+
+        Span<int> stack = stackalloc int[MaxDepth];
+        int sp = 0, current = 0;
+        while (true)
+        {
+            ref BlasNode node = ref Unsafe.Add(ref nodes, current);
+            if (node.Count > 0)
+            {
+                int end = node.LeftOrFirst + node.Count;
+                for (int s = node.LeftOrFirst; s < end; s++)
+                    if (seg.Intersect(ref Unsafe.Add(ref corners, 9 * s), 1.0, out _, out _, out _)) return true;
+            }
+            else
+            {
+                int left = node.LeftOrFirst;
+                bool hitL = slab.Hit(ref Unsafe.Add(ref nodes, left), 1.0, out double tl);
+                bool hitR = slab.Hit(ref Unsafe.Add(ref nodes, left + 1), 1.0, out double tr);
+                if (hitL && hitR)
+                {
+                    bool rightFirst = tr < tl;
+                    stack[sp++] = rightFirst ? left : left + 1;
+                    current = rightFirst ? left + 1 : left;
+                    continue;
+                }
+                if (hitL) { current = left; continue; }
+                if (hitR) { current = left + 1; continue; }
+            }
+            if (sp == 0) return false;
+            current = stack[--sp];
+        }
+    }
+
+    /// <summary>
+    /// Broadphase for curved segments: visits every valid triangle whose box, grown by <paramref name="radius"/>,
+    /// meets the segment a→b (<see cref="Aabb3.OverlapsSegment"/>) — a superset of the triangles the capsule
+    /// touches. Depth first, left child first; each triangle at most once.
+    /// </summary>
+    /// <returns>False if the visitor stopped the query early.</returns>
+    [SkipLocalsInit]
+    public bool QueryCapsule<TVisitor>(Double3 a, Double3 b, double radius, ref TVisitor visitor)
+        where TVisitor : struct, IBvhVisitor
+    {
+        if (_nodes.Length == 0 || !_nodes[0].Bounds.OverlapsSegment(a, b, radius)) return true;
+        Span<int> stack = stackalloc int[MaxDepth];
+        int sp = 0, current = 0;
+        while (true)
+        {
+            ref readonly BlasNode node = ref _nodes[current];
+            if (node.Count > 0)
+            {
+                int end = node.LeftOrFirst + node.Count;
+                for (int s = node.LeftOrFirst; s < end; s++)
+                    if (SlotBox(s).OverlapsSegment(a, b, radius) && !visitor.Visit(_slotTriangle[s])) return false;
+            }
+            else
+            {
+                int left = node.LeftOrFirst;
+                bool hitL = _nodes[left].Bounds.OverlapsSegment(a, b, radius);
+                bool hitR = _nodes[left + 1].Bounds.OverlapsSegment(a, b, radius);
+                if (hitL && hitR) { stack[sp++] = left + 1; current = left; continue; }
+                if (hitL) { current = left; continue; }
+                if (hitR) { current = left + 1; continue; }
+            }
+            if (sp == 0) return true;
+            current = stack[--sp];
+        }
+    }
+
+    /// <summary>
+    /// <see cref="QueryCapsule{TVisitor}"/> into a buffer: returns the total number of candidates; when it exceeds
+    /// <c>output.Length</c>, only the first <c>output.Length</c> (in visiting order) were written.
+    /// </summary>
+    public unsafe int CollectCapsule(Double3 a, Double3 b, double radius, Span<int> output)
+    {
+        fixed (int* ptr = output)
+        {
+            var sink = new CollectVisitor(ptr, output.Length);
+            QueryCapsule(a, b, radius, ref sink);
+            return sink.Count;
+        }
+    }
+
+    /// <summary>The exact float box of the triangle in leaf slot <paramref name="slot"/>.</summary>
+    private Aabb3 SlotBox(int slot)
+    {
+        ReadOnlySpan<float> c = _corners.AsSpan(9 * slot, 9);
+        return new Aabb3(
+            new Double3(MathF.Min(c[0], MathF.Min(c[3], c[6])), MathF.Min(c[1], MathF.Min(c[4], c[7])), MathF.Min(c[2], MathF.Min(c[5], c[8]))),
+            new Double3(MathF.Max(c[0], MathF.Max(c[3], c[6])), MathF.Max(c[1], MathF.Max(c[4], c[7])), MathF.Max(c[2], MathF.Max(c[5], c[8]))));
+    }
+
+    private unsafe struct CollectVisitor : IBvhVisitor
+    {
+        private readonly int* _output;
+        private readonly int _capacity;
+        public int Count;
+
+        public CollectVisitor(int* output, int capacity) { _output = output; _capacity = capacity; Count = 0; }
+
+        public bool Visit(int itemIndex)
+        {
+            if (Count < _capacity) _output[Count] = itemIndex;
+            Count++;
+            return true;
+        }
+    }
+}
