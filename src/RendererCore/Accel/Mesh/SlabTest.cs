@@ -1,5 +1,7 @@
 using System;
 using System.Runtime.CompilerServices;
+using System.Runtime.Intrinsics;
+using System.Runtime.Intrinsics.X86;
 using XPrimeRay.RendererCore.Common;
 
 namespace XPrimeRay.RendererCore.Accel.Mesh;
@@ -23,6 +25,8 @@ internal readonly struct SlabTest
     private readonly double _nx, _ny, _nz; // origins for the near planes
     private readonly double _fx, _fy, _fz; // origins for the far planes
     private readonly int _nearX, _nearY, _nearZ; // float offset of the near plane in a node (0..2 min, 4..6 max)
+    // AVX path: lanes x, y, z, and a dead lane whose inverse is 0 (so it yields t = 0, the t ≥ 0 clamp).
+    private readonly Vector256<double> _inv, _minOrigin, _maxOrigin;
 
     public SlabTest(Double3 a, Double3 b, double sceneScale)
     {
@@ -31,6 +35,10 @@ internal readonly struct SlabTest
         Axis(a.X, d.X, pad, out _ix, out _nx, out _fx, out _nearX, 0);
         Axis(a.Y, d.Y, pad, out _iy, out _ny, out _fy, out _nearY, 1);
         Axis(a.Z, d.Z, pad, out _iz, out _nz, out _fz, out _nearZ, 2);
+        // Min planes are grown by −pad, max planes by +pad, whatever the direction's sign.
+        _inv = Vector256.Create(_ix, _iy, _iz, 0);
+        _minOrigin = Vector256.Create(a.X + pad, a.Y + pad, a.Z + pad, 0);
+        _maxOrigin = Vector256.Create(a.X - pad, a.Y - pad, a.Z - pad, 0);
     }
 
     private static void Axis(double o, double d, double pad, out double inv, out double near, out double far, out int nearOffset, int axis)
@@ -48,6 +56,7 @@ internal readonly struct SlabTest
     [MethodImpl(MethodImplOptions.AggressiveInlining)]
     public bool Hit(ref BlasNode node, double tMax, out double tNear)
     {
+        if (Avx.IsSupported) return HitAvx(ref node, tMax, out tNear);
         ref float f = ref Unsafe.As<BlasNode, float>(ref node);
         double tnx = (Unsafe.Add(ref f, _nearX) - _nx) * _ix;
         double tfx = (Unsafe.Add(ref f, _nearX ^ 4) - _fx) * _ix;
@@ -63,5 +72,30 @@ internal readonly struct SlabTest
         tf = tf < tMax ? tf : tMax;
         tNear = tn;
         return tn <= tf;
+    }
+
+    /// <summary>
+    /// Same numbers as the scalar path: t at the min plane (min − (o + pad))·inv and at the max plane
+    /// (max − (o − pad))·inv, ordered by min/max instead of by the direction's sign (equivalent, since rounding
+    /// is monotone). The int lanes of the node are masked to +0 before widening (no denormal inputs).
+    /// </summary>
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    private bool HitAvx(ref BlasNode node, double tMax, out double tNear)
+    {
+        ref float f = ref Unsafe.As<BlasNode, float>(ref node);
+        Vector128<float> keep = Vector128.Create(-1, -1, -1, 0).AsSingle();
+        Vector128<float> lo = Sse.And(Vector128.LoadUnsafe(ref f), keep);
+        Vector128<float> hi = Sse.And(Vector128.LoadUnsafe(ref f, 4), keep);
+        Vector256<double> t0 = Avx.Multiply(Avx.Subtract(Avx.ConvertToVector256Double(lo), _minOrigin), _inv);
+        Vector256<double> t1 = Avx.Multiply(Avx.Subtract(Avx.ConvertToVector256Double(hi), _maxOrigin), _inv);
+        Vector256<double> tn = Avx.Min(t0, t1);
+        Vector256<double> tf = Avx.Blend(Avx.Max(t0, t1), Vector256.Create(tMax), 0b1000);
+        // Horizontal max of tn (the dead lane is 0: the t ≥ 0 clamp) and min of tf (the dead lane is tMax).
+        Vector128<double> n2 = Sse2.Max(tn.GetLower(), tn.GetUpper());
+        Vector128<double> f2 = Sse2.Min(tf.GetLower(), tf.GetUpper());
+        double near = Sse2.MaxScalar(n2, Sse2.UnpackHigh(n2, n2)).ToScalar();
+        double far = Sse2.MinScalar(f2, Sse2.UnpackHigh(f2, f2)).ToScalar();
+        tNear = near;
+        return near <= far;
     }
 }
