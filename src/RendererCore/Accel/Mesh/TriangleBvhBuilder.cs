@@ -1,5 +1,7 @@
 using System;
 using System.Collections.Generic;
+using System.Runtime.InteropServices;
+using System.Runtime.Intrinsics;
 using System.Threading.Tasks;
 
 namespace XPrimeRay.RendererCore.Accel.Mesh;
@@ -22,8 +24,8 @@ internal sealed class TriangleBvhBuilder
     private const float TraversalCost = 1f; // one box-pair test, relative to one triangle test
     private const float NoSplit = float.PositiveInfinity;
 
-    private readonly float[] _boxes;     // 6 per item: min x, y, z, max x, y, z
-    private readonly float[] _centroids; // 3 per item (box centre)
+    private readonly float[] _boxes;     // 8 per item: min x, y, z, 0, max x, y, z, 0 (two SIMD lanes-of-4)
+    private readonly float[] _centroids; // 4 per item: box centre x, y, z, 0
     private readonly int[] _items;
     private readonly TempNode[] _temp;
     private readonly ParallelOptions _parallel;
@@ -38,11 +40,15 @@ internal sealed class TriangleBvhBuilder
     private TriangleBvhBuilder(float[] boxes, TriangleBvhBuildOptions options)
     {
         int n = boxes.Length / 6;
-        _boxes = boxes;
-        _centroids = new float[3 * n];
+        _boxes = new float[8 * n];
+        _centroids = new float[4 * n];
         for (int i = 0; i < n; i++)
             for (int a = 0; a < 3; a++)
-                _centroids[3 * i + a] = boxes[6 * i + a] * 0.5f + boxes[6 * i + 3 + a] * 0.5f;
+            {
+                _boxes[8 * i + a] = boxes[6 * i + a];
+                _boxes[8 * i + 4 + a] = boxes[6 * i + 3 + a];
+                _centroids[4 * i + a] = boxes[6 * i + a] * 0.5f + boxes[6 * i + 3 + a] * 0.5f;
+            }
         _items = new int[n];
         for (int i = 0; i < n; i++) _items[i] = i;
         _temp = new TempNode[Math.Max(1, 2 * n - 1)];
@@ -96,21 +102,22 @@ internal sealed class TriangleBvhBuilder
     /// <summary>Node box into <paramref name="node"/>, centroid box into <paramref name="cb"/>.</summary>
     private void Bounds(int start, int count, ref TempNode node, Span<float> cb)
     {
-        float x0 = float.PositiveInfinity, y0 = x0, z0 = x0, x1 = float.NegativeInfinity, y1 = x1, z1 = x1;
-        float cx0 = x0, cy0 = x0, cz0 = x0, cx1 = x1, cy1 = x1, cz1 = x1;
-        float[] boxes = _boxes, cents = _centroids;
+        Vector128<float> inf = Vector128.Create(float.PositiveInfinity), ninf = Vector128.Create(float.NegativeInfinity);
+        Vector128<float> bmin = inf, bmax = ninf, cmin = inf, cmax = ninf;
+        ref float boxes = ref MemoryMarshal.GetArrayDataReference(_boxes);
+        ref float cents = ref MemoryMarshal.GetArrayDataReference(_centroids);
         for (int k = start; k < start + count; k++)
         {
             int i = _items[k];
-            int o = 6 * i;
-            x0 = MathF.Min(x0, boxes[o]); y0 = MathF.Min(y0, boxes[o + 1]); z0 = MathF.Min(z0, boxes[o + 2]);
-            x1 = MathF.Max(x1, boxes[o + 3]); y1 = MathF.Max(y1, boxes[o + 4]); z1 = MathF.Max(z1, boxes[o + 5]);
-            int c = 3 * i;
-            cx0 = MathF.Min(cx0, cents[c]); cy0 = MathF.Min(cy0, cents[c + 1]); cz0 = MathF.Min(cz0, cents[c + 2]);
-            cx1 = MathF.Max(cx1, cents[c]); cy1 = MathF.Max(cy1, cents[c + 1]); cz1 = MathF.Max(cz1, cents[c + 2]);
+            bmin = Vector128.Min(bmin, Vector128.LoadUnsafe(ref boxes, (nuint)(8 * i)));
+            bmax = Vector128.Max(bmax, Vector128.LoadUnsafe(ref boxes, (nuint)(8 * i + 4)));
+            Vector128<float> c = Vector128.LoadUnsafe(ref cents, (nuint)(4 * i));
+            cmin = Vector128.Min(cmin, c);
+            cmax = Vector128.Max(cmax, c);
         }
-        node.MinX = x0; node.MinY = y0; node.MinZ = z0; node.MaxX = x1; node.MaxY = y1; node.MaxZ = z1;
-        cb[0] = cx0; cb[1] = cy0; cb[2] = cz0; cb[3] = cx1; cb[4] = cy1; cb[5] = cz1;
+        node.MinX = bmin.GetElement(0); node.MinY = bmin.GetElement(1); node.MinZ = bmin.GetElement(2);
+        node.MaxX = bmax.GetElement(0); node.MaxY = bmax.GetElement(1); node.MaxZ = bmax.GetElement(2);
+        for (int a = 0; a < 3; a++) { cb[a] = cmin.GetElement(a); cb[3 + a] = cmax.GetElement(a); }
     }
 
     private static float HalfArea(float ex, float ey, float ez) => ex * ey + ey * ez + ez * ex;
@@ -152,62 +159,68 @@ internal sealed class TriangleBvhBuilder
         return b < 0 ? 0 : b >= Bins ? Bins - 1 : b;
     }
 
+    private struct Bin
+    {
+        public Vector128<float> Min, Max; // lanes x, y, z, unused
+        public int Count;
+    }
+
     /// <summary>Lowest-cost (Σ count·half-area) plane over the three axes; ties go to the lower axis, then plane.</summary>
     private (float Cost, int Axis, int Plane) BestBinnedSplit(int start, int count, Span<float> cb)
     {
-        Span<float> binBox = stackalloc float[3 * Bins * 6];
-        Span<int> binCount = stackalloc int[3 * Bins];
-        Span<float> rightArea = stackalloc float[Bins];
         Span<float> scale = stackalloc float[3];
-        binBox.Clear();
-        for (int j = 0; j < 3 * Bins; j++)
-        {
-            binBox.Slice(6 * j, 3).Fill(float.PositiveInfinity);
-            binBox.Slice(6 * j + 3, 3).Fill(float.NegativeInfinity);
-        }
         bool any = false;
         for (int a = 0; a < 3; a++)
         {
             scale[a] = cb[3 + a] > cb[a] ? BinScale(cb[a], cb[3 + a]) : 0;
-            any |= scale[a] > 0 && float.IsFinite(scale[a]);
+            if (!(scale[a] > 0) || !float.IsFinite(scale[a])) scale[a] = 0;
+            any |= scale[a] > 0;
         }
         if (!any) return (NoSplit, -1, -1);
 
-        float[] boxes = _boxes, cents = _centroids;
+        Span<Bin> bins = stackalloc Bin[3 * Bins];
+        var empty = new Bin { Min = Vector128.Create(float.PositiveInfinity), Max = Vector128.Create(float.NegativeInfinity) };
+        bins.Fill(empty);
+        Vector128<float> lo = Vector128.Create(cb[0], cb[1], cb[2], 0);
+        Vector128<float> sc = Vector128.Create(scale[0], scale[1], scale[2], 0);
+        Vector128<int> last = Vector128.Create(Bins - 1);
+        ref float boxes = ref MemoryMarshal.GetArrayDataReference(_boxes);
+        ref float cents = ref MemoryMarshal.GetArrayDataReference(_centroids);
         for (int k = start; k < start + count; k++)
         {
             int i = _items[k];
+            Vector128<float> bmin = Vector128.LoadUnsafe(ref boxes, (nuint)(8 * i));
+            Vector128<float> bmax = Vector128.LoadUnsafe(ref boxes, (nuint)(8 * i + 4));
+            Vector128<float> c = Vector128.LoadUnsafe(ref cents, (nuint)(4 * i));
+            // Truncation as in BinOf (arguments are ≥ 0 up to rounding, clamped anyway).
+            Vector128<int> b = Vector128.Min(Vector128.Max(Vector128.ConvertToInt32((c - lo) * sc), Vector128<int>.Zero), last);
             for (int a = 0; a < 3; a++)
             {
-                int j = a * Bins + BinOf(cents[3 * i + a], cb[a], scale[a]);
-                binCount[j]++;
-                Span<float> bb = binBox.Slice(6 * j, 6);
-                for (int c = 0; c < 3; c++)
-                {
-                    bb[c] = MathF.Min(bb[c], boxes[6 * i + c]);
-                    bb[3 + c] = MathF.Max(bb[3 + c], boxes[6 * i + 3 + c]);
-                }
+                ref Bin bin = ref bins[a * Bins + b.GetElement(a)];
+                bin.Min = Vector128.Min(bin.Min, bmin);
+                bin.Max = Vector128.Max(bin.Max, bmax);
+                bin.Count++;
             }
         }
 
         float bestCost = NoSplit;
         int bestAxis = -1, bestPlane = -1;
-        Span<float> acc = stackalloc float[6];
+        Span<float> rightArea = stackalloc float[Bins];
         for (int a = 0; a < 3; a++)
         {
-            if (!(scale[a] > 0) || !float.IsFinite(scale[a])) continue;
-            Reset(acc);
+            if (scale[a] == 0) continue;
+            Bin acc = empty;
             for (int b = Bins - 1; b > 0; b--)
             {
-                Grow(acc, binBox.Slice(6 * (a * Bins + b), 6));
+                Grow(ref acc, bins[a * Bins + b]);
                 rightArea[b] = AreaOf(acc);
             }
-            Reset(acc);
+            acc = empty;
             int leftN = 0;
             for (int plane = 1; plane < Bins; plane++)
             {
-                Grow(acc, binBox.Slice(6 * (a * Bins + plane - 1), 6));
-                leftN += binCount[a * Bins + plane - 1];
+                Grow(ref acc, bins[a * Bins + plane - 1]);
+                leftN += bins[a * Bins + plane - 1].Count;
                 int rightN = count - leftN;
                 if (leftN == 0 || rightN == 0) continue;
                 float cost = leftN * AreaOf(acc) + rightN * rightArea[plane];
@@ -217,22 +230,18 @@ internal sealed class TriangleBvhBuilder
         return (bestCost, bestAxis, bestPlane);
     }
 
-    private static void Reset(Span<float> box)
+    private static void Grow(ref Bin acc, in Bin bin)
     {
-        box.Slice(0, 3).Fill(float.PositiveInfinity);
-        box.Slice(3, 3).Fill(float.NegativeInfinity);
+        acc.Min = Vector128.Min(acc.Min, bin.Min);
+        acc.Max = Vector128.Max(acc.Max, bin.Max);
     }
 
-    private static void Grow(Span<float> acc, Span<float> box)
+    private static float AreaOf(in Bin b)
     {
-        for (int c = 0; c < 3; c++)
-        {
-            acc[c] = MathF.Min(acc[c], box[c]);
-            acc[3 + c] = MathF.Max(acc[3 + c], box[3 + c]);
-        }
+        Vector128<float> e = b.Max - b.Min;
+        float ex = e.GetElement(0), ey = e.GetElement(1), ez = e.GetElement(2);
+        return ex < 0 ? 0 : HalfArea(ex, ey, ez);
     }
-
-    private static float AreaOf(Span<float> b) => b[0] > b[3] ? 0 : HalfArea(b[3] - b[0], b[4] - b[1], b[5] - b[2]);
 
     /// <summary>In-place partition: items whose bin is below <paramref name="plane"/> first. Deterministic.</summary>
     private int Partition(int start, int count, int axis, int plane, Span<float> cb)
@@ -242,7 +251,7 @@ internal sealed class TriangleBvhBuilder
         int[] items = _items;
         while (i <= j)
         {
-            if (BinOf(_centroids[3 * items[i] + axis], lo, scale) < plane) i++;
+            if (BinOf(_centroids[4 * items[i] + axis], lo, scale) < plane) i++;
             else (items[i], items[j]) = (items[j--], items[i]);
         }
         return i - start;
@@ -269,7 +278,7 @@ internal sealed class TriangleBvhBuilder
         {
             if (_axis >= 0)
             {
-                int c = _centroids[3 * x + _axis].CompareTo(_centroids[3 * y + _axis]);
+                int c = _centroids[4 * x + _axis].CompareTo(_centroids[4 * y + _axis]);
                 if (c != 0) return c;
             }
             return x.CompareTo(y);
