@@ -5,7 +5,7 @@ using XPrimeRay.RendererCore.Common;
 
 namespace XPrimeRay.Cli;
 
-/// <summary>Small helpers for the commands' JSON output (stdout, indented, invariant numbers).</summary>
+/// <summary>Small helpers for the commands' JSON output (Console.Out, indented, invariant numbers).</summary>
 internal static class JsonOutput
 {
     public static void Write(Action<Utf8JsonWriter> body)
@@ -13,9 +13,11 @@ internal static class JsonOutput
         using var stream = new MemoryStream();
         using (var w = new Utf8JsonWriter(stream, new JsonWriterOptions { Indented = true }))
             body(w);
-        using Stream stdout = Console.OpenStandardOutput();
-        stdout.Write(stream.GetBuffer(), 0, (int)stream.Length);
-        stdout.WriteByte((byte)'\n');
+        // Through Console.Out like every other line the CLI prints: writing to the raw stdout stream bypassed
+        // Console.SetOut (hosts and tests saw nothing) and could interleave with Console.Out's buffer.
+        // The writer's default encoder escapes every non-ASCII character, so no console encoding can mangle it.
+        Console.Out.WriteLine(System.Text.Encoding.UTF8.GetString(stream.GetBuffer(), 0, (int)stream.Length));
+        Console.Out.Flush();
     }
 
     public static void Vector(this Utf8JsonWriter w, string name, Double3 v)
