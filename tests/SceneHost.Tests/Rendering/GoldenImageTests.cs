@@ -95,7 +95,7 @@ public class GoldenImageTests
     {
         if (Updating) return;
         string folder = Path.Combine(AppContext.BaseDirectory, "Golden");
-        string[] goldens = Directory.Exists(folder) ? Directory.GetFiles(folder, "*.png").Select(Path.GetFileNameWithoutExtension).ToArray()! : [];
+        string[] goldens = Directory.Exists(folder) ? Directory.GetFiles(folder, "*.png").Select(f => Path.GetFileNameWithoutExtension(f)!).ToArray() : [];
         Assert.Empty(goldens.Except(BundledScenes.Names()));
     }
 
