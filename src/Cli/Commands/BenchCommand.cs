@@ -13,10 +13,10 @@ internal static class BenchCommand
     public static Command Create()
     {
         var scenes = new Argument<string[]>("scenes") { Description = "Scene files (default: every bundled scene).", Arity = ArgumentArity.ZeroOrMore };
-        var width = new Option<int>("--width") { Description = "Film width for the benchmark.", DefaultValueFactory = _ => 320 };
-        var height = new Option<int>("--height") { Description = "Film height for the benchmark.", DefaultValueFactory = _ => 180 };
-        var threads = new Option<int>("--threads") { Description = "Threads for the all-threads run.", DefaultValueFactory = _ => Environment.ProcessorCount };
-        var repeats = new Option<int>("--repeats") { Description = "Timed runs per scene (best is reported).", DefaultValueFactory = _ => 3 };
+        var width = new Option<int>("--width") { Description = "Film width for the benchmark.", DefaultValueFactory = _ => 320, CustomParser = ValueArguments.WholeNumber };
+        var height = new Option<int>("--height") { Description = "Film height for the benchmark.", DefaultValueFactory = _ => 180, CustomParser = ValueArguments.WholeNumber };
+        var threads = new Option<int>("--threads") { Description = "Threads for the all-threads run.", DefaultValueFactory = _ => Environment.ProcessorCount, CustomParser = ValueArguments.WholeNumber };
+        var repeats = new Option<int>("--repeats") { Description = "Timed runs per scene (best is reported).", DefaultValueFactory = _ => 3, CustomParser = ValueArguments.WholeNumber };
         var command = new Command("bench", "Measure rendering speed and hot-path allocations of scenes.") { scenes, width, height, threads, repeats };
         command.SetAction(parse => ErrorReporting.Run(() =>
         {

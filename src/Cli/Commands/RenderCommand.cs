@@ -20,15 +20,15 @@ internal static class RenderCommand
     {
         var scene = new Argument<string?>("scene") { Description = "Scene file (xprimeray-scene/1 JSON). Default: the bundled demo scene.", Arity = ArgumentArity.ZeroOrOne };
         var output = new Option<string?>("--output", "-o") { Description = "PNG to write (8-bit sRGB). Default: <scene name>.png in the current folder." };
-        var width = new Option<int?>("--width") { Description = "Film width in pixels (overrides the scene)." };
-        var height = new Option<int?>("--height") { Description = "Film height in pixels (overrides the scene)." };
-        var spp = new Option<int?>("--spp") { Description = "Samples per pixel (overrides the scene)." };
-        var threads = new Option<int>("--threads") { Description = "Worker threads; the image is identical for any count.", DefaultValueFactory = _ => Environment.ProcessorCount };
-        var seed = new Option<ulong?>("--seed") { Description = "Seed of the per-pixel sample streams (overrides the scene)." };
+        var width = new Option<int?>("--width") { Description = "Film width in pixels (overrides the scene).", CustomParser = r => ValueArguments.WholeNumber(r) };
+        var height = new Option<int?>("--height") { Description = "Film height in pixels (overrides the scene).", CustomParser = r => ValueArguments.WholeNumber(r) };
+        var spp = new Option<int?>("--spp") { Description = "Samples per pixel (overrides the scene).", CustomParser = r => ValueArguments.WholeNumber(r) };
+        var threads = new Option<int>("--threads") { Description = "Worker threads; the image is identical for any count.", DefaultValueFactory = _ => Environment.ProcessorCount, CustomParser = ValueArguments.WholeNumber };
+        var seed = new Option<ulong?>("--seed") { Description = "Seed of the per-pixel sample streams (overrides the scene).", CustomParser = r => ValueArguments.Seed(r) };
         var aov = new Option<string[]>("--aov") { Description = "Write an AOV: NAME=FILE.npy, repeatable. Names: " + string.Join(", ", AovWriter.Names.Keys) + ".", AllowMultipleArgumentsPerToken = false };
         var stats = new Option<string?>("--stats") { Description = "Write counters and per-stage timings as JSON." };
         var linear = new Option<string?>("--linear") { Description = "Also write the linear radiance as a float image (.pfm or .hdr)." };
-        var tone = new Option<ToneCurve>("--tonemap") { Description = "Tone curve for the PNG: Clamp, Reinhard or AcesFitted.", DefaultValueFactory = _ => ToneCurve.AcesFitted };
+        var tone = new Option<ToneCurve>("--tonemap") { Description = "Tone curve for the PNG: Clamp, Reinhard or AcesFitted.", DefaultValueFactory = _ => ToneCurve.AcesFitted, CustomParser = ValueArguments.Choice<ToneCurve> };
         var quiet = new Option<bool>("--quiet", "-q") { Description = "No progress bar or summary." };
 
         var command = new Command("render", "Render a scene to a PNG.") { scene, output, width, height, spp, threads, seed, aov, stats, linear, tone, quiet };
