@@ -242,17 +242,32 @@ public class CliBadInputTests
         Assert.Contains("--dir must be a non-zero vector", r.StdErr);
     }
 
-    [Fact]
-    public void NonNumericOptionValueIsAParseErrorWithExitCodeTwo()
+    [Theory]
+    [InlineData("--width", "wide", "--width: 'wide' is not a whole number.")]
+    [InlineData("--spp", "1.5", "--spp: '1.5' is not a whole number.")]
+    [InlineData("--seed", "-1", "--seed: '-1' is not a seed")]
+    [InlineData("--tonemap", "filmic", "--tonemap: 'filmic' is not one of Clamp, Reinhard, AcesFitted.")]
+    [InlineData("--threads", "all", "--threads: 'all' is not a whole number.")]
+    public void UnparsableOptionValueSaysWhatToWriteAndExitsTwo(string option, string value, string message)
     {
         using var dir = new OutputFolder();
         string scene = dir.WriteScene("scene.json", SmallScene.Text);
 
-        CliResult r = CliRunner.Run("render", scene, "-o", dir.File("out.png"), "--width", "wide", "-q");
+        CliResult r = CliRunner.Run("render", scene, "-o", dir.File("out.png"), option, value, "-q");
 
         Assert.True(r.ExitCode == BadInput, r.ToString());
-        Assert.Contains("'wide'", r.StdErr);
-        Assert.Contains("--width", r.StdErr);
+        Assert.Contains(message, r.StdErr);
+        Assert.DoesNotContain("System.", r.StdErr); // no .NET type names
+        Assert.Contains("Run 'xprimeray render --help' for usage.", r.StdErr);
         dir.AssertOnly(["scene.json"]);
+    }
+
+    [Fact]
+    public void ChoiceOptionsIgnoreCase()
+    {
+        using var dir = new OutputFolder();
+        string scene = dir.WriteScene("scene.json", SmallScene.Text);
+        CliResult r = CliRunner.Run("render", scene, "-o", dir.File("out.png"), "--tonemap", "reinhard", "-q");
+        Assert.True(r.ExitCode == 0, r.ToString());
     }
 }
