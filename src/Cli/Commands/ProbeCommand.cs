@@ -1,7 +1,6 @@
 using System;
 using System.CommandLine;
 using System.Globalization;
-using System.IO;
 using XPrimeRay.RendererCore.Common;
 using XPrimeRay.RendererCore.Fields;
 using XPrimeRay.RendererCore.Snapshot;
@@ -22,7 +21,7 @@ internal static class ProbeCommand
         command.SetAction(parse => ErrorReporting.Run(() =>
         {
             string path = parse.GetValue(scene)!;
-            if (!File.Exists(path)) throw new UsageException($"scene file '{path}' does not exist.");
+            SceneArgument.RequireExisting(path);
             SceneSnapshot snapshot = SnapshotBuilder.Build(SceneLoading.Load(path));
             FieldProbeResult p = FieldProbe.At(snapshot, parse.GetValue(at), parse.GetValue(dir));
             if (parse.GetValue(json)) WriteJson(p); else WriteText(p);

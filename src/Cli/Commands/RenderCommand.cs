@@ -35,7 +35,7 @@ internal static class RenderCommand
         command.SetAction(parse => ErrorReporting.Run(() =>
         {
             string scenePath = parse.GetValue(scene) ?? SceneLoading.DefaultScenePath;
-            if (!File.Exists(scenePath)) throw new UsageException($"scene file '{scenePath}' does not exist.");
+            SceneArgument.RequireExisting(scenePath);
             string png = parse.GetValue(output) ?? Path.GetFileNameWithoutExtension(scenePath) + ".png";
             var request = new RenderRequest
             {

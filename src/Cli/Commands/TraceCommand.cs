@@ -1,7 +1,6 @@
 using System;
 using System.CommandLine;
 using System.Globalization;
-using System.IO;
 using XPrimeRay.RendererCore.Common;
 using XPrimeRay.RendererCore.Integrators;
 using XPrimeRay.RendererCore.Transport;
@@ -29,7 +28,7 @@ internal static class TraceCommand
         command.SetAction(parse => ErrorReporting.Run(() =>
         {
             string path = parse.GetValue(scene)!;
-            if (!File.Exists(path)) throw new UsageException($"scene file '{path}' does not exist.");
+            SceneArgument.RequireExisting(path);
             TraceReport report = SingleRayTracer.Trace(new TraceRequest
             {
                 ScenePath = path,

@@ -25,6 +25,7 @@ public class CliBadInputTests
     [InlineData("negative radius", "\"radius\": 0.5", "\"radius\": §-0.5", "$.objects[0].radius", "radius must be greater than 0 but is -0.5")]
     [InlineData("rInner = rOuter", "\"rInner\": 0,", "\"rInner\": §0.8,", "$.fields[0].rInner", "rInner (0.8) must be smaller than rOuter (0.8)")]
     [InlineData("rInner > rOuter", "\"rInner\": 0,", "\"rInner\": §1.5,", "$.fields[0].rInner", "rInner (1.5) must be smaller than rOuter (0.8)")]
+    [InlineData("NaN literal", "\"fovY\": 45", "\"fovY\": §NaN", "malformed JSON", "JSON has no NaN or Infinity")]
     [InlineData("overflowing number", "\"fovY\": 45", "\"fovY\": §1e999", "$.camera.fovY", "not finite")]
     [InlineData("zero resolution", "[16, 9]", "[16, §0]", "$.camera.resolution[1]", "resolution height must be between 1 and 16384 but is 0")]
     [InlineData("fovY 0", "\"fovY\": 45", "\"fovY\": §0", "$.camera.fovY", "strictly between 0 and 180")]
@@ -106,6 +107,25 @@ public class CliBadInputTests
         Assert.True(r.ExitCode == BadInput, r.ToString());
         Assert.Contains($"'{missing}' does not exist", r.StdErr);
         dir.AssertOnly([]);
+    }
+
+    [Fact]
+    public void RelativeMissingSceneNamesWhereItWasLookedFor()
+    {
+        using var dir = new OutputFolder();
+        CliResult r = CliRunner.RunIn(dir.Path, "render", "scenes/missing.json", "-q");
+        Assert.True(r.ExitCode == BadInput, r.ToString());
+        Assert.Contains($"scene file 'scenes/missing.json' does not exist (looked for '{Path.Combine(dir.Path, "scenes", "missing.json")}')", r.StdErr);
+        dir.AssertOnly([]);
+    }
+
+    [Fact]
+    public void FolderGivenAsSceneIsCalledAFolder()
+    {
+        using var dir = new OutputFolder();
+        CliResult r = CliRunner.Run("probe", dir.Path, "--at", "0,0,0");
+        Assert.True(r.ExitCode == BadInput, r.ToString());
+        Assert.Contains("is a folder, not a scene file", r.StdErr);
     }
 
     [Fact]
