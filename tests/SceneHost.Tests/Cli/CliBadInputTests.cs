@@ -254,6 +254,17 @@ public class CliBadInputTests
     }
 
     [Fact]
+    public void ZeroProbeDirectionIsRejected()
+    {
+        // A zero --dir used to be taken silently as "no direction" (acceleration ∇n/n).
+        CliResult r = CliRunner.Run("probe", BundledScenes.Scene("luneburg"), "--at", "0.3,1.1,0.8", "--dir", "0,0,0", "--json");
+
+        Assert.True(r.ExitCode == BadInput, r.ToString());
+        Assert.Contains("--dir must be a non-zero vector", r.StdErr);
+        Assert.Equal("", r.StdOut);
+    }
+
+    [Fact]
     public void ZeroTraceDirectionIsRejected()
     {
         CliResult r = CliRunner.Run("trace", BundledScenes.Scene("luneburg"), "--from", "0,1,4", "--dir", "0,0,0");
