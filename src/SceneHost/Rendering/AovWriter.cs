@@ -14,7 +14,7 @@ public static class AovWriter
         ["termination"] = "uint8 (H, W): 0 escaped, 1 hit, 2 max steps, 3 numerical failure, 4 horizon, 5 stopped",
         ["path_length"] = "float32 (H, W): path length from the camera to the hit, −1 where nothing was hit",
         ["normal"] = "float32 (H, W, 3): world normal at the hit facing the ray, 0 where nothing was hit",
-        ["instance_id"] = "int32 (H, W): index of the hit instance, −1 where nothing was hit",
+        ["instance_id"] = "int32 (H, W): index of the hit instance in the --stats JSON's \"instances\" list, −1 where nothing was hit",
         ["steps"] = "int32 (H, W): integration steps taken by the ray",
     };
 

@@ -66,7 +66,7 @@ public static class HeadlessRenderer
             }
         }
         clock.Stop();
-        var outcome = new RenderOutcome(scene, film, stats, clock.Elapsed.TotalSeconds, nanPixels, written);
+        var outcome = new RenderOutcome(scene, film, stats, clock.Elapsed.TotalSeconds, nanPixels, written) { InstancePaths = snapshot.Geometry.Paths };
         if (request.StatsJson is { } statsPath)
         {
             AtomicFileWriter.WriteAllBytes(statsPath, StatsReport.ToJson(outcome, request));

@@ -12,4 +12,8 @@ public sealed record RenderOutcome(
     RenderStats Stats,
     double WallSeconds,
     int NanPixels,
-    IReadOnlyList<string> WrittenFiles);
+    IReadOnlyList<string> WrittenFiles)
+{
+    /// <summary>Entity path of each geometry instance, indexed like the instance_id AOV and trace's hit instance.</summary>
+    public IReadOnlyList<string> InstancePaths { get; init; } = [];
+}

@@ -47,6 +47,11 @@ public static class StatsReport
             w.WriteNumber("steps_per_second_pass1", pass1 > 0 ? s.Steps / (pass1 / 1000) : 0);
             w.WriteNumber("segments_per_ray", s.Rays > 0 ? (double)s.Segments / s.Rays : 0);
             w.WriteEndObject();
+            // instance_id AOV values and trace's hit instance index this list (instances are sorted by entity path,
+            // not in file order), so without it those numbers cannot be mapped back to objects.
+            w.WriteStartArray("instances");
+            foreach (string path in o.InstancePaths) w.WriteStringValue(path);
+            w.WriteEndArray();
             w.WriteStartArray("outputs");
             foreach (string f in o.WrittenFiles) w.WriteStringValue(f);
             w.WriteEndArray();

@@ -184,6 +184,11 @@ public class CliRenderOutputTests
         JsonElement counters = stats.RootElement.GetProperty("counters");
         // With 1 spp each pixel is one ray, so the hit counter and the termination AOV count the same rays.
         Assert.Equal(hits, counters.GetProperty("hits").GetInt64());
+        // instance_id indexes the stats' instance table: luneburg.json's three objects, each once.
+        string[] instances = stats.RootElement.GetProperty("instances").EnumerateArray().Select(e => e.GetString()!).ToArray();
+        Assert.Equal(new[] { "objects/backWall", "objects/ball", "objects/floor" }, instances.Order(StringComparer.Ordinal).ToArray());
+        // The bottom row looks 25° below the horizon from 1.1 above the floor, well in front of the wall and the ball.
+        Assert.Equal("objects/floor", instances[instance[(H - 1) * W + W / 2]]);
         long stepSum = 0;
         foreach (int s in steps) stepSum += s;
         Assert.Equal(stepSum, counters.GetProperty("steps").GetInt64());

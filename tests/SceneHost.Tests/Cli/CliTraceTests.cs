@@ -66,6 +66,18 @@ public class CliTraceTests
         AssertClose(new Double3(0, 0, 1), JsonVector.Get(hit, "normal"), 1e-12);
         Assert.Equal(5.9, t.GetProperty("path_length").GetDouble(), 9);
         Assert.Equal(t.GetProperty("path_length").GetDouble(), hit.GetProperty("path_length").GetDouble());
+        Assert.Equal("objects/backWall", RenderedInstancePaths()[hit.GetProperty("instance").GetInt32()]);
+    }
+
+    /// <summary>The instance table of a render's stats: trace's hit instance must index the same list.</summary>
+    private static string[] RenderedInstancePaths()
+    {
+        using var dir = new OutputFolder();
+        CliResult r = CliRunner.Run("render", BundledScenes.Scene("luneburg"), "-o", dir.File("x.png"), "--width", "2", "--height", "2",
+            "--stats", dir.File("s.json"), "-q");
+        Assert.True(r.ExitCode == 0, r.ToString());
+        using JsonDocument stats = JsonDocument.Parse(System.IO.File.ReadAllBytes(dir.File("s.json")));
+        return stats.RootElement.GetProperty("instances").EnumerateArray().Select(e => e.GetString()!).ToArray();
     }
 
     [Theory]
