@@ -144,7 +144,7 @@ public class CliRenderOutputTests
             Assert.Equal(descr, header.Descr);
             Assert.False(header.FortranOrder);
             Assert.Equal(shape, header.Shape);
-            Assert.Equal(0, header.DataOffset % 16); // numpy aligns the data (to 64 since 1.x; 16 is the spec's minimum)
+            Assert.Equal(0, header.DataOffset % 64); // the .npy format pads the header so the data starts 64-byte aligned
             Assert.Equal(header.ElementCount * itemSize, file.Length - header.DataOffset);
             data[name] = file[header.DataOffset..];
         }
