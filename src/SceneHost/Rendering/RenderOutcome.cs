@@ -16,4 +16,10 @@ public sealed record RenderOutcome(
 {
     /// <summary>Entity path of each geometry instance, indexed like the instance_id AOV and trace's hit instance.</summary>
     public IReadOnlyList<string> InstancePaths { get; init; } = [];
+    /// <summary>Sample passes finished over the whole film (all of them for a complete render).</summary>
+    public int SamplePassesDone { get; init; }
+    /// <summary>Whether every row got every sample.</summary>
+    public bool Complete { get; init; } = true;
+    /// <summary>Failed invariant checks (NaN radiance, segment bound).</summary>
+    public IReadOnlyList<InvariantViolation> Violations { get; init; } = [];
 }

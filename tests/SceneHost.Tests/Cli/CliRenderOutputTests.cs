@@ -236,9 +236,10 @@ public class CliRenderOutputTests
         JsonElement stages = root.GetProperty("stage_ms");
         foreach (string stage in new[] { "load", "snapshot", "pass1", "pass2", "output" })
             Assert.True(stages.GetProperty(stage).GetDouble() >= 0, stage);
-        double stageSum = stages.EnumerateObject().Sum(s => s.Value.GetDouble());
-        // The stages are sequential parts of the wall time (1 ms slack for timer granularity).
-        Assert.True(stageSum <= root.GetProperty("wall_seconds").GetDouble() * 1000 + 1, $"stages {stageSum} ms exceed the wall time");
+        // Loading the scene file comes before everything else, on one thread, so it is part of the wall time. (Other
+        // stages are summed over tasks that may overlap, so their sum may exceed it.)
+        double wallMs = root.GetProperty("wall_seconds").GetDouble() * 1000;
+        Assert.True(stages.GetProperty("load").GetDouble() <= wallMs + 1, $"load stage exceeds the wall time {wallMs} ms");
 
         Assert.Equal(new[] { dir.File("out.png") }, root.GetProperty("outputs").EnumerateArray().Select(e => e.GetString()!).ToArray());
     }

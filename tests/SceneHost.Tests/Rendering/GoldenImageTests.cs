@@ -26,11 +26,6 @@ public class GoldenImageTests
     public const string UpdateVariable = "XPRIMERAY_UPDATE_GOLDEN";
     private const int Width = 128, Height = 72;
 
-    /// <summary>
-    /// Smaller films for slow scenes, to keep the whole set near 10 s: in analytic-bend.json the bend never stops
-    /// turning rays towards the lens, so no ray escapes and sky rays run thousands of steps until they hit the floor.
-    /// </summary>
-    private static readonly Dictionary<string, (int Width, int Height)> SizeOverrides = new() { ["analytic-bend"] = (64, 36) };
 
     // Tolerances. The render is deterministic on one machine (DeterminismTests prove it bit for bit), but not across
     // machines: Math.Sin/Exp/Pow/Sqrt come from the platform's libm, the JIT may fuse multiply-adds or vectorise
@@ -55,7 +50,7 @@ public class GoldenImageTests
     [MemberData(nameof(Scenes))]
     public void SceneMatchesGolden(string scene)
     {
-        (int width, int height) = SizeOverrides.GetValueOrDefault(scene, (Width, Height));
+        const int width = Width, height = Height;
         using var dir = new TempDirectory();
         string png = dir.File(scene + ".png");
         var clock = Stopwatch.StartNew();
