@@ -21,18 +21,18 @@ internal static class RenderCommand
     {
         var scene = new Argument<string?>("scene") { Description = "Scene file (xprimeray-scene/1 JSON). Default: the bundled demo scene.", Arity = ArgumentArity.ZeroOrOne };
         var output = new Option<string?>("--output", "-o") { Description = "PNG to write (8-bit sRGB). Default: <scene name>.png in the current folder." };
-        var width = new Option<int?>("--width") { Description = "Film width in pixels (overrides the scene)." };
-        var height = new Option<int?>("--height") { Description = "Film height in pixels (overrides the scene)." };
-        var spp = new Option<int?>("--spp") { Description = "Samples per pixel (overrides the scene)." };
-        var threads = new Option<int>("--threads") { Description = "Worker threads; the image is identical for any count.", DefaultValueFactory = _ => Environment.ProcessorCount };
-        var seed = new Option<ulong?>("--seed") { Description = "Seed of the per-pixel sample streams (overrides the scene)." };
+        var width = new Option<int?>("--width") { Description = "Film width in pixels (overrides the scene).", CustomParser = r => ValueArguments.WholeNumber(r) };
+        var height = new Option<int?>("--height") { Description = "Film height in pixels (overrides the scene).", CustomParser = r => ValueArguments.WholeNumber(r) };
+        var spp = new Option<int?>("--spp") { Description = "Samples per pixel (overrides the scene).", CustomParser = r => ValueArguments.WholeNumber(r) };
+        var threads = new Option<int>("--threads") { Description = "Worker threads; the image is identical for any count.", DefaultValueFactory = _ => Environment.ProcessorCount, CustomParser = ValueArguments.WholeNumber };
+        var seed = new Option<ulong?>("--seed") { Description = "Seed of the per-pixel sample streams (overrides the scene).", CustomParser = r => ValueArguments.Seed(r) };
         var aov = new Option<string[]>("--aov") { Description = "Write an AOV: NAME=FILE.npy, repeatable. Names: " + string.Join(", ", AovWriter.Names.Keys) + ".", AllowMultipleArgumentsPerToken = false };
         var stats = new Option<string?>("--stats") { Description = "Write counters and per-stage timings as JSON." };
         var linear = new Option<string?>("--linear") { Description = "Also write the linear radiance as a float image (.pfm or .hdr)." };
-        var tone = new Option<ToneCurve>("--tonemap") { Description = "Tone curve for the PNG: Clamp, Reinhard or AcesFitted.", DefaultValueFactory = _ => ToneCurve.AcesFitted };
+        var tone = new Option<ToneCurve>("--tonemap") { Description = "Tone curve for the PNG: Clamp, Reinhard or AcesFitted.", DefaultValueFactory = _ => ToneCurve.AcesFitted, CustomParser = ValueArguments.Choice<ToneCurve> };
         var quiet = new Option<bool>("--quiet", "-q") { Description = "No progress bar or summary." };
         var backend = new Option<string>("--backend") { Description = "core (task graph, all parallel) or legacy (Pass-2 on one thread, as a host physics engine needs).", DefaultValueFactory = _ => "core" };
-        var budget = new Option<double?>("--time-budget") { Description = "Stop after SECONDS with a valid progressive image (the sample passes finished so far)." };
+        var budget = new Option<double?>("--time-budget") { Description = "Stop after SECONDS with a valid progressive image (the sample passes finished so far).", CustomParser = r => ValueArguments.FiniteNumber(r) };
         var debugPixel = new Option<Double2Arg[]>("--debug-pixel") { Description = "Record the ray of pixel x,y for --overlay/--polylines; repeatable.", CustomParser = ParsePixels };
         var overlay = new Option<string?>("--overlay") { Description = "PNG of the image with the debug rays (green), hits (yellow) and hit normals (magenta) drawn on it." };
         var polylines = new Option<string?>("--polylines") { Description = "The debug rays as polylines: FILE.json or FILE.obj." };
@@ -46,7 +46,7 @@ internal static class RenderCommand
         command.SetAction(parse => ErrorReporting.Run(() =>
         {
             string scenePath = parse.GetValue(scene) ?? SceneLoading.DefaultScenePath;
-            if (!File.Exists(scenePath)) throw new UsageException($"scene file '{scenePath}' does not exist.");
+            SceneArgument.RequireExisting(scenePath);
             string png = parse.GetValue(output) ?? Path.GetFileNameWithoutExtension(scenePath) + ".png";
             var request = new RenderRequest
             {

@@ -126,6 +126,9 @@ public static class HeadlessRenderer
             Complete = complete,
             Violations = violations,
             Config = config,
+            // The snapshot orders instances by ordinal entity path (SnapshotBuilder.Entities); the snapshot itself lives
+            // inside the backend. CliTraceTests checks this table against the tracer's snapshot.Geometry.Paths.
+            InstancePaths = scene.Primitives.Select(p => p.Path).OrderBy(p => p, StringComparer.Ordinal).ToArray(),
         };
         if (request.StatsJson is { } statsPath)
         {

@@ -14,6 +14,8 @@ public sealed record RenderOutcome(
     int NanPixels,
     IReadOnlyList<string> WrittenFiles)
 {
+    /// <summary>Entity path of each geometry instance, indexed like the instance_id AOV and trace's hit instance.</summary>
+    public IReadOnlyList<string> InstancePaths { get; init; } = [];
     /// <summary>Sample passes finished over the whole film (all of them for a complete render).</summary>
     public int SamplePassesDone { get; init; }
     /// <summary>Whether every row got every sample.</summary>

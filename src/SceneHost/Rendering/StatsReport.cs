@@ -55,6 +55,11 @@ public static class StatsReport
                 w.WriteEndObject();
             }
             w.WriteNumber("max_constraint_drift", s.MaxConstraintDrift);
+            // instance_id AOV values and trace's hit instance index this list (instances are sorted by entity path,
+            // not in file order), so without it those numbers cannot be mapped back to objects.
+            w.WriteStartArray("instances");
+            foreach (string path in o.InstancePaths) w.WriteStringValue(path);
+            w.WriteEndArray();
             w.WriteStartArray("outputs");
             foreach (string f in o.WrittenFiles) w.WriteStringValue(f);
             w.WriteEndArray();
