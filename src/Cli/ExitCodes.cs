@@ -12,6 +12,8 @@ internal static class ExitCodes
     public const int OutputError = 3;
     /// <summary>A strict invariant check failed (Research Mode); the outputs were still written for inspection.</summary>
     public const int InvariantFailed = 4;
+    /// <summary>Validation: a case failed its tolerance, or a rerun did not reproduce its report.</summary>
+    public const int ValidationFailed = 5;
     /// <summary>Interrupted (Ctrl-C); a valid partial image was written.</summary>
     public const int Interrupted = 130;
 }

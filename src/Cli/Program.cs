@@ -37,6 +37,7 @@ internal static class Program
         root.Subcommands.Add(ProbeCommand.Create());
         root.Subcommands.Add(BenchCommand.Create());
         root.Subcommands.Add(CompareCommand.Create());
+        root.Subcommands.Add(ValidateCommand.Create());
         return root;
     }
 }

@@ -5,6 +5,7 @@ using XPrimeRay.RendererCore.Fields;
 using XPrimeRay.RendererCore.Integrators;
 using XPrimeRay.RendererCore.Scene;
 using XPrimeRay.RendererCore.Transport;
+using XPrimeRay.RendererCore.Transport.Grin;
 
 namespace XPrimeRay.SceneHost.Validation.Suites;
 
@@ -70,35 +71,56 @@ public sealed class FlatSpaceSuite : IValidationSuite
     {
         var clock = Stopwatch.StartNew();
         var snapshot = ValidationTracer.Snapshot(new FieldSourceDesc { Path = "fields/lens", Curve = FieldCurveType.Luneburg });
+        FieldSystem field = snapshot.FieldSystem;
+        var system = new GrinRaySystem<FieldSystem>(field);
+        const double h = 0.05;
+        const int stepsPerSegment = 4, refine = 100;
         double worst = 0;
         long steps = 0;
+        int segments = 0;
         for (int i = 0; i < 12; i++)
         {
-            var o = new Double3(-0.9 + 0.15 * i, 0.1, -3);
-            var coarse = ValidationTracer.Trace(snapshot, new TransportSettings(IntegratorKind.RK4, 1e-10, 0.05, 1e-4, 0.5, 0, 1, 4, 100000, 10), o, Double3.UnitZ);
-            // The reference path: the same ray at a 50× finer step, one segment per step (its ends are dense path samples).
-            var fine = ValidationTracer.Trace(snapshot, ValidationTracer.Settings(IntegratorKind.RK4, 0.001, escapeRadius: 10), o, Double3.UnitZ);
-            steps += coarse.Result.Steps + fine.Result.Steps;
-            double s0 = 0;
-            int k = 0;
-            foreach (RaySeg seg in coarse.Chain)
+            var start = new Double3(-0.8 + 0.14 * i, 0.1, -0.5);
+            double n0 = field.IndexAt(start, out _);
+            var y = new GrinState(start, new Double3(0.1, 0, 1).Normalized() * n0, 0);
+            var coarse = new RungeKutta4<GrinState>();
+            while (y.X.Length() < 0.95)
             {
-                while (k < fine.Chain.Count && fine.Chain[k].TraveledB <= seg.TraveledB)
+                // One segment of the transport's kind: CollisionEveryNSteps RK4 steps, bound from EnvelopeBound.
+                GrinState segmentStart = y;
+                double k = Curvature(field, y.X);
+                for (int j = 0; j < stepsPerSegment; j++)
                 {
-                    if (fine.Chain[k].TraveledB > s0)
-                    {
-                        double dist = DistanceToSegment(fine.Chain[k].B, seg.A, seg.B);
-                        // 1e-7 covers the coarse path's own global error against the fine one (RK4 at h = 0.05 over ~2 units).
-                        worst = Math.Max(worst, dist / (seg.RadiusBound + 1e-7));
-                    }
-                    k++;
+                    y = coarse.Step(ref system, in y, h / y.P.Length(), 0, 0, out _);
+                    k = Math.Max(k, Curvature(field, y.X));
                 }
-                s0 = seg.TraveledB;
+                double length = y.S - segmentStart.S;
+                double bound = EnvelopeBound.Radius(segmentStart.X, y.X, length, k, snapshot.CurvatureGrid);
+                // The true path between A and B: the same start state re-integrated with 100× smaller steps.
+                var fine = new RungeKutta4<GrinState>();
+                GrinState z = segmentStart;
+                double deviation = 0;
+                for (int j = 0; j < stepsPerSegment * refine; j++)
+                {
+                    z = fine.Step(ref system, in z, h / refine / z.P.Length(), 0, 0, out _);
+                    deviation = Math.Max(deviation, DistanceToSegment(z.X, segmentStart.X, y.X));
+                }
+                // The coarse end itself is off the true path by the method's local error; that gap is not the envelope's.
+                double endGap = (z.X - y.X).Length();
+                worst = Math.Max(worst, Math.Max(0, deviation - endGap) / bound);
+                steps += stepsPerSegment * (1 + refine);
+                segments++;
             }
         }
-        return new ValidationCase(Name, "envelope-contains-path", "largest (distance of the fine path from its coarse segment's chord) / (RadiusBound + 1e-7)",
-            "bound K·L²/8 (curvature K, arc length L); reference path at 50× finer steps", 1, worst, steps, clock.Elapsed.TotalMilliseconds,
-            "12 rays through a Luneburg lens, RK4 h = 0.05, a segment every 4 steps");
+        return new ValidationCase(Name, "envelope-contains-path", "largest (deviation of the true path from the chord − end gap) / RadiusBound",
+            "bound K·L²/8 for curvature ≤ K over arc length L; true path = 100× finer re-integration from the segment's start state",
+            1, worst, steps, clock.Elapsed.TotalMilliseconds, $"{segments} RK4 segments (h = 0.05, 4 steps each) inside a Luneburg lens");
+    }
+
+    private static double Curvature(FieldSystem field, Double3 p)
+    {
+        double n = field.IndexAt(p, out Double3 g);
+        return g.Length() / n;
     }
 
     internal static double DistanceToSegment(Double3 p, Double3 a, Double3 b)

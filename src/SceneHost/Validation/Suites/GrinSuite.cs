@@ -60,10 +60,17 @@ public sealed class GrinSuite : IValidationSuite
         Double3 image = p * (-R * R / p.LengthSquared());
         double worst = 0;
         long steps = 0;
-        for (int i = 0; i < 10; i++)
+        int used = 0;
+        for (int i = 0; i < 40 && used < 10; i++)
         {
-            double a = 0.3 + 0.5 * i;
+            double a = 0.3 + 0.37 * i;
             var d = new Double3(Math.Cos(a), Math.Sin(a), 0.2 * Math.Sin(3 * a)).Normalized();
+            // Keep rays whose circle (radius ρ = (|P|² + R²)/(2|P·m|), m ⟂ d in the ray's plane through the centre)
+            // stays well inside the support (|x| ≤ |c| + ρ < 6) and reaches P′ within the 20-unit path limit.
+            Double3 m = Double3.Cross(Double3.Cross(p, d).Normalized(), d);
+            double rho = (p.LengthSquared() + R * R) / (2 * Math.Abs(Double3.Dot(p, m)));
+            if (!(rho <= 2.5)) continue;
+            used++;
             var (r, chain) = ValidationTracer.Trace(snapshot, new TransportSettings(IntegratorKind.DOPRI5, 1e-11, 0.001, 1e-8, 0.001, 0, 1, 1, 2_000_000, 50),
                 p, d, stopAfter: 20);
             steps += r.Steps;
@@ -73,7 +80,7 @@ public sealed class GrinSuite : IValidationSuite
         }
         return new ValidationCase(Name, "fisheye-imaging", "closest approach of each ray from P to P′ = −R²P/|P|², in units of R",
             "Maxwell 1854: n = n₀/(1 + (r/R)²) images every point P onto P′", 1e-6, worst, steps, clock.Elapsed.TotalMilliseconds,
-            "10 rays from P = (0.5, 0.2, 0), n₀ = 2, DOPRI5 tol 1e-11, max step 1e-3 R (chord sagitta ≤ 1.3e-7 R)");
+            "10 rays from P = (0.5, 0.2, 0) whose circles stay inside the support, n₀ = 2, DOPRI5 tol 1e-11, max step 1e-3 R (chord sagitta ≤ 1.3e-7 R)");
     }
 
     private ValidationCase Slab()

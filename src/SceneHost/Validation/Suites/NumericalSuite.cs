@@ -33,12 +33,12 @@ public sealed class NumericalSuite : IValidationSuite
         var tolSeries = new List<PlotSeries>();
         cases.Add(ToleranceFollowing(lens, tolSeries));
         var driftSeries = new List<PlotSeries>();
-        cases.AddRange(Drift(driftSeries));
+        cases.AddRange(Drift(lens, driftSeries));
         return new SuiteResult(Name, cases,
         [
             new Plot("convergence", "Error at arc length 3 against step size (fish-eye, exact circle)", "step h", "|x − x_exact|", true, true, orderSeries),
             new Plot("tolerance", "DOPRI5 error against tolerance", "tolerance", "|x − x_exact|", true, true, tolSeries),
-            new Plot("drift", "Constraint drift | |p| − n | / n along a Luneburg ray", "arc length", "drift", false, true, driftSeries),
+            new Plot("drift", "Constraint drift | |p| − n | / n along a fish-eye ray", "arc length", "drift", false, true, driftSeries),
         ], []);
     }
 
@@ -104,30 +104,36 @@ public sealed class NumericalSuite : IValidationSuite
             "embedded error control (Dormand & Prince 1980)", 1, 1e3 / ratio, steps, clock.Elapsed.TotalMilliseconds, $"error ratio {ratio:E3}");
     }
 
-    private IEnumerable<ValidationCase> Drift(List<PlotSeries> series)
+    private IEnumerable<ValidationCase> Drift(SceneSnapshot lens, List<PlotSeries> series)
     {
-        var snapshot = ValidationTracer.Snapshot(new FieldSourceDesc { Path = "fields/lens", Curve = FieldCurveType.Luneburg, ROuter = 1 });
-        FieldSystem field = snapshot.FieldSystem;
-        var start = new Double3(0.35, 0.2, -0.9);
-        double rk4 = DriftAlong<RungeKutta4<GrinState>>(field, start, 0.05, false, "RK4 h = 0.05", series);
-        double verlet = DriftAlong<StormerVerlet<GrinState>>(field, start, 0.05, false, "Verlet h = 0.05", series);
-        double projected = DriftAlong<RungeKutta4<GrinState>>(field, start, 0.05, true, "RK4 h = 0.05, projected", series);
-        yield return new ValidationCase(Name, "drift-bounded-verlet", "largest | |p| − n | / n along the ray (symplectic: bounded, O(h²))",
-            "Hamiltonian H = (|p|² − n²)/2 = 0 is a first integral", 1e-2, verlet, 0, 0, $"RK4 {rk4:E2}, Verlet {verlet:E2}");
-        yield return new ValidationCase(Name, "drift-projection", "largest drift after projecting p onto |p| = n every step",
-            "projection is exact up to rounding (a few ulps)", 1e-14, projected, 0, 0, $"unprojected RK4 {rk4:E2} → projected {projected:E2}");
+        FieldSystem field = lens.FieldSystem;
+        var clock = Stopwatch.StartNew();
+        double verletShort = DriftAlong<StormerVerlet<GrinState>>(field, 0.05, 3, false, null, series);
+        double verletLong = DriftAlong<StormerVerlet<GrinState>>(field, 0.05, 60, false, "Verlet h = 0.05", series);
+        double rk4Long = DriftAlong<RungeKutta4<GrinState>>(field, 0.2, 60, false, "RK4 h = 0.2", series);
+        double projected = DriftAlong<RungeKutta4<GrinState>>(field, 0.2, 60, true, "RK4 h = 0.2, projected", series);
+        double rk4Short = DriftAlong<RungeKutta4<GrinState>>(field, 0.2, 3, false, null, series);
+        double ms = clock.Elapsed.TotalMilliseconds;
+        // Symplectic: the constraint H = (|p|² − n²)/2 oscillates but does not grow. Over 20× the path, its
+        // maximum may rise only by the few extra oscillation peaks sampled (2× allows for that).
+        yield return new ValidationCase(Name, "drift-bounded-verlet", "max drift over 60 units / max drift over 3 units (Verlet, h = 0.05)",
+            "symplectic integrators keep the Hamiltonian constraint bounded (no secular drift)", 2, verletLong / verletShort, 0, ms,
+            $"Verlet drift {verletShort:E2} (3 units) → {verletLong:E2} (60 units); RK4 {rk4Short:E2} → {rk4Long:E2}");
+        // With projection every step starts on |p| = n, so the largest drift is one step's error, not the accumulated one.
+        yield return new ValidationCase(Name, "drift-projection", "max drift with projection / max drift without (RK4, h = 0.2, 60 units)",
+            "null-constraint projection (IConstraintProjector analogue for GRIN): resets the drift every step", 0.5, projected / rk4Long, 0, ms,
+            $"unprojected {rk4Long:E2} → projected (one-step) {projected:E2}");
     }
 
-    private static double DriftAlong<TIntegrator>(FieldSystem field, Double3 start, double h, bool project, string label, List<PlotSeries> series)
+    private static double DriftAlong<TIntegrator>(FieldSystem field, double h, double length, bool project, string? label, List<PlotSeries> series)
         where TIntegrator : struct, IIntegrator<GrinState>
     {
         var system = new GrinRaySystem<FieldSystem>(field);
         TIntegrator integrator = default;
-        double n0 = field.IndexAt(start, out _);
-        var y = new GrinState(start, Double3.UnitZ * n0, 0);
+        var y = new GrinState(Start, Direction * field.IndexAt(Start, out _), 0);
         var points = new List<(double, double)>();
         double worst = 0;
-        while (y.X.Length() < 1 && y.S < 10)
+        while (y.S < length)
         {
             y = integrator.Step(ref system, in y, h / y.P.Length(), 1e-10, 1e-10, out _);
             double n = field.IndexAt(y.X, out _), p = y.P.Length();
@@ -136,7 +142,7 @@ public sealed class NumericalSuite : IValidationSuite
             worst = Math.Max(worst, drift);
             points.Add((y.S, Math.Max(drift, 1e-17)));
         }
-        series.Add(new PlotSeries(label, points));
+        if (label is not null) series.Add(new PlotSeries(label, points));
         return worst;
     }
 }
