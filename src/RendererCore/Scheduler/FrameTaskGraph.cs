@@ -61,7 +61,12 @@ public static class FrameTaskGraph
         var result = new FrameGraphResult();
         TaskGraph graph = Build(scene, options, stats, result);
         try { graph.Run(Math.Max(1, options.Threads), options.Cancellation); }
-        catch (OperationCanceledException) when (options.Cancellation.IsCancellationRequested && result.Film is not null) { }
+        catch (OperationCanceledException) when (options.Cancellation.IsCancellationRequested)
+        {
+            // Cancelled before the snapshot was assembled: an empty film of the frame's size is the valid prefix
+            // (zero rows), as Legacy returns, rather than an exception the backend contract does not promise.
+            result.Film ??= new FilmBuffer(scene.Camera.Width, scene.Camera.Height);
+        }
         catch (AggregateException e) when (e.InnerException is not null)
         {
             System.Runtime.ExceptionServices.ExceptionDispatchInfo.Capture(e.InnerException).Throw();
