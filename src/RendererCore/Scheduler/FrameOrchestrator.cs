@@ -27,6 +27,8 @@ public sealed class FrameOrchestrator
     private int _nextRow, _samplePass, _rowsPerBand;
     private double _msPerRow = -1;
     private OrchestratorTelemetry _t = new();
+    // Written by refused callers on other threads while the owning step rewrites _t, so kept apart and atomic.
+    private long _reentryRefused;
 
     public FrameOrchestrator(SceneSnapshot snapshot, FrameBudgets budgets, int threads, IBandRenderer? bands = null, int maxSegmentsPerRay = 1 << 16)
     {
@@ -40,7 +42,7 @@ public sealed class FrameOrchestrator
 
     public FilmBuffer Film => _bands.Film;
     public RenderStats Stats { get; } = new();
-    public OrchestratorTelemetry Telemetry => _t;
+    public OrchestratorTelemetry Telemetry => _t with { ReentryRefused = Interlocked.Read(ref _reentryRefused) };
     /// <summary>Sample passes finished over the whole film.</summary>
     public int SamplePassesDone => _samplePass;
     /// <summary>Next row of the current pass.</summary>
@@ -54,7 +56,7 @@ public sealed class FrameOrchestrator
     {
         if (Interlocked.CompareExchange(ref _inStep, 1, 0) != 0)
         {
-            _t = _t with { ReentryRefused = _t.ReentryRefused + 1 };
+            Interlocked.Increment(ref _reentryRefused);
             return default;
         }
         try
@@ -78,6 +80,7 @@ public sealed class FrameOrchestrator
                 Adapt(r);
                 _nextRow += r.Rows;
                 if (_nextRow >= height) { _nextRow = 0; _samplePass++; }
+                if (IsComplete) break; // the frame ended this step, not a budget
                 double elapsed = Stopwatch.GetElapsedTime(start).TotalMilliseconds;
                 if (elapsed >= _budgets.UpdateEveryFrameBudgetMs) { _t = _t with { StoppedByTime = _t.StoppedByTime + 1 }; break; }
                 if (rows >= _budgets.UpdateEveryFrameMaxRowsPerStep) { _t = _t with { StoppedByRows = _t.StoppedByRows + 1 }; break; }
