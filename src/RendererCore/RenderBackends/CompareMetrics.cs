@@ -20,8 +20,7 @@ public sealed record CompareMetrics(
     /// <summary>Metrics of <paramref name="a"/> against <paramref name="b"/>; stage ratios are a/b.</summary>
     public static CompareMetrics Of(FilmBuffer a, FilmBuffer b, Telemetry.RenderStats? statsA = null, Telemetry.RenderStats? statsB = null)
     {
-        if (a.Width != b.Width || a.Height != b.Height)
-            throw new ArgumentException($"films differ in size ({a.Width}x{a.Height} vs {b.Width}x{b.Height}); compare renders of one resolution.");
+        RequireSameSize(a, b);
         double sumSq = 0, sumSqClamped = 0, maxAbs = 0;
         for (int i = 0; i < a.Radiance.Length; i++)
         {
@@ -54,6 +53,7 @@ public sealed record CompareMetrics(
     /// </summary>
     public static float[] DifferenceImage(FilmBuffer a, FilmBuffer b)
     {
+        RequireSameSize(a, b);
         int pixels = a.Width * a.Height;
         var diff = new double[pixels];
         double max = 0;
@@ -74,5 +74,11 @@ public sealed record CompareMetrics(
             rgb[p * 3 + 2] = mask ? 1 : (float)Math.Clamp(3 * t - 2, 0, 1);
         }
         return rgb;
+    }
+
+    private static void RequireSameSize(FilmBuffer a, FilmBuffer b)
+    {
+        if (a.Width != b.Width || a.Height != b.Height)
+            throw new ArgumentException($"films differ in size ({a.Width}x{a.Height} vs {b.Width}x{b.Height}); compare renders of one resolution.");
     }
 }
