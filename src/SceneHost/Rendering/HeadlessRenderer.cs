@@ -62,7 +62,9 @@ public static class HeadlessRenderer
             SceneSnapshot snapshot;
             using (new PerfScope(stats, "snapshot")) snapshot = SnapshotBuilder.Build(scene);
             var bands = BandRenderers.Create(snapshot, new FilmBuffer(scene.Camera.Width, scene.Camera.Height), options.MaxSegmentsPerRay, overlay);
-            var orchestrator = new FrameOrchestrator(snapshot, new FrameBudgets { UpdateEveryFrameBudgetMs = 100, UpdateEveryFrameMaxRowsPerStep = 1 << 20 }, request.Threads, bands);
+            // The deadline is checked between steps, so no step may plan for more than the whole budget.
+            var budgets = new FrameBudgets { UpdateEveryFrameBudgetMs = Math.Min(100, seconds * 1000), UpdateEveryFrameMaxRowsPerStep = 1 << 20 };
+            var orchestrator = new FrameOrchestrator(snapshot, budgets, request.Threads, bands);
             orchestrator.RunUntil(TimeSpan.FromSeconds(seconds), cancellation, progress);
             film = orchestrator.Film;
             stats.Merge(orchestrator.Stats);
