@@ -47,8 +47,8 @@ public static class ConfigOverrides
             {
                 case "backend": backend = Parse(key, value, v => BackendSelector.Parse(v)); break;
                 case "threads": threads = Positive(key, value); break;
-                case "integrator": r = r with { Integrator = Parse(key, value, v => Enum.Parse<IntegratorKind>(v, true)) }; break;
-                case "transport": r = r with { Transport = Parse(key, value, v => Enum.Parse<TransportMode>(v, true)) }; break;
+                case "integrator": r = r with { Integrator = Parse(key, value, EnumName<IntegratorKind>) }; break;
+                case "transport": r = r with { Transport = Parse(key, value, EnumName<TransportMode>) }; break;
                 case "tolerance": r = r with { Tolerance = PositiveReal(key, value) }; break;
                 case "stepLength": r = r with { StepLength = PositiveReal(key, value) }; break;
                 case "minStepLength": r = r with { MinStepLength = PositiveReal(key, value) }; break;
@@ -76,6 +76,14 @@ public static class ConfigOverrides
         {
             throw new UsageException($"'{value}' is not a valid value for {key} ({Keys[key]}).");
         }
+    }
+
+    /// <summary>A member by name, any case; Enum.Parse would also take any number ("99") as an undefined member.</summary>
+    private static T EnumName<T>(string value) where T : struct, Enum
+    {
+        foreach (string name in Enum.GetNames<T>())
+            if (string.Equals(name, value, StringComparison.OrdinalIgnoreCase)) return Enum.Parse<T>(name);
+        throw new FormatException($"'{value}' is not a {typeof(T).Name}.");
     }
 
     private static int Positive(string key, string value)
