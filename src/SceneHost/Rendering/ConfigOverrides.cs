@@ -44,8 +44,8 @@ public static class ConfigOverrides
             {
                 case "backend": backend = Parse(key, value, v => BackendSelector.Parse(v)); break;
                 case "threads": threads = Positive(key, value); break;
-                case "integrator": r = r with { Integrator = Parse(key, value, v => Enum.Parse<IntegratorKind>(v, true)) }; break;
-                case "transport": r = r with { Transport = Parse(key, value, v => Enum.Parse<TransportMode>(v, true)) }; break;
+                case "integrator": r = r with { Integrator = Parse(key, value, ValueParsing.EnumName<IntegratorKind>) }; break;
+                case "transport": r = r with { Transport = Parse(key, value, ValueParsing.EnumName<TransportMode>) }; break;
                 case "tolerance": r = r with { Tolerance = PositiveReal(key, value) }; break;
                 case "stepLength": r = r with { StepLength = PositiveReal(key, value) }; break;
                 case "minStepLength": r = r with { MinStepLength = PositiveReal(key, value) }; break;
@@ -57,8 +57,8 @@ public static class ConfigOverrides
                 case "fieldGridResolution": r = r with { FieldGridResolution = Positive(key, value) }; break;
                 case "spp": c = c with { SamplesPerPixel = Positive(key, value) }; break;
                 case "seed": r = r with { Seed = ValueParsing.Seed(key, value, Keys[key]) }; break;
-                case "width": c = c with { Width = Positive(key, value) }; break;
-                case "height": c = c with { Height = Positive(key, value) }; break;
+                case "width": c = c with { Width = FilmSize(key, value) }; break;
+                case "height": c = c with { Height = FilmSize(key, value) }; break;
                 default: throw new UsageException($"--{label}: unknown key '{key}'; keys: {string.Join(", ", Keys.Keys)}.");
             }
         }
@@ -69,6 +69,12 @@ public static class ConfigOverrides
     private static T Parse<T>(string key, string value, Func<string, T> parse) => ValueParsing.Parse(key, value, Keys[key], parse);
 
     private static int Positive(string key, string value) => ValueParsing.Positive(key, value, Keys[key]);
+
+    private static int FilmSize(string key, string value)
+    {
+        int v = Positive(key, value);
+        return v <= 16384 ? v : throw new UsageException($"{key} must be at most 16384 (got {value}), as for render.");
+    }
 
     private static double PositiveReal(string key, string value) => ValueParsing.PositiveReal(key, value, Keys[key]);
 }

@@ -38,7 +38,7 @@ public static class ResearchOverrideParser
                 "film.seed" => o with { Film = o.Film with { Seed = ValueParsing.Seed(key, value, expected) } },
                 "film.exposure" => o with { Film = o.Film with { Exposure = ValueParsing.PositiveReal(key, value, expected) } },
                 "broadphase.maxSegmentsPerRay" => o with { Broadphase = o.Broadphase with { MaxSegmentsPerRay = ValueParsing.Positive(key, value, expected) } },
-                "raymarch.integrator" => o with { RayMarch = o.RayMarch with { Integrator = ValueParsing.Parse(key, value, expected, v => Enum.Parse<IntegratorKind>(v, true)) } },
+                "raymarch.integrator" => o with { RayMarch = o.RayMarch with { Integrator = ValueParsing.Parse(key, value, expected, ValueParsing.EnumName<IntegratorKind>) } },
                 "raymarch.tolerance" => o with { RayMarch = o.RayMarch with { Tolerance = ValueParsing.PositiveReal(key, value, expected) } },
                 "raymarch.stepLength" => o with { RayMarch = o.RayMarch with { StepLength = ValueParsing.PositiveReal(key, value, expected) } },
                 "raymarch.dtMin" => o with { RayMarch = o.RayMarch with { DtMin = ValueParsing.PositiveReal(key, value, expected) } },

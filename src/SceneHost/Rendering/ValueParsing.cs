@@ -33,6 +33,14 @@ internal static class ValueParsing
     public static ulong Seed(string key, string value, string expected) =>
         Parse(key, value, expected, s => ulong.Parse(s, NumberStyles.Integer, CultureInfo.InvariantCulture));
 
+    /// <summary>An enum member by name, any case; Enum.Parse would also accept any number ("99") as an undefined member.</summary>
+    public static T EnumName<T>(string value) where T : struct, Enum
+    {
+        foreach (string name in Enum.GetNames<T>())
+            if (string.Equals(name, value, StringComparison.OrdinalIgnoreCase)) return Enum.Parse<T>(name);
+        throw new FormatException($"'{value}' is not a {typeof(T).Name}.");
+    }
+
     public static (string Key, string Value) Split(string item, string option, string keysHint)
     {
         int eq = item.IndexOf('=');
