@@ -5,12 +5,18 @@ using XPrimeRay.RendererCore.Scene;
 
 namespace XPrimeRay.SceneHost.SceneFile;
 
-/// <summary>Reads the "objects" array: each entry's "type" picks its keys and how it maps to a unit primitive.</summary>
+/// <summary>
+/// Reads the "objects" array: each entry's "type" picks its keys and how it maps to a unit primitive;
+/// "mesh" entries become <see cref="MeshInstanceRef"/>s instead.
+/// </summary>
 internal static class PrimitiveReader
 {
     private static readonly PrimitiveKind[] Kinds = [PrimitiveKind.Sphere, PrimitiveKind.Box, PrimitiveKind.Plane, PrimitiveKind.Disk];
 
-    public static IReadOnlyList<PrimitiveDesc> ReadAll(IReadOnlyList<JsonNode>? items, MaterialTable materials, SceneDiagnostics d)
+    private const string MeshType = "mesh";
+
+    public static IReadOnlyList<PrimitiveDesc> ReadAll(IReadOnlyList<JsonNode>? items, MaterialTable materials, MeshLibrary meshes,
+        List<MeshInstanceRef> meshInstances, SceneDiagnostics d)
     {
         var primitives = new List<PrimitiveDesc>();
         var paths = new Dictionary<string, JsonNode>(StringComparer.Ordinal);
@@ -20,6 +26,12 @@ internal static class PrimitiveReader
             if (item.Kind != JsonKind.Object)
             {
                 JsonValueReader.TypeError<int>(item, d, "an object", "write { \"type\": \"sphere\", \"radius\": 1 }");
+                continue;
+            }
+            if (IsMesh(item))
+            {
+                ObjectReader m = ObjectReader.Open(item, MeshType, "a 'mesh' object", d)!;
+                if (ReadMesh(m, EntityPath.Of(m, "objects", i, paths), materials, meshes) is { } instance) meshInstances.Add(instance);
                 continue;
             }
             if (Kind(item, d) is not { } kind) continue;
@@ -39,11 +51,38 @@ internal static class PrimitiveReader
         return primitives;
     }
 
+    private static bool IsMesh(JsonNode item) =>
+        item.Find("type")?.Value is { Kind: JsonKind.String } type && string.Equals(type.Text, MeshType, StringComparison.OrdinalIgnoreCase);
+
     private static PrimitiveKind? Kind(JsonNode item, SceneDiagnostics d)
     {
-        if (item.Find("type")?.Value is { } type) return JsonValueReader.Enum(type, d, "object type", Kinds, lowerCase: true);
-        d.Error(item, "the object has no 'type'", "add \"type\": one of sphere, box, plane, disk");
-        return null;
+        if (item.Find("type")?.Value is not { } type)
+        {
+            d.Error(item, "the object has no 'type'", "add \"type\": one of sphere, box, plane, disk, mesh");
+            return null;
+        }
+        if (type.Kind == JsonKind.String && !Array.Exists(Kinds, k => string.Equals(k.ToString(), type.Text, StringComparison.OrdinalIgnoreCase)))
+        {
+            string[] names = ["sphere", "box", "plane", "disk", MeshType];
+            string? close = KeySuggester.Closest(type.Text, names);
+            d.Error(type, $"unknown object type '{type.Text}'", (close is null ? "" : $"did you mean '{close}'? ") + $"allowed values: {string.Join(", ", names)}");
+            return null;
+        }
+        return JsonValueReader.Enum(type, d, "object type", Kinds, lowerCase: true);
+    }
+
+    private static MeshInstanceRef? ReadMesh(ObjectReader o, string path, MaterialTable materials, MeshLibrary meshes)
+    {
+        Affine3 worldFromLocal = TransformReader.Read(o.Object("transform", "transform", "the mesh transform"));
+        int? material = o.Has("material") ? materials.Resolve(o.Get("material"), path) : null;
+        if (o.Get("mesh") is not { } reference)
+        {
+            o.Error("mesh", "a 'mesh' object needs 'mesh': the name of an entry under \"meshes\"",
+                "add \"mesh\": \"teapot\" and define \"meshes\": { \"teapot\": { \"file\": \"models/teapot.glb\" } }");
+            return null;
+        }
+        if (meshes.Resolve(reference, o.Diagnostics) is not { } found) return null;
+        return new MeshInstanceRef(path, reference.Text, found.File, found.Scene, worldFromLocal, material);
     }
 
     private static (Affine3 WorldFromLocal, double InnerRadius)? Read(ObjectReader o, PrimitiveKind kind)

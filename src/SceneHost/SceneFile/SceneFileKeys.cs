@@ -11,7 +11,7 @@ public static class SceneFileKeys
     /// <summary>Table name → allowed keys, in documentation order.</summary>
     public static IReadOnlyDictionary<string, IReadOnlyList<string>> Tables { get; } = new Dictionary<string, IReadOnlyList<string>>
     {
-        ["scene"] = ["$schema", "format", "name", "camera", "fields", "materials", "objects", "light", "background", "render"],
+        ["scene"] = ["$schema", "format", "name", "camera", "fields", "materials", "meshes", "objects", "light", "background", "render"],
         ["camera"] = ["position", "lookAt", "rotation", "up", "fovY", "resolution", "samplesPerPixel"],
         ["field"] = ["name", "model", "shape", "curve", "profile", "a", "b", "c", "rInner", "rOuter", "amplitude",
                      "profileRadius", "n", "flags", "transform"],
@@ -22,6 +22,8 @@ public static class SceneFileKeys
         ["box"] = ["type", "name", "center", "size", "rotation", "material"],
         ["plane"] = ["type", "name", "point", "normal", "material"],
         ["disk"] = ["type", "name", "center", "normal", "radius", "innerRadius", "material"],
+        ["meshFile"] = ["file"],
+        ["mesh"] = ["type", "name", "mesh", "transform", "material"],
         ["light"] = ["direction", "color", "intensity", "ambient"],
         ["solidBackground"] = ["type", "color", "intensity"],
         ["gradientBackground"] = ["type", "top", "bottom", "horizon", "intensity"],

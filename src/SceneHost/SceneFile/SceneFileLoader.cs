@@ -1,4 +1,5 @@
 using System;
+using System.Collections.Generic;
 using System.IO;
 using System.Text;
 using XPrimeRay.RendererCore.Scene;
@@ -14,9 +15,17 @@ public static class SceneFileLoader
     /// <summary>The only value of <c>"format"</c> this loader reads.</summary>
     public const string SupportedFormat = "xprimeray-scene/1";
 
-    /// <summary>Loads <paramref name="path"/>; relative image paths resolve against its folder.</summary>
+    /// <summary>
+    /// Loads <paramref name="path"/>; relative image and mesh paths resolve against its folder. Mesh files are
+    /// imported and checked, but <c>"mesh"</c> objects are not part of <see cref="SceneDescription"/> yet: use
+    /// <see cref="LoadWithMeshes"/> to get them.
+    /// </summary>
     /// <exception cref="SceneFileException">The file is unreadable, malformed or invalid.</exception>
-    public static SceneDescription Load(string path, SceneLoadOptions? options = null)
+    public static SceneDescription Load(string path, SceneLoadOptions? options = null) => LoadWithMeshes(path, options).Scene;
+
+    /// <summary>As <see cref="Load"/>, plus every <c>"type": "mesh"</c> object in file order, each with its imported file (imported once per file).</summary>
+    /// <exception cref="SceneFileException">The file is unreadable, malformed or invalid, or a mesh file cannot be imported (reported at its <c>"file"</c> value).</exception>
+    public static (SceneDescription Scene, IReadOnlyList<MeshInstanceRef> MeshInstances) LoadWithMeshes(string path, SceneLoadOptions? options = null)
     {
         byte[] bytes;
         try
@@ -36,15 +45,23 @@ public static class SceneFileLoader
     /// <summary>Loads scene text as if read from <paramref name="virtualPath"/> (used in messages) in <paramref name="baseDirectory"/>.</summary>
     /// <exception cref="SceneFileException">The text is malformed or invalid.</exception>
     public static SceneDescription LoadFromString(string json, string virtualPath, string baseDirectory, SceneLoadOptions? options = null) =>
+        LoadWithMeshesFromString(json, virtualPath, baseDirectory, options).Scene;
+
+    /// <summary>As <see cref="LoadFromString"/>, plus the mesh objects (see <see cref="LoadWithMeshes"/>).</summary>
+    /// <exception cref="SceneFileException">The text is malformed or invalid.</exception>
+    public static (SceneDescription Scene, IReadOnlyList<MeshInstanceRef> MeshInstances) LoadWithMeshesFromString(string json,
+        string virtualPath, string baseDirectory, SceneLoadOptions? options = null) =>
         LoadUtf8(Encoding.UTF8.GetBytes(json), virtualPath, baseDirectory, options);
 
-    private static SceneDescription LoadUtf8(byte[] utf8, string file, string baseDirectory, SceneLoadOptions? options)
+    private static (SceneDescription, IReadOnlyList<MeshInstanceRef>) LoadUtf8(byte[] utf8, string file, string baseDirectory, SceneLoadOptions? options)
     {
         var diagnostics = new SceneDiagnostics(file);
         JsonNode? root = PositionedJsonParser.Parse(utf8, diagnostics);
-        SceneDescription? scene = root is null ? null : SceneReader.Read(root, diagnostics, baseDirectory, options ?? new SceneLoadOptions());
+        (SceneDescription? scene, IReadOnlyList<MeshInstanceRef> meshes) = root is null
+            ? (null, [])
+            : SceneReader.Read(root, diagnostics, baseDirectory, options ?? new SceneLoadOptions());
         diagnostics.ThrowIfAny();
-        return scene!;
+        return (scene!, meshes);
     }
 
     private static string SafeFullPath(string path)

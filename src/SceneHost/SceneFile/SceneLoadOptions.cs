@@ -16,4 +16,10 @@ public sealed class SceneLoadOptions
     /// row-major, top row first). Null only checks that the file exists and leaves the pixels empty.
     /// </summary>
     public Func<string, (float[] rgb, int width, int height)>? LoadImage { get; init; }
+
+    /// <summary>
+    /// Imports a mesh file given its full path (called once per distinct file per load). Null uses
+    /// <see cref="Meshes.MeshImporter.Import"/>; a host that reloads scenes can pass a memoising wrapper.
+    /// </summary>
+    public Func<string, Meshes.ImportedScene>? ImportMesh { get; init; }
 }

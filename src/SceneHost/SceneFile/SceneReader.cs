@@ -6,31 +6,35 @@ namespace XPrimeRay.SceneHost.SceneFile;
 /// <summary>Reads the root object: checks the format, then each section in an order that lets objects see materials.</summary>
 internal static class SceneReader
 {
-    public static SceneDescription? Read(JsonNode root, SceneDiagnostics d, string baseDirectory, SceneLoadOptions options)
+    public static (SceneDescription? Scene, IReadOnlyList<MeshInstanceRef> MeshInstances) Read(JsonNode root, SceneDiagnostics d,
+        string baseDirectory, SceneLoadOptions options)
     {
         if (root.Kind != JsonKind.Object)
         {
             d.Error(root, $"a scene must be a JSON object but this file holds {root.Describe()}",
                 $"write {{ \"format\": \"{SceneFileLoader.SupportedFormat}\", … }}");
-            return null;
+            return (null, []);
         }
-        if (!FormatIsReadable(root, d)) return null;
+        if (!FormatIsReadable(root, d)) return (null, []);
 
         ObjectReader s = ObjectReader.Open(root, "scene", "the scene", d)!;
         string name = s.String("name") ?? "scene";
         CameraDesc camera = CameraReader.Read(s.Object("camera", "camera", "the camera"));
         IReadOnlyList<FieldSourceDesc> fields = FieldReader.ReadAll(s.Array("fields", "[ { \"rOuter\": 1 } ]"), d, options);
         MaterialTable materials = MaterialTable.Read(s.Get("materials"), d);
-        IReadOnlyList<PrimitiveDesc> primitives = PrimitiveReader.ReadAll(s.Array("objects", "[ { \"type\": \"sphere\" } ]"), materials, d);
+        MeshLibrary meshes = MeshLibrary.Read(s.Get("meshes"), d, baseDirectory, options);
+        var meshInstances = new List<MeshInstanceRef>();
+        IReadOnlyList<PrimitiveDesc> primitives = PrimitiveReader.ReadAll(s.Array("objects", "[ { \"type\": \"sphere\" } ]"), materials,
+            meshes, meshInstances, d);
         LightDesc light = LightReader.Read(s.Object("light", "light", "the light"));
         BackgroundDesc background = BackgroundReader.Read(s.Get("background"), d, baseDirectory, options);
         RenderSettingsDesc render = RenderSettingsReader.Read(s.Object("render", "render", "the render settings"));
 
-        return new SceneDescription
+        return (new SceneDescription
         {
             Name = name, Camera = camera, Fields = fields, Primitives = primitives, Materials = materials.Materials,
             Light = light, Background = background, Render = render,
-        };
+        }, meshInstances);
     }
 
     /// <summary>False for another version of the format: its keys would mean other things, so nothing else is checked.</summary>
