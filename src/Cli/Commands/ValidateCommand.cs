@@ -31,31 +31,39 @@ internal static class ValidateCommand
             string[] names = original is not null
                 ? original.Config.TryGetValue("validate.suites", out string? s) ? s.Split(',', StringSplitOptions.RemoveEmptyEntries) : []
                 : parse.GetValue(suite) ?? [];
-            var suites = ValidationRunner.Select(ValidationRunner.BuiltIn, names);
-            string commandLine = "xprimeray validate" + string.Concat(suites.Select(x => " --suite " + x.Name));
-            ValidationReport result = ValidationRunner.Run(suites, commandLine, PrintSuite);
-            if (reportDir is not null)
-            {
-                AtomicFileWriter.WriteAllBytes(Path.Combine(reportDir, "report.json"), ReportJson.Write(result));
-                AtomicFileWriter.WriteAllBytes(Path.Combine(reportDir, "report.html"), System.Text.Encoding.UTF8.GetBytes(ReportHtml.Write(result)));
-                Console.WriteLine($"wrote {Path.Combine(reportDir, "report.json")} and report.html");
-            }
-            int failed = result.Cases.Count(c => !c.Passed);
-            Console.WriteLine($"{result.Cases.Count() - failed} passed, {failed} failed (configuration {result.ConfigHash})");
-            if (original is not null)
-            {
-                var diffs = ValidationRunner.Differences(original, result);
-                if (diffs.Count == 0) Console.WriteLine($"rerun identical: every measured value and image matches {parse.GetValue(rerun)}");
-                else
-                {
-                    Console.WriteLine($"rerun differs from {parse.GetValue(rerun)} in {diffs.Count} place(s):");
-                    foreach (string d in diffs) Console.WriteLine("  " + d);
-                    return ExitCodes.ValidationFailed;
-                }
-            }
-            return failed > 0 ? ExitCodes.ValidationFailed : ExitCodes.Ok;
+            return Execute(ValidationRunner.Select(ValidationRunner.BuiltIn, names), reportDir, original, parse.GetValue(rerun));
         }));
         return command;
+    }
+
+    /// <summary>Runs <paramref name="suites"/>, writes the report, compares with <paramref name="original"/>; returns the exit code.</summary>
+    internal static int Execute(System.Collections.Generic.IReadOnlyList<IValidationSuite> suites, string? reportDir, ValidationReport? original, string? originalPath)
+    {
+        string commandLine = "xprimeray validate" + string.Concat(suites.Select(x => " --suite " + x.Name));
+        ValidationReport result = ValidationRunner.Run(suites, commandLine, PrintSuite);
+        if (reportDir is not null)
+        {
+            AtomicFileWriter.WriteAllBytes(Path.Combine(reportDir, "report.json"), ReportJson.Write(result));
+            AtomicFileWriter.WriteAllBytes(Path.Combine(reportDir, "report.html"), System.Text.Encoding.UTF8.GetBytes(ReportHtml.Write(result)));
+            Console.WriteLine($"wrote {Path.Combine(reportDir, "report.json")} and report.html");
+        }
+        var failedCases = result.Cases.Where(c => !c.Passed).ToList();
+        foreach (ValidationCase c in failedCases)
+            Console.Error.WriteLine(string.Create(CultureInfo.InvariantCulture,
+                $"validation failed: {c.Suite}/{c.Name}: measured {c.Measured:G6} exceeds tolerance {c.Tolerance:G3} ({c.Oracle}; {c.Source})"));
+        Console.WriteLine($"{result.Cases.Count() - failedCases.Count} passed, {failedCases.Count} failed (configuration {result.ConfigHash})");
+        if (original is not null)
+        {
+            var diffs = ValidationRunner.Differences(original, result);
+            if (diffs.Count == 0) Console.WriteLine($"rerun identical: every measured value and image matches {originalPath}");
+            else
+            {
+                Console.WriteLine($"rerun differs from {originalPath} in {diffs.Count} place(s):");
+                foreach (string d in diffs) Console.WriteLine("  " + d);
+                return ExitCodes.ValidationFailed;
+            }
+        }
+        return failedCases.Count > 0 ? ExitCodes.ValidationFailed : ExitCodes.Ok;
     }
 
     private static ValidationReport ReadReport(string path)
