@@ -1,0 +1,46 @@
+using XPrimeRay.RendererCore.Common;
+
+namespace XPrimeRay.RendererCore.Relativity;
+
+/// <summary>
+/// A spacetime metric on one chart, with signature (−, +, +, +). Implemented by structs and used through
+/// generic parameters (<c>where TMetric : struct, IMetricField</c>) so every call is specialised and inlined.
+/// </summary>
+public interface IMetricField
+{
+    /// <summary>The chart x^μ lives in (and so the map to scene coordinates).</summary>
+    MetricChart Chart { get; }
+
+    /// <summary>g_μν at <paramref name="x"/>.</summary>
+    void Metric(in Vector4d x, out Metric4 g);
+
+    /// <summary>g^μν at <paramref name="x"/> (closed form where the metric has one).</summary>
+    void InverseMetric(in Vector4d x, out Metric4 inverse);
+
+    /// <summary>g_μν, g^μν and the exact first partials ∂_α g_μν together (they share most of the work).</summary>
+    void MetricDerivatives(in Vector4d x, out Metric4 g, out Metric4 inverse, out MetricDerivative4 dg);
+
+    /// <summary>Γ^μ_αβ at <paramref name="x"/>.</summary>
+    void Christoffel(in Vector4d x, out Christoffel4 gamma);
+
+    /// <summary>The geodesic right-hand side d²x^μ/dλ² = −Γ^μ_αβ k^α k^β.</summary>
+    Vector4d GeodesicAcceleration(in Vector4d x, in Vector4d k);
+
+    /// <summary>
+    /// Outer horizon radius in the chart's radial measure (Boyer–Lindquist/Schwarzschild r), or 0 when there is
+    /// no horizon.
+    /// </summary>
+    double HorizonRadius { get; }
+
+    /// <summary>
+    /// True when x is within the horizon grown by the relative safety <paramref name="margin"/>
+    /// (r ≤ r₊(1 + margin)); always false without a horizon.
+    /// </summary>
+    bool IsInsideHorizon(in Vector4d x, double margin);
+
+    /// <summary>
+    /// The scene's Euclidean position of chart point x, and which copy of ℝ³ it lies in (+1, or −1 for the
+    /// far side of a wormhole).
+    /// </summary>
+    Double3 ToScene(in Vector4d x, out int side);
+}

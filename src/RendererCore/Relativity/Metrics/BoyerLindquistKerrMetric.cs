@@ -1,0 +1,80 @@
+using System;
+using XPrimeRay.RendererCore.Common;
+
+namespace XPrimeRay.RendererCore.Relativity.Metrics;
+
+/// <summary>
+/// Kerr in Boyer–Lindquist coordinates (t, r, θ, φ), for comparison with the Kerr–Schild chart:
+/// ds² = −(1 − 2Mr/Σ)dt² − (4Mar sin²θ/Σ)dt dφ + (Σ/Δ)dr² + Σdθ² + (r² + a² + 2Ma²r sin²θ/Σ)sin²θ dφ²,
+/// Σ = r² + a²cos²θ, Δ = r² − 2Mr + a². Singular at the horizon (Δ = 0) and on the axis (sinθ = 0).
+/// Scene position = r(sinθ cosφ, sinθ sinφ, cosθ) (spherical, not the oblate Kerr–Schild map: they agree
+/// to O(a²/r²) far away). ∂g is closed form (depends on r and θ only).
+/// </summary>
+public readonly struct BoyerLindquistKerrMetric : IMetricField
+{
+    public readonly double Mass, Spin;
+
+    public BoyerLindquistKerrMetric(double mass, double spin)
+    {
+        if (!(mass > 0)) throw new ArgumentOutOfRangeException(nameof(mass), "mass must be > 0");
+        if (!(Math.Abs(spin) <= mass)) throw new ArgumentOutOfRangeException(nameof(spin), "need |a| ≤ M");
+        Mass = mass; Spin = spin;
+    }
+
+    public MetricChart Chart => MetricChart.Spherical;
+    public double HorizonRadius => Mass + Math.Sqrt(Math.Max(0, Mass * Mass - Spin * Spin));
+    public bool IsInsideHorizon(in Vector4d x, double margin) => x[1] <= HorizonRadius * (1 + margin);
+
+    public Double3 ToScene(in Vector4d x, out int side)
+    {
+        side = 1;
+        return SphericalEmbedding.ToCartesian(x[1], x[2], x[3]);
+    }
+
+    public void Metric(in Vector4d x, out Metric4 g) => MetricDerivatives(in x, out g, out _, out _);
+    public void InverseMetric(in Vector4d x, out Metric4 inverse) => MetricDerivatives(in x, out _, out inverse, out _);
+
+    public void MetricDerivatives(in Vector4d x, out Metric4 g, out Metric4 inverse, out MetricDerivative4 dg)
+    {
+        double r = x[1], M = Mass, a = Spin, a2 = a * a;
+        (double st, double ct) = Math.SinCos(x[2]);
+        double S = st * st, St = 2 * st * ct;           // sin²θ and its θ-derivative
+        double sig = r * r + a2 * ct * ct, sigR = 2 * r, sigT = -a2 * St;
+        double del = r * r - 2 * M * r + a2, delR = 2 * r - 2 * M;
+        double sig2 = sig * sig, q = (sig - 2 * r * r) / sig2; // ∂_r (r/Σ)
+
+        double gtt = -1 + 2 * M * r / sig, gtp = -2 * M * a * r * S / sig;
+        double grr = sig / del, gthth = sig, gpp = (r * r + a2) * S + 2 * M * a2 * r * S * S / sig;
+        g = Metric4.Diagonal(gtt, grr, gthth, gpp);
+        g[0, 3] = gtp;
+
+        // (t, φ) block inverse; its determinant is −Δ sin²θ.
+        double det = gtt * gpp - gtp * gtp;
+        inverse = Metric4.Diagonal(gpp / det, del / sig, 1 / sig, gtt / det);
+        inverse[0, 3] = -gtp / det;
+
+        dg = default;
+        dg[1, 0, 0] = 2 * M * q;
+        dg[2, 0, 0] = -2 * M * r * sigT / sig2;
+        dg[1, 0, 3] = -2 * M * a * S * q;
+        dg[2, 0, 3] = -2 * M * a * r * (St * sig - S * sigT) / sig2;
+        dg[1, 1, 1] = (sigR * del - sig * delR) / (del * del);
+        dg[2, 1, 1] = sigT / del;
+        dg[1, 2, 2] = sigR;
+        dg[2, 2, 2] = sigT;
+        dg[1, 3, 3] = 2 * r * S + 2 * M * a2 * S * S * q;
+        dg[2, 3, 3] = (r * r + a2) * St + 2 * M * a2 * r * (2 * S * St * sig - S * S * sigT) / sig2;
+    }
+
+    public void Christoffel(in Vector4d x, out Christoffel4 gamma)
+    {
+        MetricDerivatives(in x, out _, out Metric4 inverse, out MetricDerivative4 dg);
+        GeodesicMath.Christoffel(in inverse, in dg, out gamma);
+    }
+
+    public Vector4d GeodesicAcceleration(in Vector4d x, in Vector4d k)
+    {
+        MetricDerivatives(in x, out _, out Metric4 inverse, out MetricDerivative4 dg);
+        return GeodesicMath.Acceleration(in inverse, in dg, in k);
+    }
+}

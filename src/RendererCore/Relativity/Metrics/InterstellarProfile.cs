@@ -1,0 +1,46 @@
+using System;
+
+namespace XPrimeRay.RendererCore.Relativity.Metrics;
+
+/// <summary>
+/// The wormhole of James, von Tunzelmann, Franklin &amp; Thorne, Am. J. Phys. 83, 486 (2015), their eq. (5):
+/// Φ = 0, r = ρ inside the cylinder |ℓ| ≤ a, and outside r = ρ + M(x·atan x − ½ln(1 + x²)) with
+/// x = 2(|ℓ| − a)/(πM). ρ is the throat radius, 2a the cylinder's length, M sets the lensing width
+/// (far away the outside looks like a mass M). dr/dℓ = sign(ℓ)(2/π)atan x is continuous; r'' jumps at |ℓ| = a
+/// (as in the paper), so integrators should not step across that kink with huge steps.
+/// </summary>
+public readonly struct InterstellarProfile : IWormholeProfile
+{
+    public readonly double Rho, HalfLength, LensingMass;
+
+    /// <param name="rho">Throat radius ρ &gt; 0.</param>
+    /// <param name="halfLength">a ≥ 0, half the length of the cylindrical interior.</param>
+    /// <param name="lensingMass">M &gt; 0.</param>
+    public InterstellarProfile(double rho, double halfLength, double lensingMass)
+    {
+        if (!(rho > 0)) throw new ArgumentOutOfRangeException(nameof(rho), "ρ must be > 0");
+        if (!(halfLength >= 0)) throw new ArgumentOutOfRangeException(nameof(halfLength), "a must be ≥ 0");
+        if (!(lensingMass > 0)) throw new ArgumentOutOfRangeException(nameof(lensingMass), "M must be > 0");
+        Rho = rho; HalfLength = halfLength; LensingMass = lensingMass;
+    }
+
+    public double Radius(double l, out double drdl)
+    {
+        double outside = Math.Abs(l) - HalfLength;
+        if (outside <= 0)
+        {
+            drdl = 0;
+            return Rho;
+        }
+        double x = 2 * outside / (Math.PI * LensingMass);
+        double atan = Math.Atan(x);
+        drdl = Math.Sign(l) * (2 / Math.PI) * atan;
+        return Rho + LensingMass * (x * atan - 0.5 * Math.Log(1 + x * x));
+    }
+
+    public double Redshift(double l, out double dphidl)
+    {
+        dphidl = 0;
+        return 0;
+    }
+}

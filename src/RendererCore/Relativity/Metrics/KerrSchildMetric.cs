@@ -1,0 +1,132 @@
+using System;
+using XPrimeRay.RendererCore.Common;
+
+namespace XPrimeRay.RendererCore.Relativity.Metrics;
+
+/// <summary>
+/// Kerr (mass M, spin a along +z; Schwarzschild when a = 0) in Cartesian Kerr–Schild coordinates (t, x, y, z):
+/// g_μν = η_μν + f l_μ l_ν with f = 2Mr³/(r⁴ + a²z²), l = (1, (rx + ay)/(r² + a²), (ry − ax)/(r² + a²), z/r),
+/// where r is the Boyer–Lindquist radius, (x² + y²)/(r² + a²) + z²/r² = 1. l is null for η and g, so
+/// g^μν = η^μν − f l^μ l^ν exactly. This is the ingoing form: regular across the future horizon and with no
+/// pole singularity on the spin axis. Scene position = (x, y, z) (identity). Future-directed rays (k^t &gt; 0)
+/// fall through the horizon; past-directed rays only approach it, so transports stop at r₊(1 + margin).
+/// ∂g is closed form from the gradients of r, f and l; Γ then follows from <see cref="GeodesicMath"/>.
+/// </summary>
+public readonly struct KerrSchildMetric : IMetricField
+{
+    public readonly double Mass, Spin;
+
+    /// <param name="mass">M &gt; 0.</param>
+    /// <param name="spin">a with |a| ≤ M (angular momentum per unit mass, along +z).</param>
+    public KerrSchildMetric(double mass, double spin)
+    {
+        if (!(mass > 0)) throw new ArgumentOutOfRangeException(nameof(mass), "mass must be > 0");
+        if (!(Math.Abs(spin) <= mass)) throw new ArgumentOutOfRangeException(nameof(spin), "need |a| ≤ M (no naked singularity)");
+        Mass = mass; Spin = spin;
+    }
+
+    /// <summary>Schwarzschild in Cartesian Kerr–Schild (ingoing Eddington–Finkelstein) form: a = 0.</summary>
+    public static KerrSchildMetric Schwarzschild(double mass) => new(mass, 0);
+
+    public MetricChart Chart => MetricChart.Cartesian;
+
+    /// <summary>r₊ = M + √(M² − a²).</summary>
+    public double HorizonRadius => Mass + Math.Sqrt(Math.Max(0, Mass * Mass - Spin * Spin));
+
+    /// <summary>The Boyer–Lindquist radius r of a Cartesian point (the oblate-spheroidal root).</summary>
+    public double RadiusAt(double x, double y, double z)
+    {
+        double a2 = Spin * Spin;
+        double w = x * x + y * y + z * z - a2;
+        return Math.Sqrt(0.5 * (w + Math.Sqrt(w * w + 4 * a2 * z * z)));
+    }
+
+    public bool IsInsideHorizon(in Vector4d x, double margin) => RadiusAt(x[1], x[2], x[3]) <= HorizonRadius * (1 + margin);
+
+    public Double3 ToScene(in Vector4d x, out int side)
+    {
+        side = 1;
+        return new Double3(x[1], x[2], x[3]);
+    }
+
+    /// <summary>r, f and the covector l at x (no derivatives).</summary>
+    private void Fields(in Vector4d p, out double f, out Vector4d l)
+    {
+        double x = p[1], y = p[2], z = p[3], a = Spin;
+        double r = RadiusAt(x, y, z);
+        double s = r * r + a * a;
+        f = 2 * Mass * r * r * r / (r * r * r * r + a * a * z * z);
+        l = new Vector4d(1, (r * x + a * y) / s, (r * y - a * x) / s, z / r);
+    }
+
+    public void Metric(in Vector4d x, out Metric4 g)
+    {
+        Fields(in x, out double f, out Vector4d l);
+        g = Metric4.Minkowski();
+        for (int m = 0; m < 4; m++)
+            for (int n = m; n < 4; n++) g[m, n] += f * l[m] * l[n];
+    }
+
+    public void InverseMetric(in Vector4d x, out Metric4 inverse)
+    {
+        Fields(in x, out double f, out Vector4d l);
+        l[0] = -1; // l^μ = η^μν l_ν
+        inverse = Metric4.Minkowski();
+        for (int m = 0; m < 4; m++)
+            for (int n = m; n < 4; n++) inverse[m, n] -= f * l[m] * l[n];
+    }
+
+    public void MetricDerivatives(in Vector4d p, out Metric4 g, out Metric4 inverse, out MetricDerivative4 dg)
+    {
+        double x = p[1], y = p[2], z = p[3], a = Spin, a2 = Spin * Spin, M = Mass;
+        double w = x * x + y * y + z * z - a2;
+        double d = Math.Sqrt(w * w + 4 * a2 * z * z); // = 2r² − w
+        double r = Math.Sqrt(0.5 * (w + d));
+        double r2 = r * r, s = r2 + a2, n = r2 * r2 + a2 * z * z;
+        double f = 2 * M * r2 * r / n;
+        Vector4d l = new(1, (r * x + a * y) / s, (r * y - a * x) / s, z / r);
+
+        // ∇r from differentiating r⁴ − w r² − a²z² = 0.
+        Vector4d dr = new(0, r * x / d, r * y / d, z * s / (r * d));
+        // ∂f = 2M r² [(3a²z² − r⁴) ∂r − 2a² r z ∂z] / n².
+        double fc = 2 * M * r2 / (n * n), fr = fc * (3 * a2 * z * z - r2 * r2);
+        Vector4d df = dr * fr;
+        df[3] -= fc * 2 * a2 * r * z;
+
+        g = Metric4.Minkowski();
+        inverse = Metric4.Minkowski();
+        dg = default;
+        for (int m = 0; m < 4; m++)
+            for (int k = m; k < 4; k++)
+            {
+                double ll = l[m] * l[k];
+                g[m, k] += f * ll;
+                inverse[m, k] -= f * ll * (m == 0 ? -1 : 1) * (k == 0 ? -1 : 1);
+            }
+
+        for (int j = 1; j < 4; j++)
+        {
+            // ∂_j l_μ; l_t is constant.
+            double drj = dr[j];
+            Vector4d dl = new(0,
+                (x * drj + (j == 1 ? r : 0) + (j == 2 ? a : 0) - 2 * r * l[1] * drj) / s,
+                (y * drj + (j == 2 ? r : 0) - (j == 1 ? a : 0) - 2 * r * l[2] * drj) / s,
+                (j == 3 ? 1 / r : 0) - z * drj / r2);
+            for (int m = 0; m < 4; m++)
+                for (int k = m; k < 4; k++)
+                    dg[j, m, k] = df[j] * l[m] * l[k] + f * (dl[m] * l[k] + l[m] * dl[k]);
+        }
+    }
+
+    public void Christoffel(in Vector4d x, out Christoffel4 gamma)
+    {
+        MetricDerivatives(in x, out _, out Metric4 inverse, out MetricDerivative4 dg);
+        GeodesicMath.Christoffel(in inverse, in dg, out gamma);
+    }
+
+    public Vector4d GeodesicAcceleration(in Vector4d x, in Vector4d k)
+    {
+        MetricDerivatives(in x, out _, out Metric4 inverse, out MetricDerivative4 dg);
+        return GeodesicMath.Acceleration(in inverse, in dg, in k);
+    }
+}

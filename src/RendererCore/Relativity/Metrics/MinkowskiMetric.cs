@@ -1,0 +1,27 @@
+using XPrimeRay.RendererCore.Common;
+
+namespace XPrimeRay.RendererCore.Relativity.Metrics;
+
+/// <summary>Flat spacetime in Cartesian (t, x, y, z): η = diag(−1, 1, 1, 1); scene position = (x, y, z).</summary>
+public readonly struct MinkowskiMetric : IMetricField
+{
+    public MetricChart Chart => MetricChart.Cartesian;
+    public void Metric(in Vector4d x, out Metric4 g) => g = Metric4.Minkowski();
+    public void InverseMetric(in Vector4d x, out Metric4 inverse) => inverse = Metric4.Minkowski();
+
+    public void MetricDerivatives(in Vector4d x, out Metric4 g, out Metric4 inverse, out MetricDerivative4 dg)
+    {
+        g = Metric4.Minkowski(); inverse = g; dg = default;
+    }
+
+    public void Christoffel(in Vector4d x, out Christoffel4 gamma) => gamma = default;
+    public Vector4d GeodesicAcceleration(in Vector4d x, in Vector4d k) => default;
+    public double HorizonRadius => 0;
+    public bool IsInsideHorizon(in Vector4d x, double margin) => false;
+
+    public Double3 ToScene(in Vector4d x, out int side)
+    {
+        side = 1;
+        return new Double3(x[1], x[2], x[3]);
+    }
+}

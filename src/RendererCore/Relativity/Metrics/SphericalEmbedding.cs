@@ -1,0 +1,16 @@
+using System;
+using XPrimeRay.RendererCore.Common;
+
+namespace XPrimeRay.RendererCore.Relativity.Metrics;
+
+/// <summary>The spherical-to-Cartesian map used by the (t, r, θ, φ) charts.</summary>
+public static class SphericalEmbedding
+{
+    /// <summary>radius·(sinθ cosφ, sinθ sinφ, cosθ).</summary>
+    public static Double3 ToCartesian(double radius, double theta, double phi)
+    {
+        (double st, double ct) = Math.SinCos(theta);
+        (double sp, double cp) = Math.SinCos(phi);
+        return new Double3(radius * st * cp, radius * st * sp, radius * ct);
+    }
+}
