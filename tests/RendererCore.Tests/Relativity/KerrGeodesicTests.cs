@@ -178,4 +178,26 @@ public class KerrGeodesicTests
         // Frame dragging: prograde (b > 0) rays are deflected less than retrograde ones at the same |b|.
         if (b == 10) Assert.True(Math.Abs(ks) < Math.Abs(KerrSchildSweep(rs, -b, a)));
     }
+
+    [Fact]
+    public void RaysThroughTheSpinAxisAreRegularInKerrSchild()
+    {
+        // The Kerr–Schild chart has no pole: a ray crossing x = y = 0 (θ = 0 in BL, where BL and spherical
+        // codes divide by sinθ) must integrate with the same accuracy as any other. Checked through E and the
+        // null norm (L_z is ~0 and Q's BL form is singular exactly on the axis).
+        RayState4 start = NullRay(Kerr, new Vector4d(0, 1e-7, 0, 30), -0.05, 1e-9, -1);
+        FirstIntegrals i0 = FirstIntegrals.OfKerr(in Kerr, in start);
+        double worstE = 0, worstNorm = 0, closest = double.PositiveInfinity;
+        GeodesicTestKit.Integrate(Kerr, start, 1e-10, s => s.X[3] < -30 || Kerr.IsInsideHorizon(in s.X, 0.05), out _,
+            s =>
+            {
+                FirstIntegrals i = FirstIntegrals.OfKerr(in Kerr, in s);
+                worstE = Math.Max(worstE, Math.Abs(i.Energy - i0.Energy) / i0.Energy);
+                worstNorm = Math.Max(worstNorm, Math.Abs(i.NullNorm) / (s.K[0] * s.K[0]));
+                if (s.X[3] > 3) closest = Math.Min(closest, Math.Sqrt(s.X[1] * s.X[1] + s.X[2] * s.X[2]));
+            });
+        Assert.True(closest < 0.1, $"the ray should pass near the axis, closest {closest}");
+        // Same bound as the generic conservation test above.
+        Assert.True(worstE < 2e-9 && worstNorm < 2e-9, $"E drift {worstE:E2}, norm {worstNorm:E2}");
+    }
 }
