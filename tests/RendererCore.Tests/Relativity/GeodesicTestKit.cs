@@ -15,13 +15,20 @@ internal static class GeodesicTestKit
     public static RayState4 Integrate<TMetric>(TMetric metric, RayState4 start, double tol, Func<RayState4, bool> stop,
         out int steps, Action<RayState4>? onStep = null, Func<RayState4, double>? eventValue = null,
         int maxSteps = 200_000, double maxStep = 1e4)
+        where TMetric : struct, IMetricField =>
+        Integrate<TMetric, DormandPrince5<RayState4>>(metric, start, tol, stop, out steps, onStep, eventValue, maxSteps, maxStep, 1e-2);
+
+    /// <summary>As above with any integrator; methods without an error estimate keep the fixed step <paramref name="firstStep"/>.</summary>
+    public static RayState4 Integrate<TMetric, TIntegrator>(TMetric metric, RayState4 start, double tol, Func<RayState4, bool> stop,
+        out int steps, Action<RayState4>? onStep, Func<RayState4, double>? eventValue, int maxSteps, double maxStep, double firstStep)
         where TMetric : struct, IMetricField
+        where TIntegrator : struct, IIntegrator<RayState4>
     {
         var system = new GeodesicSystem<TMetric>(metric);
-        var integrator = new DormandPrince5<RayState4>();
+        var integrator = new TIntegrator();
         var controller = new AdaptiveStepController(1e-9, maxStep, tol, tol);
         RayState4 y = start;
-        double h = 1e-2;
+        double h = firstStep;
         for (steps = 0; steps < maxSteps; steps++)
         {
             RayState4 next = controller.Advance(ref integrator, ref system, in y, h, out AdaptiveStepReport report);

@@ -24,13 +24,14 @@ public class KerrGeodesicTests
         return s;
     }
 
-    [Fact]
-    public void FirstIntegralsAreConservedByDopri5AtTolerance1e10()
+    /// <summary>Worst relative drift of E, L_z, Q and |g(k,k)|/(k^t)² over the first rays of seed 5 from r ≈ 15 M.</summary>
+    private static (double E, double L, double Q, double Norm, int Captured) MeasureDrift<TIntegrator>(double tol, double firstStep, int rays = 24)
+        where TIntegrator : struct, IIntegrator<RayState4>
     {
         var rng = new Random(5);
         double worstE = 0, worstL = 0, worstQ = 0, worstNorm = 0;
-        int captured = 0, escaped = 0;
-        for (int ray = 0; ray < 24; ray++)
+        int captured = 0;
+        for (int ray = 0; ray < rays; ray++)
         {
             // Start on a sphere r ≈ 15 M, aim roughly at the hole with a random offset: a mix of captures,
             // strong deflections and off-plane orbits (inclined, so Q ≠ 0 and θ oscillates).
@@ -42,12 +43,11 @@ public class KerrGeodesicTests
             FirstIntegrals i0 = FirstIntegrals.OfKerr(in Kerr, in start);
             double e0 = i0.Energy, scaleL = Math.Abs(i0.AngularMomentumZ) + e0, scaleQ = Math.Abs(i0.Carter) + e0 * e0;
             bool inside = false;
-            GeodesicTestKit.Integrate(Kerr, start, 1e-10,
+            GeodesicTestKit.Integrate<KerrSchildMetric, TIntegrator>(Kerr, start, tol,
                 s =>
                 {
                     inside = Kerr.IsInsideHorizon(in s.X, 0.05);
-                    double r = Kerr.RadiusAt(s.X[1], s.X[2], s.X[3]);
-                    return inside || r > 60;
+                    return inside || Kerr.RadiusAt(s.X[1], s.X[2], s.X[3]) > 60;
                 },
                 out _,
                 s =>
@@ -57,16 +57,39 @@ public class KerrGeodesicTests
                     worstL = Math.Max(worstL, Math.Abs(i.AngularMomentumZ - i0.AngularMomentumZ) / scaleL);
                     worstQ = Math.Max(worstQ, Math.Abs(i.Carter - i0.Carter) / scaleQ);
                     worstNorm = Math.Max(worstNorm, Math.Abs(i.NullNorm) / (s.K[0] * s.K[0]));
-                });
-            if (inside) captured++; else escaped++;
+                }, null, 200_000, 1e4, firstStep);
+            if (inside) captured++;
         }
-        _out.WriteLine($"captured {captured}, escaped {escaped}; max relative drift E {worstE:E2}, Lz {worstL:E2}, Q {worstQ:E2}, |g(k,k)|/(k^t)² {worstNorm:E2}");
-        Assert.True(captured > 0 && escaped > 0, "the sample should contain both fates");
+        return (worstE, worstL, worstQ, worstNorm, captured);
+    }
+
+    [Fact]
+    public void FirstIntegralsAreConservedByDopri5AtTolerance1e10()
+    {
+        var d = MeasureDrift<DormandPrince5<RayState4>>(1e-10, 1e-2);
+        _out.WriteLine($"DOPRI5 tol 1e-10: captured {d.Captured}/24; max relative drift E {d.E:E2}, Lz {d.L:E2}, Q {d.Q:E2}, |g(k,k)|/(k^t)² {d.Norm:E2}");
+        Assert.True(d.Captured > 0 && d.Captured < 24, "the sample should contain both fates");
         // Measured (seed 5, 24 rays, 5 captured): E 1.0e-10, Lz 6.7e-11, Q 4.8e-11, g(k,k)/(k^t)² 1.8e-10 —
         // DOPRI5's per-step tolerance 1e-10 accumulated over a few hundred steps, no projection. Bound: 2e-9,
-        // ~10× the worst measured component (other seeds and ray mixes stayed below 2e-10).
-        Assert.True(worstE < 2e-9 && worstL < 2e-9 && worstQ < 2e-9 && worstNorm < 2e-9,
-            $"drift E {worstE:E2}, Lz {worstL:E2}, Q {worstQ:E2}, norm {worstNorm:E2}");
+        // ~10× the worst measured component.
+        Assert.True(d.E < 2e-9 && d.L < 2e-9 && d.Q < 2e-9 && d.Norm < 2e-9,
+            $"drift E {d.E:E2}, Lz {d.L:E2}, Q {d.Q:E2}, norm {d.Norm:E2}");
+    }
+
+    [Fact]
+    public void FirstIntegralsUnderRkf45AndFixedStepRk4()
+    {
+        // The first 8 of the same rays (2 captured), to keep the test fast.
+        var f = MeasureDrift<RungeKuttaFehlberg45<RayState4>>(1e-10, 1e-2, rays: 8);
+        _out.WriteLine($"RKF45 tol 1e-10: E {f.E:E2}, Lz {f.L:E2}, Q {f.Q:E2}, norm {f.Norm:E2}, captured {f.Captured}");
+        // Fixed-step RK4 at Δλ = 0.02 (k^t ≈ 1, so ≈ 0.02 M per step; error ∝ h⁴, largest near r₊ of captured rays).
+        var r = MeasureDrift<RungeKutta4<RayState4>>(1e-10, 2e-2, rays: 8);
+        _out.WriteLine($"RK4 h = 0.02: E {r.E:E2}, Lz {r.L:E2}, Q {r.Q:E2}, norm {r.Norm:E2}, captured {r.Captured}");
+        // RKF45 propagates its 4th-order solution, so at the same tolerance it drifts ~100× more than DOPRI5
+        // (measured: E 1.2e-8, L_z 2.9e-9, Q 5.5e-9, norm 2.7e-8). RK4 at h = 0.02 measured E 5.8e-7, L_z 9.7e-8,
+        // Q 4.5e-7, norm 3.4e-7. Bounds ≈ 10× the worst measured: RKF45 3e-7, RK4 5e-6.
+        Assert.True(Math.Max(Math.Max(f.E, f.L), Math.Max(f.Q, f.Norm)) < 3e-7, "RKF45 bound");
+        Assert.True(Math.Max(Math.Max(r.E, r.L), Math.Max(r.Q, r.Norm)) < 5e-6, "RK4 bound");
     }
 
     [Fact]
