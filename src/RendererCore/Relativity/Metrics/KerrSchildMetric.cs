@@ -10,7 +10,8 @@ namespace XPrimeRay.RendererCore.Relativity.Metrics;
 /// g^μν = η^μν − f l^μ l^ν exactly. This is the ingoing form: regular across the future horizon and with no
 /// pole singularity on the spin axis. Scene position = (x, y, z) (identity). Future-directed rays (k^t &gt; 0)
 /// fall through the horizon; past-directed rays only approach it, so transports stop at r₊(1 + margin).
-/// ∂g is closed form from the gradients of r, f and l; Γ then follows from <see cref="GeodesicMath"/>.
+/// ∂g is closed form from the gradients of r, f and l; Γ then follows from <see cref="GeodesicMath"/>, and the
+/// geodesic acceleration uses the Kerr–Schild structure directly.
 /// </summary>
 public readonly struct KerrSchildMetric : IMetricField
 {
@@ -76,23 +77,34 @@ public readonly struct KerrSchildMetric : IMetricField
             for (int n = m; n < 4; n++) inverse[m, n] -= f * l[m] * l[n];
     }
 
-    public void MetricDerivatives(in Vector4d p, out Metric4 g, out Metric4 inverse, out MetricDerivative4 dg)
+    /// <summary>f, l and their spatial gradients: df[j] = ∂_j f, dl{j}[μ] = ∂_j l_μ (index 0 of df unused, zero).</summary>
+    private void Gradients(in Vector4d p, out double f, out Vector4d l, out Vector4d df,
+        out Vector4d dlx, out Vector4d dly, out Vector4d dlz)
     {
         double x = p[1], y = p[2], z = p[3], a = Spin, a2 = Spin * Spin, M = Mass;
         double w = x * x + y * y + z * z - a2;
         double d = Math.Sqrt(w * w + 4 * a2 * z * z); // = 2r² − w
         double r = Math.Sqrt(0.5 * (w + d));
         double r2 = r * r, s = r2 + a2, n = r2 * r2 + a2 * z * z;
-        double f = 2 * M * r2 * r / n;
-        Vector4d l = new(1, (r * x + a * y) / s, (r * y - a * x) / s, z / r);
+        f = 2 * M * r2 * r / n;
+        l = new Vector4d(1, (r * x + a * y) / s, (r * y - a * x) / s, z / r);
 
         // ∇r from differentiating r⁴ − w r² − a²z² = 0.
-        Vector4d dr = new(0, r * x / d, r * y / d, z * s / (r * d));
+        double drx = r * x / d, dry = r * y / d, drz = z * s / (r * d);
         // ∂f = 2M r² [(3a²z² − r⁴) ∂r − 2a² r z ∂z] / n².
         double fc = 2 * M * r2 / (n * n), fr = fc * (3 * a2 * z * z - r2 * r2);
-        Vector4d df = dr * fr;
-        df[3] -= fc * 2 * a2 * r * z;
+        df = new Vector4d(0, fr * drx, fr * dry, fr * drz - fc * 2 * a2 * r * z);
 
+        // ∂_j l_x = (x ∂_j r + r δ_jx + a δ_jy − 2r l_x ∂_j r)/s, ∂_j l_y likewise, ∂_j l_z = δ_jz/r − z ∂_j r/r².
+        double cx = (x - 2 * r * l[1]) / s, cy = (y - 2 * r * l[2]) / s, cz = -z / r2;
+        dlx = new Vector4d(0, cx * drx + r / s, cy * drx - a / s, cz * drx);
+        dly = new Vector4d(0, cx * dry + a / s, cy * dry + r / s, cz * dry);
+        dlz = new Vector4d(0, cx * drz, cy * drz, cz * drz + 1 / r);
+    }
+
+    public void MetricDerivatives(in Vector4d p, out Metric4 g, out Metric4 inverse, out MetricDerivative4 dg)
+    {
+        Gradients(in p, out double f, out Vector4d l, out Vector4d df, out Vector4d dlx, out Vector4d dly, out Vector4d dlz);
         g = Metric4.Minkowski();
         inverse = Metric4.Minkowski();
         dg = default;
@@ -106,12 +118,7 @@ public readonly struct KerrSchildMetric : IMetricField
 
         for (int j = 1; j < 4; j++)
         {
-            // ∂_j l_μ; l_t is constant.
-            double drj = dr[j];
-            Vector4d dl = new(0,
-                (x * drj + (j == 1 ? r : 0) + (j == 2 ? a : 0) - 2 * r * l[1] * drj) / s,
-                (y * drj + (j == 2 ? r : 0) - (j == 1 ? a : 0) - 2 * r * l[2] * drj) / s,
-                (j == 3 ? 1 / r : 0) - z * drj / r2);
+            Vector4d dl = j == 1 ? dlx : j == 2 ? dly : dlz;
             for (int m = 0; m < 4; m++)
                 for (int k = m; k < 4; k++)
                     dg[j, m, k] = df[j] * l[m] * l[k] + f * (dl[m] * l[k] + l[m] * dl[k]);
@@ -124,9 +131,31 @@ public readonly struct KerrSchildMetric : IMetricField
         GeodesicMath.Christoffel(in inverse, in dg, out gamma);
     }
 
+    /// <summary>
+    /// −Γ^μ_αβ k^α k^β from the Kerr–Schild structure without forming ∂g: with σ = l·k, D = k^α∂_α,
+    /// Γ_νkk = D(f l_ν σ) − ½ ∂_ν(f σ²) at fixed k = (Df)l_νσ + f(Dl_ν)σ + f l_ν(k·Dl) − ½(∂_ν f)σ² − fσ(∂_ν l·k),
+    /// raised with g^μν = η^μν − f l^μ l^ν (about a fifth of the generic contraction's work).
+    /// </summary>
     public Vector4d GeodesicAcceleration(in Vector4d x, in Vector4d k)
     {
-        MetricDerivatives(in x, out _, out Metric4 inverse, out MetricDerivative4 dg);
-        return GeodesicMath.Acceleration(in inverse, in dg, in k);
+        Gradients(in x, out double f, out Vector4d l, out Vector4d df, out Vector4d dlx, out Vector4d dly, out Vector4d dlz);
+        double sigma = Vector4d.Contract(in l, in k);
+        double kx = k[1], ky = k[2], kz = k[3];
+        double dF = kx * df[1] + ky * df[2] + kz * df[3];
+        // Dl_μ = k^j ∂_j l_μ (μ = 1..3; l_t is constant).
+        double dl1 = kx * dlx[1] + ky * dly[1] + kz * dlz[1];
+        double dl2 = kx * dlx[2] + ky * dly[2] + kz * dlz[2];
+        double dl3 = kx * dlx[3] + ky * dly[3] + kz * dlz[3];
+        double kDl = kx * dl1 + ky * dl2 + kz * dl3;
+        double a0 = dF * sigma + f * kDl;                        // ν = t: l_t = 1, Dl_t = 0, ∂_t = 0
+        double a1 = dF * l[1] * sigma + f * dl1 * sigma + f * l[1] * kDl - 0.5 * df[1] * sigma * sigma
+            - f * sigma * Vector4d.Contract(in dlx, in k);
+        double a2 = dF * l[2] * sigma + f * dl2 * sigma + f * l[2] * kDl - 0.5 * df[2] * sigma * sigma
+            - f * sigma * Vector4d.Contract(in dly, in k);
+        double a3 = dF * l[3] * sigma + f * dl3 * sigma + f * l[3] * kDl - 0.5 * df[3] * sigma * sigma
+            - f * sigma * Vector4d.Contract(in dlz, in k);
+        // g^μν a_ν with l^μ = (−1, l_x, l_y, l_z).
+        double la = -a0 + l[1] * a1 + l[2] * a2 + l[3] * a3;
+        return new Vector4d(-(-a0 + f * la), -(a1 - f * l[1] * la), -(a2 - f * l[2] * la), -(a3 - f * l[3] * la));
     }
 }
