@@ -1,0 +1,127 @@
+using System;
+using System.Collections.Generic;
+using System.Linq;
+using XPrimeRay.RendererCore.Common;
+using XPrimeRay.RendererCore.Scene;
+
+namespace XPrimeRay.SceneHost.Godot;
+
+/// <summary>
+/// The one mapping from a Godot node tree (<see cref="GodotNode"/>, live or read from a .tscn) to a
+/// <see cref="SceneDescription"/>. Nodes are visited in ordinal order of their node path, so sibling order
+/// in the editor never changes the snapshot, the material table or the warnings.
+/// </summary>
+public static class GodotSceneMapper
+{
+    /// <summary>Engine classes that only group or carry other nodes: silently walked through.</summary>
+    private static readonly HashSet<string> Containers = new(StringComparer.Ordinal)
+    {
+        "Node", "Node3D", "Marker3D", "CanvasLayer", "Control", "StaticBody3D", "CollisionShape3D",
+        "TextureRect", "Label", "Label3D", "Timer", "AnimationPlayer",
+    };
+
+    /// <summary>Maps <paramref name="root"/>; every node or resource that cannot be represented adds a warning naming it.</summary>
+    public static SceneDescription Map(GodotNode root, IList<string> warnings, string? sceneName = null)
+    {
+        var visits = new List<(string Path, GodotNode Node, Affine3 World)>();
+        Collect(root, root.Name, null, visits);
+        visits.Sort((a, b) => string.CompareOrdinal(a.Path, b.Path));
+        var s = new Accumulator(warnings);
+        foreach (var (path, node, world) in visits) Visit(s, path, node, world);
+        return s.Finish(sceneName ?? root.Name);
+    }
+
+    private static void Collect(GodotNode node, string path, Affine3? parentWorld, List<(string, GodotNode, Affine3)> into)
+    {
+        // Godot hides a whole subtree under an invisible node.
+        if (node.Get("visible") is false) return;
+        Affine3? world = null;
+        if (node.LocalTransform is { } local)
+        {
+            bool topLevel = node.Get("top_level") is true;
+            world = parentWorld is { } pw && !topLevel ? pw.Compose(local) : local;
+        }
+        into.Add((path, node, world ?? Affine3.Identity));
+        foreach (GodotNode child in node.Children) Collect(child, path + "/" + child.Name, world, into);
+    }
+
+    private static void Visit(Accumulator s, string path, GodotNode node, Affine3 world)
+    {
+        string owner = $"{path} ({node.Kind})";
+        switch (node.Kind)
+        {
+            case AddonNames.FieldSource3D: s.Fields.Add(GodotAddonMapping.Field(node, "fields/" + path, world, owner, s.Warn)); break;
+            case AddonNames.FieldGrid3D: s.GridResolution ??= GodotAddonMapping.GridResolution(node, owner, s.Warn); break;
+            case AddonNames.GrinFilmCamera: s.Cameras.Add((path, node, world, true)); break;
+            case "Camera3D": s.Cameras.Add((path, node, world, false)); break;
+            case "MeshInstance3D": Mesh(s, path, node, world, owner); break;
+            case "DirectionalLight3D":
+                if (s.Light is null) s.Light = GodotEnvironmentMapping.Light(node, world, owner, s.Warn);
+                else s.Warn($"{owner}: only one DirectionalLight3D is rendered; this one is ignored");
+                break;
+            case "WorldEnvironment":
+                if (s.Background is null) s.Background = GodotEnvironmentMapping.Background(node, owner, s.Warn);
+                else s.Warn($"{owner}: a second WorldEnvironment is ignored");
+                break;
+            default:
+                if (AddonNames.DiagnosticNodes.Contains(node.Kind) || Containers.Contains(node.Type)) break;
+                s.Warn($"{owner}: node type {node.Type} is not supported and is ignored");
+                break;
+        }
+    }
+
+    private static void Mesh(Accumulator s, string path, GodotNode node, Affine3 world, string owner)
+    {
+        if (node.Get("mesh") is not GodotResource mesh)
+        {
+            if (node.Get("mesh") is not null) s.Warn($"{owner}: mesh is not a mesh resource; skipped");
+            return;
+        }
+        if (GodotMeshMapping.Shape(mesh, owner, s.Warn) is not { } shape) return;
+        s.Primitives.Add(new PrimitiveDesc
+        {
+            Path = "objects/" + path,
+            Kind = shape.Kind,
+            WorldFromLocal = world.Compose(shape.Shape),
+            MaterialIndex = s.MaterialIndex(GodotMeshMapping.Material(node, mesh, owner, s.Warn)),
+        });
+    }
+
+    private sealed class Accumulator(IList<string> warnings)
+    {
+        public readonly List<FieldSourceDesc> Fields = new();
+        public readonly List<PrimitiveDesc> Primitives = new();
+        public readonly List<MaterialDesc> Materials = new() { new MaterialDesc() };
+        public readonly List<(string Path, GodotNode Node, Affine3 World, bool Film)> Cameras = new();
+        public LightDesc? Light;
+        public BackgroundDesc? Background;
+        public int? GridResolution;
+
+        public void Warn(string message) => warnings.Add(message);
+
+        public int MaterialIndex(MaterialDesc m)
+        {
+            int i = Materials.IndexOf(m);
+            if (i >= 0) return i;
+            Materials.Add(m);
+            return Materials.Count - 1;
+        }
+
+        public SceneDescription Finish(string name)
+        {
+            var (camera, render) = GodotAddonMapping.CameraAndSettings(Cameras, Warn);
+            if (GridResolution is { } res) render = render with { UseFieldGrid = true, FieldGridResolution = res };
+            return new SceneDescription
+            {
+                Name = name,
+                Camera = camera,
+                Fields = Fields.ToArray(),
+                Primitives = Primitives.ToArray(),
+                Materials = Materials.ToArray(),
+                Light = Light ?? new LightDesc(),
+                Background = Background ?? new BackgroundDesc(),
+                Render = render,
+            };
+        }
+    }
+}

@@ -1,0 +1,57 @@
+using System;
+using System.Collections.Generic;
+using System.IO;
+using XPrimeRay.RendererCore.Scene;
+using XPrimeRay.SceneHost.SceneFile;
+
+namespace XPrimeRay.SceneHost.Godot;
+
+/// <summary>
+/// Renders a Godot scene without Godot: reads a .tscn (format 3, Godot 4) into the engine-free node model
+/// and maps it with <see cref="GodotSceneMapper"/> — the same mapping the live addon uses.
+/// </summary>
+public static class TscnSceneLoader
+{
+    /// <summary>Loads <paramref name="path"/>; nodes and resources that cannot be rendered are listed in <paramref name="warnings"/>.</summary>
+    /// <exception cref="SceneFileException">The file is unreadable or malformed (messages carry file:line:column).</exception>
+    public static SceneDescription Load(string path, out IReadOnlyList<string> warnings)
+    {
+        GodotNode root = ReadTree(path, out List<string> readWarnings);
+        var all = new List<string>(readWarnings);
+        SceneDescription scene = GodotSceneMapper.Map(root, all, Path.GetFileNameWithoutExtension(path));
+        warnings = all;
+        return scene;
+    }
+
+    /// <summary>Loads scene text as if read from <paramref name="virtualPath"/> (used in messages and to resolve res:// paths).</summary>
+    public static SceneDescription LoadFromString(string text, string virtualPath, out IReadOnlyList<string> warnings)
+    {
+        var all = new List<string>();
+        GodotNode root = TscnTreeBuilder.Build(TscnParser.Parse(text, virtualPath), virtualPath, ProjectRoot(virtualPath), all);
+        SceneDescription scene = GodotSceneMapper.Map(root, all, Path.GetFileNameWithoutExtension(virtualPath));
+        warnings = all;
+        return scene;
+    }
+
+    /// <summary>The node tree of a .tscn, before mapping.</summary>
+    public static GodotNode ReadTree(string path, out List<string> warnings)
+    {
+        string text;
+        try { text = File.ReadAllText(path); }
+        catch (Exception e) when (e is IOException or UnauthorizedAccessException or ArgumentException or NotSupportedException)
+        {
+            throw new SceneFileException([new SceneFileError(path, 1, 1, "the text scene", $"cannot read the scene file: {e.Message}", "check that the file exists and is readable")]);
+        }
+        warnings = new List<string>();
+        return TscnTreeBuilder.Build(TscnParser.Parse(text, path), path, ProjectRoot(path), warnings);
+    }
+
+    /// <summary>The folder that res:// names: the nearest folder above the scene holding project.godot, else the scene's own.</summary>
+    public static string ProjectRoot(string scenePath)
+    {
+        string? dir = Path.GetDirectoryName(Path.GetFullPath(scenePath));
+        for (string? d = dir; d is not null; d = Path.GetDirectoryName(d))
+            if (File.Exists(Path.Combine(d, "project.godot"))) return d;
+        return dir ?? Directory.GetCurrentDirectory();
+    }
+}
