@@ -1,0 +1,117 @@
+using System;
+using System.Collections.Generic;
+using Godot;
+using XPrimeRay.RendererCore.Common;
+using XPrimeRay.RendererCore.Geometry;
+using XPrimeRay.RendererCore.Snapshot;
+using XPrimeRay.RendererCore.Transport;
+
+namespace XPrimeRay.GodotAdapter;
+
+/// <summary>
+/// Pass-2 narrowphase through Godot's physics (charter §9.2, §13.4): each segment's chord is cast with
+/// <see cref="PhysicsDirectSpaceState3D.IntersectRay"/>, gated by the GeometryTLAS — a hit counts only if its
+/// collider belongs to a geometry entity that the broadphase (with the segment's RadiusBound) proposed;
+/// other colliders are excluded and the ray is cast again. Godot's physics may be queried only from the main
+/// thread, so use it with the Legacy backend (<see cref="SerialPass2Bands"/>). Colliders map to entities by
+/// node: a CollisionObject3D inside a mapped MeshInstance3D, or the nearest one above it.
+/// Runs only inside Godot; it cannot be exercised by the engine-free tests.
+/// </summary>
+public readonly struct GodotGeometryQueryProvider : IGeometryQueryProvider
+{
+    /// <summary>Broadphase candidates kept per segment; more means "all entities are candidates".</summary>
+    private const int MaxCandidates = 128;
+    /// <summary>Non-candidate colliders skipped per segment before giving up (each costs one more cast).</summary>
+    private const int MaxExclusions = 8;
+
+    private readonly Session _s;
+
+    private GodotGeometryQueryProvider(Session s) { _s = s; }
+
+    /// <summary>Entity paths ("objects/Main/Ball") that have no collider: the Legacy backend cannot see them.</summary>
+    public IReadOnlyList<string> EntitiesWithoutCollider => _s.Unmapped;
+
+    /// <summary>Binds the snapshot's geometry entities to the colliders under <paramref name="root"/> (main thread).</summary>
+    public static GodotGeometryQueryProvider Create(SceneSnapshot snapshot, Node root, PhysicsDirectSpaceState3D space)
+    {
+        var entityOf = new Dictionary<ulong, int>();
+        var unmapped = new List<string>();
+        string prefix = "objects/" + root.Name;
+        for (int e = 0; e < snapshot.Geometry.Paths.Length; e++)
+        {
+            string path = snapshot.Geometry.Paths[e];
+            Node? node = path == prefix ? root
+                : path.StartsWith(prefix + "/", StringComparison.Ordinal) ? root.GetNodeOrNull(path[(prefix.Length + 1)..]) : null;
+            int before = entityOf.Count;
+            if (node is not null)
+            {
+                AddColliders(node, e, entityOf);
+                for (Node? up = node.GetParent(); up is not null && entityOf.Count == before; up = up.GetParent())
+                    if (up is CollisionObject3D body) entityOf.TryAdd(body.GetInstanceId(), e);
+            }
+            if (entityOf.Count == before) unmapped.Add(path);
+        }
+        return new GodotGeometryQueryProvider(new Session(space, snapshot.GeometryTLAS, snapshot.Geometry.InstanceIndex, entityOf, unmapped));
+    }
+
+    private static void AddColliders(Node node, int entity, Dictionary<ulong, int> into)
+    {
+        if (node is CollisionObject3D body) into.TryAdd(body.GetInstanceId(), entity);
+        foreach (Node child in node.GetChildren()) AddColliders(child, entity, into);
+    }
+
+    public bool ClosestHit(in RaySeg segment, out GeometryHit hit, out int candidates)
+    {
+        hit = default;
+        candidates = 0;
+        Session s = _s;
+        if (s.Tlas is null) return false;
+        Span<int> found = stackalloc int[MaxCandidates];
+        int count = s.Tlas.CollectSegment(segment.A, segment.B, segment.RadiusBound, found);
+        candidates = count;
+        if (count == 0) return false;
+        Span<int> listed = found[..Math.Min(count, MaxCandidates)];
+
+        Double3 ab = segment.B - segment.A;
+        double len2 = Double3.Dot(ab, ab);
+        if (!(len2 > 0)) return false;
+        s.Query.From = Conversions.ToVector3(segment.A);
+        s.Query.To = Conversions.ToVector3(segment.B);
+        s.Exclude.Clear();
+        s.Query.Exclude = s.Exclude;
+        for (int attempt = 0; attempt <= MaxExclusions; attempt++)
+        {
+            Godot.Collections.Dictionary result = s.Space.IntersectRay(s.Query);
+            if (result.Count == 0) return false;
+            ulong collider = result["collider_id"].AsUInt64();
+            if (s.EntityOf.TryGetValue(collider, out int entity) && (count > MaxCandidates || listed.Contains(entity)))
+            {
+                Double3 p = Conversions.ToDouble3(result["position"].AsVector3());
+                hit = new GeometryHit
+                {
+                    T = Math.Clamp(Double3.Dot(p - segment.A, ab) / len2, 0, 1),
+                    Position = p,
+                    Normal = Conversions.ToDouble3(result["normal"].AsVector3()).Normalized(),
+                    InstanceIndex = s.InstanceOfEntity[entity],
+                };
+                return true;
+            }
+            // Not proposed by the broadphase (or not a scene entity): look past it.
+            s.Exclude.Add(result["rid"].AsRid());
+            s.Query.Exclude = s.Exclude;
+        }
+        return false;
+    }
+
+    /// <summary>The engine objects one frame's queries share; queried serially, so reuse is safe.</summary>
+    private sealed class Session(PhysicsDirectSpaceState3D space, GeometryTLAS? tlas, int[] instanceOfEntity, Dictionary<ulong, int> entityOf, List<string> unmapped)
+    {
+        public readonly PhysicsDirectSpaceState3D Space = space;
+        public readonly GeometryTLAS? Tlas = tlas;
+        public readonly int[] InstanceOfEntity = instanceOfEntity;
+        public readonly Dictionary<ulong, int> EntityOf = entityOf;
+        public readonly List<string> Unmapped = unmapped;
+        public readonly PhysicsRayQueryParameters3D Query = new() { CollideWithAreas = false, CollideWithBodies = true, HitBackFaces = true, HitFromInside = false };
+        public readonly Godot.Collections.Array<Rid> Exclude = new();
+    }
+}

@@ -1,0 +1,70 @@
+using System.Collections.Generic;
+using Godot;
+using XPrimeRay.SceneHost.Godot;
+
+namespace XPrimeRay.GodotAdapter;
+
+/// <summary>
+/// Reads a live SceneTree into the engine-free <see cref="GodotNode"/> model: engine class, script class,
+/// local transform and the properties <see cref="LivePropertyNames"/> lists, converted by
+/// <see cref="Conversions"/>. Touches the engine, so it runs only inside Godot, on the main thread.
+/// </summary>
+public static class LiveSceneReader
+{
+    public static GodotNode Read(Node root)
+    {
+        var resources = new Dictionary<ulong, GodotResource>();
+        return ReadNode(root, resources);
+    }
+
+    private static GodotNode ReadNode(Node node, Dictionary<ulong, GodotResource> resources)
+    {
+        string type = node.GetClass();
+        // C# script classes live outside GodotSharp; engine classes inside it.
+        string? script = node.GetType().Assembly == typeof(Node).Assembly ? null : node.GetType().Name;
+        var props = new Dictionary<string, object?>(System.StringComparer.Ordinal);
+        bool spatial = node is Node3D;
+        foreach (string name in LivePropertyNames.ForNode(type, script, spatial))
+        {
+            Variant v = node.Get(name);
+            if (v.VariantType != Variant.Type.Nil) props[name] = ToPlain(v, resources);
+        }
+        var children = new List<GodotNode>();
+        foreach (Node child in node.GetChildren()) children.Add(ReadNode(child, resources));
+        return new GodotNode(node.Name, type, script, node is Node3D n3 ? Conversions.ToAffine3(n3.Transform) : null, props, children);
+    }
+
+    private static object? ToPlain(Variant v, Dictionary<ulong, GodotResource> resources) => v.VariantType switch
+    {
+        Variant.Type.Bool => v.AsBool(),
+        Variant.Type.Int => (double)v.AsInt64(),
+        Variant.Type.Float => v.AsDouble(),
+        Variant.Type.String or Variant.Type.StringName => v.AsString(),
+        Variant.Type.Vector2 => Conversions.ToGodotVector2(v.AsVector2()),
+        Variant.Type.Vector3 => Conversions.ToDouble3(v.AsVector3()),
+        Variant.Type.Color => Conversions.ToGodotColor(v.AsColor()),
+        Variant.Type.Transform3D => Conversions.ToAffine3(v.AsTransform3D()),
+        Variant.Type.NodePath => new GodotNodePath(v.AsNodePath().ToString()),
+        Variant.Type.Object => v.AsGodotObject() is Resource r ? ReadResource(r, resources) : null,
+        _ => null,
+    };
+
+    private static GodotResource ReadResource(Resource r, Dictionary<ulong, GodotResource> resources)
+    {
+        ulong id = r.GetInstanceId();
+        if (resources.TryGetValue(id, out GodotResource? known)) return known;
+        var props = new Dictionary<string, object?>(System.StringComparer.Ordinal);
+        string type = r.GetClass();
+        // Shared resources map to one record, so a material used twice is one table entry.
+        var resource = new GodotResource(type, props, id.ToString(System.Globalization.CultureInfo.InvariantCulture),
+            string.IsNullOrEmpty(r.ResourcePath) ? null : r.ResourcePath,
+            string.IsNullOrEmpty(r.ResourcePath) ? null : ProjectSettings.GlobalizePath(r.ResourcePath));
+        resources[id] = resource;
+        foreach (string name in LivePropertyNames.ForResource(type))
+        {
+            Variant v = r.Get(name);
+            if (v.VariantType != Variant.Type.Nil) props[name] = ToPlain(v, resources);
+        }
+        return resource;
+    }
+}
