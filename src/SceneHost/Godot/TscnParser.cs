@@ -159,6 +159,7 @@ internal sealed class TscnParser
             if (Peek() == ':') { _pos++; item = new KeyValuePair<object?, object?>(item, Value()); SkipSpace(); } // Object(Type, "key": value)
             items.Add(item);
             if (Peek() == ',') { _pos++; continue; }
+            if (_pos >= _text.Length) throw Error(line, col, $"'{open}' is never closed", $"add the missing '{close}'");
             if (Peek() != close) throw Error(_line, Column, $"expected ',' or '{close}'", $"separate items with commas and close with '{close}'");
         }
     }
@@ -178,6 +179,7 @@ internal sealed class TscnParser
             d[key] = Value();
             SkipSpace();
             if (Peek() == ',') { _pos++; continue; }
+            if (_pos >= _text.Length) throw Error(line, col, "'{' is never closed", "add the missing '}'");
             if (Peek() != '}') throw Error(_line, Column, "expected ',' or '}'", "separate entries with commas");
         }
     }
