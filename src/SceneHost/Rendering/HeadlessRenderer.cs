@@ -149,7 +149,7 @@ public static class HeadlessRenderer
         if (r.Width is <= 0 or > 16384) throw new UsageException($"--width must be in 1..16384 (got {r.Width}).");
         if (r.Height is <= 0 or > 16384) throw new UsageException($"--height must be in 1..16384 (got {r.Height}).");
         if (r.SamplesPerPixel is < 1) throw new UsageException($"--spp must be at least 1 (got {r.SamplesPerPixel}).");
-        SceneDescription scene = SceneLoading.Load(r.ScenePath);
+        SceneDescription scene = LoadScene(r.ScenePath, r.Log);
         string sceneHash = Convert.ToHexString(SHA256.HashData(File.ReadAllBytes(r.ScenePath))).ToLowerInvariant();
         var flags = new ResearchModeOverrides
         {
@@ -158,6 +158,15 @@ public static class HeadlessRenderer
         };
         try { return ConfigResolver.Resolve(scene, sceneHash, r.Research, r.Overrides, flags); }
         catch (ConfigRefusedException e) { throw new UsageException(e.Message); }
+    }
+
+    /// <summary>A scene file (.json) or a Godot text scene (.tscn, read without Godot; unsupported parts are warned about).</summary>
+    public static SceneDescription LoadScene(string path, Action<string>? log)
+    {
+        if (!path.EndsWith(".tscn", StringComparison.OrdinalIgnoreCase)) return SceneLoading.Load(path);
+        SceneDescription scene = Godot.TscnSceneLoader.Load(path, out IReadOnlyList<string> warnings);
+        foreach (string w in warnings) log?.Invoke($"warning: {w}");
+        return scene;
     }
 
     private static List<string> OutputPaths(RenderRequest r)

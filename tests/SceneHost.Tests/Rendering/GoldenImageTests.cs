@@ -34,9 +34,9 @@ public class GoldenImageTests
     // strongly (≤ 0.5 % over 8/255 — 46 of 9 216 pixels at 128×72), while the image as a whole must stay within 1/255 mean absolute
     // difference — far below what any real change to transport, shading or tone mapping produces (a one-step change
     // of exposure or a shifted lens moves the mean by several units).
-    private const int PixelThreshold = 8;
-    private const double MaxFractionOver = 0.005;
-    private const double MaxMeanAbsDiff = 1.0;
+    internal const int PixelThreshold = 8;
+    internal const double MaxFractionOver = 0.005;
+    internal const double MaxMeanAbsDiff = 1.0;
 
     private readonly ITestOutputHelper _log;
 
