@@ -151,6 +151,7 @@ public sealed class BandRenderer<TTransport, TGeometry> : IBandRenderer
             counters.Segments += result.Segments;
             counters.RejectedSteps += result.RejectedSteps;
             counters.MaxConstraintDrift = Math.Max(counters.MaxConstraintDrift, result.MaxConstraintDrift);
+            counters.MaxSegmentsPerRay = Math.Max(counters.MaxSegmentsPerRay, result.Segments);
         }
     }
 

@@ -23,6 +23,7 @@ public sealed class FrameOrchestrator
     private readonly FrameBudgets _budgets;
     private readonly int _threads;
     private readonly int _spp;
+    private readonly bool _serialPass2;
     private int _inStep;
     private int _nextRow, _samplePass, _rowsPerBand;
     private double _msPerRow = -1;
@@ -30,8 +31,11 @@ public sealed class FrameOrchestrator
     // Written by refused callers on other threads while the owning step rewrites _t, so kept apart and atomic.
     private long _reentryRefused;
 
-    public FrameOrchestrator(SceneSnapshot snapshot, FrameBudgets budgets, int threads, IBandRenderer? bands = null, int maxSegmentsPerRay = 1 << 16)
+    /// <param name="serialPass2">Run Pass-2 on the calling thread (the Legacy backend's host physics constraint).</param>
+    public FrameOrchestrator(SceneSnapshot snapshot, FrameBudgets budgets, int threads, IBandRenderer? bands = null, int maxSegmentsPerRay = 1 << 16,
+        bool serialPass2 = false)
     {
+        _serialPass2 = serialPass2;
         _snapshot = snapshot;
         _budgets = budgets;
         _threads = Math.Max(1, threads);
@@ -74,7 +78,7 @@ public sealed class FrameOrchestrator
             while (!IsComplete)
             {
                 int bandRows = Math.Min(Math.Min(_rowsPerBand, height - _nextRow), Math.Max(1, _budgets.UpdateEveryFrameMaxRowsPerStep - rows));
-                BandResult r = _bands.RenderBand(_nextRow, bandRows, _samplePass, 1, _threads, false, Stats);
+                BandResult r = _bands.RenderBand(_nextRow, bandRows, _samplePass, 1, _threads, _serialPass2, Stats);
                 rows += r.Rows; pixels += (long)r.Rows * width; segments += r.Segments;
                 CountGuards(r);
                 Adapt(r);

@@ -46,8 +46,8 @@ public sealed class PerfStats
         int nan = 0;
         foreach (float v in film.Radiance) if (float.IsNaN(v)) nan++;
         if (nan > 0) list.Add(new InvariantViolation("no-nan", $"{nan} radiance values are NaN"));
-        if (stats.Rays > 0 && stats.Segments > stats.Rays * (long)maxSegmentsPerRay)
-            list.Add(new InvariantViolation("segments-per-ray", $"{stats.Segments} segments for {stats.Rays} rays exceeds {maxSegmentsPerRay} per ray"));
+        if (stats.MaxSegmentsPerRay > maxSegmentsPerRay || (stats.Rays > 0 && stats.Segments > stats.Rays * (long)maxSegmentsPerRay))
+            list.Add(new InvariantViolation("segments-per-ray", $"a ray produced {stats.MaxSegmentsPerRay} segments ({stats.Segments} for {stats.Rays} rays); the bound is {maxSegmentsPerRay} per ray"));
         return list;
     }
 }

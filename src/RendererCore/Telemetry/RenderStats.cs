@@ -23,6 +23,9 @@ public sealed class RenderStats
     /// <summary>Largest constraint drift of any ray (see TransportResult.MaxConstraintDrift).</summary>
     public double MaxConstraintDrift => Volatile.Read(ref _maxDrift);
     private double _maxDrift;
+    /// <summary>Most segments any single ray produced.</summary>
+    public long MaxSegmentsPerRay => Interlocked.Read(ref _maxSegments);
+    private long _maxSegments;
 
     /// <summary>Milliseconds per stage, in the order stages first reported.</summary>
     public IReadOnlyList<KeyValuePair<string, double>> StageMilliseconds
@@ -42,7 +45,7 @@ public sealed class RenderStats
         {
             Rays = other.Rays, Steps = other.Steps, Segments = other.Segments, Candidates = other.Candidates, Hits = other.Hits,
             RejectedSteps = other.RejectedSteps, Escaped = other.Escaped, MaxSteps = other.MaxStepsReached, Failures = other.NumericalFailures,
-            MaxConstraintDrift = other.MaxConstraintDrift,
+            MaxConstraintDrift = other.MaxConstraintDrift, MaxSegmentsPerRay = other.MaxSegmentsPerRay,
         });
         foreach (var (stage, ms) in other.StageMilliseconds) AddStage(stage, ms);
     }
@@ -59,6 +62,13 @@ public sealed class RenderStats
         Interlocked.Add(ref _escaped, c.Escaped);
         Interlocked.Add(ref _maxSteps, c.MaxSteps);
         Interlocked.Add(ref _failures, c.Failures);
+        long segSeen = Interlocked.Read(ref _maxSegments);
+        while (c.MaxSegmentsPerRay > segSeen)
+        {
+            long prior = Interlocked.CompareExchange(ref _maxSegments, c.MaxSegmentsPerRay, segSeen);
+            if (prior == segSeen) break;
+            segSeen = prior;
+        }
         double seen = Volatile.Read(ref _maxDrift);
         while (c.MaxConstraintDrift > seen)
         {
@@ -74,4 +84,5 @@ public struct RowCounters
 {
     public long Rays, Steps, Segments, Candidates, Hits, RejectedSteps, Escaped, MaxSteps, Failures;
     public double MaxConstraintDrift;
+    public long MaxSegmentsPerRay;
 }

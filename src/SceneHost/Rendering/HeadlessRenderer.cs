@@ -72,7 +72,7 @@ public static class HeadlessRenderer
             var bands = BandRenderers.Create(snapshot, new FilmBuffer(scene.Camera.Width, scene.Camera.Height), options.MaxSegmentsPerRay, overlay);
             // The deadline is checked between steps, so no step may plan for more than the whole budget.
             var budgets = new FrameBudgets { UpdateEveryFrameBudgetMs = Math.Min(100, seconds * 1000), UpdateEveryFrameMaxRowsPerStep = 1 << 20 };
-            var orchestrator = new FrameOrchestrator(snapshot, budgets, request.Threads, bands);
+            var orchestrator = new FrameOrchestrator(snapshot, budgets, request.Threads, bands, serialPass2: request.Backend == BackendMode.Legacy);
             orchestrator.RunUntil(TimeSpan.FromSeconds(seconds), cancellation, progress);
             film = orchestrator.Film;
             stats.Merge(orchestrator.Stats);
