@@ -3,6 +3,7 @@ using System.Linq;
 using XPrimeRay.SceneHost.Images;
 using XPrimeRay.SceneHost.Rendering;
 using XPrimeRay.SceneHost.Tests.Output;
+using XPrimeRay.SceneHost.Tests.TestSupport;
 using Xunit;
 
 namespace XPrimeRay.SceneHost.Tests.Orchestration;
@@ -39,7 +40,9 @@ public class TimeBudgetTests
         Assert.Equal(plain.Film.Radiance, budgeted.Film.Radiance);
         Assert.Equal(plain.Film.Termination, budgeted.Film.Termination);
         Assert.Equal(plain.Film.InstanceId, budgeted.Film.InstanceId);
-        Assert.Equal(File.ReadAllBytes(dir.File("plain.png")), File.ReadAllBytes(dir.File("budget.png")));
+        // Same pixels; the files differ only in the effective-configuration text chunks (the budget is an effective value).
+        Assert.Equal(PngImage.Load(dir.File("plain.png")).Rgb, PngImage.Load(dir.File("budget.png")).Rgb);
+        Assert.NotEqual(PngText.Read(dir.File("plain.png"))["xprimeray.config_hash"], PngText.Read(dir.File("budget.png"))["xprimeray.config_hash"]);
         Assert.Equal(plain.Stats.Rays, budgeted.Stats.Rays);
     }
 }
