@@ -16,9 +16,9 @@ public static class BandRenderers
         return factory.Created!;
     }
 
-    /// <summary>The internal analytic geometry of the snapshot.</summary>
+    /// <summary>The internal geometry of the snapshot (analytic primitives and meshes, two-level BVH).</summary>
     public static IBandRenderer Create(SceneSnapshot snapshot, FilmBuffer film, int maxSegmentsPerRay, DebugOverlayBus? overlay = null) =>
-        Create(snapshot, new AnalyticGeometryQuery(snapshot), film, maxSegmentsPerRay, overlay);
+        Create(snapshot, new BVHGeometryQueryProvider(snapshot), film, maxSegmentsPerRay, overlay);
 
     private sealed class Factory<TGeometry>(SceneSnapshot snapshot, TGeometry geometry, FilmBuffer film, int maxSegments, DebugOverlayBus? overlay)
         : ITransportConsumer where TGeometry : struct, IGeometryQueryProvider

@@ -12,4 +12,8 @@ public sealed record MaterialDesc
     public Double3? CheckerColor { get; init; }
     /// <summary>Checker cell size in world units (3-D checker over the hit point).</summary>
     public double CheckerScale { get; init; } = 1;
+    /// <summary>Multiplies <see cref="BaseColor"/> at the hit's UV on meshes with UVs; ignored elsewhere.</summary>
+    public TextureDesc? BaseColorTexture { get; init; }
+    /// <summary>Multiplies <see cref="Emission"/> at the hit's UV on meshes with UVs; ignored elsewhere.</summary>
+    public TextureDesc? EmissiveTexture { get; init; }
 }

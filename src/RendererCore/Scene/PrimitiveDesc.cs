@@ -13,6 +13,11 @@ public enum PrimitiveKind : byte
     Plane = 2,
     /// <summary>Annulus in the plane y = 0 with inner radius <see cref="PrimitiveDesc.InnerRadius"/> and outer radius 1.</summary>
     Disk = 3,
+    /// <summary>
+    /// A triangle mesh instance (<see cref="MeshInstanceDesc"/>); never authored as a <see cref="PrimitiveDesc"/>,
+    /// it marks mesh instances in the snapshot's instance arrays.
+    /// </summary>
+    Mesh = 4,
 }
 
 /// <summary>An analytic primitive placed in the world by a local-to-world transform.</summary>

@@ -12,6 +12,10 @@ public sealed record SceneDescription
     public CameraDesc Camera { get; init; } = new();
     public IReadOnlyList<FieldSourceDesc> Fields { get; init; } = [];
     public IReadOnlyList<PrimitiveDesc> Primitives { get; init; } = [];
+    /// <summary>Triangle meshes by index, each built into one BLAS.</summary>
+    public IReadOnlyList<MeshDesc> Meshes { get; init; } = [];
+    /// <summary>Placements of <see cref="Meshes"/>; their paths share one namespace with <see cref="Primitives"/>' paths.</summary>
+    public IReadOnlyList<MeshInstanceDesc> MeshInstances { get; init; } = [];
     /// <summary>Materials by index; index 0 always exists.</summary>
     public IReadOnlyList<MaterialDesc> Materials { get; init; } = [new MaterialDesc()];
     public LightDesc Light { get; init; } = new();

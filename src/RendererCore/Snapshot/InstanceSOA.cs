@@ -5,7 +5,8 @@ namespace XPrimeRay.RendererCore.Snapshot;
 
 /// <summary>
 /// Placed shapes as struct-of-arrays: what each instance is, where, and with which material. Analytic
-/// primitives are one instance each; meshes (a later issue) add a mesh id per instance.
+/// primitives and mesh instances share these arrays in ordinal path order; a mesh instance has
+/// <see cref="PrimitiveKind.Mesh"/> and the index of its BLAS in <see cref="SceneSnapshot.Meshes"/>.
 /// </summary>
 public sealed class InstanceSOA
 {

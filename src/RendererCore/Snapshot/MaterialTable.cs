@@ -1,4 +1,5 @@
 using XPrimeRay.RendererCore.Common;
+using XPrimeRay.RendererCore.Scene;
 
 namespace XPrimeRay.RendererCore.Snapshot;
 
@@ -12,4 +13,8 @@ public sealed class MaterialTable
     public bool[] HasChecker { get; init; } = [];
     public Double3[] CheckerColor { get; init; } = [];
     public double[] CheckerScale { get; init; } = [];
+    /// <summary>Base-colour texture per material, or null.</summary>
+    public TextureDesc?[] BaseColorTexture { get; init; } = [];
+    /// <summary>Emissive texture per material, or null.</summary>
+    public TextureDesc?[] EmissiveTexture { get; init; } = [];
 }

@@ -1,3 +1,4 @@
+using XPrimeRay.RendererCore.Accel.Mesh;
 using XPrimeRay.RendererCore.Fields;
 using XPrimeRay.RendererCore.Geometry;
 using XPrimeRay.RendererCore.Scene;
@@ -16,6 +17,13 @@ public sealed class SceneSnapshot
     public FieldTLAS? FieldTLAS { get; init; }
     public GeometryEntitySOA Geometry { get; init; } = GeometryEntitySOA.Empty();
     public GeometryTLAS? GeometryTLAS { get; init; }
+    /// <summary>One BLAS per <see cref="SceneDescription.Meshes"/> entry, indexed by <see cref="InstanceSOA.MeshId"/>.</summary>
+    public TriangleBvh[] Meshes { get; init; } = [];
+    /// <summary>
+    /// Length of the diagonal of everything bounded in the scene (finite instance boxes, field boxes, the camera
+    /// position); at least 1. Tolerances relative to the scene's size multiply this.
+    /// </summary>
+    public double SceneScale { get; init; } = 1;
     public CurvatureBoundGrid CurvatureGrid { get; init; } = CurvatureBoundGrid.Empty;
     /// <summary>Cached n/∇n grid when the render settings ask for one.</summary>
     public FieldGrid3D? FieldGrid { get; init; }

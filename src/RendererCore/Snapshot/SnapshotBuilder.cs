@@ -23,6 +23,7 @@ public static class SnapshotBuilder
         SnapshotStages stages = Entities(scene);
         stages.BuildFieldTlas();
         stages.BuildGeometryTlas();
+        for (int m = 0; m < stages.MeshCount; m++) stages.BuildBlas(m);
         stages.BuildCurvatureGrid();
         stages.BuildFieldGrid();
         return stages.Assemble();
@@ -35,19 +36,48 @@ public static class SnapshotBuilder
     public static SnapshotStages Entities(SceneDescription scene)
     {
         var fieldOrder = scene.Fields.OrderBy(f => f.Path, StringComparer.Ordinal).ToArray();
-        var primOrder = scene.Primitives.OrderBy(p => p.Path, StringComparer.Ordinal).ToArray();
+        Aabb3[] meshBounds = scene.Meshes.Select(m => MeshLocalBounds(m.Mesh)).ToArray();
+        var shapes = scene.Primitives.Select(p => new PlacedShape(p.Path, p.Kind, -1, p.WorldFromLocal, p.MaterialIndex, p.InnerRadius))
+            .Concat(scene.MeshInstances.Select(m => new PlacedShape(m.Path, PrimitiveKind.Mesh, m.MeshIndex, m.WorldFromLocal, m.MaterialIndex, 0)))
+            .OrderBy(p => p.Path, StringComparer.Ordinal).ToArray();
         var (fields, parameters) = BuildFields(fieldOrder);
-        var instances = BuildInstances(primOrder, scene.Materials.Count);
+        var instances = BuildInstances(shapes, scene.Materials.Count, scene.Meshes.Count);
         var geometry = new GeometryEntitySOA
         {
-            Paths = primOrder.Select(p => p.Path).ToArray(),
-            WorldBounds = Enumerable.Range(0, instances.Count).Select(i => WorldBounds(instances, i)).ToArray(),
+            Paths = shapes.Select(p => p.Path).ToArray(),
+            WorldBounds = Enumerable.Range(0, instances.Count).Select(i => WorldBounds(instances, i, meshBounds)).ToArray(),
             InstanceIndex = Enumerable.Range(0, instances.Count).ToArray(),
         };
         Aabb3 region = Aabb3.Empty;
         for (int i = 0; i < fields.Count; i++)
             if ((fields.Flags[i] & FieldFlags.Disabled) == 0) region = Aabb3.Union(region, fields.WorldBounds[i]);
-        return new SnapshotStages(scene, fields, parameters, instances, geometry, BuildMaterials(scene.Materials), region);
+        double scale = SceneScale(geometry.WorldBounds, region, scene.Camera.WorldFromCamera.T);
+        return new SnapshotStages(scene, fields, parameters, instances, geometry, BuildMaterials(scene.Materials), region, scale);
+    }
+
+    /// <summary>A primitive or a mesh instance, before both go into the instance arrays in path order.</summary>
+    private readonly record struct PlacedShape(string Path, PrimitiveKind Kind, int MeshId, Affine3 WorldFromLocal, int MaterialIndex, double ShapeParam);
+
+    /// <summary>Box of the mesh's finite vertices (a superset of its valid triangles' box, known before the BLAS is built).</summary>
+    private static Aabb3 MeshLocalBounds(Accel.Mesh.TriangleMesh mesh)
+    {
+        Aabb3 box = Aabb3.Empty;
+        for (int v = 0; v < mesh.VertexCount; v++)
+        {
+            Double3 p = mesh.GetVertex(v);
+            if (p.IsFinite()) box = box.Include(p);
+        }
+        return box;
+    }
+
+    private static double SceneScale(Aabb3[] boxes, Aabb3 fieldRegion, Double3 camera)
+    {
+        Aabb3 all = fieldRegion.IsEmpty ? Aabb3.Empty : fieldRegion;
+        all = all.Include(camera);
+        foreach (Aabb3 b in boxes)
+            if (b.Min.IsFinite() && b.Max.IsFinite()) all = Aabb3.Union(all, b);
+        double d = all.Extent.Length();
+        return double.IsFinite(d) && d > 1 ? d : 1;
     }
 
     private static (FieldEntitySOA, PackedParamBuffer) BuildFields(FieldSourceDesc[] src)
@@ -111,32 +141,46 @@ public static class SnapshotBuilder
             if (!double.IsFinite(v)) throw new SnapshotBuildException(f.Path, "field parameters must be finite numbers.");
     }
 
-    private static InstanceSOA BuildInstances(PrimitiveDesc[] src, int materialCount)
+    private static InstanceSOA BuildInstances(PlacedShape[] src, int materialCount, int meshCount)
     {
         var localFromWorld = new Affine3[src.Length];
         for (int i = 0; i < src.Length; i++)
         {
             if (src[i].MaterialIndex < 0 || src[i].MaterialIndex >= materialCount)
                 throw new SnapshotBuildException(src[i].Path, $"material index {src[i].MaterialIndex} is out of range (0..{materialCount - 1}).");
+            if (src[i].Kind == PrimitiveKind.Mesh && (src[i].MeshId < 0 || src[i].MeshId >= meshCount))
+                throw new SnapshotBuildException(src[i].Path, $"mesh index {src[i].MeshId} is out of range (0..{meshCount - 1}).");
             try { localFromWorld[i] = src[i].WorldFromLocal.Inverse(); }
             catch (InvalidOperationException) { throw new SnapshotBuildException(src[i].Path, "transform is singular (zero size?); give the object a non-zero size."); }
         }
         return new InstanceSOA
         {
             Kind = src.Select(p => p.Kind).ToArray(),
-            MeshId = src.Select(_ => -1).ToArray(),
+            MeshId = src.Select(p => p.MeshId).ToArray(),
             MaterialIndex = src.Select(p => p.MaterialIndex).ToArray(),
             WorldFromLocal = src.Select(p => p.WorldFromLocal).ToArray(),
             LocalFromWorld = localFromWorld,
-            ShapeParam = src.Select(p => p.InnerRadius).ToArray(),
+            ShapeParam = src.Select(p => p.ShapeParam).ToArray(),
         };
     }
 
-    private static Aabb3 WorldBounds(InstanceSOA instances, int i)
+    private static Aabb3 WorldBounds(InstanceSOA instances, int i, Aabb3[] meshBounds)
     {
-        Aabb3 box = LocalPrimitive.WorldBounds(instances.Kind[i], instances.WorldFromLocal[i]);
-        // Pad flat shapes (disk) so zero-thickness boxes still overlap segments that cross them.
-        return box.Min.IsFinite() && box.Max.IsFinite() ? box.Expanded(1e-9 * (1 + box.Extent.MaxComponent())) : box;
+        Aabb3 box;
+        if (instances.Kind[i] == PrimitiveKind.Mesh)
+        {
+            Aabb3 local = meshBounds[instances.MeshId[i]];
+            // A mesh without a finite vertex can never be hit; a point box keeps the TLAS free of empty boxes.
+            box = local.IsEmpty ? new Aabb3(instances.WorldFromLocal[i].T, instances.WorldFromLocal[i].T) : instances.WorldFromLocal[i].TransformBox(local);
+        }
+        else box = LocalPrimitive.WorldBounds(instances.Kind[i], instances.WorldFromLocal[i]);
+        if (!box.Min.IsFinite() || !box.Max.IsFinite()) return box;
+        // Pad flat shapes (disk, planar meshes) so zero-thickness boxes still overlap segments that cross them; mesh
+        // boxes also by their distance from the origin, so the box transform's rounding cannot cull a hit that the
+        // exact triangle test accepts.
+        double pad = 1 + box.Extent.MaxComponent();
+        if (instances.Kind[i] == PrimitiveKind.Mesh) pad += Math.Max(box.Min.MaxAbsComponent(), box.Max.MaxAbsComponent());
+        return box.Expanded(1e-9 * pad);
     }
 
     private static MaterialTable BuildMaterials(IReadOnlyList<MaterialDesc> src) => new()
@@ -147,5 +191,7 @@ public static class SnapshotBuilder
         HasChecker = src.Select(m => m.CheckerColor.HasValue).ToArray(),
         CheckerColor = src.Select(m => m.CheckerColor ?? m.BaseColor).ToArray(),
         CheckerScale = src.Select(m => m.CheckerScale).ToArray(),
+        BaseColorTexture = src.Select(m => m.BaseColorTexture).ToArray(),
+        EmissiveTexture = src.Select(m => m.EmissiveTexture).ToArray(),
     };
 }

@@ -1,3 +1,4 @@
+using XPrimeRay.RendererCore.Accel.Mesh;
 using XPrimeRay.RendererCore.Common;
 using XPrimeRay.RendererCore.Fields;
 using XPrimeRay.RendererCore.Geometry;
@@ -7,8 +8,11 @@ namespace XPrimeRay.RendererCore.Snapshot;
 
 /// <summary>
 /// A snapshot under construction: the entity arrays from <see cref="SnapshotBuilder.Entities"/> plus the
-/// acceleration structures, each built by its own stage. The TLAS stages are independent of each other;
-/// the curvature and field grids read the fields (and use the field TLAS when it is already built).
+/// acceleration structures, each built by its own stage. The TLAS stages are independent of each other
+/// and of the BLAS stages (<see cref="BuildBlas"/>, one per mesh, independent of each other: instance boxes
+/// come from the meshes' vertices, not from their BVHs); the curvature and field grids read the fields (and
+/// use the field TLAS when it is already built). Every snapshot builds its TLASes anew (a rebuild per frame,
+/// no refit), which is what moving instances need and costs O(n log n) in the instance count.
 /// </summary>
 public sealed class SnapshotStages
 {
@@ -22,17 +26,26 @@ public sealed class SnapshotStages
     private readonly GeometryEntitySOA _geometry;
     private readonly MaterialTable _materials;
     private readonly Aabb3 _region;
+    private readonly double _sceneScale;
+    private readonly TriangleBvh?[] _blas;
     private FieldTLAS? _fieldTlas;
     private GeometryTLAS? _geometryTlas;
     private CurvatureBoundGrid _curvature = CurvatureBoundGrid.Empty;
     private FieldGrid3D? _fieldGrid;
 
     internal SnapshotStages(SceneDescription scene, FieldEntitySOA fields, PackedParamBuffer parameters,
-        InstanceSOA instances, GeometryEntitySOA geometry, MaterialTable materials, Aabb3 region)
+        InstanceSOA instances, GeometryEntitySOA geometry, MaterialTable materials, Aabb3 region, double sceneScale)
     {
         _scene = scene; _fields = fields; _parameters = parameters; _instances = instances;
-        _geometry = geometry; _materials = materials; _region = region;
+        _geometry = geometry; _materials = materials; _region = region; _sceneScale = sceneScale;
+        _blas = new TriangleBvh?[scene.Meshes.Count];
     }
+
+    /// <summary>Number of BLAS stages (<see cref="BuildBlas"/>), one per mesh.</summary>
+    public int MeshCount => _blas.Length;
+
+    /// <summary>Builds the BLAS of mesh <paramref name="mesh"/>; stages of different meshes may run concurrently.</summary>
+    public void BuildBlas(int mesh) => _blas[mesh] = TriangleBvh.Build(_scene.Meshes[mesh].Mesh);
 
     private FieldSystem Fields => new(_fields, _parameters, _fieldTlas);
 
@@ -49,8 +62,14 @@ public sealed class SnapshotStages
         ? FieldGrid3D.Build(Fields, GridRegion, _scene.Render.FieldGridResolution)
         : null;
 
-    /// <summary>The immutable snapshot from every stage built so far.</summary>
-    public SceneSnapshot Assemble() => new()
+    /// <summary>The immutable snapshot from every stage built so far; BLASes not built yet are built here, serially.</summary>
+    public SceneSnapshot Assemble()
+    {
+        for (int m = 0; m < _blas.Length; m++) if (_blas[m] is null) BuildBlas(m);
+        return AssembleBuilt();
+    }
+
+    private SceneSnapshot AssembleBuilt() => new()
     {
         Name = _scene.Name,
         Fields = _fields,
@@ -60,6 +79,8 @@ public sealed class SnapshotStages
         Instances = _instances,
         Geometry = _geometry,
         GeometryTLAS = _geometryTlas,
+        Meshes = System.Array.ConvertAll(_blas, b => b!),
+        SceneScale = _sceneScale,
         CurvatureGrid = _curvature,
         FieldGrid = _fieldGrid,
         Materials = _materials,

@@ -129,8 +129,8 @@ public static class HeadlessRenderer
             Violations = violations,
             Config = config,
             // The snapshot orders instances by ordinal entity path (SnapshotBuilder.Entities); the snapshot itself lives
-            // inside the backend. CliTraceTests checks this table against the tracer's snapshot.Geometry.Paths.
-            InstancePaths = scene.Primitives.Select(p => p.Path).OrderBy(p => p, StringComparer.Ordinal).ToArray(),
+            // inside the backend; mesh instances share the ordering with primitives. CliTraceTests checks this table against the tracer's snapshot.Geometry.Paths.
+            InstancePaths = scene.Primitives.Select(p => p.Path).Concat(scene.MeshInstances.Select(m => m.Path)).OrderBy(p => p, StringComparer.Ordinal).ToArray(),
         };
         if (request.StatsJson is { } statsPath)
         {

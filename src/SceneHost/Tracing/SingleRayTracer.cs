@@ -52,7 +52,7 @@ public static class SingleRayTracer
 
         public void Run<TTransport>(TTransport transport) where TTransport : struct, IRayTransport
         {
-            var sink = new FirstHitSink<AnalyticGeometryQuery, ListSink>(new AnalyticGeometryQuery(_snapshot), new ListSink(Segments));
+            var sink = new FirstHitSink<BVHGeometryQueryProvider, ListSink>(new BVHGeometryQueryProvider(_snapshot), new ListSink(Segments));
             Result = transport.Advance(_start, ref sink);
             if (sink.Hit) { Hit = sink.HitInfo; PathToHit = sink.PathToHit; }
         }
