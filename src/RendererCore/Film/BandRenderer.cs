@@ -30,6 +30,10 @@ public sealed class BandRenderer<TTransport, TGeometry> : IBandRenderer
     private readonly PinholeCamera _camera;
     private readonly Background _background;
     private readonly int _maxSegmentsPerRay;
+    private readonly double _tau;
+    private readonly bool _refine;
+    private readonly int _pixelBudget;
+    private readonly long _rowBudget;
     private readonly object _slotGate = new();
     private readonly System.Collections.Generic.Dictionary<int, BandSlot> _slots = new();
 
@@ -42,7 +46,15 @@ public sealed class BandRenderer<TTransport, TGeometry> : IBandRenderer
         _camera = new PinholeCamera(snapshot.Camera);
         _background = new Background(snapshot.Background);
         _maxSegmentsPerRay = maxSegmentsPerRay;
+        _tau = snapshot.Render.RefineRelativeTolerance * snapshot.SceneScale;
+        _refine = _tau > 0 && transport.CanRetrace && snapshot.Render.RefinePixelBudget > 0 && snapshot.Render.RefineFrameBudgetPerPixel > 0;
+        _pixelBudget = snapshot.Render.RefinePixelBudget;
+        // The frame budget is split evenly over rows so that no row's share depends on how fast other rows ran.
+        _rowBudget = (long)snapshot.Render.RefineFrameBudgetPerPixel * film.Width;
     }
+
+    /// <summary>Curved-hit refinement tolerance τ in world units (0: refinement off).</summary>
+    public double RefineTolerance => _refine ? _tau : 0;
 
     public FilmBuffer Film => _film;
 
@@ -144,7 +156,7 @@ public sealed class BandRenderer<TTransport, TGeometry> : IBandRenderer
             RayState3 ray = _camera.GenerateRay(px, py, u, v);
             var sink = new ChainSink(buffer, _maxSegmentsPerRay);
             int start = buffer.Count;
-            TransportResult result = _transport.Advance(ray, ref sink);
+            TransportResult result = _transport.Advance(ray, ref sink, ref sink);
             records[px * samples + k] = new RayRecord { Start = start, Count = buffer.Count - start, Result = result };
             counters.Rays++;
             counters.Steps += result.Steps;
@@ -157,6 +169,12 @@ public sealed class BandRenderer<TTransport, TGeometry> : IBandRenderer
     private void Pass2Row(int py, int sample0, int samples, SegmentChainBuffer buffer, RayRecord[] records, ref RowCounters counters)
     {
         int width = _film.Width;
+        if (sample0 == 0)
+        {
+            _film.Refinement.ResetRow(py);
+            Array.Clear(_film.RefinedSegments, py * width, width);
+        }
+        var refine = new RefineTally { RowLeft = _rowBudget - _film.Refinement.RefinedInRow(py) };
         for (int px = 0; px < width; px++)
         {
             int pixel = py * width + px;
@@ -164,7 +182,12 @@ public sealed class BandRenderer<TTransport, TGeometry> : IBandRenderer
             {
                 ref RayRecord rec = ref records[px * samples + k];
                 ReadOnlySpan<RaySeg> chain = buffer.Slice(rec.Start, rec.Count);
-                Double3 radiance = ShadeRay(chain, rec.Result, out bool hit, out GeometryHit h, out Double3 normal, out double pathToHit, out int hitSegment, ref counters);
+                ReadOnlySpan<RayState3> starts = buffer.Starts(rec.Start, rec.Count);
+                refine.PixelLeft = _pixelBudget - _film.RefinedSegments[pixel];
+                long before = refine.Refined;
+                Double3 radiance = ShadeRay(chain, starts, rec.Result, out bool hit, out GeometryHit h, out Double3 normal, out double pathToHit,
+                    out int hitSegment, ref counters, ref refine);
+                _film.RefinedSegments[pixel] += (int)(refine.Refined - before);
                 _film.AddSample(pixel, radiance);
                 if (sample0 + k == 0)
                 {
@@ -173,29 +196,49 @@ public sealed class BandRenderer<TTransport, TGeometry> : IBandRenderer
                 }
             }
         }
+        _film.Refinement.AddRow(py, refine.Refined, refine.Fallbacks, refine.Unresolved, refine.SubChords, refine.Steps);
         _film.ResolveRow(py);
     }
 
-    private Double3 ShadeRay(ReadOnlySpan<RaySeg> chain, in TransportResult result, out bool hit, out GeometryHit h,
-        out Double3 facingNormal, out double pathToHit, out int hitSegment, ref RowCounters counters)
+    /// <summary>One row's refinement counts and remaining budgets (SoftGate).</summary>
+    private struct RefineTally
     {
-        var sink = new FirstHitSink<TGeometry, NullSink>(_geometry, default);
-        hitSegment = -1;
-        foreach (ref readonly RaySeg seg in chain)
+        public long RowLeft, PixelLeft, Refined, Fallbacks, Unresolved, SubChords, Steps;
+    }
+
+    private Double3 ShadeRay(ReadOnlySpan<RaySeg> chain, ReadOnlySpan<RayState3> starts, in TransportResult result, out bool hit, out GeometryHit h,
+        out Double3 facingNormal, out double pathToHit, out int hitSegment, ref RowCounters counters, ref RefineTally refine)
+    {
+        double traveledA = 0;
+        for (int j = 0; j < chain.Length; j++)
         {
-            hitSegment++;
-            if (sink.Accept(in seg)) continue;
-            if (!sink.Hit) break;
-            counters.Candidates += sink.Candidates;
+            ref readonly RaySeg seg = ref chain[j];
+            bool found = false;
+            Double3 direction = seg.B - seg.A;
+            h = default;
+            pathToHit = -1;
+            bool curved = _refine && seg.RadiusBound > _tau && _geometry.CapsuleTouchesSurface(seg);
+            if (curved && refine.RowLeft > 0 && refine.PixelLeft > 0)
+            {
+                refine.RowLeft--; refine.PixelLeft--; refine.Refined++;
+                found = CurvedHitRefiner<TTransport, TGeometry>.Refine(_transport, _geometry, _tau, starts[j], seg, traveledA, out var r);
+                refine.SubChords += r.SubChords; refine.Unresolved += r.Unresolved; refine.Steps += r.Steps;
+                if (found) { h = r.HitInfo; pathToHit = r.PathToHit; direction = r.HitPiece.B - r.HitPiece.A; }
+            }
+            else
+            {
+                if (curved) refine.Fallbacks++;
+                found = _geometry.ClosestHit(seg, out h, out int candidates);
+                counters.Candidates += candidates;
+                if (found) pathToHit = traveledA + h.T * (seg.TraveledB - traveledA);
+            }
+            traveledA = seg.TraveledB;
+            if (!found) continue;
+            hitSegment = j;
             counters.Hits++;
             hit = true;
-            h = sink.HitInfo;
-            pathToHit = sink.PathToHit;
-            facingNormal = Double3.Dot(h.Normal, seg.B - seg.A) > 0 ? -h.Normal : h.Normal;
-            int material = _snapshot.Instances.MaterialIndex[h.InstanceIndex];
-            return SurfaceShading.Shade(_snapshot.Materials, material, _snapshot.Light, h.Position, facingNormal);
+            return ShadeHit(ref h, direction, out facingNormal);
         }
-        counters.Candidates += sink.Candidates;
         hitSegment = -1;
         hit = false; h = default; facingNormal = default; pathToHit = -1;
         switch (result.Termination)
@@ -207,6 +250,19 @@ public sealed class BandRenderer<TTransport, TGeometry> : IBandRenderer
         }
     }
 
+    private Double3 ShadeHit(ref GeometryHit h, Double3 direction, out Double3 facingNormal)
+    {
+        facingNormal = Double3.Dot(h.Normal, direction) > 0 ? -h.Normal : h.Normal;
+        int instance = h.InstanceIndex;
+        int material = _snapshot.Instances.MaterialIndex[instance];
+        if (h.PrimitiveId < 0)
+            return SurfaceShading.Shade(_snapshot.Materials, material, _snapshot.Light, h.Position, facingNormal);
+        var mesh = _snapshot.Meshes[_snapshot.Instances.MeshId[instance]].Mesh;
+        MeshSurface surface = MeshSurface.At(mesh, _snapshot.Instances.LocalFromWorld[instance], h.PrimitiveId, h.U, h.V, facingNormal);
+        facingNormal = surface.Normal;
+        return SurfaceShading.Shade(_snapshot.Materials, material, _snapshot.Light, h.Position, surface.Normal, surface.HasUv, surface.Uv);
+    }
+
     private void WriteAovs(int pixel, in TransportResult result, bool hit, in GeometryHit h, Double3 normal, double pathToHit)
     {
         _film.Termination[pixel] = (byte)(hit ? TerminationCode.Hit : result.Termination);
@@ -214,6 +270,8 @@ public sealed class BandRenderer<TTransport, TGeometry> : IBandRenderer
         if (!hit) return;
         _film.HitDistance[pixel] = (float)pathToHit;
         _film.InstanceId[pixel] = h.InstanceIndex;
+        _film.PrimitiveId[pixel] = h.PrimitiveId;
+        if (h.PrimitiveId >= 0) { _film.Barycentrics[pixel * 2] = (float)h.U; _film.Barycentrics[pixel * 2 + 1] = (float)h.V; }
         _film.Normal[pixel * 3] = (float)normal.X; _film.Normal[pixel * 3 + 1] = (float)normal.Y; _film.Normal[pixel * 3 + 2] = (float)normal.Z;
     }
 }

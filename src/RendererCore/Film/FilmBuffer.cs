@@ -23,6 +23,14 @@ public sealed class FilmBuffer
     public int[] InstanceId { get; }
     /// <summary>Integration steps taken by the ray.</summary>
     public int[] StepCount { get; }
+    /// <summary>Triangle index of a mesh hit; −1 for analytic primitives and where nothing was hit.</summary>
+    public int[] PrimitiveId { get; }
+    /// <summary>Barycentric weights of the hit triangle's corners 1 and 2 (2 floats per pixel); 0 where no triangle was hit.</summary>
+    public float[] Barycentrics { get; }
+    /// <summary>Segments refined on the true curved path for this pixel in this frame (all samples).</summary>
+    public int[] RefinedSegments { get; }
+    /// <summary>Curved-hit refinement telemetry of the frame.</summary>
+    public RefinementCounters Refinement { get; }
     /// <summary>Rows that hold at least one sample (the valid part of a partial render).</summary>
     public int RowsDone { get; internal set; }
     /// <summary>Samples accumulated per pixel.</summary>
@@ -41,10 +49,15 @@ public sealed class FilmBuffer
         Normal = new float[n * 3];
         InstanceId = new int[n];
         StepCount = new int[n];
+        PrimitiveId = new int[n];
+        Barycentrics = new float[n * 2];
+        RefinedSegments = new int[n];
+        Refinement = new RefinementCounters(height);
         SampleCount = new int[n];
         RadianceSum = new double[n * 3];
         Array.Fill(HitDistance, -1f);
         Array.Fill(InstanceId, -1);
+        Array.Fill(PrimitiveId, -1);
     }
 
     /// <summary>Adds one sample's radiance to a pixel.</summary>

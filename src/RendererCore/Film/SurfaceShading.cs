@@ -9,10 +9,23 @@ namespace XPrimeRay.RendererCore.Film;
 public static class SurfaceShading
 {
     /// <summary>Outgoing radiance at a hit; <paramref name="normal"/> is the unit normal facing the incoming ray.</summary>
-    public static Double3 Shade(MaterialTable materials, int material, LightDesc light, Double3 position, Double3 normal)
+    public static Double3 Shade(MaterialTable materials, int material, LightDesc light, Double3 position, Double3 normal) =>
+        Shade(materials, material, light, position, normal, false, default);
+
+    /// <summary>
+    /// As above at a point with texture coordinates (meshes with UVs): the material's base-colour and emissive
+    /// textures, when present, multiply its base colour and emission there (bilinear, wrapping).
+    /// </summary>
+    public static Double3 Shade(MaterialTable materials, int material, LightDesc light, Double3 position, Double3 normal,
+        bool hasUv, (double U, double V) uv)
     {
         Double3 albedo = materials.BaseColor[material];
-        if (materials.HasChecker[material])
+        Double3 emission = materials.Emission[material];
+        TextureDesc? baseTexture = hasUv && materials.BaseColorTexture.Length > material ? materials.BaseColorTexture[material] : null;
+        TextureDesc? emissiveTexture = hasUv && materials.EmissiveTexture.Length > material ? materials.EmissiveTexture[material] : null;
+        if (baseTexture is not null) albedo = Double3.Mul(albedo, TextureSampling.Bilinear(baseTexture, uv.U, uv.V));
+        if (emissiveTexture is not null) emission = Double3.Mul(emission, TextureSampling.Bilinear(emissiveTexture, uv.U, uv.V));
+        if (baseTexture is null && materials.HasChecker[material])
         {
             double s = materials.CheckerScale[material];
             // Tiny offset keeps axis-aligned surfaces (a floor at y = 0) off the checker's cell boundary.
@@ -21,6 +34,6 @@ public static class SurfaceShading
         }
         double diffuse = Math.Max(0, -Double3.Dot(normal, light.Direction.Normalized()));
         Double3 lit = light.Color * (light.Intensity * diffuse) + new Double3(light.Ambient, light.Ambient, light.Ambient);
-        return Double3.Mul(albedo, lit) + materials.Emission[material];
+        return Double3.Mul(albedo, lit) + emission;
     }
 }

@@ -42,4 +42,13 @@ public sealed record RenderSettingsDesc
     /// <summary>Rescale the optical momentum onto |p| = n after every step (Research Mode Tier 2).</summary>
     public bool ConstraintProjection { get; init; }
     public int FieldGridResolution { get; init; } = 64;
+    /// <summary>
+    /// Curved-hit refinement tolerance τ relative to the scene's size: τ = this × SceneSnapshot.SceneScale
+    /// (docs/GEOMETRY.md). 0 turns refinement off (chord tests only).
+    /// </summary>
+    public double RefineRelativeTolerance { get; init; } = 1e-6;
+    /// <summary>SoftGate: segments refined per pixel per frame at most; beyond it the chord result is used and counted.</summary>
+    public int RefinePixelBudget { get; init; } = 64;
+    /// <summary>SoftGate: segments refined per frame, as an average per pixel (split evenly over rows, so deterministic).</summary>
+    public int RefineFrameBudgetPerPixel { get; init; } = 16;
 }

@@ -16,6 +16,9 @@ public static class AovWriter
         ["normal"] = "float32 (H, W, 3): world normal at the hit facing the ray, 0 where nothing was hit",
         ["instance_id"] = "int32 (H, W): index of the hit instance in the --stats JSON's \"instances\" list, −1 where nothing was hit",
         ["steps"] = "int32 (H, W): integration steps taken by the ray",
+        ["primitive_id"] = "int32 (H, W): index of the hit triangle in its mesh, −1 for analytic primitives and where nothing was hit",
+        ["barycentrics"] = "float32 (H, W, 2): barycentric weights of the hit triangle's second and third corners, 0 where no triangle was hit",
+        ["refinements"] = "int32 (H, W): segments of the pixel's rays refined on the true curved path (all samples)",
     };
 
     public static void Write(string name, string path, FilmBuffer film)
@@ -28,6 +31,9 @@ public static class AovWriter
             case "normal": NpyWriter.WriteFile(path, film.Normal, h, w, 3); break;
             case "instance_id": NpyWriter.WriteFile(path, film.InstanceId, h, w); break;
             case "steps": NpyWriter.WriteFile(path, film.StepCount, h, w); break;
+            case "primitive_id": NpyWriter.WriteFile(path, film.PrimitiveId, h, w); break;
+            case "barycentrics": NpyWriter.WriteFile(path, film.Barycentrics, h, w, 2); break;
+            case "refinements": NpyWriter.WriteFile(path, film.RefinedSegments, h, w); break;
             default: throw new ArgumentException($"unknown AOV '{name}'; known AOVs: {string.Join(", ", Names.Keys)}.");
         }
     }

@@ -130,6 +130,9 @@ public class CliRenderOutputTests
             ["normal"] = ("<f4", [H, W, 3], 4),
             ["instance_id"] = ("<i4", [H, W], 4),
             ["steps"] = ("<i4", [H, W], 4),
+            ["primitive_id"] = ("<i4", [H, W], 4),
+            ["barycentrics"] = ("<f4", [H, W, 2], 4),
+            ["refinements"] = ("<i4", [H, W], 4),
         };
         Assert.Equal(expected.Keys.Order(), AovWriter.Names.Keys.Order());
         string[] aovArgs = expected.Keys.SelectMany(n => new[] { "--aov", $"{n}={dir.File(n + ".npy")}" }).ToArray();

@@ -24,6 +24,22 @@ public readonly struct AnalyticBendTransport : IRayTransport
 
     public TransportResult Advance<TSink>(RayState3 start, ref TSink sink) where TSink : struct, ISegmentSink
     {
+        NoSegmentStarts none = default;
+        return Advance(start, ref sink, ref none);
+    }
+
+    /// <summary>
+    /// The bend is parametrised from the ray's origin (θ(t), fixed plane), which a segment's start state does not
+    /// determine, so this preview cannot re-integrate a segment: curved hits use the chord test alone.
+    /// </summary>
+    public bool CanRetrace => false;
+
+    public TransportResult Retrace<TSink>(RayState3 from, double arcLength, double maxPieceLength, ref TSink sink)
+        where TSink : struct, ISegmentSink, ISegmentStartSink => throw new NotSupportedException("analytic bend cannot re-trace a segment");
+
+    public TransportResult Advance<TSink, TStarts>(RayState3 start, ref TSink sink, ref TStarts starts)
+        where TSink : struct, ISegmentSink where TStarts : struct, ISegmentStartSink
+    {
         Double3 d0 = start.Direction;
         Double3 toward = _hasAttractor ? _attractor - start.Position : -Double3.UnitY;
         Double3 side = toward - Double3.Dot(toward, d0) * d0;
@@ -56,6 +72,7 @@ public readonly struct AnalyticBendTransport : IRayTransport
                 double radius = Math.Min(k * length * length / 8, 2 * length * turning) * (1 + EnvelopeBound.RelativeSlack)
                     + EnvelopeBound.AbsoluteSlack * (1 + length);
                 result.Segments++;
+                starts.SegmentStart(new RayState3 { Position = segA, Direction = default, PathLength = start.PathLength + segT });
                 bool go = sink.Accept(new RaySeg(segA, x, start.PathLength + t, radius));
                 segA = x; segT = t; inSeg = 0;
                 if (!go) return Done(ref result, TerminationCode.Stopped, x, t, d0, e2, start.PathLength);

@@ -22,4 +22,20 @@ public readonly struct GrinRayTransport<TField, TIntegrator> : IRayTransport
         TIntegrator integrator = default;
         return GrinTransport.Advance(in _field, ref integrator, start, in _settings, in _volumes, ref sink);
     }
+
+    public TransportResult Advance<TSink, TStarts>(RayState3 start, ref TSink sink, ref TStarts starts)
+        where TSink : struct, ISegmentSink where TStarts : struct, ISegmentStartSink
+    {
+        TIntegrator integrator = default;
+        return GrinTransport.Advance(in _field, ref integrator, start, in _settings, in _volumes, ref sink, ref starts);
+    }
+
+    public bool CanRetrace => true;
+
+    public TransportResult Retrace<TSink>(RayState3 from, double arcLength, double maxPieceLength, ref TSink sink)
+        where TSink : struct, ISegmentSink, ISegmentStartSink
+    {
+        TIntegrator integrator = default;
+        return GrinRetrace.Run(in _field, ref integrator, from, arcLength, maxPieceLength, in _settings, in _volumes, ref sink);
+    }
 }

@@ -21,6 +21,18 @@ public static class GrinTransport
         where TIntegrator : struct, IIntegrator<GrinState>
         where TSink : struct, ISegmentSink
     {
+        NoSegmentStarts none = default;
+        return Advance(in field, ref integrator, start, in settings, in volumes, ref sink, ref none);
+    }
+
+    /// <summary>As the plain overload, also reporting each segment's start state to <paramref name="starts"/> (curved-hit refinement).</summary>
+    public static TransportResult Advance<TField, TIntegrator, TSink, TStarts>(in TField field, ref TIntegrator integrator,
+        RayState3 start, in TransportSettings settings, in FieldVolumes volumes, ref TSink sink, ref TStarts starts)
+        where TField : struct, IRefractiveIndexField
+        where TIntegrator : struct, IIntegrator<GrinState>
+        where TSink : struct, ISegmentSink
+        where TStarts : struct, ISegmentStartSink
+    {
         var result = new TransportResult();
         Double3 x = start.Position, d = start.Direction;
         double s = start.PathLength;
@@ -39,6 +51,7 @@ public static class GrinTransport
                 double t = escapes ? tEscape : tEntry + EntryNudge * (1 + tEntry);
                 Double3 xn = x + d * t;
                 result.Steps++;
+                starts.SegmentStart(new RayState3 { Position = x, Direction = d, PathLength = s });
                 if (!Emit(ref sink, ref result, new RaySeg(x, xn, s + t, 0)))
                     return Finish(ref result, TerminationCode.Stopped, xn, d, s + t);
                 x = xn; s += t;
@@ -51,7 +64,7 @@ public static class GrinTransport
             if (!(n > 0) || !double.IsFinite(n)) return Finish(ref result, TerminationCode.NumericalFailure, x, d, s);
             var y = new GrinState(x, d * n, s);
             integrator.Reset();
-            Double3 segA = x;
+            Double3 segA = x, segD = d;
             double segS = s, segK = g.Length() / n;
             int stepsInSeg = 0;
             if (hSigmaNext <= 0) hSigmaNext = settings.StepLength / n;
@@ -64,6 +77,7 @@ public static class GrinTransport
             {
                 if (result.Steps >= settings.MaxSteps)
                 {
+                    starts.SegmentStart(new RayState3 { Position = segA, Direction = segD, PathLength = segS });
                     FlushSegment(ref sink, ref result, segA, y, segS, segK, volumes);
                     return Finish(ref result, TerminationCode.MaxSteps, y.X, y.P.Normalized(), y.S);
                 }
@@ -100,9 +114,10 @@ public static class GrinTransport
                 bool escaped = y.X.LengthSquared() > settings.EscapeRadius * settings.EscapeRadius;
                 if (stepsInSeg >= settings.CollisionEveryNSteps || leaving || escaped)
                 {
+                    starts.SegmentStart(new RayState3 { Position = segA, Direction = segD, PathLength = segS });
                     if (!FlushSegment(ref sink, ref result, segA, y, segS, segK, volumes))
                         return Finish(ref result, TerminationCode.Stopped, y.X, y.P.Normalized(), y.S);
-                    segA = y.X; segS = y.S; segK = g.Length() / n; stepsInSeg = 0;
+                    segA = y.X; segD = y.P.Normalized(); segS = y.S; segK = g.Length() / n; stepsInSeg = 0;
                 }
                 if (escaped) return Finish(ref result, TerminationCode.Escaped, y.X, y.P.Normalized(), y.S);
                 if (leaving) { x = y.X; d = y.P.Normalized(); s = y.S; break; }
@@ -110,7 +125,7 @@ public static class GrinTransport
         }
     }
 
-    private static bool FlushSegment<TSink>(ref TSink sink, ref TransportResult result, Double3 a, in GrinState y,
+    internal static bool FlushSegment<TSink>(ref TSink sink, ref TransportResult result, Double3 a, in GrinState y,
         double segS, double segK, in FieldVolumes volumes) where TSink : struct, ISegmentSink
     {
         double length = y.S - segS;

@@ -1,0 +1,96 @@
+using System;
+using XPrimeRay.RendererCore.Transport;
+
+namespace XPrimeRay.RendererCore.Geometry;
+
+/// <summary>
+/// Curved-segment intersection with a guarantee (docs/GEOMETRY.md): re-integrates a segment's true path from its
+/// start state, splits it into pieces whose envelope bound is ≤ τ (recursively bisecting pieces that are still
+/// wider), and tests the sub-chords in path order; the first sub-chord hit is the hit. Pieces whose capsule touches
+/// no surface are skipped without a chord test. Used as the sink of <see cref="IRayTransport.Retrace{TSink}"/>.
+/// </summary>
+public struct CurvedHitRefiner<TTransport, TGeometry> : ISegmentSink, ISegmentStartSink
+    where TTransport : struct, IRayTransport
+    where TGeometry : struct, IGeometryQueryProvider
+{
+    /// <summary>Levels of re-splitting below the first subdivision; a piece still above τ there is tested by its chord and counted.</summary>
+    public const int MaxDepth = 4;
+    /// <summary>Pieces per subdivision at most (the next level splits further where needed).</summary>
+    public const int MaxPieces = 1024;
+
+    private readonly TTransport _transport;
+    private readonly TGeometry _geometry;
+    private readonly double _tau;
+    private readonly int _depth;
+    private RayState3 _pending;
+    private double _traveledA;
+
+    public bool Hit;
+    public GeometryHit HitInfo;
+    /// <summary>Path length from the ray origin to the hit (on the re-integrated path).</summary>
+    public double PathToHit;
+    /// <summary>The sub-chord the hit was found on.</summary>
+    public RaySeg HitPiece;
+    public long SubChords, Unresolved, Steps;
+
+    public CurvedHitRefiner(TTransport transport, TGeometry geometry, double tau, int depth, double traveledA)
+    {
+        _transport = transport; _geometry = geometry; _tau = tau; _depth = depth; _traveledA = traveledA;
+        _pending = default; Hit = false; HitInfo = default; PathToHit = -1; HitPiece = default;
+        SubChords = Unresolved = Steps = 0;
+    }
+
+    /// <summary>Pieces needed so that a bound of <paramref name="radius"/> (∝ length²) drops to τ: ⌈√(radius/τ)⌉, capped.</summary>
+    public static int PiecesFor(double radius, double tau) =>
+        (int)Math.Clamp(Math.Ceiling(Math.Sqrt(radius / tau) * (1 + 1e-9)), 2, MaxPieces);
+
+    /// <summary>Refines one chain segment from its start state; true with the hit when the path meets a surface.</summary>
+    public static bool Refine(in TTransport transport, in TGeometry geometry, double tau, in RayState3 start, in RaySeg segment,
+        double traveledA, out CurvedHitRefiner<TTransport, TGeometry> result)
+    {
+        result = new CurvedHitRefiner<TTransport, TGeometry>(transport, geometry, tau, 0, traveledA);
+        double length = segment.TraveledB - traveledA;
+        TransportResult r = transport.Retrace(start, length, length / PiecesFor(segment.RadiusBound, tau), ref result);
+        result.Steps += r.Steps;
+        return result.Hit;
+    }
+
+    public void SegmentStart(in RayState3 state) => _pending = state;
+
+    public bool Accept(in RaySeg piece)
+    {
+        double length = piece.TraveledB - _traveledA;
+        if (piece.RadiusBound > _tau && _geometry.CapsuleTouchesSurface(piece))
+        {
+            if (_depth < MaxDepth)
+            {
+                var child = new CurvedHitRefiner<TTransport, TGeometry>(_transport, _geometry, _tau, _depth + 1, _traveledA);
+                TransportResult r = _transport.Retrace(_pending, length, length / PiecesFor(piece.RadiusBound, _tau), ref child);
+                SubChords += child.SubChords; Unresolved += child.Unresolved; Steps += child.Steps + r.Steps;
+                if (child.Hit)
+                {
+                    Hit = true; HitInfo = child.HitInfo; PathToHit = child.PathToHit; HitPiece = child.HitPiece;
+                    return false;
+                }
+                _traveledA = piece.TraveledB;
+                return true;
+            }
+            Unresolved++;
+        }
+        else if (piece.RadiusBound > _tau)
+        {
+            // The capsule touches nothing, so neither the path nor the chord can meet a surface here.
+            _traveledA = piece.TraveledB;
+            return true;
+        }
+        SubChords++;
+        if (_geometry.ClosestHit(piece, out GeometryHit h, out _))
+        {
+            Hit = true; HitInfo = h; HitPiece = piece;
+            PathToHit = _traveledA + h.T * length;
+            return false;
+        }
+        _traveledA = piece.TraveledB;
+        return true;
+    }
+}
