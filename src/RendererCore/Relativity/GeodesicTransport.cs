@@ -28,23 +28,54 @@ public readonly struct GeodesicTransport<TMetric, TIntegrator> : IRayTransport
 {
     private readonly TMetric _metric;
     private readonly GeodesicSettings _settings;
+    private readonly TetradLaunch _launch;
+    private readonly ObserverTetrad _cameraTetrad;
+    private readonly ThinDisk _disk;
 
-    public GeodesicTransport(TMetric metric, GeodesicSettings settings)
+    public GeodesicTransport(TMetric metric, GeodesicSettings settings) : this(metric, settings, default, default) { }
+
+    /// <summary>
+    /// A transport that launches scene rays through an observer tetrad (when <paramref name="launch"/> is enabled;
+    /// the camera origin's tetrad is built once here) and stops rays on <paramref name="disk"/> (when enabled).
+    /// </summary>
+    /// <exception cref="InvalidOperationException">The observer cannot exist at the camera position.</exception>
+    public GeodesicTransport(TMetric metric, GeodesicSettings settings, TetradLaunch launch, ThinDisk disk)
     {
-        _metric = metric; _settings = settings;
+        _metric = metric; _settings = settings; _launch = launch; _disk = disk;
+        _cameraTetrad = launch.Enabled ? TetradAt(launch.Origin) : default;
     }
 
     public TMetric Metric => _metric;
     public GeodesicSettings Settings => _settings;
+    public TetradLaunch Launch => _launch;
+    public ThinDisk Disk => _disk;
+    /// <summary>The observer frame at the camera origin (default when the launch is not through a tetrad).</summary>
+    public ObserverTetrad CameraTetrad => _cameraTetrad;
+
+    /// <summary>The configured observer's tetrad at a scene position (near side), aimed with the launch's axes.</summary>
+    public ObserverTetrad TetradAt(Double3 scenePosition, int side = 1) =>
+        ObserverTetrad.Build(in _metric, ChartMap.PointFromScene(in _metric, scenePosition, side), _launch.Observer,
+            _launch.Forward, _launch.Up, _launch.OrbitRadius);
 
     /// <summary>
-    /// Launches from a scene ray in a Cartesian chart: x = (0, position), spatial k = direction, k^t solved
-    /// for a null vector in the <see cref="GeodesicSettings.TimeDirection"/> sense. This is a coordinate-basis
-    /// launch (no observer tetrad); other charts need a <see cref="RayState4"/> from a camera.
+    /// Launches a scene ray. With a <see cref="TetradLaunch"/>: the direction, expressed in the camera's axes, goes
+    /// through the observer tetrad at the ray origin (the cached camera tetrad when the origin is the camera's).
+    /// Without one (Cartesian charts only): x = (0, position), spatial k = direction, k^t solved for a null vector
+    /// in the <see cref="GeodesicSettings.TimeDirection"/> sense (coordinate basis, no observer).
     /// </summary>
-    /// <exception cref="NotSupportedException">The metric's chart is not Cartesian.</exception>
+    /// <exception cref="NotSupportedException">No tetrad launch and the metric's chart is not Cartesian.</exception>
     public TransportResult Advance<TSink>(RayState3 start, ref TSink sink) where TSink : struct, ISegmentSink =>
-        Advance(LaunchFromScene(in start), ref sink, start.PathLength).Transport;
+        AdvanceScene(start, ref sink).Transport;
+
+    /// <summary>As <see cref="Advance{TSink}(RayState3, ref TSink)"/>, with the full geodesic result (disk emission, redshifts).</summary>
+    public GeodesicResult AdvanceScene<TSink>(RayState3 start, ref TSink sink) where TSink : struct, ISegmentSink
+    {
+        if (!_launch.Enabled) return Advance(LaunchFromScene(in start), ref sink, start.PathLength);
+        ObserverTetrad tetrad = start.Position.Equals(_launch.Origin) ? _cameraTetrad : TetradAt(start.Position);
+        var s = new RayState4(in tetrad.Position, tetrad.Momentum(_launch.ToLocal(start.Direction), _settings.TimeDirection));
+        _metric.Metric(in s.X, out Metric4 g);
+        return Advance(in s, ref sink, start.PathLength, g.Dot(in s.K, in tetrad.U));
+    }
 
     /// <summary>The chart state <see cref="Advance{TSink}(RayState3, ref TSink)"/> starts from.</summary>
     public RayState4 LaunchFromScene(in RayState3 start)
@@ -58,14 +89,25 @@ public readonly struct GeodesicTransport<TMetric, TIntegrator> : IRayTransport
         return s;
     }
 
-    /// <summary>Advances a chart state, streaming segments; <paramref name="traveled"/> is the path length so far.</summary>
-    public GeodesicResult Advance<TSink>(in RayState4 start, ref TSink sink, double traveled = 0) where TSink : struct, ISegmentSink
+    /// <summary>
+    /// Advances a chart state, streaming segments; <paramref name="traveled"/> is the path length so far.
+    /// <paramref name="observerFrequency"/> is g(k, u_obs) of the launching observer (NaN: an observer at
+    /// infinity, g(k, ξ_t)), the reference of the result's frequency ratios.
+    /// </summary>
+    public GeodesicResult Advance<TSink>(in RayState4 start, ref TSink sink, double traveled = 0, double observerFrequency = double.NaN)
+        where TSink : struct, ISegmentSink
     {
         TIntegrator integrator = default;
         var system = new GeodesicSystem<TMetric>(_metric);
         var controller = new AdaptiveStepController(_settings.MinStep, _settings.MaxStep, _settings.Tolerance, _settings.Tolerance);
         GeodesicResult result = default;
         RayState4 y = start;
+        _metric.Metric(in y.X, out Metric4 g0);
+        double infinityFrequency = g0.Apply(in y.K)[0]; // g(k, ξ_t) = p_t, conserved
+        if (double.IsNaN(observerFrequency)) observerFrequency = infinityFrequency;
+        result.InfinityFrequencyRatio = observerFrequency / infinityFrequency;
+        result.DiskFrequencyRatio = double.NaN;
+        bool fixedStep = !default(TIntegrator).HasErrorEstimate;
         Double3 a = _metric.ToScene(in y.X, out int side);
         double h = _settings.InitialStep, speed = 0;
         int steps = 0, segments = 0;
@@ -76,6 +118,9 @@ public readonly struct GeodesicTransport<TMetric, TIntegrator> : IRayTransport
         else
             while (steps < _settings.MaxSteps)
             {
+                // A fixed-step method gets its nominal step back each time, so the radius cap can shrink it near
+                // the hole without keeping it small once the ray climbs out again.
+                if (fixedStep) h = _settings.InitialStep;
                 if (_settings.MaxStepFractionOfRadius > 0 && speed > 0)
                     h = Math.Min(h, Math.Max(_settings.MinStep, _settings.MaxStepFractionOfRadius * Math.Max(a.Length(), 1) / speed));
                 RayState4 next = controller.Advance(ref integrator, ref system, in y, h, out AdaptiveStepReport report);
@@ -84,7 +129,22 @@ public readonly struct GeodesicTransport<TMetric, TIntegrator> : IRayTransport
                 if (!next.IsFinite()) { code = TerminationCode.NumericalFailure; break; }
 
                 double before = traveled;
-                RaySeg segment = SampleSegment(in integrator, in next, a, traveled, out Double3 beforeEnd, out side);
+                if (_disk.Enabled && DiskCrossing(in integrator, a, in next, out double theta, out RayState4 at, out double radius))
+                {
+                    RaySeg last = SampleSegment(in integrator, in at, theta, a, traveled, out _, out side);
+                    segments++;
+                    traveled = last.TraveledB;
+                    y = at;
+                    a = last.B;
+                    if (!sink.Accept(in last)) { code = TerminationCode.Stopped; break; }
+                    code = TerminationCode.Hit;
+                    result.HitDisk = true;
+                    result.DiskPoint = last.B;
+                    result.DiskRadius = radius;
+                    result.DiskFrequencyRatio = observerFrequency / EmitterFrequency(in at, radius);
+                    break;
+                }
+                RaySeg segment = SampleSegment(in integrator, in next, 1, a, traveled, out Double3 beforeEnd, out side);
                 traveled = segment.TraveledB;
                 if (report.StepTaken > 0) speed = (traveled - before) / report.StepTaken;
                 next.ConstraintDrift = Math.Max(next.ConstraintDrift, NullDrift(in next));
@@ -117,12 +177,44 @@ public readonly struct GeodesicTransport<TMetric, TIntegrator> : IRayTransport
         return Math.Abs(g.Norm(in s.K)) / (s.K[0] * s.K[0]);
     }
 
-    private RaySeg SampleSegment(in TIntegrator integrator, in RayState4 end, Double3 a, double traveled,
+    /// <summary>
+    /// Where the step from scene point <paramref name="a"/> to <paramref name="end"/> crosses z = 0 inside the disk:
+    /// a sign change of the embedded z, located by bisection on the dense output (60 halvings: to rounding).
+    /// </summary>
+    private bool DiskCrossing(in TIntegrator integrator, Double3 a, in RayState4 end, out double theta, out RayState4 at, out double radius)
+    {
+        theta = 1; at = end; radius = 0;
+        double z0 = a.Z, z1 = _metric.ToScene(in end.X, out _).Z;
+        if (!(z0 > 0 && z1 <= 0) && !(z0 < 0 && z1 >= 0)) return false;
+        double lo = 0, hi = 1;
+        for (int i = 0; i < 60; i++)
+        {
+            double mid = 0.5 * (lo + hi);
+            double z = _metric.ToScene(integrator.Interpolate(mid).X, out _).Z;
+            if (z == 0) { lo = hi = mid; break; }
+            if ((z > 0) == (z0 > 0)) lo = mid; else hi = mid;
+        }
+        theta = hi;
+        at = theta >= 1 ? end : integrator.Interpolate(theta);
+        _metric.ToScene(in at.X, out int side);
+        radius = _metric.OrbitalRadius(in at.X);
+        return side > 0 && _disk.Contains(radius);
+    }
+
+    /// <summary>g(k, u_em) of the Keplerian emitter at the crossing (NaN where its orbit is not timelike).</summary>
+    private double EmitterFrequency(in RayState4 at, double radius)
+    {
+        _metric.Metric(in at.X, out Metric4 g);
+        return ObserverTetrad.TryFourVelocity(in _metric, in g, in at.X, ObserverKind.Circular, radius, out Vector4d u, out _)
+            ? g.Dot(in at.K, in u) : double.NaN;
+    }
+
+    private RaySeg SampleSegment(in TIntegrator integrator, in RayState4 end, double theta, Double3 a, double traveled,
         out Double3 beforeEnd, out int side)
     {
-        Double3 p1 = _metric.ToScene(integrator.Interpolate(0.25).X, out _);
-        Double3 p2 = _metric.ToScene(integrator.Interpolate(0.5).X, out _);
-        Double3 p3 = _metric.ToScene(integrator.Interpolate(0.75).X, out _);
+        Double3 p1 = _metric.ToScene(integrator.Interpolate(0.25 * theta).X, out _);
+        Double3 p2 = _metric.ToScene(integrator.Interpolate(0.5 * theta).X, out _);
+        Double3 p3 = _metric.ToScene(integrator.Interpolate(0.75 * theta).X, out _);
         Double3 b = _metric.ToScene(in end.X, out side);
         double s1 = (p1 - a).Length(), s2 = (p2 - p1).Length(), s3 = (p3 - p2).Length(), s4 = (b - p3).Length();
         double length = s1 + s2 + s3 + s4;

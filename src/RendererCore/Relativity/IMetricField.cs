@@ -43,4 +43,22 @@ public interface IMetricField
     /// far side of a wormhole).
     /// </summary>
     Double3 ToScene(in Vector4d x, out int side);
+
+    /// <summary>
+    /// The rotational Killing vector ξ_φ (rotation about the scene's +z axis) at x, in chart components:
+    /// (0, −y, x, 0) in Cartesian charts, (0, 0, 0, 1) in spherical ones. Zero on the axis.
+    /// </summary>
+    Vector4d AxialKillingVector(in Vector4d x);
+
+    /// <summary>
+    /// The radius disks and circular orbits are measured in: Boyer–Lindquist r (Kerr in either chart),
+    /// Schwarzschild r, the areal radius r(ℓ) of a wormhole, the Euclidean |x| of other Cartesian charts.
+    /// </summary>
+    double OrbitalRadius(in Vector4d x);
+
+    /// <summary>
+    /// Ω = dφ/dt of a prograde circular equatorial geodesic at orbital radius r (Kerr:
+    /// √M/(r^{3/2} + a√M)); 0 where the metric has no such orbits or no mass parameter.
+    /// </summary>
+    double KeplerianAngularVelocity(double r);
 }

@@ -17,4 +17,6 @@ public sealed record SceneDescription
     public LightDesc Light { get; init; } = new();
     public BackgroundDesc Background { get; init; } = new();
     public RenderSettingsDesc Render { get; init; } = new();
+    /// <summary>The spacetime light follows (Tier 2); null: Euclidean space with GRIN fields (Tiers 0–1).</summary>
+    public MetricDesc? Metric { get; init; }
 }

@@ -2,6 +2,8 @@ using System;
 using XPrimeRay.RendererCore.Common;
 using XPrimeRay.RendererCore.Fields;
 using XPrimeRay.RendererCore.Integrators;
+using XPrimeRay.RendererCore.Relativity;
+using XPrimeRay.RendererCore.Relativity.Metrics;
 using XPrimeRay.RendererCore.Scene;
 using XPrimeRay.RendererCore.Snapshot;
 using XPrimeRay.RendererCore.Transport.AnalyticBend;
@@ -16,11 +18,81 @@ public interface ITransportConsumer
 }
 
 /// <summary>
-/// Maps runtime settings (transport mode, integrator, cached grid or analytic field) to one concrete,
-/// fully specialised transport type — the only switch, made once per frame rather than per step.
+/// Maps runtime settings (transport mode, integrator, cached grid or analytic field; or, for a scene with a
+/// metric, metric × integrator) to one concrete, fully specialised transport type — the only switch, made once
+/// per frame rather than per step.
 /// </summary>
 public static class TransportSelector
 {
+    /// <summary>
+    /// The scene's transport: <see cref="GeodesicTransport{TMetric, TIntegrator}"/> (launching through the
+    /// camera observer's tetrad, stopping on the thin disk) when <paramref name="metric"/> is set, the Tier-0/1
+    /// choice otherwise. The rest of the pipeline (Pass-1/Pass-2, geometry, shading, background by final
+    /// direction) is the same for both.
+    /// </summary>
+    public static void Run<TConsumer>(SceneSnapshot snapshot, MetricDesc? metric, TConsumer consumer) where TConsumer : ITransportConsumer
+    {
+        if (metric is null) Run(snapshot, consumer);
+        else RunGeodesic(metric, snapshot.Camera, new AsRayTransport<TConsumer>(consumer));
+    }
+
+    /// <summary>The geodesic transport of <paramref name="metric"/> for a camera, with its full API.</summary>
+    /// <exception cref="InvalidOperationException">The observer cannot exist at the camera position.</exception>
+    public static void RunGeodesic<TConsumer>(MetricDesc metric, CameraDesc camera, TConsumer consumer)
+        where TConsumer : IGeodesicTransportConsumer =>
+        RunGeodesic(metric, TetradLaunch.ForCamera(camera, metric.Observer, metric.OrbitRadius), consumer);
+
+    /// <summary>As above with an explicit launch (single-ray traces from any position).</summary>
+    public static void RunGeodesic<TConsumer>(MetricDesc m, TetradLaunch launch, TConsumer consumer)
+        where TConsumer : IGeodesicTransportConsumer
+    {
+        GeodesicSettings s = GeodesicSettingsOf(m);
+        ThinDisk disk = m.Disk is { } d ? new ThinDisk(d.InnerRadius, d.OuterRadius) : default;
+        switch (m.Kind)
+        {
+            case MetricKind.Minkowski: WithGeodesicIntegrator(new MinkowskiMetric(), m, s, launch, disk, consumer); break;
+            case MetricKind.Schwarzschild: WithGeodesicIntegrator(KerrSchildMetric.Schwarzschild(m.Mass), m, s, launch, disk, consumer); break;
+            case MetricKind.Kerr: WithGeodesicIntegrator(new KerrSchildMetric(m.Mass, m.Spin), m, s, launch, disk, consumer); break;
+            case MetricKind.KerrBL: WithGeodesicIntegrator(new BoyerLindquistKerrMetric(m.Mass, m.Spin), m, s, launch, disk, consumer); break;
+            case MetricKind.Ellis:
+                WithGeodesicIntegrator(new MorrisThorneMetric<EllisProfile>(new EllisProfile(m.ThroatRadius)), m, s, launch, disk, consumer);
+                break;
+            case MetricKind.Interstellar:
+                WithGeodesicIntegrator(new MorrisThorneMetric<InterstellarProfile>(new InterstellarProfile(m.Rho, m.HalfLength, m.LensingMass)),
+                    m, s, launch, disk, consumer);
+                break;
+            case MetricKind.Expression:
+                WithGeodesicIntegrator(new ExpressionMetric(m.Components ?? throw new ArgumentException("an Expression metric needs 10 components"),
+                    m.HorizonRadius), m, s, launch, disk, consumer);
+                break;
+            default: throw new ArgumentOutOfRangeException(nameof(m), m.Kind, "Unknown metric.");
+        }
+    }
+
+    /// <summary>Per-frame geodesic settings of a metric description (step bounds: 10⁻¹⁰ … 10³, ≤ 10 % of r per step).</summary>
+    public static GeodesicSettings GeodesicSettingsOf(MetricDesc m) =>
+        new(tolerance: m.Tolerance, initialStep: m.Step, minStep: 1e-10, maxStep: Math.Max(1e3, m.Step), maxSteps: m.MaxSteps,
+            escapeRadius: m.EscapeRadius, horizonMargin: m.HorizonMargin, projectEverySteps: m.ProjectEverySteps);
+
+    private static void WithGeodesicIntegrator<TMetric, TConsumer>(TMetric metric, MetricDesc m, GeodesicSettings s, TetradLaunch launch,
+        ThinDisk disk, TConsumer c) where TMetric : struct, IMetricField where TConsumer : IGeodesicTransportConsumer
+    {
+        switch (m.Integrator)
+        {
+            case IntegratorKind.RK4: c.Run(new GeodesicTransport<TMetric, RungeKutta4<RayState4>>(metric, s, launch, disk)); break;
+            case IntegratorKind.RKF45: c.Run(new GeodesicTransport<TMetric, RungeKuttaFehlberg45<RayState4>>(metric, s, launch, disk)); break;
+            case IntegratorKind.DOPRI5: c.Run(new GeodesicTransport<TMetric, DormandPrince5<RayState4>>(metric, s, launch, disk)); break;
+            default: throw new ArgumentOutOfRangeException(nameof(m), m.Integrator, "Geodesics use RK4, RKF45 or DOPRI5.");
+        }
+    }
+
+    /// <summary>Hands a geodesic transport to a Tier-0 consumer as a plain <see cref="IRayTransport"/>.</summary>
+    private readonly struct AsRayTransport<TConsumer>(TConsumer inner) : IGeodesicTransportConsumer where TConsumer : ITransportConsumer
+    {
+        public void Run<TMetric, TIntegrator>(GeodesicTransport<TMetric, TIntegrator> transport)
+            where TMetric : struct, IMetricField where TIntegrator : struct, IIntegrator<RayState4> => inner.Run(transport);
+    }
+
     public static void Run<TConsumer>(SceneSnapshot snapshot, TConsumer consumer) where TConsumer : ITransportConsumer =>
         Run(snapshot, TransportSettings.From(snapshot.Render), consumer);
 

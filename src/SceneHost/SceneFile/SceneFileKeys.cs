@@ -11,7 +11,7 @@ public static class SceneFileKeys
     /// <summary>Table name → allowed keys, in documentation order.</summary>
     public static IReadOnlyDictionary<string, IReadOnlyList<string>> Tables { get; } = new Dictionary<string, IReadOnlyList<string>>
     {
-        ["scene"] = ["$schema", "format", "name", "camera", "fields", "materials", "meshes", "objects", "light", "background", "render"],
+        ["scene"] = ["$schema", "format", "name", "camera", "fields", "materials", "meshes", "objects", "light", "background", "render", "metric"],
         ["camera"] = ["position", "lookAt", "rotation", "up", "fovY", "resolution", "samplesPerPixel"],
         ["field"] = ["name", "model", "shape", "curve", "profile", "a", "b", "c", "rInner", "rOuter", "amplitude",
                      "profileRadius", "n", "flags", "transform"],
@@ -34,5 +34,10 @@ public static class SceneFileKeys
         ["stepPolicy"] = ["stepLength", "minStepLength", "maxStepLength", "stepAdaptGain", "lowCurvatureBoost"],
         ["analyticBend"] = ["beta", "gamma", "bendScale"],
         ["fieldGrid"] = ["enabled", "resolution"],
+        ["metric"] = ["type", "mass", "spin", "throatRadius", "rho", "halfLength", "lensingMass", "components", "horizonRadius",
+                      "integrator", "tolerance", "step", "maxSteps", "escapeRadius", "horizonMargin", "projectEvery", "observer",
+                      "redshift", "disk"],
+        ["observer"] = ["kind", "orbitRadius"],
+        ["accretionDisk"] = ["innerRadius", "outerRadius", "coloring", "temperature", "innerColor", "outerColor", "intensity"],
     };
 }

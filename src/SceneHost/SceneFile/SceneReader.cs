@@ -29,11 +29,12 @@ internal static class SceneReader
         LightDesc light = LightReader.Read(s.Object("light", "light", "the light"));
         BackgroundDesc background = BackgroundReader.Read(s.Get("background"), d, baseDirectory, options);
         RenderSettingsDesc render = RenderSettingsReader.Read(s.Object("render", "render", "the render settings"));
+        MetricDesc? metric = MetricReader.Read(s.Object("metric", "metric", "the metric"));
 
         return (new SceneDescription
         {
             Name = name, Camera = camera, Fields = fields, Primitives = primitives, Materials = materials.Materials,
-            Light = light, Background = background, Render = render,
+            Light = light, Background = background, Render = render, Metric = metric,
         }, meshInstances);
     }
 

@@ -77,4 +77,8 @@ public readonly struct BoyerLindquistKerrMetric : IMetricField
         MetricDerivatives(in x, out _, out Metric4 inverse, out MetricDerivative4 dg);
         return GeodesicMath.Acceleration(in inverse, in dg, in k);
     }
+
+    public Vector4d AxialKillingVector(in Vector4d x) => new(0, 0, 0, 1);
+    public double OrbitalRadius(in Vector4d x) => x[1];
+    public double KeplerianAngularVelocity(double r) => Math.Sqrt(Mass) / (r * Math.Sqrt(r) + Spin * Math.Sqrt(Mass));
 }

@@ -96,4 +96,8 @@ public readonly struct ExpressionMetric : IMetricField
         MetricDerivatives(in x, out _, out Metric4 inverse, out MetricDerivative4 dg);
         return GeodesicMath.Acceleration(in inverse, in dg, in k);
     }
+
+    public Vector4d AxialKillingVector(in Vector4d x) => new(0, -x[2], x[1], 0);
+    public double OrbitalRadius(in Vector4d x) => Math.Sqrt(x[1] * x[1] + x[2] * x[2] + x[3] * x[3]);
+    public double KeplerianAngularVelocity(double r) => 0;
 }

@@ -158,4 +158,8 @@ public readonly struct KerrSchildMetric : IMetricField
         double la = -a0 + l[1] * a1 + l[2] * a2 + l[3] * a3;
         return new Vector4d(-(-a0 + f * la), -(a1 - f * l[1] * la), -(a2 - f * l[2] * la), -(a3 - f * l[3] * la));
     }
+
+    public Vector4d AxialKillingVector(in Vector4d x) => new(0, -x[2], x[1], 0);
+    public double OrbitalRadius(in Vector4d x) => RadiusAt(x[1], x[2], x[3]);
+    public double KeplerianAngularVelocity(double r) => Math.Sqrt(Mass) / (r * Math.Sqrt(r) + Spin * Math.Sqrt(Mass));
 }

@@ -1,3 +1,4 @@
+using System;
 using XPrimeRay.RendererCore.Common;
 
 namespace XPrimeRay.RendererCore.Relativity.Metrics;
@@ -24,4 +25,8 @@ public readonly struct MinkowskiMetric : IMetricField
         side = 1;
         return new Double3(x[1], x[2], x[3]);
     }
+
+    public Vector4d AxialKillingVector(in Vector4d x) => new(0, -x[2], x[1], 0);
+    public double OrbitalRadius(in Vector4d x) => Math.Sqrt(x[1] * x[1] + x[2] * x[2] + x[3] * x[3]);
+    public double KeplerianAngularVelocity(double r) => 0;
 }

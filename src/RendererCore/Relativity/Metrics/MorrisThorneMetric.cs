@@ -74,4 +74,10 @@ public readonly struct MorrisThorneMetric<TProfile> : IMetricField where TProfil
         Christoffel(in x, out Christoffel4 gamma);
         return gamma.Acceleration(in k);
     }
+
+    public Vector4d AxialKillingVector(in Vector4d x) => new(0, 0, 0, 1);
+    public double OrbitalRadius(in Vector4d x) => Profile.Radius(x[1], out _);
+
+    /// <summary>0: with the redshift function Φ ≡ 0 of both bundled profiles no circular geodesic has Ω ≠ 0 (general Φ: not provided).</summary>
+    public double KeplerianAngularVelocity(double r) => 0;
 }

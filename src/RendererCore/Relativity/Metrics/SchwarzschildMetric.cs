@@ -75,4 +75,8 @@ public readonly struct SchwarzschildMetric : IMetricField
         Christoffel(in x, out Christoffel4 gamma);
         return gamma.Acceleration(in k);
     }
+
+    public Vector4d AxialKillingVector(in Vector4d x) => new(0, 0, 0, 1);
+    public double OrbitalRadius(in Vector4d x) => x[1];
+    public double KeplerianAngularVelocity(double r) => Math.Sqrt(Mass / (r * r * r));
 }

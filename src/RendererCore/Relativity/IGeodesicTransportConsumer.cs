@@ -1,0 +1,14 @@
+using XPrimeRay.RendererCore.Integrators;
+
+namespace XPrimeRay.RendererCore.Relativity;
+
+/// <summary>
+/// Receives the concrete geodesic transport chosen for a metric scene (generic visitor: one instantiation per
+/// metric × integrator), with its geodesic-specific API (chart states, disk emission, frequency ratios).
+/// </summary>
+public interface IGeodesicTransportConsumer
+{
+    void Run<TMetric, TIntegrator>(GeodesicTransport<TMetric, TIntegrator> transport)
+        where TMetric : struct, IMetricField
+        where TIntegrator : struct, IIntegrator<RayState4>;
+}

@@ -1,0 +1,92 @@
+using System.Collections.Generic;
+using XPrimeRay.RendererCore.Integrators;
+using XPrimeRay.RendererCore.Relativity;
+
+namespace XPrimeRay.RendererCore.Scene;
+
+/// <summary>Which spacetime a scene's light moves through (Tier 2).</summary>
+public enum MetricKind : byte
+{
+    Minkowski = 0,
+    /// <summary>Schwarzschild, rendered in its Kerr–Schild chart (a = 0: horizon-penetrating, no pole).</summary>
+    Schwarzschild = 1,
+    /// <summary>Kerr in Cartesian Kerr–Schild coordinates (the default chart).</summary>
+    Kerr = 2,
+    /// <summary>Kerr in Boyer–Lindquist coordinates (for comparison; singular on the axis).</summary>
+    KerrBL = 3,
+    /// <summary>Ellis wormhole, throat radius <see cref="MetricDesc.ThroatRadius"/>.</summary>
+    Ellis = 4,
+    /// <summary>The Interstellar wormhole (James et al. 2015): ρ, a, M.</summary>
+    Interstellar = 5,
+    /// <summary>Ten user formulas g_μν(t, x, y, z) on the Cartesian chart.</summary>
+    Expression = 6,
+}
+
+/// <summary>How the thin disk's emission is coloured.</summary>
+public enum DiskColoring : byte
+{
+    /// <summary>A blackbody at T(r) = T_in (r/r_in)^(−3/4); the observed colour is the blackbody at g·T.</summary>
+    Blackbody = 0,
+    /// <summary>A colour ramp over radius (inner → outer), scaled by g⁴ (bolometric I/ν⁴ invariance).</summary>
+    Radius = 1,
+}
+
+/// <summary>A thin equatorial accretion disk (z = 0) of a metric scene.</summary>
+public sealed record AccretionDiskDesc
+{
+    /// <summary>Inner and outer orbital radius (Boyer–Lindquist r for Kerr) in units of the metric's length.</summary>
+    public double InnerRadius { get; init; } = 6;
+    public double OuterRadius { get; init; } = 20;
+    public DiskColoring Coloring { get; init; } = DiskColoring.Blackbody;
+    /// <summary>Emitted temperature at the inner radius, kelvin (Blackbody).</summary>
+    public double Temperature { get; init; } = 8000;
+    /// <summary>Inner and outer colours of the Radius ramp (linear RGB).</summary>
+    public Common.Double3 InnerColor { get; init; } = new(1, 0.9, 0.6);
+    public Common.Double3 OuterColor { get; init; } = new(0.6, 0.15, 0.05);
+    /// <summary>Emitted radiance scale (the Blackbody colour at T_in has luminance 1 × this).</summary>
+    public double Intensity { get; init; } = 1;
+}
+
+/// <summary>
+/// Tier-2 settings: the metric a scene's light follows, the observer the camera rides with, the geodesic
+/// integrator and its limits, and the astrophysical content (thin disk). Lengths are in the metric's units
+/// (G = c = 1; M = 1 makes them units of M).
+/// </summary>
+public sealed record MetricDesc
+{
+    public MetricKind Kind { get; init; } = MetricKind.Kerr;
+    /// <summary>M (Schwarzschild, Kerr, KerrBL).</summary>
+    public double Mass { get; init; } = 1;
+    /// <summary>a = J/M with |a| ≤ M (Kerr, KerrBL).</summary>
+    public double Spin { get; init; }
+    /// <summary>Ellis throat radius.</summary>
+    public double ThroatRadius { get; init; } = 1;
+    /// <summary>Interstellar wormhole ρ (throat radius), a (half length of the cylinder), M (lensing width).</summary>
+    public double Rho { get; init; } = 1;
+    public double HalfLength { get; init; }
+    public double LensingMass { get; init; } = 0.5;
+    /// <summary>Expression: g_tt, g_tx, g_ty, g_tz, g_xx, g_xy, g_xz, g_yy, g_yz, g_zz as formulas of t, x, y, z.</summary>
+    public IReadOnlyList<string>? Components { get; init; }
+    /// <summary>Expression: a horizon as the coordinate sphere of this radius (0: none).</summary>
+    public double HorizonRadius { get; init; }
+
+    public IntegratorKind Integrator { get; init; } = IntegratorKind.DOPRI5;
+    /// <summary>Absolute and relative local-error tolerance (adaptive integrators).</summary>
+    public double Tolerance { get; init; } = 1e-8;
+    /// <summary>Affine step of fixed-step integrators (RK4); adaptive ones start from it.</summary>
+    public double Step { get; init; } = 0.5;
+    public int MaxSteps { get; init; } = 20_000;
+    public double EscapeRadius { get; init; } = 1000;
+    /// <summary>Relative horizon safety margin: rays stop at r ≤ r₊(1 + margin).</summary>
+    public double HorizonMargin { get; init; } = 1e-2;
+    /// <summary>Null projection every this many steps (0: never).</summary>
+    public int ProjectEverySteps { get; init; } = 8;
+
+    public ObserverKind Observer { get; init; } = ObserverKind.Static;
+    /// <summary>Circular observer's orbit radius (0: the camera's own orbital radius).</summary>
+    public double OrbitRadius { get; init; }
+    /// <summary>Apply the frequency ratio g to disk and sky colours (false: emitted colours as they are).</summary>
+    public bool Redshift { get; init; } = true;
+
+    public AccretionDiskDesc? Disk { get; init; }
+}
