@@ -2,19 +2,27 @@ using System;
 using System.CommandLine;
 using System.Globalization;
 using XPrimeRay.RendererCore.Common;
+using System.IO;
+using System.Text.Json;
 using XPrimeRay.RendererCore.Integrators;
+using XPrimeRay.RendererCore.Relativity;
+using XPrimeRay.RendererCore.Scene;
 using XPrimeRay.RendererCore.Transport;
 using XPrimeRay.SceneHost;
 using XPrimeRay.SceneHost.Tracing;
 
 namespace XPrimeRay.Cli.Commands;
 
-/// <summary><c>xprimeray trace SCENE.json --from x,y,z --dir dx,dy,dz [--json]</c>: one chosen ray, fully reported.</summary>
+/// <summary>
+/// <c>xprimeray trace [SCENE.json] --from x,y,z --dir dx,dy,dz [--metric TYPE --mass M --spin a] [--json]
+/// [--segments FILE]</c>: one chosen ray, fully reported. In a metric (the scene's, or --metric) the direction is
+/// read in the observer's local frame and the report adds the chart, first integrals and their drift.
+/// </summary>
 internal static class TraceCommand
 {
     public static Command Create()
     {
-        var scene = new Argument<string>("scene") { Description = "Scene file whose fields (and geometry) the ray traverses." };
+        var scene = new Argument<string?>("scene") { Description = "Scene file whose fields (and geometry) the ray traverses; optional with --metric.", Arity = ArgumentArity.ZeroOrOne };
         var from = new Option<Double3>("--from") { Description = "Ray origin x,y,z (world units).", Required = true, CustomParser = VectorArgument.Parse };
         var dir = new Option<Double3>("--dir") { Description = "Ray direction dx,dy,dz (normalised for you).", Required = true, CustomParser = VectorArgument.Parse };
         var escape = new Option<double?>("--escape-radius") { Description = "Escape radius (overrides the scene).", CustomParser = r => ValueArguments.FiniteNumber(r) };
@@ -22,13 +30,19 @@ internal static class TraceCommand
         var tol = new Option<double?>("--tol") { Description = "Local error tolerance of RKF45/DOPRI5 (overrides the scene).", CustomParser = r => ValueArguments.FiniteNumber(r) };
         var step = new Option<double?>("--step") { Description = "Nominal step length for fixed-step integrators (overrides the scene).", CustomParser = r => ValueArguments.FiniteNumber(r) };
         var maxSteps = new Option<int?>("--max-steps") { Description = "Step limit (overrides the scene).", CustomParser = r => ValueArguments.WholeNumber(r) };
+        var metric = new Option<MetricKind?>("--metric") { Description = "Trace a null geodesic of this metric: Minkowski, Schwarzschild, Kerr, KerrBL, Ellis, Interstellar (overrides the scene's).", CustomParser = r => ValueArguments.Choice<MetricKind>(r) };
+        var mass = new Option<double?>("--mass") { Description = "Metric mass M (overrides the scene).", CustomParser = r => ValueArguments.FiniteNumber(r) };
+        var spin = new Option<double?>("--spin") { Description = "Kerr spin a, |a| ≤ M (overrides the scene).", CustomParser = r => ValueArguments.FiniteNumber(r) };
+        var observer = new Option<ObserverKind?>("--observer") { Description = "Observer at --from whose local frame --dir is in: static, zamo, circular.", CustomParser = r => ValueArguments.Choice<ObserverKind>(r) };
+        var margin = new Option<double?>("--horizon-margin") { Description = "Relative horizon safety margin (overrides the scene).", CustomParser = r => ValueArguments.FiniteNumber(r) };
+        var segmentsFile = new Option<string?>("--segments") { Description = "Write the whole segment chain to this JSON file." };
         var json = new Option<bool>("--json") { Description = "Print JSON (termination, final_position, final_direction, path_length, steps, segments, hit)." };
 
-        var command = new Command("trace", "Trace one ray through a scene and report how it ended.") { scene, from, dir, escape, integrator, tol, step, maxSteps, json };
+        var command = new Command("trace", "Trace one ray through a scene and report how it ended.") { scene, from, dir, escape, integrator, tol, step, maxSteps, metric, mass, spin, observer, margin, segmentsFile, json };
         command.SetAction(parse => ErrorReporting.Run(() =>
         {
-            string path = parse.GetValue(scene)!;
-            SceneArgument.RequireExisting(path);
+            string? path = parse.GetValue(scene);
+            if (path is not null) SceneArgument.RequireExisting(path);
             TraceReport report = SingleRayTracer.Trace(new TraceRequest
             {
                 ScenePath = path,
@@ -39,7 +53,13 @@ internal static class TraceCommand
                 Tolerance = parse.GetValue(tol),
                 StepLength = parse.GetValue(step),
                 MaxSteps = parse.GetValue(maxSteps),
+                Metric = parse.GetValue(metric),
+                Mass = parse.GetValue(mass),
+                Spin = parse.GetValue(spin),
+                Observer = parse.GetValue(observer),
+                HorizonMargin = parse.GetValue(margin),
             });
+            if (parse.GetValue(segmentsFile) is { } file) WriteSegmentsFile(file, report);
             if (parse.GetValue(json)) WriteJson(report); else WriteText(report);
             return ExitCodes.Ok;
         }));
@@ -82,8 +102,82 @@ internal static class TraceCommand
             w.WriteEndObject();
         }
         else w.WriteNull("hit");
+        if (r.Geodesic is { } g) WriteGeodesic(w, g);
         w.WriteEndObject();
     });
+
+    private static void WriteGeodesic(Utf8JsonWriter w, GeodesicTraceInfo g)
+    {
+        w.WriteString("metric", g.Metric);
+        w.WriteString("observer", JsonOutput.Snake(g.Observer));
+        w.WriteStartObject("chart");
+        w.WriteString("coordinates", JsonOutput.Snake(g.Chart));
+        w.WriteNumber("side", g.Side);
+        w.WriteString("side_name", g.Side < 0 ? "far" : "near");
+        w.WriteEndObject();
+        Four(w, "final_chart_coordinates", g.FinalCoordinates);
+        Four(w, "final_chart_momentum", g.FinalMomentum);
+        Number(w, "energy", g.Final.Energy);
+        Number(w, "angular_momentum_z", g.Final.AngularMomentumZ);
+        Number(w, "impact_parameter", g.Initial.ImpactParameter);
+        Number(w, "carter_q", g.Initial.Carter);
+        Number(w, "max_null_violation", g.MaxNullViolation);
+        w.WriteStartObject("drift");
+        Number(w, "energy", Relative(g.Final.Energy - g.Initial.Energy, g.Initial.Energy));
+        Number(w, "angular_momentum_z", Relative(g.Final.AngularMomentumZ - g.Initial.AngularMomentumZ, Math.Max(Math.Abs(g.Initial.AngularMomentumZ), Math.Abs(g.Initial.Energy))));
+        Number(w, "carter_q", Relative(g.Final.Carter - g.Initial.Carter, Math.Max(Math.Abs(g.Initial.Carter), g.Initial.Energy * g.Initial.Energy)));
+        w.WriteEndObject();
+        w.WriteBoolean("hit_disk", g.HitDisk);
+        if (g.HitDisk)
+        {
+            Number(w, "disk_radius", g.DiskRadius);
+            Number(w, "disk_frequency_ratio", g.DiskFrequencyRatio);
+        }
+        Number(w, "infinity_frequency_ratio", g.InfinityFrequencyRatio);
+    }
+
+    /// <summary>|Δ|/scale; scales of L_z and Q fall back to E and E² so rays with L_z = 0 or Q = 0 get a finite drift.</summary>
+    private static double Relative(double delta, double scale) => scale != 0 ? Math.Abs(delta / scale) : Math.Abs(delta);
+
+    private static void Number(Utf8JsonWriter w, string name, double v)
+    {
+        if (double.IsFinite(v)) w.WriteNumber(name, v); else w.WriteNull(name);
+    }
+
+    private static void Four(Utf8JsonWriter w, string name, in Vector4d v)
+    {
+        w.WriteStartArray(name);
+        for (int i = 0; i < 4; i++) w.WriteNumberValue(v[i]);
+        w.WriteEndArray();
+    }
+
+    private static void WriteSegmentsFile(string path, TraceReport r)
+    {
+        using var stream = new MemoryStream();
+        using (var w = new Utf8JsonWriter(stream, new JsonWriterOptions { Indented = true }))
+        {
+            w.WriteStartObject();
+            w.WriteString("termination", JsonOutput.Snake(r.Termination));
+            w.WriteNumber("segment_count", r.Segments.Count);
+            w.WriteStartArray("segments");
+            foreach (RaySeg s in r.Segments)
+            {
+                w.WriteStartObject();
+                w.Vector("a", s.A);
+                w.Vector("b", s.B);
+                w.WriteNumber("traveled_b", s.TraveledB);
+                w.WriteNumber("radius_bound", s.RadiusBound);
+                w.WriteEndObject();
+            }
+            w.WriteEndArray();
+            w.WriteEndObject();
+        }
+        try { File.WriteAllBytes(path, stream.ToArray()); }
+        catch (Exception e) when (e is IOException or UnauthorizedAccessException)
+        {
+            throw new UsageException($"cannot write --segments '{path}': {e.Message}");
+        }
+    }
 
     private static void WriteText(TraceReport r)
     {
@@ -95,5 +189,13 @@ internal static class TraceCommand
         Console.WriteLine(string.Create(inv, $"path length:     {r.PathLength:R}"));
         Console.WriteLine(string.Create(inv, $"steps:           {r.Transport.Steps} ({r.Transport.RejectedSteps} rejected), {r.Segments.Count} segments, {r.Integrator}"));
         if (r.Hit is { } h) Console.WriteLine(string.Create(inv, $"hit:             {r.HitPath} at {h.Position}, normal {h.Normal}"));
+        if (r.Geodesic is { } g)
+        {
+            Console.WriteLine(string.Create(inv, $"metric:          {g.Metric} ({g.Chart} chart, {(g.Side < 0 ? "far" : "near")} side), {g.Observer} observer"));
+            Console.WriteLine(string.Create(inv, $"final chart x:   {g.FinalCoordinates}"));
+            Console.WriteLine(string.Create(inv, $"E, L_z, b, Q:    {g.Initial.Energy:G10}, {g.Initial.AngularMomentumZ:G10}, {g.Initial.ImpactParameter:G10}, {g.Initial.Carter:G10}"));
+            Console.WriteLine(string.Create(inv, $"drift E, L_z, Q: {Math.Abs(g.Final.Energy - g.Initial.Energy):G3}, {Math.Abs(g.Final.AngularMomentumZ - g.Initial.AngularMomentumZ):G3}, {Math.Abs(g.Final.Carter - g.Initial.Carter):G3}; max |g(k,k)|/(k^t)² {g.MaxNullViolation:G3}"));
+            if (g.HitDisk) Console.WriteLine(string.Create(inv, $"disk:            r = {g.DiskRadius:G6}, g = {g.DiskFrequencyRatio:G6}"));
+        }
     }
 }

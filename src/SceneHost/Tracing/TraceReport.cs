@@ -13,4 +13,8 @@ public sealed record TraceReport(
     string? HitPath,
     double PathLength,
     string Integrator,
-    double Tolerance);
+    double Tolerance)
+{
+    /// <summary>Curved-spacetime details when the ray followed a metric (null for Tiers 0–1).</summary>
+    public GeodesicTraceInfo? Geodesic { get; init; }
+}

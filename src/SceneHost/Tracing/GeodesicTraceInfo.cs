@@ -1,0 +1,23 @@
+using XPrimeRay.RendererCore.Relativity;
+
+namespace XPrimeRay.SceneHost.Tracing;
+
+/// <summary>
+/// What a traced geodesic adds to a Tier-0 trace: the chart and side it ended in, final chart coordinates,
+/// first integrals at launch and at the end (E, L_z, b = L_z/E, Carter Q — NaN outside Kerr), the largest
+/// scale-free null violation |g(k,k)|/(k^t)², disk emission and frequency ratios.
+/// </summary>
+public sealed record GeodesicTraceInfo(
+    string Metric,
+    MetricChart Chart,
+    int Side,
+    Vector4d FinalCoordinates,
+    Vector4d FinalMomentum,
+    FirstIntegrals Initial,
+    FirstIntegrals Final,
+    double MaxNullViolation,
+    bool HitDisk,
+    double DiskRadius,
+    double DiskFrequencyRatio,
+    double InfinityFrequencyRatio,
+    ObserverKind Observer);
