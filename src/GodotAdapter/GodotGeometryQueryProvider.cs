@@ -60,6 +60,18 @@ public readonly struct GodotGeometryQueryProvider : IGeometryQueryProvider
         foreach (Node child in node.GetChildren()) AddColliders(child, entity, into);
     }
 
+    /// <summary>
+    /// Conservative at the broadphase level: any GeometryTLAS candidate box inside the capsule counts as a touch
+    /// (Godot's physics has no capsule-vs-surface query that is both exact and cheap), so refinement may run where
+    /// the internal provider would have skipped it — never the other way round.
+    /// </summary>
+    public bool CapsuleTouchesSurface(in RaySeg segment)
+    {
+        if (_s.Tlas is null) return false;
+        Span<int> found = stackalloc int[1];
+        return _s.Tlas.CollectSegment(segment.A, segment.B, segment.RadiusBound, found) > 0;
+    }
+
     public bool ClosestHit(in RaySeg segment, out GeometryHit hit, out int candidates)
     {
         hit = default;

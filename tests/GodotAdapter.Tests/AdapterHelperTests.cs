@@ -20,12 +20,18 @@ namespace XPrimeRay.GodotAdapter.Tests;
 public class AdapterHelperTests
 {
     /// <summary>Records the thread of every geometry query, answering with the internal analytic geometry.</summary>
-    private readonly struct ThreadRecordingQuery(AnalyticGeometryQuery inner, HashSet<int> threads) : IGeometryQueryProvider
+    private readonly struct ThreadRecordingQuery(BVHGeometryQueryProvider inner, HashSet<int> threads) : IGeometryQueryProvider
     {
         public bool ClosestHit(in RaySeg segment, out GeometryHit hit, out int candidates)
         {
             lock (threads) threads.Add(Environment.CurrentManagedThreadId);
             return inner.ClosestHit(segment, out hit, out candidates);
+        }
+
+        public bool CapsuleTouchesSurface(in RaySeg segment)
+        {
+            lock (threads) threads.Add(Environment.CurrentManagedThreadId);
+            return inner.CapsuleTouchesSurface(segment);
         }
     }
 
@@ -43,7 +49,7 @@ public class AdapterHelperTests
         SceneSnapshot snapshot = SmallScene();
         var threads = new HashSet<int>();
         var film = new FilmBuffer(24, 16);
-        var serial = new SerialPass2Bands(BandRenderers.Create(snapshot, new ThreadRecordingQuery(new AnalyticGeometryQuery(snapshot), threads), film, 4096));
+        var serial = new SerialPass2Bands(BandRenderers.Create(snapshot, new ThreadRecordingQuery(new BVHGeometryQueryProvider(snapshot), threads), film, 4096));
         var legacy = new FrameOrchestrator(snapshot, new FrameBudgets { UpdateEveryFrameMaxRowsPerStep = 4 }, threads: 4, serial);
         int caller = Environment.CurrentManagedThreadId;
         while (!legacy.IsComplete) legacy.RenderStep();

@@ -67,6 +67,21 @@ public readonly struct GeodesicTransport<TMetric, TIntegrator> : IRayTransport
     public TransportResult Advance<TSink>(RayState3 start, ref TSink sink) where TSink : struct, ISegmentSink =>
         AdvanceScene(start, ref sink).Transport;
 
+    /// <summary>
+    /// Segment start states are not reported: curved-hit refinement re-integrates Tier-0 paths only, so geodesic
+    /// chains are tested chord by chord inside their envelopes (see <see cref="CanRetrace"/>).
+    /// </summary>
+    public TransportResult Advance<TSink, TStarts>(RayState3 start, ref TSink sink, ref TStarts starts)
+        where TSink : struct, ISegmentSink where TStarts : struct, ISegmentStartSink =>
+        AdvanceScene(start, ref sink).Transport;
+
+    /// <summary>False: a geodesic segment's start needs the full 4-momentum, which a RayState3 cannot carry.</summary>
+    public bool CanRetrace => false;
+
+    public TransportResult Retrace<TSink>(RayState3 from, double arcLength, double maxPieceLength, ref TSink sink)
+        where TSink : struct, ISegmentSink, ISegmentStartSink =>
+        throw new NotSupportedException("Geodesic transport cannot re-trace from a 3-D state; check CanRetrace first.");
+
     /// <summary>As <see cref="Advance{TSink}(RayState3, ref TSink)"/>, with the full geodesic result (disk emission, redshifts).</summary>
     public GeodesicResult AdvanceScene<TSink>(RayState3 start, ref TSink sink) where TSink : struct, ISegmentSink
     {

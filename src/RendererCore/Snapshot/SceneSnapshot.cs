@@ -32,6 +32,8 @@ public sealed class SceneSnapshot
     public LightDesc Light { get; init; } = new();
     public BackgroundDesc Background { get; init; } = new();
     public RenderSettingsDesc Render { get; init; } = new();
+    /// <summary>Tier-2 spacetime of the scene; null for Tier-0 (GRIN) scenes.</summary>
+    public MetricDesc? Metric { get; init; }
     public string Name { get; init; } = "scene";
 
     /// <summary>The refractive index of this snapshot's fields.</summary>

@@ -88,5 +88,6 @@ public sealed class SnapshotStages
         Light = _scene.Light,
         Background = _scene.Background,
         Render = _scene.Render,
+        Metric = _scene.Metric,
     };
 }

@@ -32,7 +32,7 @@ public static class TransportSelector
     /// </summary>
     public static void Run<TConsumer>(SceneSnapshot snapshot, MetricDesc? metric, TConsumer consumer) where TConsumer : ITransportConsumer
     {
-        if (metric is null) Run(snapshot, consumer);
+        if (metric is null) Run(snapshot, TransportSettings.From(snapshot.Render), consumer);
         else RunGeodesic(metric, snapshot.Camera, new AsRayTransport<TConsumer>(consumer));
     }
 
@@ -93,8 +93,9 @@ public static class TransportSelector
             where TMetric : struct, IMetricField where TIntegrator : struct, IIntegrator<RayState4> => inner.Run(transport);
     }
 
+    /// <summary>The snapshot's own transport: geodesic when it carries a metric, Tier 0/1 otherwise.</summary>
     public static void Run<TConsumer>(SceneSnapshot snapshot, TConsumer consumer) where TConsumer : ITransportConsumer =>
-        Run(snapshot, TransportSettings.From(snapshot.Render), consumer);
+        Run(snapshot, snapshot.Metric, consumer);
 
     public static void Run<TConsumer>(SceneSnapshot snapshot, TransportSettings settings, TConsumer consumer)
         where TConsumer : ITransportConsumer

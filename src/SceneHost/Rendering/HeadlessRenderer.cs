@@ -8,6 +8,7 @@ using System.Security.Cryptography;
 using XPrimeRay.RendererCore.Common;
 using XPrimeRay.RendererCore.Config;
 using XPrimeRay.RendererCore.Film;
+using XPrimeRay.RendererCore.Film.Relativistic;
 using XPrimeRay.RendererCore.RenderBackends;
 using XPrimeRay.RendererCore.Scheduler;
 using XPrimeRay.RendererCore.Scene;
@@ -65,7 +66,18 @@ public static class HeadlessRenderer
         FilmBuffer film;
         int passes;
         bool complete;
-        if (config.TimeBudgetSeconds is { } seconds)
+        if (scene.Metric is { } metric)
+        {
+            // Tier 2: geodesics through the scene's spacetime with its disk and redshifts (RelativisticFrameRenderer).
+            if (config.TimeBudgetSeconds is not null)
+                throw new UsageException("--time-budget is not supported for scenes with a \"metric\" yet; render them to completion.");
+            SceneSnapshot snapshot;
+            using (new PerfScope(stats, "snapshot")) snapshot = SnapshotBuilder.Build(scene);
+            film = RelativisticFrameRenderer.Render(snapshot, metric, options, stats);
+            complete = film.RowsDone == film.Height;
+            passes = complete ? scene.Camera.SamplesPerPixel : 0;
+        }
+        else if (config.TimeBudgetSeconds is { } seconds)
         {
             SceneSnapshot snapshot;
             using (new PerfScope(stats, "snapshot")) snapshot = SnapshotBuilder.Build(scene);

@@ -70,7 +70,7 @@ public static class GeodesicTracer
             var start = new RayState4(in tetrad.Position, tetrad.Momentum(direction, transport.Settings.TimeDirection));
             metric.Metric(in start.X, out Metric4 g);
             Initial = Physical(IntegralsOf(in metric, in start), transport.Settings.TimeDirection);
-            var sink = new FirstHitSink<AnalyticGeometryQuery, ListSink>(new AnalyticGeometryQuery(snapshot), new ListSink(Segments));
+            var sink = new FirstHitSink<BVHGeometryQueryProvider, ListSink>(new BVHGeometryQueryProvider(snapshot), new ListSink(Segments));
             Result = transport.Advance(in start, ref sink, 0, g.Dot(in start.K, in tetrad.U));
             FinalIntegrals = Physical(IntegralsOf(in metric, in Result.Final), transport.Settings.TimeDirection);
             if (sink.Hit) { Hit = sink.HitInfo; PathToHit = sink.PathToHit; }

@@ -21,7 +21,7 @@ public class MetricSceneRenderTests(ITestOutputHelper output)
     [Fact]
     public void BundledKerrDiskSceneLoadsItsMetric()
     {
-        SceneDescription s = SceneLoading.Load(BundledScenes.Scene("relativity/kerr-disk"));
+        SceneDescription s = SceneLoading.Load(BundledScenes.Scene("kerr-disk"));
         Assert.NotNull(s.Metric);
         Assert.Equal(MetricKind.Kerr, s.Metric!.Kind);
         Assert.Equal(0.9, s.Metric.Spin);
@@ -62,7 +62,7 @@ public class MetricSceneRenderTests(ITestOutputHelper output)
     [Fact]
     public void NearPolarKerrCameraRendersWithoutArtefacts()
     {
-        SceneDescription s = SceneLoading.Load(BundledScenes.Scene("relativity/kerr-disk"));
+        SceneDescription s = SceneLoading.Load(BundledScenes.Scene("kerr-disk"));
         double th = 0.5 * Math.PI / 180;
         var cam = s.Camera with
         {

@@ -48,7 +48,7 @@ public static class RelativisticFrameRenderer
             var camera = new PinholeCamera(snapshot.Camera);
             var background = new Background(snapshot.Background);
             var shading = new RelativisticShading(metric.Disk, metric.Redshift);
-            var geometry = new AnalyticGeometryQuery(snapshot);
+            var geometry = new BVHGeometryQueryProvider(snapshot);
             int spp = Math.Max(1, snapshot.Camera.SamplesPerPixel);
             ulong seed = snapshot.Render.Seed;
             var parallel = new ParallelOptions { MaxDegreeOfParallelism = Math.Max(1, options.Threads), CancellationToken = options.Cancellation };
@@ -67,7 +67,7 @@ public static class RelativisticFrameRenderer
                             u = Hashing.NextUnit(ref state);
                             v = Hashing.NextUnit(ref state);
                         }
-                        var sink = new FirstHitSink<AnalyticGeometryQuery, NullSink>(geometry, default);
+                        var sink = new FirstHitSink<BVHGeometryQueryProvider, NullSink>(geometry, default);
                         GeodesicResult r = transport.AdvanceScene(camera.GenerateRay(px, py, u, v), ref sink);
                         Double3 radiance = Shade(in r, ref sink, background, shading, ref c, out TerminationCode code);
                         film.AddSample(pixel, radiance);
@@ -88,7 +88,7 @@ public static class RelativisticFrameRenderer
             film.RowsDone = film.Height;
         }
 
-        private Double3 Shade(in GeodesicResult r, ref FirstHitSink<AnalyticGeometryQuery, NullSink> sink, Background background,
+        private Double3 Shade(in GeodesicResult r, ref FirstHitSink<BVHGeometryQueryProvider, NullSink> sink, Background background,
             RelativisticShading shading, ref RowCounters c, out TerminationCode code)
         {
             if (sink.Hit)
