@@ -172,7 +172,7 @@ internal static class TraceCommand
             w.WriteEndArray();
             w.WriteEndObject();
         }
-        try { File.WriteAllBytes(path, stream.ToArray()); }
+        try { XPrimeRay.SceneHost.Output.AtomicFileWriter.WriteAllBytes(path, stream.ToArray()); }
         catch (Exception e) when (e is IOException or UnauthorizedAccessException)
         {
             throw new UsageException($"cannot write --segments '{path}': {e.Message}");

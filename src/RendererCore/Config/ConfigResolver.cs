@@ -39,9 +39,9 @@ public static class ConfigResolver
         RenderSettingsDesc r = scene.Render;
         int rowsPerBand = DefaultRowsPerBand, maxSegments = DefaultMaxSegmentsPerRay;
         double? timeBudget = null;
-        bool projection = false, strict = false, softGate = false;
+        bool projection = false, strict = false, softGate = r.RefinePixelBudget > 0;
         double probeChance = 0;
-        int maxProbes = 0;
+        int maxProbes = r.RefinePixelBudget;
         foreach (var o in layers)
         {
             cam = cam with
@@ -71,7 +71,8 @@ public static class ConfigResolver
         if (deterministic) probeChance = 0;
         ValidateRanges(cam, r, rowsPerBand, maxSegments, timeBudget, probeChance);
         CheckTier(tier, r, deterministic, projection, timeBudget);
-        r = r with { ConstraintProjection = projection };
+        // SoftGate is the budgeted curved-hit refinement (docs/GEOMETRY.md): disabled means chord tests only.
+        r = r with { ConstraintProjection = projection, RefinePixelBudget = softGate ? maxProbes : 0 };
 
         var values = new Dictionary<string, string>(StringComparer.Ordinal)
         {
@@ -92,6 +93,7 @@ public static class ConfigResolver
             ["raymarch.analyticBend"] = $"{D(r.BendBeta)},{D(r.BendGamma)},{D(r.BendScale)}",
             ["broadphase.maxSegmentsPerRay"] = I(maxSegments),
             ["softgate.enabled"] = B(softGate), ["softgate.randomProbeChance"] = D(probeChance), ["softgate.maxProbesPerPixel"] = I(maxProbes),
+            ["softgate.frameBudgetPerPixel"] = I(r.RefineFrameBudgetPerPixel), ["softgate.refineRelativeTolerance"] = D(r.RefineRelativeTolerance),
             ["budget.rowsPerBand"] = I(rowsPerBand), ["budget.timeBudgetSeconds"] = timeBudget is { } t ? D(t) : "none",
             ["debug.strictInvariants"] = B(strict),
         };

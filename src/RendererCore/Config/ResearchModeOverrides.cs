@@ -35,8 +35,10 @@ public sealed record RayMarchOverrides
 }
 
 /// <summary>
-/// SoftGate group (charter §3.3, §9.2): extra probing of uncertain misses. Carried and hashed now; the
-/// narrowphase that consumes it arrives with curved-segment refinement (meshes issue).
+/// SoftGate group (charter §3.3, §9.2): the budgeted curved-hit refinement of uncertain segments
+/// (docs/GEOMETRY.md). MaxProbesPerPixel is the per-pixel refinement budget; disabled means chord tests only.
+/// The refinement is deterministic; RandomProbeChance is carried for the charter's random probing and forced
+/// to 0 in DeterministicMode.
 /// </summary>
 public sealed record SoftGateOverrides
 {

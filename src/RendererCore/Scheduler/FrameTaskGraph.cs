@@ -1,4 +1,5 @@
 using System;
+using System.Collections.Generic;
 using System.Threading;
 using XPrimeRay.RendererCore.Film;
 using XPrimeRay.RendererCore.Scene;
@@ -8,7 +9,7 @@ using XPrimeRay.RendererCore.Telemetry;
 namespace XPrimeRay.RendererCore.Scheduler;
 
 /// <summary>
-/// A whole frame as a task graph (charter §10): snapshot entities → field TLAS ∥ geometry TLAS → curvature
+/// A whole frame as a task graph (charter §10): snapshot entities → field TLAS ∥ geometry TLAS ∥ one BLAS per mesh → curvature
 /// grid ∥ field grid → assemble → per band Pass-1 → Pass-2 → resolve. Pass-1 of band b+1 overlaps Pass-2
 /// of band b; at most <see cref="BandsInFlight"/> bands hold chains at once (Pass-1 of band b waits for
 /// Pass-2 of band b − BandsInFlight), which bounds memory. Pass-2 nodes run in band order so the film's
@@ -29,13 +30,20 @@ public static class FrameTaskGraph
         TaskNode geometryTlas = graph.Add("snapshot.geometryTlas", _ => stages!.BuildGeometryTlas(), entities);
         TaskNode curvature = graph.Add("snapshot.curvatureGrid", _ => { using (new PerfScope(stats, "curvatureGrid")) stages!.BuildCurvatureGrid(); }, fieldTlas);
         TaskNode fieldGrid = graph.Add("snapshot.fieldGrid", _ => stages!.BuildFieldGrid(), fieldTlas);
+        // One BLAS per distinct mesh, independent of each other and of the TLAS stages: they build in parallel.
+        var assembleDeps = new List<TaskNode> { geometryTlas, curvature, fieldGrid };
+        for (int m = 0; m < scene.Meshes.Count; m++)
+        {
+            int mesh = m;
+            assembleDeps.Add(graph.Add($"snapshot.blas[{mesh}]", _ => { using (new PerfScope(stats, "blas")) stages!.BuildBlas(mesh); }, entities));
+        }
         TaskNode assemble = graph.Add("snapshot.assemble", _ =>
         {
             SceneSnapshot snapshot = stages!.Assemble();
             result.Snapshot = snapshot;
             result.Film = new FilmBuffer(snapshot.Camera.Width, snapshot.Camera.Height);
             bands = BandRenderers.Create(snapshot, result.Film, options.MaxSegmentsPerRay, options.Overlay);
-        }, geometryTlas, curvature, fieldGrid);
+        }, assembleDeps.ToArray());
 
         int height = scene.Camera.Height, rowsPerBand = Math.Max(1, options.RowsPerBand);
         int spp = Math.Max(1, scene.Camera.SamplesPerPixel);

@@ -55,6 +55,16 @@ public static class StatsReport
                 w.WriteEndObject();
             }
             w.WriteNumber("max_constraint_drift", s.MaxConstraintDrift);
+            w.WriteNumber("max_segments_per_ray", s.MaxSegmentsPerRay);
+            // Curved-hit refinement (docs/GEOMETRY.md): segments re-integrated on the true path, SoftGate fallbacks.
+            var rf = o.Film.Refinement;
+            w.WriteStartObject("refinement");
+            w.WriteNumber("refined_segments", rf.Refined);
+            w.WriteNumber("budget_fallbacks", rf.BudgetFallbacks);
+            w.WriteNumber("unresolved", rf.Unresolved);
+            w.WriteNumber("sub_chords", rf.SubChords);
+            w.WriteNumber("retrace_steps", rf.RetraceSteps);
+            w.WriteEndObject();
             // instance_id AOV values and trace's hit instance index this list (instances are sorted by entity path,
             // not in file order), so without it those numbers cannot be mapped back to objects.
             w.WriteStartArray("instances");

@@ -34,7 +34,8 @@ public class ConfigResolverTests
         [new ResearchModeOverrides { Film = new FilmOverrides { Seed = 9 } }],
         [new ResearchModeOverrides { Broadphase = new BroadphaseOverrides { MaxSegmentsPerRay = 77 } }],
         [new ResearchModeOverrides { RayMarch = new RayMarchOverrides { Tolerance = 1e-9 } }],
-        [new ResearchModeOverrides { SoftGate = new SoftGateOverrides { Enabled = true } }],
+        [new ResearchModeOverrides { SoftGate = new SoftGateOverrides { Enabled = false } }],
+        [new ResearchModeOverrides { SoftGate = new SoftGateOverrides { MaxProbesPerPixel = 3 } }],
         [new ResearchModeOverrides { Budget = new BudgetOverrides { RowsPerBand = 3 } }],
         [new ResearchModeOverrides { Debug = new DebugOverrides { StrictInvariants = true } }],
     ];
@@ -71,6 +72,14 @@ public class ConfigResolverTests
         // A layer replaces only what it sets: the override's width survives the CLI layer.
         Assert.Equal(100, all.Scene.Camera.Width);
         Assert.Equal("1E-10", all.Values["raymarch.tolerance"]);
+    }
+
+    [Fact]
+    public void SoftGateDrivesTheRefinementBudget()
+    {
+        Assert.Equal(64, Resolve().Scene.Render.RefinePixelBudget);
+        Assert.Equal(3, Resolve(overrides: new ResearchModeOverrides { SoftGate = new SoftGateOverrides { MaxProbesPerPixel = 3 } }).Scene.Render.RefinePixelBudget);
+        Assert.Equal(0, Resolve(overrides: new ResearchModeOverrides { SoftGate = new SoftGateOverrides { Enabled = false } }).Scene.Render.RefinePixelBudget);
     }
 
     [Fact]
