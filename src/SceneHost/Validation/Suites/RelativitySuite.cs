@@ -1,9 +1,11 @@
 using System;
 using System.Collections.Generic;
 using System.Diagnostics;
+using XPrimeRay.RendererCore.Common;
 using XPrimeRay.RendererCore.Integrators;
 using XPrimeRay.RendererCore.Relativity;
 using XPrimeRay.RendererCore.Relativity.Metrics;
+using XPrimeRay.RendererCore.Transport;
 
 namespace XPrimeRay.SceneHost.Validation.Suites;
 
@@ -27,6 +29,7 @@ public sealed class RelativitySuite : IValidationSuite
         cases.Add(WeakField());
         cases.Add(PhotonSphere());
         cases.Add(KerrFirstIntegrals());
+        cases.Add(KerrShadow());
         cases.Add(EllisDeflection());
         cases.Add(EllisThroatCrossing());
         return new SuiteResult(Name, cases,
@@ -198,6 +201,62 @@ public sealed class RelativitySuite : IValidationSuite
         }
         return new ValidationCase(Name, "kerr-first-integrals", "largest relative drift of E, L_z and Carter Q (a = 0.9, 6 rays, DOPRI5 tol 1e-10)",
             "conserved quantities of Kerr geodesics (Carter 1968)", 2e-9, worst, steps, clock.Elapsed.TotalMilliseconds, "Kerr–Schild chart; rays start at r = 50 M");
+    }
+
+    /// <summary>
+    /// Bardeen (1973): the edge-on shadow of a Kerr hole is bounded by the spherical photon orbits, ξ = L/E and
+    /// η = Q/E² as functions of their Boyer–Lindquist radius r ∈ [r₁, r₂] (prograde and retrograde circular orbits),
+    /// seen at α = −ξ, β = √η. Returns the curve's radius in the screen direction φ (from the +α axis).
+    /// </summary>
+    private static double BardeenRadius(double a, double phi)
+    {
+        (double, double) Orbit(double r) => (-(r * r * r - 3 * M * r * r + a * a * r + a * a * M) / (a * (r - M)),
+            r * r * r * (4 * a * a * M - r * (r - 3 * M) * (r - 3 * M)) / (a * a * (r - M) * (r - M)));
+        double Angle(double r) { var (xi, eta) = Orbit(r); return Math.Atan2(Math.Sqrt(Math.Max(0, eta)), -xi); }
+        double r1 = 2 * M * (1 + Math.Cos(2.0 / 3 * Math.Acos(-a / M))), r2 = 2 * M * (1 + Math.Cos(2.0 / 3 * Math.Acos(a / M)));
+        bool rising = Angle(r2) > Angle(r1);
+        double lo = r1, hi = r2;
+        for (int i = 0; i < 200; i++) { double mid = 0.5 * (lo + hi); if ((Angle(mid) < phi) == rising) lo = mid; else hi = mid; }
+        var (x, e) = Orbit(0.5 * (lo + hi));
+        return Math.Sqrt(x * x + Math.Max(0, e));
+    }
+
+    private ValidationCase KerrShadow()
+    {
+        var clock = Stopwatch.StartNew();
+        const double a = 0.9, distance = 1000;
+        // A static observer on +x looking at the hole through its tetrad: right = +y (α), up = +z (the spin axis, β).
+        var launch = new TetradLaunch(ObserverKind.Static, 0, new Double3(distance, 0, 0), new Double3(0, 1, 0), new Double3(0, 0, 1), new Double3(-1, 0, 0));
+        var transport = new GeodesicTransport<KerrSchildMetric, DormandPrince5<RayState4>>(new KerrSchildMetric(M, a),
+            new GeodesicSettings(tolerance: 1e-10, escapeRadius: 1.5 * distance, maxSteps: 200_000), launch, default);
+        long steps = 0;
+        double worst = 0;
+        foreach (double degrees in new[] { 0.0, 45, 90, 135, 180 })
+        {
+            double phi = degrees * Math.PI / 180;
+            bool Captured(double b)
+            {
+                // Far field: a static observer at D sees impact parameter b at angle ψ with sin ψ = b√(1 − 2M/D)/D.
+                double psi = Math.Asin(b * Math.Sqrt(1 - 2 * M / distance) / distance);
+                var local = new Double3(Math.Sin(psi) * Math.Cos(phi), Math.Sin(psi) * Math.Sin(phi), Math.Cos(psi));
+                var sink = new CountingSink();
+                TransportResult r = transport.Advance(new RayState3(launch.Origin, launch.ToWorld(local)), ref sink);
+                steps += r.Steps;
+                return r.Termination == TerminationCode.Horizon;
+            }
+            double lo = 1.5, hi = 9;
+            for (int i = 0; i < 16; i++) { double mid = 0.5 * (lo + hi); if (Captured(mid)) lo = mid; else hi = mid; }
+            worst = Math.Max(worst, Math.Abs(0.5 * (lo + hi) - BardeenRadius(a, phi)));
+        }
+        // One pixel of a 512² film spanning ±8 M is 16/512 = 0.031 M; the far-field b(ψ) map is good to ~b·M/D ≈ 5e-3 M.
+        return new ValidationCase(Name, "kerr-shadow", "largest |capture boundary − Bardeen's critical curve| over 5 screen directions (M), a = 0.9 edge-on",
+            "Bardeen 1973 spherical photon orbits; observer tetrad at 1000 M", 16.0 / 512, worst, steps, clock.Elapsed.TotalMilliseconds,
+            "boundary bisected along each direction to 1e-4 M");
+    }
+
+    private struct CountingSink : ISegmentSink
+    {
+        public readonly bool Accept(in RaySeg segment) => true;
     }
 
     // ---- Ellis wormhole r² = ℓ² + a², a = 1 (regular proper-length chart t, ℓ, θ, φ) ----
