@@ -127,11 +127,13 @@ internal static class RenderCommand
             int rowsDone = 0, rows = 1;
             var progress = new Progress(p => { Volatile.Write(ref rows, p.Rows); Volatile.Write(ref rowsDone, p.RowsDone); });
             var task = Task.Run(() => HeadlessRenderer.Run(request, progress, cancel.Token));
-            bool interactive = !quiet && !Console.IsErrorRedirected && AnsiConsole.Profile.Capabilities.Interactive;
+            // The bar goes to stderr (where the summary goes too), so stdout stays clean for pipes.
+            IAnsiConsole errorConsole = AnsiConsole.Create(new AnsiConsoleSettings { Out = new AnsiConsoleOutput(Console.Error) });
+            bool interactive = !quiet && !Console.IsErrorRedirected && errorConsole.Profile.Capabilities.Interactive;
             // Only renders that outlast a second get a bar: short ones would just flicker.
             if (interactive && !task.Wait(TimeSpan.FromSeconds(1)))
             {
-                AnsiConsole.Progress().AutoClear(true).Start(ctx =>
+                errorConsole.Progress().AutoClear(true).Start(ctx =>
                 {
                     var bar = ctx.AddTask("rendering", maxValue: 1);
                     while (!task.IsCompleted)
