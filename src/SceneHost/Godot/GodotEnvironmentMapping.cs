@@ -1,4 +1,6 @@
 using System;
+using System.Collections.Generic;
+using XPrimeRay.SceneHost.Images;
 using XPrimeRay.RendererCore.Common;
 using XPrimeRay.RendererCore.Scene;
 
@@ -24,7 +26,7 @@ internal static class GodotEnvironmentMapping
         };
     }
 
-    /// <summary>Clear-colour and custom-colour backgrounds become solid colours; a sky is reported and replaced.</summary>
+    /// <summary>Clear-colour and custom-colour backgrounds become solid colours; a panorama sky becomes an equirect background.</summary>
     public static BackgroundDesc Background(GodotNode node, string owner, Action<string> warn)
     {
         if (node.Get("environment") is not GodotResource env)
@@ -43,9 +45,53 @@ internal static class GodotEnvironmentMapping
             case 1:
                 GodotColor c = GodotValues.Color(p, "background_color", new GodotColor(0, 0, 0), who, warn);
                 return new BackgroundDesc { Kind = BackgroundKind.Solid, Color = GodotColorSpace.ToLinear(c), Intensity = energy };
+            case 2:
+                return Sky(p, energy, who, warn);
             default:
-                warn($"{who}: background_mode {mode} (sky, canvas or camera feed) is not supported; using the default celestial background");
+                warn($"{who}: background_mode {mode} (canvas or camera feed) is not supported; using the default celestial background");
                 return new BackgroundDesc();
         }
+    }
+
+    /// <summary>
+    /// A Sky with a PanoramaSkyMaterial whose texture file <see cref="ImageLoader"/> decodes → equirect background
+    /// (Godot's panorama and the renderer's equirect both put the image's centre column at −Z, top row at +Y).
+    /// Other sky materials, or an image that cannot be loaded, are reported and replaced by the default background.
+    /// </summary>
+    private static BackgroundDesc Sky(IReadOnlyDictionary<string, object?> env, double energy, string who, Action<string> warn)
+    {
+        if (env.GetValueOrDefault("sky") is not GodotResource sky || sky.Get("sky_material") is not GodotResource material)
+        {
+            warn($"{who}: background_mode is sky but there is no Sky with a sky_material; using the default celestial background");
+            return new BackgroundDesc();
+        }
+        string at = $"{who} ({material.Type})";
+        if (material.Type != "PanoramaSkyMaterial")
+        {
+            warn($"{at}: only PanoramaSkyMaterial skies are rendered; using the default celestial background");
+            return new BackgroundDesc();
+        }
+        if (material.Get("panorama") is not GodotResource texture || (texture.ResolvedPath ?? texture.Path) is not { } file)
+        {
+            warn($"{at}: the panorama has no texture file; using the default celestial background");
+            return new BackgroundDesc();
+        }
+        if (GodotValues.Vector(env, "sky_rotation", default, who, warn) is var r && r != default)
+            warn($"{who}: sky_rotation is not applied (its sense against Godot's is unverified); the panorama is unrotated");
+        LinearRgbImage image;
+        try { image = ImageLoader.Load(file); }
+        catch (ImageLoadException e)
+        {
+            warn($"{at}: the panorama {texture.Path ?? file} cannot be loaded ({e.Message}); using the default celestial background");
+            return new BackgroundDesc();
+        }
+        return new BackgroundDesc
+        {
+            Kind = BackgroundKind.Equirect,
+            ImagePixels = image.Pixels,
+            ImageWidth = image.Width,
+            ImageHeight = image.Height,
+            Intensity = energy * GodotValues.Number(material.Properties, "energy_multiplier", 1, at, warn),
+        };
     }
 }

@@ -8,7 +8,7 @@ namespace XPrimeRay.SceneHost.Godot;
 /// <summary>
 /// MeshInstance3D → analytic primitives. SphereMesh, BoxMesh and PlaneMesh map exactly (a PlaneMesh is a
 /// finite quad, so it becomes a box one thousandth of its size thick rather than the infinite plane primitive);
-/// other meshes wait for the triangle BLAS and are reported.
+/// ArrayMesh goes to <see cref="GodotTriangleMeshes"/>; other meshes are reported.
 /// </summary>
 internal static class GodotMeshMapping
 {
@@ -52,19 +52,20 @@ internal static class GodotMeshMapping
                 if (orientation is < 0 or > 2) warn($"{who}: orientation {orientation} is unknown; using FACE_Y");
                 return (PrimitiveKind.Box, Affine3.Translation(offset).Compose(box));
             }
-            case "ArrayMesh":
-                warn($"{who}: triangle meshes are not yet supported (the mesh BLAS is pending); the mesh is skipped");
-                return null;
             default:
-                warn($"{who}: mesh type {mesh.Type} is not supported (SphereMesh, BoxMesh and PlaneMesh are); the mesh is skipped");
+                warn($"{who}: mesh type {mesh.Type} is not supported (SphereMesh, BoxMesh, PlaneMesh and ArrayMesh are); the mesh is skipped");
                 return null;
         }
     }
 
-    /// <summary>The surface material: material_override, then surface_material_override/0, then the mesh's own.</summary>
-    public static MaterialDesc Material(GodotNode node, GodotResource mesh, string owner, Action<string> warn)
+    /// <summary>The material of a primitive mesh (surface 0): see <see cref="Material(GodotNode, int, GodotResource?, string, Action{string})"/>.</summary>
+    public static MaterialDesc Material(GodotNode node, GodotResource mesh, string owner, Action<string> warn) =>
+        Material(node, 0, mesh.Get("material") as GodotResource, owner, warn);
+
+    /// <summary>Surface <paramref name="surface"/>'s material: material_override, then surface_material_override/&lt;surface&gt;, then the mesh's own.</summary>
+    public static MaterialDesc Material(GodotNode node, int surface, GodotResource? own, string owner, Action<string> warn)
     {
-        object? m = node.Get("material_override") ?? node.Get("surface_material_override/0") ?? mesh.Get("material");
+        object? m = node.Get("material_override") ?? node.Get($"surface_material_override/{surface}") ?? own;
         if (m is not GodotResource material) return new MaterialDesc();
         string who = $"{owner} ({material.Type})";
         if (material.Type is not ("StandardMaterial3D" or "ORMMaterial3D"))

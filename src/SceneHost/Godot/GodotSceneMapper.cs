@@ -55,6 +55,7 @@ public static class GodotSceneMapper
             case AddonNames.GrinFilmCamera: s.Cameras.Add((path, node, world, true)); break;
             case "Camera3D": s.Cameras.Add((path, node, world, false)); break;
             case "MeshInstance3D": Mesh(s, path, node, world, owner); break;
+            case TscnInstance.Kind: InstancedScene(s, path, node, world, owner); break;
             case "DirectionalLight3D":
                 if (s.Light is null) s.Light = GodotEnvironmentMapping.Light(node, world, owner, s.Warn);
                 else s.Warn($"{owner}: only one DirectionalLight3D is rendered; this one is ignored");
@@ -77,6 +78,11 @@ public static class GodotSceneMapper
             if (node.Get("mesh") is not null) s.Warn($"{owner}: mesh is not a mesh resource; skipped");
             return;
         }
+        if (mesh.Type == "ArrayMesh")
+        {
+            s.Triangles.AddArrayMesh(path, node, mesh, world, owner, s.MaterialIndex, s.Warn);
+            return;
+        }
         if (GodotMeshMapping.Shape(mesh, owner, s.Warn) is not { } shape) return;
         s.Primitives.Add(new PrimitiveDesc
         {
@@ -87,8 +93,20 @@ public static class GodotSceneMapper
         });
     }
 
+    /// <summary>A .tscn node that instances another scene: glTF files are imported and placed; other scenes are reported.</summary>
+    private static void InstancedScene(Accumulator s, string path, GodotNode node, Affine3 world, string owner)
+    {
+        if (node.Get(TscnInstance.Property) is not GodotResource scene) return;
+        string file = scene.Path ?? "";
+        if (file.EndsWith(".glb", StringComparison.OrdinalIgnoreCase) || file.EndsWith(".gltf", StringComparison.OrdinalIgnoreCase))
+            s.Triangles.AddGltfScene(path, scene, world, owner, s.MaterialIndex, s.Warn);
+        else
+            s.Warn($"{owner}: instanced scene {file} is not a .glb/.gltf file; only glTF scenes can be instanced, so it is skipped");
+    }
+
     private sealed class Accumulator(IList<string> warnings)
     {
+        public readonly GodotTriangleMeshes Triangles = new();
         public readonly List<FieldSourceDesc> Fields = new();
         public readonly List<PrimitiveDesc> Primitives = new();
         public readonly List<MaterialDesc> Materials = new() { new MaterialDesc() };
@@ -117,6 +135,8 @@ public static class GodotSceneMapper
                 Camera = camera,
                 Fields = Fields.ToArray(),
                 Primitives = Primitives.ToArray(),
+                Meshes = Triangles.Meshes.ToArray(),
+                MeshInstances = Triangles.Instances.ToArray(),
                 Materials = Materials.ToArray(),
                 Light = Light ?? new LightDesc(),
                 Background = Background ?? new BackgroundDesc(),

@@ -81,13 +81,12 @@ internal sealed class TscnTreeBuilder
         object? instance = s.Attributes.GetValueOrDefault("instance");
         if (type is null)
         {
-            if (instance is TscnReference r && Resolve(r, s) is { } scene)
-                _warnings.Add($"{_file}:{s.Line}: node {name} instances {scene.Path}; instanced scenes are not yet supported (glTF/.glb meshes wait for the mesh BLAS), so it is skipped");
-            else if (instance is null)
-                _warnings.Add($"{_file}:{s.Line}: node {name} has no type; treated as a plain Node");
-            type = instance is null ? "Node" : "InstancedScene";
+            if (instance is null) _warnings.Add($"{_file}:{s.Line}: node {name} has no type; treated as a plain Node");
+            type = instance is null ? "Node" : TscnInstance.Kind;
         }
         var draft = new NodeDraft(s, name, type);
+        if (instance is TscnReference reference) draft.Properties[TscnInstance.Property] = Resolve(reference, s);
+        else if (instance is not null) Error(s, "instance must be ExtResource(\"id\")", "write instance=ExtResource(\"id\") naming a PackedScene ext_resource");
         foreach (TscnProperty p in s.Properties)
             draft.Properties[p.Key] = ResolveValue(p.Value, s);
         if (draft.Properties.GetValueOrDefault("script") is GodotResource script && script.Path is { } sp && sp.EndsWith(".cs", StringComparison.OrdinalIgnoreCase))
@@ -114,7 +113,7 @@ internal sealed class TscnTreeBuilder
     private GodotNode Freeze(NodeDraft d)
     {
         Affine3? local = null;
-        if (IsSpatial(d.Type))
+        if (IsSpatial(d.Type) || d.Type == TscnInstance.Kind)
         {
             object? t = d.Properties.GetValueOrDefault("transform");
             local = t is Affine3 a ? a : Affine3.Identity;
