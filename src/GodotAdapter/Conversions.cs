@@ -47,4 +47,20 @@ public static class Conversions
     public static GodotColor ToGodotColor(Color c) => new(c.R, c.G, c.B, c.A);
 
     public static GodotVector2 ToGodotVector2(Vector2 v) => new(v.X, v.Y);
+
+    /// <summary>x, y, z per vector, as the core's mesh arrays take them.</summary>
+    public static float[] ToFloats(Vector3[] v)
+    {
+        var r = new float[3 * v.Length];
+        for (int i = 0; i < v.Length; i++) { r[3 * i] = (float)v[i].X; r[3 * i + 1] = (float)v[i].Y; r[3 * i + 2] = (float)v[i].Z; }
+        return r;
+    }
+
+    /// <summary>u, v per vector.</summary>
+    public static float[] ToFloats(Vector2[] v)
+    {
+        var r = new float[2 * v.Length];
+        for (int i = 0; i < v.Length; i++) { r[2 * i] = (float)v[i].X; r[2 * i + 1] = (float)v[i].Y; }
+        return r;
+    }
 }

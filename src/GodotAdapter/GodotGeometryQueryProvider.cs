@@ -1,6 +1,11 @@
 using System;
 using System.Collections.Generic;
 using Godot;
+#if REAL_T_IS_DOUBLE
+using real_t = System.Double;
+#else
+using real_t = System.Single;
+#endif
 using XPrimeRay.RendererCore.Common;
 using XPrimeRay.RendererCore.Geometry;
 using XPrimeRay.RendererCore.Snapshot;
@@ -23,6 +28,10 @@ public readonly struct GodotGeometryQueryProvider : IGeometryQueryProvider
     private const int MaxCandidates = 128;
     /// <summary>Non-candidate colliders skipped per segment before giving up (each costs one more cast).</summary>
     private const int MaxExclusions = 8;
+    /// <summary>Overlaps asked of IntersectShape; a full list is taken as a touch.</summary>
+    private const int MaxOverlaps = 32;
+    /// <summary>Relative padding of the capsule radius against real_t rounding of the chord and Godot's contact tolerance.</summary>
+    private const double RadiusPad = 1e-4;
 
     private readonly Session _s;
 
@@ -42,6 +51,10 @@ public readonly struct GodotGeometryQueryProvider : IGeometryQueryProvider
             string path = snapshot.Geometry.Paths[e];
             Node? node = path == prefix ? root
                 : path.StartsWith(prefix + "/", StringComparison.Ordinal) ? root.GetNodeOrNull(path[(prefix.Length + 1)..]) : null;
+            // A mesh with several surfaces places "<node>/0", "<node>/1", …: the surfaces share the node's colliders.
+            int slash = path.LastIndexOf('/');
+            if (node is null && slash > prefix.Length && int.TryParse(path.AsSpan(slash + 1), out _))
+                node = root.GetNodeOrNull(path[(prefix.Length + 1)..slash]);
             int before = entityOf.Count;
             if (node is not null)
             {
@@ -61,15 +74,59 @@ public readonly struct GodotGeometryQueryProvider : IGeometryQueryProvider
     }
 
     /// <summary>
-    /// Conservative at the broadphase level: any GeometryTLAS candidate box inside the capsule counts as a touch
-    /// (Godot's physics has no capsule-vs-surface query that is both exact and cheap), so refinement may run where
-    /// the internal provider would have skipped it — never the other way round.
+    /// TLAS-gated envelope test. No broadphase candidate: false. A zero RadiusBound (a straight segment): the TLAS
+    /// answer stands, as the chord itself is ClosestHit's business. Otherwise a sphere of radius RadiusBound is swept
+    /// along the chord with <see cref="PhysicsDirectSpaceState3D.CastMotion"/> (the swept sphere is exactly the
+    /// capsule): no contact anywhere means no surface within the bound; a contact is confirmed with
+    /// <see cref="PhysicsDirectSpaceState3D.IntersectShape"/> of the capsule (a sphere for a zero-length chord), which
+    /// counts only colliders of broadphase candidates. Godot answers in real_t with its own shape margins, so the radius
+    /// is padded by <see cref="RadiusPad"/>; a saturated result list counts as a touch. The physics shapes stand in for
+    /// the rendered surfaces: a collider smaller than its mesh can hide a touch.
     /// </summary>
     public bool CapsuleTouchesSurface(in RaySeg segment)
     {
-        if (_s.Tlas is null) return false;
-        Span<int> found = stackalloc int[1];
-        return _s.Tlas.CollectSegment(segment.A, segment.B, segment.RadiusBound, found) > 0;
+        Session s = _s;
+        if (s.Tlas is null) return false;
+        Span<int> found = stackalloc int[MaxCandidates];
+        int count = s.Tlas.CollectSegment(segment.A, segment.B, segment.RadiusBound, found);
+        if (count == 0) return false;
+        if (!(segment.RadiusBound > 0)) return true;
+
+        Double3 ab = segment.B - segment.A;
+        double length = ab.Length();
+        double radius = segment.RadiusBound * (1 + RadiusPad) + RadiusPad * (length + segment.A.Length());
+        s.Sphere.Radius = (real_t)radius;
+        s.Motion.Shape = s.Sphere;
+        s.Motion.Transform = new Transform3D(Basis.Identity, Conversions.ToVector3(segment.A));
+        s.Motion.Motion = Conversions.ToVector3(ab);
+        float[] fractions = s.Space.CastMotion(s.Motion);
+        // [1, 1]: the sweep met nothing (a sphere already touching at A reports [0, 0]).
+        if (fractions.Length == 2 && fractions[0] >= 1 && fractions[1] >= 1) return false;
+
+        if (length > radius * 1e-6)
+        {
+            // CapsuleShape3D lies along its local +Y, with Height the whole length, caps included.
+            Double3 y = ab / length;
+            Double3 x = Double3.Cross(Math.Abs(y.X) < 0.9 ? new Double3(1, 0, 0) : new Double3(0, 1, 0), y).Normalized();
+            Double3 z = Double3.Cross(x, y);
+            s.Capsule.Radius = (real_t)radius;
+            s.Capsule.Height = (real_t)(length + 2 * radius);
+            s.Overlap.Shape = s.Capsule;
+            s.Overlap.Transform = new Transform3D(Conversions.ToVector3(x), Conversions.ToVector3(y), Conversions.ToVector3(z),
+                Conversions.ToVector3((segment.A + segment.B) * 0.5));
+        }
+        else
+        {
+            s.Overlap.Shape = s.Sphere;
+            s.Overlap.Transform = new Transform3D(Basis.Identity, Conversions.ToVector3(segment.A));
+        }
+        var results = s.Space.IntersectShape(s.Overlap, MaxOverlaps);
+        if (results.Count >= MaxOverlaps) return true;
+        Span<int> listed = found[..Math.Min(count, MaxCandidates)];
+        foreach (Godot.Collections.Dictionary r in results)
+            if (s.EntityOf.TryGetValue(r["collider_id"].AsUInt64(), out int entity) && (count > MaxCandidates || listed.Contains(entity)))
+                return true;
+        return false;
     }
 
     public bool ClosestHit(in RaySeg segment, out GeometryHit hit, out int candidates)
@@ -125,5 +182,9 @@ public readonly struct GodotGeometryQueryProvider : IGeometryQueryProvider
         public readonly List<string> Unmapped = unmapped;
         public readonly PhysicsRayQueryParameters3D Query = new() { CollideWithAreas = false, CollideWithBodies = true, HitBackFaces = true, HitFromInside = false };
         public readonly Godot.Collections.Array<Rid> Exclude = new();
+        public readonly SphereShape3D Sphere = new();
+        public readonly CapsuleShape3D Capsule = new();
+        public readonly PhysicsShapeQueryParameters3D Motion = new() { CollideWithAreas = false, CollideWithBodies = true };
+        public readonly PhysicsShapeQueryParameters3D Overlap = new() { CollideWithAreas = false, CollideWithBodies = true };
     }
 }

@@ -30,9 +30,12 @@ public static class LivePropertyNames
         ["SphereMesh"] = ["radius", "height", "is_hemisphere", "material"],
         ["BoxMesh"] = ["size", "material"],
         ["PlaneMesh"] = ["size", "orientation", "center_offset", "material"],
+        // ArrayMesh surfaces are read through Mesh.SurfaceGetArrays, not as properties (LiveSceneReader).
         ["StandardMaterial3D"] = ["albedo_color", "albedo_texture", "emission_enabled", "emission", "emission_energy_multiplier"],
         ["ORMMaterial3D"] = ["albedo_color", "albedo_texture", "emission_enabled", "emission", "emission_energy_multiplier"],
-        ["Environment"] = ["background_mode", "background_color", "background_energy_multiplier"],
+        ["Environment"] = ["background_mode", "background_color", "background_energy_multiplier", "sky", "sky_rotation"],
+        ["Sky"] = ["sky_material"],
+        ["PanoramaSkyMaterial"] = ["panorama", "energy_multiplier"],
     };
 
     /// <summary>Names to read from a node of engine class <paramref name="type"/> with script class <paramref name="script"/>.</summary>

@@ -29,6 +29,10 @@ public static class LiveSceneReader
             Variant v = node.Get(name);
             if (v.VariantType != Variant.Type.Nil) props[name] = ToPlain(v, resources);
         }
+        if (node is MeshInstance3D mi)
+            for (int k = 0; k < mi.GetSurfaceOverrideMaterialCount(); k++)
+                if (mi.GetSurfaceOverrideMaterial(k) is { } overrideMaterial)
+                    props[$"surface_material_override/{k}"] = ReadResource(overrideMaterial, resources);
         var children = new List<GodotNode>();
         foreach (Node child in node.GetChildren()) children.Add(ReadNode(child, resources));
         return new GodotNode(node.Name, type, script, node is Node3D n3 ? Conversions.ToAffine3(n3.Transform) : null, props, children);
@@ -65,6 +69,26 @@ public static class LiveSceneReader
             Variant v = r.Get(name);
             if (v.VariantType != Variant.Type.Nil) props[name] = ToPlain(v, resources);
         }
+        if (r is ArrayMesh mesh) props[GodotMeshSurface.PropertyKey] = ReadSurfaces(mesh, resources);
         return resource;
+    }
+
+    /// <summary>Each surface's arrays as Godot returns them (Mesh.SurfaceGetArrays), kept in Godot's clockwise winding.</summary>
+    private static List<GodotMeshSurface> ReadSurfaces(ArrayMesh mesh, Dictionary<ulong, GodotResource> resources)
+    {
+        var surfaces = new List<GodotMeshSurface>();
+        for (int i = 0; i < mesh.GetSurfaceCount(); i++)
+        {
+            Godot.Collections.Array arrays = mesh.SurfaceGetArrays(i);
+            Variant Array(Mesh.ArrayType t) => arrays[(int)t];
+            Vector3[] vertices = Array(Mesh.ArrayType.Vertex).AsVector3Array();
+            Vector3[] normals = Array(Mesh.ArrayType.Normal).VariantType == Variant.Type.Nil ? [] : Array(Mesh.ArrayType.Normal).AsVector3Array();
+            Vector2[] uvs = Array(Mesh.ArrayType.TexUV).VariantType == Variant.Type.Nil ? [] : Array(Mesh.ArrayType.TexUV).AsVector2Array();
+            int[] indices = Array(Mesh.ArrayType.Index).VariantType == Variant.Type.Nil ? [] : Array(Mesh.ArrayType.Index).AsInt32Array();
+            GodotResource? material = mesh.SurfaceGetMaterial(i) is { } m ? ReadResource(m, resources) : null;
+            surfaces.Add(new GodotMeshSurface((int)mesh.SurfaceGetPrimitiveType(i), Conversions.ToFloats(vertices),
+                indices, Conversions.ToFloats(normals), Conversions.ToFloats(uvs), material));
+        }
+        return surfaces;
     }
 }
