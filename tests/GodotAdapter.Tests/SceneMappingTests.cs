@@ -104,14 +104,14 @@ public class SceneMappingTests
     {
         var root = Node("Main", "Node3D", children:
         [
-            Mesh("Ship", Res("ArrayMesh")),
+            Mesh("Ship", Res("ArrayMesh")),  // no surfaces
             Mesh("Pipe", Res("CylinderMesh")),
             Node("Lamp", "OmniLight3D"),
             Node("Probe", "Node3D", null, AddonNames.FieldProbe3D),
         ]);
         SceneDescription d = Map(root, out var warnings);
         Assert.Empty(d.Primitives);
-        Assert.Contains(warnings, w => w.Contains("Main/Ship") && w.Contains("not yet supported"));
+        Assert.Contains(warnings, w => w.Contains("Main/Ship") && w.Contains("no surfaces"));
         Assert.Contains(warnings, w => w.Contains("Main/Pipe") && w.Contains("CylinderMesh"));
         Assert.Contains(warnings, w => w.Contains("Main/Lamp") && w.Contains("OmniLight3D"));
         Assert.DoesNotContain(warnings, w => w.Contains("Probe"));

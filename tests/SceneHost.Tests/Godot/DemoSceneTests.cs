@@ -36,7 +36,11 @@ public class DemoSceneTests
         Assert.Equal(new[] { "objects/Main/Objects/Ball", "objects/Main/Objects/Crate", "objects/Main/Objects/Floor" }, d.Primitives.Select(p => p.Path));
         Assert.Equal(new[] { PrimitiveKind.Sphere, PrimitiveKind.Box, PrimitiveKind.Box }, d.Primitives.Select(p => p.Kind));
         Assert.Equal(new Double3(0.5, 1, -1), d.Primitives[0].WorldFromLocal.TransformPoint(new Double3(1, 0, 0)));
-        Assert.Equal(4, d.Materials.Count); // default + red, blue, floor grey
+        Assert.Equal(5, d.Materials.Count); // default + red, blue, floor grey + the torus's glTF gold
+        MeshInstanceDesc torus = d.MeshInstances.Single();
+        Assert.Equal("objects/Main/Objects/Torus", torus.Path);
+        Assert.Equal(new Double3(-1.2, 1, -1), torus.WorldFromLocal.T);
+        Assert.Equal(32 * 12 * 2, d.Meshes[torus.MeshIndex].Mesh.TriangleCount);
         Assert.True(d.Materials[d.Primitives[0].MaterialIndex].BaseColor.X > 0.7); // red ball: sRGB 0.9 → linear 0.787
 
         Assert.Equal((320, 180, 50.0), (d.Camera.Width, d.Camera.Height, d.Camera.FovYDegrees));

@@ -81,7 +81,7 @@ public class TscnReaderTests
     }
 
     [Fact]
-    public void WarnsAboutInstancedGltfScenes()
+    public void WarnsAboutAnInstancedGltfSceneThatIsMissing()
     {
         string text = Head + """
             [ext_resource type="PackedScene" path="res://ship.glb" id="1"]
@@ -89,7 +89,7 @@ public class TscnReaderTests
             [node name="Ship" parent="." instance=ExtResource("1")]
             """;
         Load(text, out var warnings);
-        Assert.Contains(warnings, w => w.Contains("res://ship.glb") && w.Contains("not yet supported") && w.Contains(":5:"));
+        Assert.Contains(warnings, w => w.Contains("res://ship.glb") && w.Contains("cannot be imported") && w.Contains("Root/Ship"));
     }
 
     [Fact]
