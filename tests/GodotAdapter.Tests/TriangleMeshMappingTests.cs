@@ -35,7 +35,7 @@ public class TriangleMeshMappingTests
             Mesh("C", ArrayMesh("other", Quad())),
         ]);
         SceneDescription d = Map(root, out var warnings);
-        Assert.Empty(warnings);
+        Assert.DoesNotContain(warnings, w => !w.Contains("no Camera3D")); // no camera on purpose
         Assert.Equal(2, d.Meshes.Count); // "quad" once for A and B, "other" once
         Assert.Equal(new[] { "objects/Main/A", "objects/Main/B", "objects/Main/C" }, d.MeshInstances.Select(i => i.Path));
         Assert.Equal(d.MeshInstances[0].MeshIndex, d.MeshInstances[1].MeshIndex);
