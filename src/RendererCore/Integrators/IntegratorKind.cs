@@ -15,4 +15,6 @@ public enum IntegratorKind : byte
     DOPRI5 = 4,
     /// <summary>Störmer–Verlet (leapfrog), second order, symplectic.</summary>
     Verlet = 5,
+    /// <summary>Implicit midpoint, second order, symplectic for any Hamiltonian (fixed-point stage solve).</summary>
+    ImplicitMidpoint = 6,
 }

@@ -82,6 +82,10 @@ public static class TransportSelector
             case IntegratorKind.RK4: c.Run(new GeodesicTransport<TMetric, RungeKutta4<RayState4>>(metric, s, launch, disk)); break;
             case IntegratorKind.RKF45: c.Run(new GeodesicTransport<TMetric, RungeKuttaFehlberg45<RayState4>>(metric, s, launch, disk)); break;
             case IntegratorKind.DOPRI5: c.Run(new GeodesicTransport<TMetric, DormandPrince5<RayState4>>(metric, s, launch, disk)); break;
+            case IntegratorKind.ImplicitMidpoint:
+                throw new ArgumentOutOfRangeException(nameof(m), m.Integrator,
+                    "ImplicitMidpoint is symplectic only on the Hamiltonian form (HamiltonianGeodesicSystem, canonical p_μ); " +
+                    "the geodesic transport integrates the tangent form — use RK4, RKF45 or DOPRI5 for rendering.");
             default: throw new ArgumentOutOfRangeException(nameof(m), m.Integrator, "Geodesics use RK4, RKF45 or DOPRI5.");
         }
     }
@@ -122,6 +126,7 @@ public static class TransportSelector
             case IntegratorKind.RKF45: c.Run(new GrinRayTransport<TField, RungeKuttaFehlberg45<GrinState>>(field, s, v)); break;
             case IntegratorKind.DOPRI5: c.Run(new GrinRayTransport<TField, DormandPrince5<GrinState>>(field, s, v)); break;
             case IntegratorKind.Verlet: c.Run(new GrinRayTransport<TField, StormerVerlet<GrinState>>(field, s, v)); break;
+            case IntegratorKind.ImplicitMidpoint: c.Run(new GrinRayTransport<TField, ImplicitMidpoint<GrinState>>(field, s, v)); break;
             default: throw new ArgumentOutOfRangeException(nameof(s), s.Integrator, "Unknown integrator.");
         }
     }
