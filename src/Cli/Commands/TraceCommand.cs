@@ -26,7 +26,7 @@ internal static class TraceCommand
         var from = new Option<Double3>("--from") { Description = "Ray origin x,y,z (world units).", Required = true, CustomParser = VectorArgument.Parse };
         var dir = new Option<Double3>("--dir") { Description = "Ray direction dx,dy,dz (normalised for you).", Required = true, CustomParser = VectorArgument.Parse };
         var escape = new Option<double?>("--escape-radius") { Description = "Escape radius (overrides the scene).", CustomParser = r => ValueArguments.FiniteNumber(r) };
-        var integrator = new Option<IntegratorKind?>("--integrator") { Description = "Euler, Midpoint, RK4, RKF45, DOPRI5 or Verlet (overrides the scene).", CustomParser = r => ValueArguments.Choice<IntegratorKind>(r) };
+        var integrator = new Option<IntegratorKind?>("--integrator") { Description = "Euler, Midpoint, RK4, RKF45, DOPRI5, Verlet or ImplicitMidpoint (overrides the scene).", CustomParser = r => ValueArguments.Choice<IntegratorKind>(r) };
         var tol = new Option<double?>("--tol") { Description = "Local error tolerance of RKF45/DOPRI5 (overrides the scene).", CustomParser = r => ValueArguments.FiniteNumber(r) };
         var step = new Option<double?>("--step") { Description = "Nominal step length for fixed-step integrators (overrides the scene).", CustomParser = r => ValueArguments.FiniteNumber(r) };
         var maxSteps = new Option<int?>("--max-steps") { Description = "Step limit (overrides the scene).", CustomParser = r => ValueArguments.WholeNumber(r) };

@@ -169,10 +169,10 @@ public static class ConfigResolver
         else
         {
             if (!deterministic) throw new ConfigRefusedException($"{name} needs DeterministicMode: its scheduling must be deterministic; turn it on.");
-            bool symplectic = r.Integrator == IntegratorKind.Verlet;
+            bool symplectic = r.Integrator is IntegratorKind.Verlet or IntegratorKind.ImplicitMidpoint;
             bool adaptive = r.Integrator is IntegratorKind.RKF45 or IntegratorKind.DOPRI5;
             if (!symplectic && !(adaptive && projection))
-                throw new ConfigRefusedException($"{name} needs the constraint bounded: use the symplectic Verlet integrator, or RKF45/DOPRI5 with raymarch.constraintProjection on (integrator is {r.Integrator}, projection {(projection ? "on" : "off")}).");
+                throw new ConfigRefusedException($"{name} needs the constraint bounded: use a symplectic integrator (Verlet, ImplicitMidpoint), or RKF45/DOPRI5 with raymarch.constraintProjection on (integrator is {r.Integrator}, projection {(projection ? "on" : "off")}).");
         }
     }
 

@@ -17,7 +17,7 @@ public static class ConfigOverrides
     {
         ["backend"] = "legacy | core",
         ["threads"] = "worker threads",
-        ["integrator"] = "Euler | Midpoint | RK4 | RKF45 | DOPRI5 | Verlet",
+        ["integrator"] = "Euler | Midpoint | RK4 | RKF45 | DOPRI5 | Verlet | ImplicitMidpoint",
         ["transport"] = "IntegratedField | AnalyticBend",
         ["tolerance"] = "adaptive integrators' local error tolerance",
         ["stepLength"] = "nominal step length",

@@ -13,7 +13,7 @@ public static class ResearchOverrideParser
         ["film.width"] = "pixels", ["film.height"] = "pixels", ["film.spp"] = "samples per pixel", ["film.seed"] = "whole number ≥ 0",
         ["film.exposure"] = "positive number",
         ["broadphase.maxSegmentsPerRay"] = "whole number ≥ 1",
-        ["raymarch.integrator"] = "Euler | Midpoint | RK4 | RKF45 | DOPRI5 | Verlet", ["raymarch.tolerance"] = "positive number",
+        ["raymarch.integrator"] = "Euler | Midpoint | RK4 | RKF45 | DOPRI5 | Verlet | ImplicitMidpoint", ["raymarch.tolerance"] = "positive number",
         ["raymarch.stepLength"] = "positive number", ["raymarch.dtMin"] = "positive number", ["raymarch.dtMax"] = "positive number",
         ["raymarch.maxStepsPerRay"] = "whole number ≥ 1", ["raymarch.collisionEveryNSteps"] = "whole number ≥ 1",
         ["raymarch.escapeRadius"] = "positive number", ["raymarch.constraintProjection"] = "true | false",

@@ -10,7 +10,7 @@ internal static class RenderSettingsReader
     public const int MaxFieldGridResolution = 512;
 
     private static readonly IntegratorKind[] Integrators =
-        [IntegratorKind.Euler, IntegratorKind.Midpoint, IntegratorKind.RK4, IntegratorKind.RKF45, IntegratorKind.DOPRI5, IntegratorKind.Verlet];
+        [IntegratorKind.Euler, IntegratorKind.Midpoint, IntegratorKind.RK4, IntegratorKind.RKF45, IntegratorKind.DOPRI5, IntegratorKind.Verlet, IntegratorKind.ImplicitMidpoint];
 
     public static RenderSettingsDesc Read(ObjectReader? r)
     {
