@@ -25,5 +25,11 @@ public sealed record FieldSourceDesc
     /// <summary>Formula for n when <see cref="Curve"/> is Expression.</summary>
     public string? Expression { get; init; }
     public FieldFlags Flags { get; init; }
+    /// <summary>Velocity of the medium (Gordon transport only); null: at rest.</summary>
+    public MediumVelocityDesc? Velocity { get; init; }
+    /// <summary>
+    /// Lets the Gordon transport accept n &lt; 1 inside this field (phase velocity above c); refused otherwise.
+    /// </summary>
+    public bool AllowSubluminalIndex { get; init; }
     public Affine3 WorldFromLocal { get; init; } = Affine3.Identity;
 }

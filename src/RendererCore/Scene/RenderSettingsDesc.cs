@@ -11,10 +11,24 @@ public enum TransportMode : byte
     AnalyticBend = 1,
 }
 
+/// <summary>Which law carries light through the scene's fields (charter §7.3, §13.1).</summary>
+public enum TransportModel : byte
+{
+    /// <summary>Tier 0: the GRIN ray equation in the fields' refractive index.</summary>
+    Grin = 0,
+    /// <summary>
+    /// Upward bridge: null geodesics of the fields' Gordon optical metric (moving media drag light), through
+    /// the Tier-2 geodesic transport with DOPRI5.
+    /// </summary>
+    GordonGeodesic = 1,
+}
+
 /// <summary>Tier-0 render settings (charter §8.2–§8.3).</summary>
 public sealed record RenderSettingsDesc
 {
     public TransportMode Transport { get; init; } = TransportMode.IntegratedField;
+    /// <summary>GRIN ray equation or Gordon-metric geodesics for <see cref="TransportMode.IntegratedField"/>.</summary>
+    public TransportModel TransportModel { get; init; } = TransportModel.Grin;
     public IntegratorKind Integrator { get; init; } = IntegratorKind.RK4;
     /// <summary>Absolute and relative local-error tolerance of the adaptive integrators.</summary>
     public double Tolerance { get; init; } = 1e-6;

@@ -1,0 +1,115 @@
+using System;
+using XPrimeRay.RendererCore.Common;
+using XPrimeRay.RendererCore.Fields;
+
+namespace XPrimeRay.RendererCore.Relativity.Gordon;
+
+/// <summary>
+/// Gordon's (1923) optical metric of a moving dielectric on flat spacetime, Cartesian chart (t, x, y, z), c = 1:
+/// ĝ_μν = η_μν + (1 − 1/n²) u_μ u_ν with index n(x) from <typeparamref name="TIndex"/> and 4-velocity
+/// u = γ(1, v(x)) of the medium; light follows null geodesics of ĝ. Closed-form inverse
+/// ĝ^μν = η^μν − (n² − 1) u^μ u^ν (from u·u = −1), exact first partials from ∇n and ∂v (static: ∂_t ĝ = 0).
+/// At rest ĝ = diag(−1/n², 1, 1, 1), conformal to −dt² + n²dx², whose null geodesics are Fermat's GRIN rays.
+/// </summary>
+public readonly struct GordonMetric<TIndex> : IMetricField where TIndex : struct, IRefractiveIndexField
+{
+    private readonly TIndex _index;
+    private readonly MediumVelocityField _velocity;
+
+    public GordonMetric(TIndex index, MediumVelocityField velocity) { _index = index; _velocity = velocity; }
+
+    public TIndex Index => _index;
+    public MediumVelocityField Velocity => _velocity;
+
+    public MetricChart Chart => MetricChart.Cartesian;
+    public double HorizonRadius => 0;
+    public bool IsInsideHorizon(in Vector4d x, double margin) => false;
+
+    public Double3 ToScene(in Vector4d x, out int side)
+    {
+        side = 1;
+        return new Double3(x[1], x[2], x[3]);
+    }
+
+    public Vector4d AxialKillingVector(in Vector4d x) => new(0, -x[2], x[1], 0);
+    public double OrbitalRadius(in Vector4d x) => Math.Sqrt(x[1] * x[1] + x[2] * x[2] + x[3] * x[3]);
+    public double KeplerianAngularVelocity(double r) => 0;
+
+    /// <summary>The medium's covariant 4-velocity u_μ = γ(−1, v) at a scene point, with n there.</summary>
+    public Vector4d CovariantVelocity(Double3 p, out double n)
+    {
+        n = _index.IndexAt(p, out _);
+        Double3 v = _velocity.At(p, out _);
+        double gamma = 1 / Math.Sqrt(1 - v.LengthSquared());
+        return new Vector4d(-gamma, gamma * v.X, gamma * v.Y, gamma * v.Z);
+    }
+
+    public void Metric(in Vector4d x, out Metric4 g)
+    {
+        Vector4d u = CovariantVelocity(new Double3(x[1], x[2], x[3]), out double n);
+        Build(1 - 1 / (n * n), in u, out g);
+    }
+
+    public void InverseMetric(in Vector4d x, out Metric4 inverse)
+    {
+        Vector4d u = CovariantVelocity(new Double3(x[1], x[2], x[3]), out double n);
+        BuildInverse(n, in u, out inverse);
+    }
+
+    public void MetricDerivatives(in Vector4d x, out Metric4 g, out Metric4 inverse, out MetricDerivative4 dg)
+    {
+        var p = new Double3(x[1], x[2], x[3]);
+        double n = _index.IndexAt(p, out Double3 dn);
+        Double3 v = _velocity.At(p, out VelocityGradient jv);
+        double gamma = 1 / Math.Sqrt(1 - v.LengthSquared());
+        var u = new Vector4d(-gamma, gamma * v.X, gamma * v.Y, gamma * v.Z);
+        double a = 1 - 1 / (n * n);
+        Build(a, in u, out g);
+        BuildInverse(n, in u, out inverse);
+
+        dg = default;
+        double g3 = gamma * gamma * gamma;
+        for (int j = 0; j < 3; j++)
+        {
+            double da = 2 * dn[j] / (n * n * n);
+            Double3 dv = jv.Column(j);
+            double dGamma = g3 * Double3.Dot(v, dv);
+            var du = new Vector4d(-dGamma, dGamma * v.X + gamma * dv.X, dGamma * v.Y + gamma * dv.Y, dGamma * v.Z + gamma * dv.Z);
+            int alpha = j + 1;
+            for (int mu = 0; mu < 4; mu++)
+                for (int nu = mu; nu < 4; nu++)
+                    dg[alpha, mu, nu] = da * u[mu] * u[nu] + a * (du[mu] * u[nu] + u[mu] * du[nu]);
+        }
+    }
+
+    public void Christoffel(in Vector4d x, out Christoffel4 gamma)
+    {
+        MetricDerivatives(in x, out _, out Metric4 inverse, out MetricDerivative4 dg);
+        GeodesicMath.Christoffel(in inverse, in dg, out gamma);
+    }
+
+    public Vector4d GeodesicAcceleration(in Vector4d x, in Vector4d k)
+    {
+        MetricDerivatives(in x, out _, out Metric4 inverse, out MetricDerivative4 dg);
+        return GeodesicMath.Acceleration(in inverse, in dg, in k);
+    }
+
+    private static void Build(double a, in Vector4d u, out Metric4 g)
+    {
+        g = Metric4.Minkowski();
+        for (int mu = 0; mu < 4; mu++)
+            for (int nu = mu; nu < 4; nu++)
+                g[mu, nu] += a * u[mu] * u[nu];
+    }
+
+    /// <summary>η^μν − (n² − 1) u^μ u^ν; u^μ = η^μν u_ν flips the time component's sign.</summary>
+    private static void BuildInverse(double n, in Vector4d uLower, out Metric4 inverse)
+    {
+        var up = new Vector4d(-uLower[0], uLower[1], uLower[2], uLower[3]);
+        double b = n * n - 1;
+        inverse = Metric4.Minkowski();
+        for (int mu = 0; mu < 4; mu++)
+            for (int nu = mu; nu < 4; nu++)
+                inverse[mu, nu] -= b * up[mu] * up[nu];
+    }
+}
