@@ -67,6 +67,8 @@ public static class ConfigResolver
             timeBudget = o.Budget.TimeBudgetSeconds ?? timeBudget;
             strict = o.Debug.StrictInvariants ?? strict;
         }
+        // The Gordon bridge always integrates with DOPRI5 (GordonTransportSelector): say so rather than echo the Tier-0 choice.
+        if (r.TransportModel == TransportModel.GordonGeodesic) r = r with { Integrator = IntegratorKind.DOPRI5 };
         // §14.4: no unseeded randomness in deterministic mode.
         if (deterministic) probeChance = 0;
         ValidateRanges(cam, r, rowsPerBand, maxSegments, timeBudget, probeChance);
@@ -83,7 +85,8 @@ public static class ConfigResolver
             ["research.deterministic"] = B(deterministic),
             ["film.width"] = I(cam.Width), ["film.height"] = I(cam.Height), ["film.spp"] = I(cam.SamplesPerPixel),
             ["film.seed"] = r.Seed.ToString(CultureInfo.InvariantCulture), ["film.exposure"] = D(r.Exposure),
-            ["raymarch.transport"] = r.Transport.ToString(), ["raymarch.integrator"] = r.Integrator.ToString(),
+            ["raymarch.transport"] = r.Transport.ToString(), ["raymarch.transportModel"] = r.TransportModel.ToString(),
+            ["raymarch.integrator"] = r.Integrator.ToString(),
             ["raymarch.tolerance"] = D(r.Tolerance), ["raymarch.stepLength"] = D(r.StepLength),
             ["raymarch.dtMin"] = D(r.MinStepLength), ["raymarch.dtMax"] = D(r.MaxStepLength),
             ["raymarch.stepAdaptGain"] = D(r.StepAdaptGain), ["raymarch.lowCurvatureBoost"] = D(r.LowCurvatureBoost),

@@ -3,6 +3,7 @@ using XPrimeRay.RendererCore.Common;
 using XPrimeRay.RendererCore.Fields;
 using XPrimeRay.RendererCore.Integrators;
 using XPrimeRay.RendererCore.Relativity;
+using XPrimeRay.RendererCore.Relativity.Gordon;
 using XPrimeRay.RendererCore.Relativity.Metrics;
 using XPrimeRay.RendererCore.Scene;
 using XPrimeRay.RendererCore.Snapshot;
@@ -104,6 +105,12 @@ public static class TransportSelector
         if (r.Transport == TransportMode.AnalyticBend)
         {
             consumer.Run(new AnalyticBendTransport(r.BendBeta, r.BendGamma, r.BendScale, FieldCentroid(snapshot), settings));
+            return;
+        }
+        if (r.TransportModel == TransportModel.GordonGeodesic)
+        {
+            // The snapshot carries no medium velocities: media at rest (GordonTransportSelector takes moving ones).
+            GordonTransportSelector.Run(snapshot, GordonMedium.AtRest(snapshot), consumer);
             return;
         }
         var volumes = FieldVolumes.Of(snapshot);

@@ -55,6 +55,8 @@ internal static class FieldReader
             ProfileRadius = f.Number("profileRadius", NumberRule.NonNegative) ?? defaults.ProfileRadius,
             Expression = Expression(f, curve, options),
             Flags = flags,
+            Velocity = VelocityReader.Read(f.Object("velocity", "velocity", "the medium velocity")),
+            AllowSubluminalIndex = f.Bool("allowSubluminalIndex") ?? defaults.AllowSubluminalIndex,
             WorldFromLocal = TransformReader.Read(f.Object("transform", "transform", "the field's transform")),
         };
     }

@@ -30,6 +30,7 @@ internal static class RenderSettingsReader
         {
             Integrator = r.Enum("integrator", "integrator", Integrators) ?? defaults.Integrator,
             Transport = r.Enum("transport", "transport mode", [TransportMode.IntegratedField, TransportMode.AnalyticBend]) ?? defaults.Transport,
+            TransportModel = r.Enum("transportModel", "transport model", [TransportModel.Grin, TransportModel.GordonGeodesic]) ?? defaults.TransportModel,
             Tolerance = r.Number("tolerance", NumberRule.Positive) ?? defaults.Tolerance,
             StepLength = step?.Number("stepLength", NumberRule.Positive) ?? defaults.StepLength,
             MinStepLength = minStep,
