@@ -89,5 +89,6 @@ public sealed class SnapshotStages
         Background = _scene.Background,
         Render = _scene.Render,
         Metric = _scene.Metric,
+        FieldSources = _scene.Fields,
     };
 }

@@ -113,8 +113,8 @@ public static class TransportSelector
         }
         if (r.TransportModel == TransportModel.GordonGeodesic)
         {
-            // The snapshot carries no medium velocities: media at rest (GordonTransportSelector takes moving ones).
-            GordonTransportSelector.Run(snapshot, GordonMedium.AtRest(snapshot), consumer);
+            // The medium's velocities come from the authored fields (validated: |v| < 1, n ≥ 1 unless opted out).
+            GordonTransportSelector.Run(snapshot, GordonMedium.From(snapshot.FieldSources, snapshot.FieldSystem), consumer);
             return;
         }
         var volumes = FieldVolumes.Of(snapshot);
