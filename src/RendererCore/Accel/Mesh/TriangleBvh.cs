@@ -50,6 +50,7 @@ public sealed class TriangleBvh
     }
 
     /// <summary>Builds the BLAS; the tree is identical for every <see cref="TriangleBvhBuildOptions"/>.</summary>
+    [MethodImpl(MethodImplOptions.AggressiveOptimization)] // called once per mesh, loops over every triangle
     public static TriangleBvh Build(TriangleMesh mesh, TriangleBvhBuildOptions? options = null)
     {
         options ??= TriangleBvhBuildOptions.Default;
@@ -59,36 +60,16 @@ public sealed class TriangleBvh
         for (int t = 0; t < mesh.TriangleCount; t++)
             if (mesh.Classify(t) == TriangleStatus.Valid) valid[n++] = t;
 
+        (BlasNode[] nodes, int[] slotTriangle, int depth) =
+            TriangleBvhBuilder.Build(mesh.Positions, mesh.Indices, valid, options);
         ReadOnlySpan<float> pos = mesh.Positions;
         ReadOnlySpan<int> idx = mesh.Indices;
-        var corners = new float[9 * n];
-        var boxes = new float[6 * n];
-        for (int k = 0; k < n; k++)
-        {
-            int t = valid[k];
-            for (int c = 0; c < 3; c++)
-            {
-                int v = 3 * idx[3 * t + c];
-                corners[9 * k + 3 * c] = pos[v];
-                corners[9 * k + 3 * c + 1] = pos[v + 1];
-                corners[9 * k + 3 * c + 2] = pos[v + 2];
-            }
-            for (int a = 0; a < 3; a++)
-            {
-                float p0 = corners[9 * k + a], p1 = corners[9 * k + 3 + a], p2 = corners[9 * k + 6 + a];
-                boxes[6 * k + a] = MathF.Min(p0, MathF.Min(p1, p2));
-                boxes[6 * k + 3 + a] = MathF.Max(p0, MathF.Max(p1, p2));
-            }
-        }
-
-        (BlasNode[] nodes, int[] slotItems, int depth) = TriangleBvhBuilder.Build(boxes, options);
         var slotCorners = new float[9 * n];
-        var slotTriangle = new int[n];
         for (int s = 0; s < n; s++)
         {
-            int k = slotItems[s];
-            slotTriangle[s] = valid[k];
-            Array.Copy(corners, 9 * k, slotCorners, 9 * s, 9);
+            int t = slotTriangle[s];
+            for (int c = 0; c < 3; c++)
+                pos.Slice(3 * idx[3 * t + c], 3).CopyTo(slotCorners.AsSpan(9 * s + 3 * c, 3));
         }
         return new TriangleBvh(mesh, nodes, slotCorners, slotTriangle, depth, report);
     }

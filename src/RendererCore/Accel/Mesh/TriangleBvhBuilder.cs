@@ -1,5 +1,7 @@
 using System;
+using System.Buffers;
 using System.Collections.Generic;
+using System.Runtime.CompilerServices;
 using System.Runtime.InteropServices;
 using System.Runtime.Intrinsics;
 using System.Threading.Tasks;
@@ -10,125 +12,190 @@ namespace XPrimeRay.RendererCore.Accel.Mesh;
 /// Binned-SAH top-down builder for <see cref="TriangleBvh"/>, in float on the exact float triangle boxes.
 /// </summary>
 /// <remarks>
+/// <para><b>Memory traffic.</b> The builder partitions 32-byte primitive references (box with the triangle
+/// index in the spare lane) in place, so every pass over a node reads one contiguous range. The bins also
+/// collect the centroid bounds, so a child's box and centroid box are known from its parent's binning and
+/// no extra pass over the items is needed per node. Scratch arrays come from <see cref="ArrayPool{T}"/>; a
+/// build allocates only its results and, above the parallel threshold, a few task closures.</para>
 /// <para><b>Determinism.</b> Every decision at a node depends only on the items of that node, and the items
-/// of a node occupy a fixed range of the item array and a fixed range of temporary node slots (a node with n
-/// items owns 2n − 1 slots: itself, then its left subtree's, then its right subtree's). Subtrees therefore
-/// build independently — on any thread, in any order — into the same places, and a final depth-first pass
-/// packs siblings next to each other. The result is bit-identical for any degree of parallelism.</para>
+/// of a node occupy a fixed range of the reference array and a fixed range of temporary node slots (a node
+/// with n items owns 2n − 1 slots: itself, then its left subtree's, then its right subtree's). Subtrees
+/// therefore build independently — on any thread, in any order — into the same places, and a final
+/// depth-first pass packs siblings next to each other. The result is bit-identical for any degree of
+/// parallelism.</para>
 /// <para><b>Depth.</b> As in <see cref="AabbBvhBuilder"/>, a SAH split too lopsided to finish within
 /// <see cref="TriangleBvh.MaxDepth"/> is replaced by an object-median split, which halves the node.</para>
 /// </remarks>
 internal sealed class TriangleBvhBuilder
 {
-    private const int Bins = 16;
+    private const int MaxBins = 16;
     private const float TraversalCost = 1f; // one box-pair test, relative to one triangle test
     private const float NoSplit = float.PositiveInfinity;
 
-    private readonly float[] _boxes;     // 8 per item: min x, y, z, 0, max x, y, z, 0 (two SIMD lanes-of-4)
-    private readonly float[] _centroids; // 4 per item: box centre x, y, z, 0
-    private readonly int[] _items;
-    private readonly TempNode[] _temp;
+    /// <summary>Exact float box of one triangle; lane 3 of <see cref="Min"/> holds its index (int bits), of <see cref="Max"/> 0.</summary>
+    private struct PrimRef
+    {
+        public Vector128<float> Min, Max;
+    }
+
+    /// <summary>Box of a set of items and box of their doubled centroids (min + max).</summary>
+    private struct Range
+    {
+        public Vector128<float> Min, Max, CMin, CMax;
+    }
+
+    private struct Bin
+    {
+        public Vector128<float> Min, Max;
+        public int Count;
+    }
+
+    private readonly PrimRef[] _refs;  // rented; the first _n are live
+    private readonly BlasNode[] _temp; // rented; interior: LeftOrFirst = right child's slot (left is slot + 1)
+    private readonly int _n;
     private readonly ParallelOptions _parallel;
     private readonly int _parallelThreshold;
 
-    private struct TempNode
+    private static Vector128<float> Keep => Vector128.Create(-1, -1, -1, 0).AsSingle();
+    private static Range EmptyRange => new()
     {
-        public float MinX, MinY, MinZ, MaxX, MaxY, MaxZ;
-        public int Left, Right, First, Count; // Count > 0: leaf over items [First, First + Count)
-    }
+        Min = Vector128.Create(float.PositiveInfinity), Max = Vector128.Create(float.NegativeInfinity),
+        CMin = Vector128.Create(float.PositiveInfinity), CMax = Vector128.Create(float.NegativeInfinity),
+    };
 
-    private TriangleBvhBuilder(float[] boxes, TriangleBvhBuildOptions options)
+    private TriangleBvhBuilder(int n, TriangleBvhBuildOptions options)
     {
-        int n = boxes.Length / 6;
-        _boxes = new float[8 * n];
-        _centroids = new float[4 * n];
-        for (int i = 0; i < n; i++)
-            for (int a = 0; a < 3; a++)
-            {
-                _boxes[8 * i + a] = boxes[6 * i + a];
-                _boxes[8 * i + 4 + a] = boxes[6 * i + 3 + a];
-                _centroids[4 * i + a] = boxes[6 * i + a] * 0.5f + boxes[6 * i + 3 + a] * 0.5f;
-            }
-        _items = new int[n];
-        for (int i = 0; i < n; i++) _items[i] = i;
-        _temp = new TempNode[Math.Max(1, 2 * n - 1)];
+        _n = n;
+        _refs = ArrayPool<PrimRef>.Shared.Rent(n);
+        _temp = ArrayPool<BlasNode>.Shared.Rent(2 * n - 1);
         _parallel = new ParallelOptions { MaxDegreeOfParallelism = options.MaxDegreeOfParallelism };
         _parallelThreshold = Math.Max(2, options.ParallelThreshold);
     }
 
     /// <summary>
-    /// Builds over item boxes (6 floats each). Returns packed nodes, the item of every leaf slot and the depth.
+    /// Builds over the given (valid) triangles of a mesh. Returns packed nodes, the mesh triangle of every leaf
+    /// slot, and the depth.
     /// </summary>
-    public static (BlasNode[] Nodes, int[] SlotItems, int Depth) Build(float[] boxes, TriangleBvhBuildOptions options)
+    [MethodImpl(MethodImplOptions.AggressiveOptimization)] // called once per build, loops over every triangle
+    public static (BlasNode[] Nodes, int[] SlotTriangles, int Depth) Build(
+        ReadOnlySpan<float> positions, ReadOnlySpan<int> indices, ReadOnlySpan<int> triangles, TriangleBvhBuildOptions options)
     {
-        if (boxes.Length == 0) return (Array.Empty<BlasNode>(), Array.Empty<int>(), 0);
-        var b = new TriangleBvhBuilder(boxes, options);
-        int depth = b.BuildNode(0, 0, b._items.Length, 0);
-        return (b.Pack(), b._items, depth);
+        int n = triangles.Length;
+        if (n == 0) return (Array.Empty<BlasNode>(), Array.Empty<int>(), 0);
+        var b = new TriangleBvhBuilder(n, options);
+        try
+        {
+            Range root = b.Load(positions, indices, triangles);
+            (int depth, int nodes) = b.BuildNode(0, 0, n, 0, root);
+            var slotTriangles = new int[n];
+            for (int s = 0; s < n; s++) slotTriangles[s] = IdOf(b._refs[s]);
+            return (b.Pack(nodes), slotTriangles, depth);
+        }
+        finally
+        {
+            ArrayPool<PrimRef>.Shared.Return(b._refs);
+            ArrayPool<BlasNode>.Shared.Return(b._temp);
+        }
     }
 
-    private int BuildNode(int slot, int start, int count, int depth)
-    {
-        ref TempNode node = ref _temp[slot];
-        Span<float> cb = stackalloc float[6];
-        Bounds(start, count, ref node, cb);
+    private static int IdOf(in PrimRef r) => r.Min.AsInt32().GetElement(3);
 
-        int leftCount = ChooseSplit(start, count, depth, ref node, cb);
+    // Called once per build: optimise at once rather than run a long loop in unoptimised tier-0 code.
+    [MethodImpl(MethodImplOptions.AggressiveOptimization)]
+    private Range Load(ReadOnlySpan<float> positions, ReadOnlySpan<int> indices, ReadOnlySpan<int> triangles)
+    {
+        Range r = EmptyRange;
+        for (int k = 0; k < triangles.Length; k++)
+        {
+            int t = triangles[k];
+            int v0 = 3 * indices[3 * t], v1 = 3 * indices[3 * t + 1], v2 = 3 * indices[3 * t + 2];
+            var p0 = Vector128.Create(positions[v0], positions[v0 + 1], positions[v0 + 2], 0);
+            var p1 = Vector128.Create(positions[v1], positions[v1 + 1], positions[v1 + 2], 0);
+            var p2 = Vector128.Create(positions[v2], positions[v2 + 1], positions[v2 + 2], 0);
+            Vector128<float> min = Vector128.Min(p0, Vector128.Min(p1, p2));
+            Vector128<float> max = Vector128.Max(p0, Vector128.Max(p1, p2));
+            _refs[k] = new PrimRef { Min = min.WithElement(3, BitConverter.Int32BitsToSingle(t)), Max = max };
+            Include(ref r, min, max);
+        }
+        return r;
+    }
+
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    private static void Include(ref Range r, Vector128<float> min, Vector128<float> max)
+    {
+        Vector128<float> c = (min & Keep) + max;
+        r.Min = Vector128.Min(r.Min, min);
+        r.Max = Vector128.Max(r.Max, max);
+        r.CMin = Vector128.Min(r.CMin, c);
+        r.CMax = Vector128.Max(r.CMax, c);
+    }
+
+    private static void Union(ref Range acc, in Range r)
+    {
+        acc.Min = Vector128.Min(acc.Min, r.Min);
+        acc.Max = Vector128.Max(acc.Max, r.Max);
+        acc.CMin = Vector128.Min(acc.CMin, r.CMin);
+        acc.CMax = Vector128.Max(acc.CMax, r.CMax);
+    }
+
+    private (int Depth, int Nodes) BuildNode(int slot, int start, int count, int depth, Range range)
+    {
+        int leftCount = ChooseSplit(start, count, depth, range, out Range left, out Range right);
         if (leftCount == 0)
         {
-            node.First = start;
-            node.Count = count;
-            return depth;
+            _temp[slot] = NodeOf(range, start, count);
+            return (depth, 1);
         }
 
-        int left = slot + 1, right = slot + 2 * leftCount;
-        node.Left = left;
-        node.Right = right;
-        node.Count = 0;
-        int rightCount = count - leftCount;
+        int leftSlot = slot + 1, rightSlot = slot + 2 * leftCount, rightCount = count - leftCount;
+        _temp[slot] = NodeOf(range, rightSlot, 0);
+        (int Depth, int Nodes) l, r;
         if (count >= _parallelThreshold && _parallel.MaxDegreeOfParallelism != 1)
+            (l, r) = BuildChildrenInParallel(slot, start, count, leftCount, depth, left, right);
+        else
         {
-            int dl = 0, dr = 0;
-            Parallel.Invoke(_parallel,
-                () => dl = BuildNode(left, start, leftCount, depth + 1),
-                () => dr = BuildNode(right, start + leftCount, rightCount, depth + 1));
-            return Math.Max(dl, dr);
+            l = BuildNode(leftSlot, start, leftCount, depth + 1, left);
+            r = BuildNode(rightSlot, start + leftCount, rightCount, depth + 1, right);
         }
-        int d0 = BuildNode(left, start, leftCount, depth + 1);
-        int d1 = BuildNode(right, start + leftCount, rightCount, depth + 1);
-        return Math.Max(d0, d1);
+        return (Math.Max(l.Depth, r.Depth), 1 + l.Nodes + r.Nodes);
     }
 
-    /// <summary>Node box into <paramref name="node"/>, centroid box into <paramref name="cb"/>.</summary>
-    private void Bounds(int start, int count, ref TempNode node, Span<float> cb)
+    /// <summary>
+    /// Both subtrees as parallel tasks. A separate method, so that the closure is allocated only here and not on
+    /// every (sequential) call of <see cref="BuildNode"/>, whose captured locals it would otherwise hoist.
+    /// </summary>
+    private ((int Depth, int Nodes) Left, (int Depth, int Nodes) Right) BuildChildrenInParallel(
+        int slot, int start, int count, int leftCount, int depth, Range left, Range right)
     {
-        Vector128<float> inf = Vector128.Create(float.PositiveInfinity), ninf = Vector128.Create(float.NegativeInfinity);
-        Vector128<float> bmin = inf, bmax = ninf, cmin = inf, cmax = ninf;
-        ref float boxes = ref MemoryMarshal.GetArrayDataReference(_boxes);
-        ref float cents = ref MemoryMarshal.GetArrayDataReference(_centroids);
-        for (int k = start; k < start + count; k++)
-        {
-            int i = _items[k];
-            bmin = Vector128.Min(bmin, Vector128.LoadUnsafe(ref boxes, (nuint)(8 * i)));
-            bmax = Vector128.Max(bmax, Vector128.LoadUnsafe(ref boxes, (nuint)(8 * i + 4)));
-            Vector128<float> c = Vector128.LoadUnsafe(ref cents, (nuint)(4 * i));
-            cmin = Vector128.Min(cmin, c);
-            cmax = Vector128.Max(cmax, c);
-        }
-        node.MinX = bmin.GetElement(0); node.MinY = bmin.GetElement(1); node.MinZ = bmin.GetElement(2);
-        node.MaxX = bmax.GetElement(0); node.MaxY = bmax.GetElement(1); node.MaxZ = bmax.GetElement(2);
-        for (int a = 0; a < 3; a++) { cb[a] = cmin.GetElement(a); cb[3 + a] = cmax.GetElement(a); }
+        (int, int) dl = default, dr = default;
+        Parallel.Invoke(_parallel,
+            () => dl = BuildNode(slot + 1, start, leftCount, depth + 1, left),
+            () => dr = BuildNode(slot + 2 * leftCount, start + leftCount, count - leftCount, depth + 1, right));
+        return (dl, dr);
     }
 
-    private static float HalfArea(float ex, float ey, float ez) => ex * ey + ey * ez + ez * ex;
+    private static BlasNode NodeOf(in Range r, int leftOrFirst, int count) =>
+        new(r.Min.GetElement(0), r.Min.GetElement(1), r.Min.GetElement(2),
+            r.Max.GetElement(0), r.Max.GetElement(1), r.Max.GetElement(2), leftOrFirst, count);
 
-    /// <summary>Partitions the node's items and returns the left count, or 0 to make a leaf.</summary>
-    private int ChooseSplit(int start, int count, int depth, ref TempNode node, Span<float> cb)
+    private static float HalfArea(Vector128<float> min, Vector128<float> max)
     {
+        Vector128<float> e = max - min;
+        float ex = e.GetElement(0), ey = e.GetElement(1), ez = e.GetElement(2);
+        return ex < 0 ? 0 : ex * ey + ey * ez + ez * ex;
+    }
+
+    /// <summary>Partitions the node's items and returns the left count (children's ranges out), or 0 to make a leaf.</summary>
+    private int ChooseSplit(int start, int count, int depth, in Range range, out Range left, out Range right)
+    {
+        left = right = default;
         if (count <= TriangleBvh.MinLeafSize) return 0;
 
-        float nodeArea = HalfArea(node.MaxX - node.MinX, node.MaxY - node.MinY, node.MaxZ - node.MinZ);
-        (float cost, int axis, int plane) = BestBinnedSplit(start, count, cb);
+        float nodeArea = HalfArea(range.Min, range.Max);
+        Span<Bin> bins = stackalloc Bin[3 * MaxBins];
+        int binCount = BinCount(count);
+        (float cost, int axis, int plane, Vector128<float> lo, Vector128<float> scale) =
+            BestBinnedSplit(start, count, range, bins, binCount);
         bool sahSplitExists = axis >= 0;
         if (count <= TriangleBvh.MaxLeafSize)
         {
@@ -136,12 +203,33 @@ internal sealed class TriangleBvhBuilder
             if (count <= splitCost) return 0;
         }
 
-        int leftCount = sahSplitExists ? Partition(start, count, axis, plane, cb) : 0;
+        int leftCount = 0;
+        if (sahSplitExists)
+        {
+            leftCount = Partition(start, count, axis, plane, lo, scale, out left, out right);
+            for (int b = 0; b < binCount; b++)
+            {
+                ref Bin bin = ref bins[axis * MaxBins + b];
+                ref Range side = ref b < plane ? ref left : ref right;
+                side.Min = Vector128.Min(side.Min, bin.Min);
+                side.Max = Vector128.Max(side.Max, bin.Max);
+            }
+        }
         int larger = Math.Max(leftCount, count - leftCount);
         if (leftCount == 0 || depth + 1 + LevelsToLeaf(larger) > TriangleBvh.MaxDepth)
-            leftCount = MedianSplit(start, count, cb);
+        {
+            leftCount = MedianSplit(start, count, range);
+            left = RangeOf(start, leftCount);
+            right = RangeOf(start + leftCount, count - leftCount);
+        }
         return leftCount;
     }
+
+    /// <summary>
+    /// Bins per axis: few for small nodes, where the fixed cost of clearing and sweeping bins would dominate and
+    /// a coarse plane loses little (the rule Embree uses, 4 + n/20, capped at <see cref="MaxBins"/>).
+    /// </summary>
+    private static int BinCount(int count) => Math.Min(MaxBins, 4 + count / 20);
 
     /// <summary>Halvings needed before <paramref name="count"/> items fit one leaf (see <see cref="AabbBvhBuilder.LevelsToLeaf"/>).</summary>
     internal static int LevelsToLeaf(int count)
@@ -151,163 +239,180 @@ internal sealed class TriangleBvhBuilder
         return levels;
     }
 
-    private static float BinScale(float lo, float hi) => Bins * 0.99999f / (hi - lo);
-
-    private static int BinOf(float c, float lo, float scale)
+    /// <summary>Bin of each axis for a doubled centroid; the same expression serves binning and partitioning.</summary>
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    private static Vector128<int> BinsOf(Vector128<float> c, Vector128<float> lo, Vector128<float> scale, Vector128<int> last)
     {
-        int b = (int)((c - lo) * scale);
-        return b < 0 ? 0 : b >= Bins ? Bins - 1 : b;
-    }
-
-    private struct Bin
-    {
-        public Vector128<float> Min, Max; // lanes x, y, z, unused
-        public int Count;
+        // Truncation toward zero; arguments are ≥ 0 up to rounding, and clamped anyway.
+        Vector128<int> b = Vector128.ConvertToInt32((c - lo) * scale);
+        return Vector128.Min(Vector128.Max(b, Vector128<int>.Zero), last);
     }
 
     /// <summary>Lowest-cost (Σ count·half-area) plane over the three axes; ties go to the lower axis, then plane.</summary>
-    private (float Cost, int Axis, int Plane) BestBinnedSplit(int start, int count, Span<float> cb)
+    private (float Cost, int Axis, int Plane, Vector128<float> Lo, Vector128<float> Scale) BestBinnedSplit(
+        int start, int count, in Range range, Span<Bin> bins, int binCount)
     {
-        Span<float> scale = stackalloc float[3];
-        bool any = false;
-        for (int a = 0; a < 3; a++)
-        {
-            scale[a] = cb[3 + a] > cb[a] ? BinScale(cb[a], cb[3 + a]) : 0;
-            if (!(scale[a] > 0) || !float.IsFinite(scale[a])) scale[a] = 0;
-            any |= scale[a] > 0;
-        }
-        if (!any) return (NoSplit, -1, -1);
+        Vector128<float> extent = range.CMax - range.CMin;
+        Vector128<float> scale = Vector128.Create(binCount * 0.99999f) / extent;
+        // Axes with no centroid extent (or a non-finite scale) do not split; their lanes bin everything to 0.
+        Vector128<float> usable = Vector128.GreaterThan(extent, Vector128<float>.Zero) &
+                                  Vector128.LessThan(Vector128.Abs(scale), Vector128.Create(float.PositiveInfinity)) & Keep;
+        scale &= usable;
+        Vector128<float> lo = range.CMin & Keep;
+        if (usable == Vector128<float>.Zero) return (NoSplit, -1, -1, lo, scale);
 
-        Span<Bin> bins = stackalloc Bin[3 * Bins];
         var empty = new Bin { Min = Vector128.Create(float.PositiveInfinity), Max = Vector128.Create(float.NegativeInfinity) };
-        bins.Fill(empty);
-        Vector128<float> lo = Vector128.Create(cb[0], cb[1], cb[2], 0);
-        Vector128<float> sc = Vector128.Create(scale[0], scale[1], scale[2], 0);
-        Vector128<int> last = Vector128.Create(Bins - 1);
-        ref float boxes = ref MemoryMarshal.GetArrayDataReference(_boxes);
-        ref float cents = ref MemoryMarshal.GetArrayDataReference(_centroids);
-        for (int k = start; k < start + count; k++)
+        for (int a = 0; a < 3; a++) bins.Slice(a * MaxBins, binCount).Fill(empty);
+        ref Bin bin0 = ref MemoryMarshal.GetReference(bins);
+        ref PrimRef p = ref Unsafe.Add(ref MemoryMarshal.GetArrayDataReference(_refs), start);
+        Vector128<float> keep = Keep;
+        Vector128<int> last = Vector128.Create(binCount - 1);
+        for (int k = 0; k < count; k++, p = ref Unsafe.Add(ref p, 1))
         {
-            int i = _items[k];
-            Vector128<float> bmin = Vector128.LoadUnsafe(ref boxes, (nuint)(8 * i));
-            Vector128<float> bmax = Vector128.LoadUnsafe(ref boxes, (nuint)(8 * i + 4));
-            Vector128<float> c = Vector128.LoadUnsafe(ref cents, (nuint)(4 * i));
-            // Truncation as in BinOf (arguments are ≥ 0 up to rounding, clamped anyway).
-            Vector128<int> b = Vector128.Min(Vector128.Max(Vector128.ConvertToInt32((c - lo) * sc), Vector128<int>.Zero), last);
-            for (int a = 0; a < 3; a++)
-            {
-                ref Bin bin = ref bins[a * Bins + b.GetElement(a)];
-                bin.Min = Vector128.Min(bin.Min, bmin);
-                bin.Max = Vector128.Max(bin.Max, bmax);
-                bin.Count++;
-            }
+            Vector128<float> min = p.Min, max = p.Max;
+            Vector128<int> b = BinsOf((min & keep) + max, lo, scale, last);
+            ref Bin bx = ref Unsafe.Add(ref bin0, b.GetElement(0));
+            bx.Min = Vector128.Min(bx.Min, min); bx.Max = Vector128.Max(bx.Max, max); bx.Count++;
+            ref Bin by = ref Unsafe.Add(ref bin0, MaxBins + b.GetElement(1));
+            by.Min = Vector128.Min(by.Min, min); by.Max = Vector128.Max(by.Max, max); by.Count++;
+            ref Bin bz = ref Unsafe.Add(ref bin0, 2 * MaxBins + b.GetElement(2));
+            bz.Min = Vector128.Min(bz.Min, min); bz.Max = Vector128.Max(bz.Max, max); bz.Count++;
         }
 
         float bestCost = NoSplit;
         int bestAxis = -1, bestPlane = -1;
-        Span<float> rightArea = stackalloc float[Bins];
+        Span<float> rightArea = stackalloc float[MaxBins];
         for (int a = 0; a < 3; a++)
         {
-            if (scale[a] == 0) continue;
-            Bin acc = empty;
-            for (int b = Bins - 1; b > 0; b--)
+            if (usable.GetElement(a) == 0) continue;
+            Vector128<float> accMin = empty.Min, accMax = empty.Max;
+            for (int b = binCount - 1; b > 0; b--)
             {
-                Grow(ref acc, bins[a * Bins + b]);
-                rightArea[b] = AreaOf(acc);
+                accMin = Vector128.Min(accMin, bins[a * MaxBins + b].Min);
+                accMax = Vector128.Max(accMax, bins[a * MaxBins + b].Max);
+                rightArea[b] = HalfArea(accMin, accMax);
             }
-            acc = empty;
+            accMin = empty.Min; accMax = empty.Max;
             int leftN = 0;
-            for (int plane = 1; plane < Bins; plane++)
+            for (int plane = 1; plane < binCount; plane++)
             {
-                Grow(ref acc, bins[a * Bins + plane - 1]);
-                leftN += bins[a * Bins + plane - 1].Count;
+                ref Bin bin = ref bins[a * MaxBins + plane - 1];
+                accMin = Vector128.Min(accMin, bin.Min);
+                accMax = Vector128.Max(accMax, bin.Max);
+                leftN += bin.Count;
                 int rightN = count - leftN;
                 if (leftN == 0 || rightN == 0) continue;
-                float cost = leftN * AreaOf(acc) + rightN * rightArea[plane];
+                float cost = leftN * HalfArea(accMin, accMax) + rightN * rightArea[plane];
                 if (cost < bestCost) { bestCost = cost; bestAxis = a; bestPlane = plane; }
             }
         }
-        return (bestCost, bestAxis, bestPlane);
+        return (bestCost, bestAxis, bestPlane, lo, scale);
     }
 
-    private static void Grow(ref Bin acc, in Bin bin)
+    /// <summary>
+    /// In-place partition: references whose bin is below <paramref name="plane"/> first, which also yields the
+    /// children's centroid boxes; their geometric boxes come from the bins. Deterministic.
+    /// </summary>
+    private int Partition(int start, int count, int axis, int plane, Vector128<float> lo, Vector128<float> scale,
+        out Range left, out Range right)
     {
-        acc.Min = Vector128.Min(acc.Min, bin.Min);
-        acc.Max = Vector128.Max(acc.Max, bin.Max);
-    }
-
-    private static float AreaOf(in Bin b)
-    {
-        Vector128<float> e = b.Max - b.Min;
-        float ex = e.GetElement(0), ey = e.GetElement(1), ez = e.GetElement(2);
-        return ex < 0 ? 0 : HalfArea(ex, ey, ez);
-    }
-
-    /// <summary>In-place partition: items whose bin is below <paramref name="plane"/> first. Deterministic.</summary>
-    private int Partition(int start, int count, int axis, int plane, Span<float> cb)
-    {
-        float lo = cb[axis], scale = BinScale(cb[axis], cb[3 + axis]);
+        left = right = EmptyRange;
+        ref PrimRef refs = ref MemoryMarshal.GetArrayDataReference(_refs);
+        Vector128<float> keep = Keep;
+        Vector128<int> last = Vector128.Create(int.MaxValue); // the clamp to the top bin cannot move a bin across plane
         int i = start, j = start + count - 1;
-        int[] items = _items;
-        while (i <= j)
+        while (true)
         {
-            if (BinOf(_centroids[4 * items[i] + axis], lo, scale) < plane) i++;
-            else (items[i], items[j]) = (items[j--], items[i]);
+            // Scan from the front for a right item and from the back for a left one; swap them. Each item is
+            // classified once, and its centroid goes to the side it ends on.
+            Vector128<float> ci = default, cj = default;
+            bool misplacedFront = false, misplacedBack = false;
+            for (; i <= j; i++)
+            {
+                ref PrimRef p = ref Unsafe.Add(ref refs, i);
+                ci = (p.Min & keep) + p.Max;
+                if (BinsOf(ci, lo, scale, last).GetElement(axis) >= plane) { misplacedFront = true; break; }
+                left.CMin = Vector128.Min(left.CMin, ci); left.CMax = Vector128.Max(left.CMax, ci);
+            }
+            if (!misplacedFront) break;
+            for (; j > i; j--)
+            {
+                ref PrimRef p = ref Unsafe.Add(ref refs, j);
+                cj = (p.Min & keep) + p.Max;
+                if (BinsOf(cj, lo, scale, last).GetElement(axis) < plane) { misplacedBack = true; break; }
+                right.CMin = Vector128.Min(right.CMin, cj); right.CMax = Vector128.Max(right.CMax, cj);
+            }
+            right.CMin = Vector128.Min(right.CMin, ci); right.CMax = Vector128.Max(right.CMax, ci);
+            if (!misplacedBack) break; // j == i: item i and all after it are right
+            left.CMin = Vector128.Min(left.CMin, cj); left.CMax = Vector128.Max(left.CMax, cj);
+            ref PrimRef pi = ref Unsafe.Add(ref refs, i), pj = ref Unsafe.Add(ref refs, j);
+            (pi, pj) = (pj, pi);
+            i++;
+            j--;
         }
         return i - start;
     }
 
-    /// <summary>Object-median split along the widest centroid axis, ordered by (centroid, item) — a total order.</summary>
-    private int MedianSplit(int start, int count, Span<float> cb)
+    private Range RangeOf(int start, int count)
     {
-        float ex = cb[3] - cb[0], ey = cb[4] - cb[1], ez = cb[5] - cb[2];
+        Range r = EmptyRange;
+        for (int k = start; k < start + count; k++) Include(ref r, _refs[k].Min, _refs[k].Max);
+        return r;
+    }
+
+    /// <summary>Object-median split along the widest centroid axis, ordered by (centroid, triangle) — a total order.</summary>
+    private int MedianSplit(int start, int count, in Range range)
+    {
+        Vector128<float> e = range.CMax - range.CMin;
+        float ex = e.GetElement(0), ey = e.GetElement(1), ez = e.GetElement(2);
         int axis = ex >= ey && ex >= ez ? 0 : ey >= ez ? 1 : 2;
         if (!(Math.Max(ex, Math.Max(ey, ez)) > 0)) axis = -1;
-        Array.Sort(_items, start, count, new CentroidOrder(_centroids, axis));
+        _refs.AsSpan(start, count).Sort(new CentroidOrder(axis));
         return count / 2;
     }
 
-    private readonly struct CentroidOrder : IComparer<int>
+    private readonly struct CentroidOrder : IComparer<PrimRef>
     {
-        private readonly float[] _centroids;
         private readonly int _axis;
 
-        public CentroidOrder(float[] centroids, int axis) { _centroids = centroids; _axis = axis; }
+        public CentroidOrder(int axis) { _axis = axis; }
 
-        public int Compare(int x, int y)
+        public int Compare(PrimRef x, PrimRef y)
         {
             if (_axis >= 0)
             {
-                int c = _centroids[4 * x + _axis].CompareTo(_centroids[4 * y + _axis]);
+                float cx = x.Min.GetElement(_axis) + x.Max.GetElement(_axis);
+                float cy = y.Min.GetElement(_axis) + y.Max.GetElement(_axis);
+                int c = cx.CompareTo(cy);
                 if (c != 0) return c;
             }
-            return x.CompareTo(y);
+            return IdOf(x).CompareTo(IdOf(y));
         }
     }
 
-    /// <summary>Depth-first renumbering into the final array, siblings adjacent, root at 0.</summary>
-    private BlasNode[] Pack()
+    /// <summary>Depth-first renumbering into an exact-size array, siblings adjacent, root at 0.</summary>
+    // Called once per build: optimise at once rather than run a long loop in unoptimised tier-0 code.
+    [MethodImpl(MethodImplOptions.AggressiveOptimization)]
+    private BlasNode[] Pack(int nodeCount)
     {
-        var output = new BlasNode[_temp.Length];
-        var pending = new Stack<(int Temp, int Out)>();
-        pending.Push((0, 0));
-        int next = 1;
-        while (pending.Count > 0)
+        var output = new BlasNode[nodeCount];
+        // Each interior node pops one entry and pushes two, so the stack never exceeds MaxDepth + 2.
+        Span<int> pendingTemp = stackalloc int[TriangleBvh.MaxDepth + 2];
+        Span<int> pendingOut = stackalloc int[TriangleBvh.MaxDepth + 2];
+        int sp = 0, next = 1;
+        pendingTemp[sp] = 0; pendingOut[sp++] = 0;
+        while (sp > 0)
         {
-            (int t, int o) = pending.Pop();
-            TempNode n = _temp[t];
-            if (n.Count > 0)
-            {
-                output[o] = new BlasNode(n.MinX, n.MinY, n.MinZ, n.MaxX, n.MaxY, n.MaxZ, n.First, n.Count);
-                continue;
-            }
+            --sp;
+            int t = pendingTemp[sp], o = pendingOut[sp];
+            BlasNode n = _temp[t];
+            if (n.Count > 0) { output[o] = n; continue; }
             int children = next;
             next += 2;
             output[o] = new BlasNode(n.MinX, n.MinY, n.MinZ, n.MaxX, n.MaxY, n.MaxZ, children, 0);
-            pending.Push((n.Right, children + 1));
-            pending.Push((n.Left, children));
+            pendingTemp[sp] = n.LeftOrFirst; pendingOut[sp++] = children + 1; // right
+            pendingTemp[sp] = t + 1; pendingOut[sp++] = children;            // left, popped first
         }
-        Array.Resize(ref output, next);
         return output;
     }
 }

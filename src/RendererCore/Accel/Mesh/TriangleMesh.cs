@@ -1,4 +1,5 @@
 using System;
+using System.Runtime.CompilerServices;
 using XPrimeRay.RendererCore.Common;
 
 namespace XPrimeRay.RendererCore.Accel.Mesh;
@@ -85,6 +86,7 @@ public sealed class TriangleMesh
     }
 
     /// <summary>Counts every problem in one pass; never throws.</summary>
+    [MethodImpl(MethodImplOptions.AggressiveOptimization)] // called once per build, loops over every triangle
     public MeshValidationReport Validate()
     {
         int valid = 0, badIndex = 0, nonFinite = 0, degenerate = 0;
