@@ -8,6 +8,8 @@
 #include <time.h>
 
 static double now(void) { struct timespec ts; clock_gettime(CLOCK_MONOTONIC, &ts); return ts.tv_sec + 1e-9 * ts.tv_nsec; }
+/* Process CPU time: on a shared machine it excludes the time other jobs hold the core. */
+static double cpu(void) { struct timespec ts; clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts); return ts.tv_sec + 1e-9 * ts.tv_nsec; }
 
 static void fail(const char* m) { fprintf(stderr, "embree_bench: %s\n", m); exit(2); }
 
@@ -27,12 +29,12 @@ int main(int argc, char** argv)
 
     RTCDevice device = rtcNewDevice("threads=1");
     if (!device) fail("rtcNewDevice failed");
-    double bestBuild = 1e30;
+    double bestBuild = 1e30, bestBuildCpu = 1e30;
     RTCScene scene = NULL;
     for (int rep = 0; rep < 5; rep++)
     {
         if (scene) rtcReleaseScene(scene);
-        double t0 = now();
+        double t0 = now(), c0 = cpu();
         scene = rtcNewScene(device);
         RTCGeometry geom = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
         float* vb = rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), nv);
@@ -43,16 +45,17 @@ int main(int argc, char** argv)
         rtcAttachGeometry(scene, geom);
         rtcReleaseGeometry(geom);
         rtcCommitScene(scene);
-        double dt = now() - t0;
+        double dt = now() - t0, dc = cpu() - c0;
         if (dt < bestBuild) bestBuild = dt;
+        if (dc < bestBuildCpu) bestBuildCpu = dc;
     }
 
     unsigned char* mask = malloc((size_t)nr);
     struct RTCIntersectContext ctx;
-    double bestTrace = 1e30;
+    double bestTrace = 1e30, bestTraceCpu = 1e30;
     for (int rep = 0; rep < 7; rep++)
     {
-        double t0 = now();
+        double t0 = now(), c0 = cpu();
         for (int i = 0; i < nr; i++)
         {
             const double* r = rays + 6 * (size_t)i;
@@ -65,16 +68,17 @@ int main(int argc, char** argv)
             rtcIntersect1(scene, &ctx, &rh);
             mask[i] = rh.hit.geomID != RTC_INVALID_GEOMETRY_ID;
         }
-        double dt = now() - t0;
+        double dt = now() - t0, dc = cpu() - c0;
         if (dt < bestTrace) bestTrace = dt;
+        if (dc < bestTraceCpu) bestTraceCpu = dc;
     }
     long hits = 0;
     for (int i = 0; i < nr; i++) hits += mask[i];
     FILE* m = fopen(argv[2], "wb");
     if (!m || fwrite(mask, 1, (size_t)nr, m) != (size_t)nr) fail("cannot write mask");
     fclose(m);
-    printf("embree  triangles=%d  build_1thread_s=%.4f  trace_s=%.4f  rays_per_s=%.0f  hits=%ld\n",
-        nt, bestBuild, bestTrace, nr / bestTrace, hits);
+    printf("embree  triangles=%d  build_1thread_s=%.4f  build_cpu_s=%.4f  trace_s=%.4f  trace_cpu_s=%.4f  rays_per_s=%.0f  hits=%ld\n",
+        nt, bestBuild, bestBuildCpu, bestTrace, bestTraceCpu, nr / bestTrace, hits);
     rtcReleaseScene(scene);
     rtcReleaseDevice(device);
     return 0;

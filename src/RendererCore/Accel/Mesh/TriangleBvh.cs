@@ -1,4 +1,5 @@
 using System;
+using System.Buffers;
 using System.Runtime.CompilerServices;
 using System.Runtime.InteropServices;
 using XPrimeRay.RendererCore.Common;
@@ -54,22 +55,34 @@ public sealed class TriangleBvh
     public static TriangleBvh Build(TriangleMesh mesh, TriangleBvhBuildOptions? options = null)
     {
         options ??= TriangleBvhBuildOptions.Default;
-        MeshValidationReport report = mesh.Validate();
-        var valid = new int[report.ValidCount];
-        int n = 0;
-        for (int t = 0; t < mesh.TriangleCount; t++)
-            if (mesh.Classify(t) == TriangleStatus.Valid) valid[n++] = t;
+        int[] scratch = ArrayPool<int>.Shared.Rent(Math.Max(1, mesh.TriangleCount));
+        MeshValidationReport report;
+        (BlasNode[] Nodes, int[] SlotTriangles, int Depth) tree;
+        try
+        {
+            report = mesh.Validate(scratch.AsSpan(0, mesh.TriangleCount));
+            tree = TriangleBvhBuilder.Build(mesh.Positions, mesh.Indices, scratch.AsSpan(0, report.ValidCount), options);
+        }
+        finally
+        {
+            ArrayPool<int>.Shared.Return(scratch);
+        }
+        (BlasNode[] nodes, int[] slotTriangle, int depth) = tree;
+        int n = slotTriangle.Length;
 
-        (BlasNode[] nodes, int[] slotTriangle, int depth) =
-            TriangleBvhBuilder.Build(mesh.Positions, mesh.Indices, valid, options);
         ReadOnlySpan<float> pos = mesh.Positions;
         ReadOnlySpan<int> idx = mesh.Indices;
-        var slotCorners = new float[9 * n];
+        float[] slotCorners = GC.AllocateUninitializedArray<float>(9 * n); // every element is written below
         for (int s = 0; s < n; s++)
         {
             int t = slotTriangle[s];
             for (int c = 0; c < 3; c++)
-                pos.Slice(3 * idx[3 * t + c], 3).CopyTo(slotCorners.AsSpan(9 * s + 3 * c, 3));
+            {
+                int v = 3 * idx[3 * t + c], o = 9 * s + 3 * c;
+                slotCorners[o] = pos[v];
+                slotCorners[o + 1] = pos[v + 1];
+                slotCorners[o + 2] = pos[v + 2];
+            }
         }
         return new TriangleBvh(mesh, nodes, slotCorners, slotTriangle, depth, report);
     }

@@ -4,6 +4,7 @@ using System.Collections.Generic;
 using System.Runtime.CompilerServices;
 using System.Runtime.InteropServices;
 using System.Runtime.Intrinsics;
+using System.Runtime.Intrinsics.X86;
 using System.Threading.Tasks;
 
 namespace XPrimeRay.RendererCore.Accel.Mesh;
@@ -26,6 +27,7 @@ namespace XPrimeRay.RendererCore.Accel.Mesh;
 /// <para><b>Depth.</b> As in <see cref="AabbBvhBuilder"/>, a SAH split too lopsided to finish within
 /// <see cref="TriangleBvh.MaxDepth"/> is replaced by an object-median split, which halves the node.</para>
 /// </remarks>
+[SkipLocalsInit] // the stackalloc'd bins of every node are initialised where used; zeroing them cost ~4 % of a build
 internal sealed class TriangleBvhBuilder
 {
     private const int MaxBins = 16;
@@ -55,6 +57,14 @@ internal sealed class TriangleBvhBuilder
     private readonly int _n;
     private readonly ParallelOptions _parallel;
     private readonly int _parallelThreshold;
+
+    // x86 minps/maxps. Vector128.Min/Max follow IEEE 754-2019 minimum/maximum (NaN and signed-zero rules) and
+    // cost three instructions each on .NET 9+; every input here is finite, where both agree up to the sign of 0.
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    private static Vector128<float> Min(Vector128<float> a, Vector128<float> b) => Sse.IsSupported ? Sse.Min(a, b) : Vector128.Min(a, b);
+
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    private static Vector128<float> Max(Vector128<float> a, Vector128<float> b) => Sse.IsSupported ? Sse.Max(a, b) : Vector128.Max(a, b);
 
     private static Vector128<float> Keep => Vector128.Create(-1, -1, -1, 0).AsSingle();
     private static Range EmptyRange => new()
@@ -87,7 +97,7 @@ internal sealed class TriangleBvhBuilder
         {
             Range root = b.Load(positions, indices, triangles);
             (int depth, int nodes) = b.BuildNode(0, 0, n, 0, root);
-            var slotTriangles = new int[n];
+            int[] slotTriangles = GC.AllocateUninitializedArray<int>(n);
             for (int s = 0; s < n; s++) slotTriangles[s] = IdOf(b._refs[s]);
             return (b.Pack(nodes), slotTriangles, depth);
         }
@@ -112,8 +122,8 @@ internal sealed class TriangleBvhBuilder
             var p0 = Vector128.Create(positions[v0], positions[v0 + 1], positions[v0 + 2], 0);
             var p1 = Vector128.Create(positions[v1], positions[v1 + 1], positions[v1 + 2], 0);
             var p2 = Vector128.Create(positions[v2], positions[v2 + 1], positions[v2 + 2], 0);
-            Vector128<float> min = Vector128.Min(p0, Vector128.Min(p1, p2));
-            Vector128<float> max = Vector128.Max(p0, Vector128.Max(p1, p2));
+            Vector128<float> min = Min(p0, Min(p1, p2));
+            Vector128<float> max = Max(p0, Max(p1, p2));
             _refs[k] = new PrimRef { Min = min.WithElement(3, BitConverter.Int32BitsToSingle(t)), Max = max };
             Include(ref r, min, max);
         }
@@ -124,18 +134,18 @@ internal sealed class TriangleBvhBuilder
     private static void Include(ref Range r, Vector128<float> min, Vector128<float> max)
     {
         Vector128<float> c = (min & Keep) + max;
-        r.Min = Vector128.Min(r.Min, min);
-        r.Max = Vector128.Max(r.Max, max);
-        r.CMin = Vector128.Min(r.CMin, c);
-        r.CMax = Vector128.Max(r.CMax, c);
+        r.Min = Min(r.Min, min);
+        r.Max = Max(r.Max, max);
+        r.CMin = Min(r.CMin, c);
+        r.CMax = Max(r.CMax, c);
     }
 
     private static void Union(ref Range acc, in Range r)
     {
-        acc.Min = Vector128.Min(acc.Min, r.Min);
-        acc.Max = Vector128.Max(acc.Max, r.Max);
-        acc.CMin = Vector128.Min(acc.CMin, r.CMin);
-        acc.CMax = Vector128.Max(acc.CMax, r.CMax);
+        acc.Min = Min(acc.Min, r.Min);
+        acc.Max = Max(acc.Max, r.Max);
+        acc.CMin = Min(acc.CMin, r.CMin);
+        acc.CMax = Max(acc.CMax, r.CMax);
     }
 
     private (int Depth, int Nodes) BuildNode(int slot, int start, int count, int depth, Range range)
@@ -185,6 +195,19 @@ internal sealed class TriangleBvhBuilder
         return ex < 0 ? 0 : ex * ey + ey * ez + ez * ex;
     }
 
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    private static void AddToBins(ref Bin set, in PrimRef p, Vector128<float> lo, Vector128<float> scale, Vector128<int> last)
+    {
+        Vector128<float> min = p.Min, max = p.Max;
+        Vector128<int> b = BinsOf((min & Keep) + max, lo, scale, last);
+        ref Bin bx = ref Unsafe.Add(ref set, b.GetElement(0));
+        bx.Min = Min(bx.Min, min); bx.Max = Max(bx.Max, max); bx.Count++;
+        ref Bin by = ref Unsafe.Add(ref set, MaxBins + b.GetElement(1));
+        by.Min = Min(by.Min, min); by.Max = Max(by.Max, max); by.Count++;
+        ref Bin bz = ref Unsafe.Add(ref set, 2 * MaxBins + b.GetElement(2));
+        bz.Min = Min(bz.Min, min); bz.Max = Max(bz.Max, max); bz.Count++;
+    }
+
     /// <summary>Partitions the node's items and returns the left count (children's ranges out), or 0 to make a leaf.</summary>
     private int ChooseSplit(int start, int count, int depth, in Range range, out Range left, out Range right)
     {
@@ -211,8 +234,8 @@ internal sealed class TriangleBvhBuilder
             {
                 ref Bin bin = ref bins[axis * MaxBins + b];
                 ref Range side = ref b < plane ? ref left : ref right;
-                side.Min = Vector128.Min(side.Min, bin.Min);
-                side.Max = Vector128.Max(side.Max, bin.Max);
+                side.Min = Min(side.Min, bin.Min);
+                side.Max = Max(side.Max, bin.Max);
             }
         }
         int larger = Math.Max(leftCount, count - leftCount);
@@ -244,7 +267,8 @@ internal sealed class TriangleBvhBuilder
     private static Vector128<int> BinsOf(Vector128<float> c, Vector128<float> lo, Vector128<float> scale, Vector128<int> last)
     {
         // Truncation toward zero; arguments are ≥ 0 up to rounding, and clamped anyway.
-        Vector128<int> b = Vector128.ConvertToInt32((c - lo) * scale);
+        Vector128<float> x = (c - lo) * scale;
+        Vector128<int> b = Sse2.IsSupported ? Sse2.ConvertToVector128Int32WithTruncation(x) : Vector128.ConvertToInt32(x);
         return Vector128.Min(Vector128.Max(b, Vector128<int>.Zero), last);
     }
 
@@ -262,22 +286,11 @@ internal sealed class TriangleBvhBuilder
         if (usable == Vector128<float>.Zero) return (NoSplit, -1, -1, lo, scale);
 
         var empty = new Bin { Min = Vector128.Create(float.PositiveInfinity), Max = Vector128.Create(float.NegativeInfinity) };
-        for (int a = 0; a < 3; a++) bins.Slice(a * MaxBins, binCount).Fill(empty);
-        ref Bin bin0 = ref MemoryMarshal.GetReference(bins);
+        for (int b = 0; b < 3 * MaxBins; b++) bins[b] = empty;
+        ref Bin set = ref MemoryMarshal.GetReference(bins);
         ref PrimRef p = ref Unsafe.Add(ref MemoryMarshal.GetArrayDataReference(_refs), start);
-        Vector128<float> keep = Keep;
         Vector128<int> last = Vector128.Create(binCount - 1);
-        for (int k = 0; k < count; k++, p = ref Unsafe.Add(ref p, 1))
-        {
-            Vector128<float> min = p.Min, max = p.Max;
-            Vector128<int> b = BinsOf((min & keep) + max, lo, scale, last);
-            ref Bin bx = ref Unsafe.Add(ref bin0, b.GetElement(0));
-            bx.Min = Vector128.Min(bx.Min, min); bx.Max = Vector128.Max(bx.Max, max); bx.Count++;
-            ref Bin by = ref Unsafe.Add(ref bin0, MaxBins + b.GetElement(1));
-            by.Min = Vector128.Min(by.Min, min); by.Max = Vector128.Max(by.Max, max); by.Count++;
-            ref Bin bz = ref Unsafe.Add(ref bin0, 2 * MaxBins + b.GetElement(2));
-            bz.Min = Vector128.Min(bz.Min, min); bz.Max = Vector128.Max(bz.Max, max); bz.Count++;
-        }
+        for (int k = 0; k < count; k++) AddToBins(ref set, Unsafe.Add(ref p, k), lo, scale, last);
 
         float bestCost = NoSplit;
         int bestAxis = -1, bestPlane = -1;
@@ -288,8 +301,8 @@ internal sealed class TriangleBvhBuilder
             Vector128<float> accMin = empty.Min, accMax = empty.Max;
             for (int b = binCount - 1; b > 0; b--)
             {
-                accMin = Vector128.Min(accMin, bins[a * MaxBins + b].Min);
-                accMax = Vector128.Max(accMax, bins[a * MaxBins + b].Max);
+                accMin = Min(accMin, bins[a * MaxBins + b].Min);
+                accMax = Max(accMax, bins[a * MaxBins + b].Max);
                 rightArea[b] = HalfArea(accMin, accMax);
             }
             accMin = empty.Min; accMax = empty.Max;
@@ -297,8 +310,8 @@ internal sealed class TriangleBvhBuilder
             for (int plane = 1; plane < binCount; plane++)
             {
                 ref Bin bin = ref bins[a * MaxBins + plane - 1];
-                accMin = Vector128.Min(accMin, bin.Min);
-                accMax = Vector128.Max(accMax, bin.Max);
+                accMin = Min(accMin, bin.Min);
+                accMax = Max(accMax, bin.Max);
                 leftN += bin.Count;
                 int rightN = count - leftN;
                 if (leftN == 0 || rightN == 0) continue;
@@ -332,7 +345,7 @@ internal sealed class TriangleBvhBuilder
                 ref PrimRef p = ref Unsafe.Add(ref refs, i);
                 ci = (p.Min & keep) + p.Max;
                 if (BinsOf(ci, lo, scale, last).GetElement(axis) >= plane) { misplacedFront = true; break; }
-                left.CMin = Vector128.Min(left.CMin, ci); left.CMax = Vector128.Max(left.CMax, ci);
+                left.CMin = Min(left.CMin, ci); left.CMax = Max(left.CMax, ci);
             }
             if (!misplacedFront) break;
             for (; j > i; j--)
@@ -340,11 +353,11 @@ internal sealed class TriangleBvhBuilder
                 ref PrimRef p = ref Unsafe.Add(ref refs, j);
                 cj = (p.Min & keep) + p.Max;
                 if (BinsOf(cj, lo, scale, last).GetElement(axis) < plane) { misplacedBack = true; break; }
-                right.CMin = Vector128.Min(right.CMin, cj); right.CMax = Vector128.Max(right.CMax, cj);
+                right.CMin = Min(right.CMin, cj); right.CMax = Max(right.CMax, cj);
             }
-            right.CMin = Vector128.Min(right.CMin, ci); right.CMax = Vector128.Max(right.CMax, ci);
+            right.CMin = Min(right.CMin, ci); right.CMax = Max(right.CMax, ci);
             if (!misplacedBack) break; // j == i: item i and all after it are right
-            left.CMin = Vector128.Min(left.CMin, cj); left.CMax = Vector128.Max(left.CMax, cj);
+            left.CMin = Min(left.CMin, cj); left.CMax = Max(left.CMax, cj);
             ref PrimRef pi = ref Unsafe.Add(ref refs, i), pj = ref Unsafe.Add(ref refs, j);
             (pi, pj) = (pj, pi);
             i++;
@@ -395,7 +408,7 @@ internal sealed class TriangleBvhBuilder
     [MethodImpl(MethodImplOptions.AggressiveOptimization)]
     private BlasNode[] Pack(int nodeCount)
     {
-        var output = new BlasNode[nodeCount];
+        BlasNode[] output = GC.AllocateUninitializedArray<BlasNode>(nodeCount); // the walk writes every slot
         // Each interior node pops one entry and pushes two, so the stack never exceeds MaxDepth + 2.
         Span<int> pendingTemp = stackalloc int[TriangleBvh.MaxDepth + 2];
         Span<int> pendingOut = stackalloc int[TriangleBvh.MaxDepth + 2];

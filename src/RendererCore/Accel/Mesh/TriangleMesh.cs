@@ -86,8 +86,14 @@ public sealed class TriangleMesh
     }
 
     /// <summary>Counts every problem in one pass; never throws.</summary>
+    public MeshValidationReport Validate() => Validate(Span<int>.Empty);
+
+    /// <summary>
+    /// <see cref="Validate()"/>, also writing the indices of the valid triangles, ascending, into
+    /// <paramref name="validTriangles"/> (which needs room for all of them unless empty).
+    /// </summary>
     [MethodImpl(MethodImplOptions.AggressiveOptimization)] // called once per build, loops over every triangle
-    public MeshValidationReport Validate()
+    internal MeshValidationReport Validate(Span<int> validTriangles)
     {
         int valid = 0, badIndex = 0, nonFinite = 0, degenerate = 0;
         int firstBadIndex = -1, firstNonFinite = -1, firstDegenerate = -1;
@@ -95,7 +101,10 @@ public sealed class TriangleMesh
         {
             switch (Classify(t))
             {
-                case TriangleStatus.Valid: valid++; break;
+                case TriangleStatus.Valid:
+                    if (!validTriangles.IsEmpty) validTriangles[valid] = t;
+                    valid++;
+                    break;
                 case TriangleStatus.IndexOutOfRange: if (badIndex++ == 0) firstBadIndex = t; break;
                 case TriangleStatus.NonFiniteVertex: if (nonFinite++ == 0) firstNonFinite = t; break;
                 default: if (degenerate++ == 0) firstDegenerate = t; break;
