@@ -140,14 +140,6 @@ internal sealed class TriangleBvhBuilder
         r.CMax = Max(r.CMax, c);
     }
 
-    private static void Union(ref Range acc, in Range r)
-    {
-        acc.Min = Min(acc.Min, r.Min);
-        acc.Max = Max(acc.Max, r.Max);
-        acc.CMin = Min(acc.CMin, r.CMin);
-        acc.CMax = Max(acc.CMax, r.CMax);
-    }
-
     private (int Depth, int Nodes) BuildNode(int slot, int start, int count, int depth, Range range)
     {
         int leftCount = ChooseSplit(start, count, depth, range, out Range left, out Range right);
