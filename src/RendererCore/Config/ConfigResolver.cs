@@ -58,6 +58,7 @@ public static class ConfigResolver
                 CollisionEveryNSteps = o.RayMarch.CollisionEveryNSteps ?? r.CollisionEveryNSteps,
                 EscapeRadius = o.RayMarch.EscapeRadius ?? r.EscapeRadius,
             };
+            r = r with { TransportModel = o.RayMarch.TransportModel ?? r.TransportModel };
             projection = o.RayMarch.ConstraintProjection ?? projection;
             maxSegments = o.Broadphase.MaxSegmentsPerRay ?? maxSegments;
             softGate = o.SoftGate.Enabled ?? softGate;

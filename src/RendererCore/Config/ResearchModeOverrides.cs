@@ -30,6 +30,8 @@ public sealed record RayMarchOverrides
     public int? MaxStepsPerRay { get; init; }
     public int? CollisionEveryNSteps { get; init; }
     public double? EscapeRadius { get; init; }
+    /// <summary>GRIN ray equation, or null geodesics of the fields' Gordon optical metric (the upward bridge).</summary>
+    public Scene.TransportModel? TransportModel { get; init; }
     /// <summary>Project the optical momentum back onto |p| = n after every step (the GRIN null constraint).</summary>
     public bool? ConstraintProjection { get; init; }
 }

@@ -34,6 +34,7 @@ public class ConfigResolverTests
         [new ResearchModeOverrides { Film = new FilmOverrides { Seed = 9 } }],
         [new ResearchModeOverrides { Broadphase = new BroadphaseOverrides { MaxSegmentsPerRay = 77 } }],
         [new ResearchModeOverrides { RayMarch = new RayMarchOverrides { Tolerance = 1e-9 } }],
+        [new ResearchModeOverrides { RayMarch = new RayMarchOverrides { TransportModel = TransportModel.GordonGeodesic } }],
         [new ResearchModeOverrides { SoftGate = new SoftGateOverrides { Enabled = false } }],
         [new ResearchModeOverrides { SoftGate = new SoftGateOverrides { MaxProbesPerPixel = 3 } }],
         [new ResearchModeOverrides { Budget = new BudgetOverrides { RowsPerBand = 3 } }],
