@@ -6,8 +6,14 @@ namespace XPrimeRay.RendererCore.Relativity;
 /// The geodesic equation as a first-order system in the affine parameter λ: dx^μ/dλ = k^μ,
 /// dk^μ/dλ = −Γ^μ_αβ k^α k^β, dλ/dλ = 1 (<see cref="RayState4.K"/> holds the contravariant k^μ).
 /// </summary>
-public struct GeodesicSystem<TMetric> : IOdeSystem<RayState4> where TMetric : struct, IMetricField
+public struct GeodesicSystem<TMetric> : IOdeSystem<RayState4>, Transport.ITransportModel where TMetric : struct, IMetricField
 {
+    /// <summary>Geodesic, or the Gordon adapter when the metric is a medium's optical metric.</summary>
+    public readonly Transport.TransportModelKind ModelKind =>
+        typeof(TMetric).IsGenericType && typeof(TMetric).GetGenericTypeDefinition() == typeof(Gordon.GordonMetric<>)
+            ? Transport.TransportModelKind.GordonAdapter
+            : Transport.TransportModelKind.Geodesic;
+
     private readonly TMetric _metric;
 
     public GeodesicSystem(TMetric metric) { _metric = metric; }

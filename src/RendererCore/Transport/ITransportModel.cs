@@ -7,6 +7,10 @@ public enum TransportModelKind : byte
     Grin = 0,
     /// <summary>Parametric preview bending, no physics.</summary>
     AnalyticBend = 1,
+    /// <summary>Null geodesics of a spacetime metric (Christoffel form).</summary>
+    Geodesic = 2,
+    /// <summary>The Gordon adapter: null geodesics of a medium's optical metric ĝ = g + (1 − 1/n²)uu (the GRIN ⇄ GR bridge).</summary>
+    GordonAdapter = 3,
 }
 
 /// <summary>Pluggable transport physics: the equations a ray state obeys, independent of how they are stepped.</summary>
