@@ -13,7 +13,7 @@ fi
 out="$(mktemp -d)"; trap 'rm -rf "$out"' EXIT
 dotnet build "$root/src/Cli" -c Release -v q -nologo >/dev/null
 cli="$root/src/Cli/bin/Release/net10.0/xprimeray"
-sed 's|"tolerance": 1e-7|"tolerance": 1e-11|' "$here/kerr-disk-128.json" > "$out/reference.json"
+sed 's|"tolerance": 1e-5|"tolerance": 1e-11|' "$here/kerr-disk-128.json" > "$out/reference.json"
 "$cli" render "$out/reference.json" -o "$out/ref.png" --linear "$out/ref.pfm" --threads 1 -q
 
 best_gy=inf; best_ours=inf; steps=0
@@ -28,6 +28,6 @@ for i in $(seq "$REPEATS"); do
 done
 echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs); $(date -u +%F)"
 echo "gyoto $(gyoto --version 2>&1 | head -1 | awk '{print $2}') (RKF78, default tolerances), 1 thread: ${best_gy} s (best of $REPEATS)"
-echo "xprimeray (DOPRI5, tol 1e-7), 1 thread: ${best_ours} s (best of $REPEATS), $steps geodesic steps"
+echo "xprimeray (DOPRI5, tol 1e-5, max step 1.0 r), 1 thread: ${best_ours} s (best of $REPEATS), $steps geodesic steps"
 python3 -c "print('xprimeray geodesic steps/s/core: %.0f; speed-up vs gyoto: %.2fx' % ($steps / $best_ours, $best_gy / $best_ours))"
 python3 "$here/compare.py" "$out/gyoto.fits" "$out/ours.pfm" "$out/ref.pfm"

@@ -79,6 +79,8 @@ public sealed record MetricDesc
     public double EscapeRadius { get; init; } = 1000;
     /// <summary>Relative horizon safety margin: rays stop at r ≤ r₊(1 + margin).</summary>
     public double HorizonMargin { get; init; } = 1e-2;
+    /// <summary>Largest step as a fraction of the current radius (caps steps far from the hole; the error controller acts below it).</summary>
+    public double MaxStepFraction { get; init; } = 0.1;
     /// <summary>Null projection every this many steps (0: never).</summary>
     public int ProjectEverySteps { get; init; } = 8;
 

@@ -72,7 +72,7 @@ public static class TransportSelector
 
     /// <summary>Per-frame geodesic settings of a metric description (step bounds: 10⁻¹⁰ … 10³, ≤ 10 % of r per step).</summary>
     public static GeodesicSettings GeodesicSettingsOf(MetricDesc m) =>
-        new(tolerance: m.Tolerance, initialStep: m.Step, minStep: 1e-10, maxStep: Math.Max(1e3, m.Step), maxSteps: m.MaxSteps,
+        new(tolerance: m.Tolerance, initialStep: m.Step, minStep: 1e-10, maxStep: Math.Max(1e3, m.Step), maxStepFractionOfRadius: m.MaxStepFraction, maxSteps: m.MaxSteps,
             escapeRadius: m.EscapeRadius, horizonMargin: m.HorizonMargin, projectEverySteps: m.ProjectEverySteps);
 
     private static void WithGeodesicIntegrator<TMetric, TConsumer>(TMetric metric, MetricDesc m, GeodesicSettings s, TetradLaunch launch,

@@ -50,6 +50,7 @@ internal static class MetricReader
             MaxSteps = r.Integer("maxSteps", 1) ?? defaults.MaxSteps,
             EscapeRadius = r.Number("escapeRadius", NumberRule.Positive) ?? defaults.EscapeRadius,
             HorizonMargin = r.Number("horizonMargin", NumberRule.NonNegative) ?? defaults.HorizonMargin,
+            MaxStepFraction = r.Number("maxStepFraction", NumberRule.Positive) ?? defaults.MaxStepFraction,
             ProjectEverySteps = r.Integer("projectEvery", 0) ?? defaults.ProjectEverySteps,
             Redshift = r.Bool("redshift") ?? defaults.Redshift,
             Observer = observer?.Enum("kind", "observer kind", Observers) ?? defaults.Observer,

@@ -36,7 +36,7 @@ public static class SceneFileKeys
         ["analyticBend"] = ["beta", "gamma", "bendScale"],
         ["fieldGrid"] = ["enabled", "resolution"],
         ["metric"] = ["type", "mass", "spin", "throatRadius", "rho", "halfLength", "lensingMass", "components", "horizonRadius",
-                      "integrator", "tolerance", "step", "maxSteps", "escapeRadius", "horizonMargin", "projectEvery", "observer",
+                      "integrator", "tolerance", "step", "maxSteps", "escapeRadius", "horizonMargin", "maxStepFraction", "projectEvery", "observer",
                       "redshift", "disk"],
         ["observer"] = ["kind", "orbitRadius"],
         ["accretionDisk"] = ["innerRadius", "outerRadius", "coloring", "temperature", "innerColor", "outerColor", "intensity"],
