@@ -1,4 +1,5 @@
 using System;
+using System.Collections.Generic;
 using System.CommandLine;
 using System.Globalization;
 using XPrimeRay.RendererCore.Common;
@@ -80,17 +81,7 @@ internal static class TraceCommand
         w.WriteString("integrator", r.Integrator);
         w.WriteNumber("tolerance", r.Tolerance);
         w.WriteNumber("segment_count", r.Segments.Count);
-        w.WriteStartArray("segments");
-        foreach (RaySeg s in r.Segments)
-        {
-            w.WriteStartObject();
-            w.Vector("a", s.A);
-            w.Vector("b", s.B);
-            w.WriteNumber("traveled_b", s.TraveledB);
-            w.WriteNumber("radius_bound", s.RadiusBound);
-            w.WriteEndObject();
-        }
-        w.WriteEndArray();
+        WriteSegments(w, r.Segments);
         if (r.Hit is { } h)
         {
             w.WriteStartObject("hit");
@@ -151,6 +142,22 @@ internal static class TraceCommand
         w.WriteEndArray();
     }
 
+    /// <summary>The chain as a "segments" array of {a, b, traveled_b, radius_bound} (shared by --json and --segments).</summary>
+    private static void WriteSegments(Utf8JsonWriter w, IReadOnlyList<RaySeg> segments)
+    {
+        w.WriteStartArray("segments");
+        foreach (RaySeg s in segments)
+        {
+            w.WriteStartObject();
+            w.Vector("a", s.A);
+            w.Vector("b", s.B);
+            w.WriteNumber("traveled_b", s.TraveledB);
+            w.WriteNumber("radius_bound", s.RadiusBound);
+            w.WriteEndObject();
+        }
+        w.WriteEndArray();
+    }
+
     private static void WriteSegmentsFile(string path, TraceReport r)
     {
         using var stream = new MemoryStream();
@@ -159,17 +166,7 @@ internal static class TraceCommand
             w.WriteStartObject();
             w.WriteString("termination", JsonOutput.Snake(r.Termination));
             w.WriteNumber("segment_count", r.Segments.Count);
-            w.WriteStartArray("segments");
-            foreach (RaySeg s in r.Segments)
-            {
-                w.WriteStartObject();
-                w.Vector("a", s.A);
-                w.Vector("b", s.B);
-                w.WriteNumber("traveled_b", s.TraveledB);
-                w.WriteNumber("radius_bound", s.RadiusBound);
-                w.WriteEndObject();
-            }
-            w.WriteEndArray();
+            WriteSegments(w, r.Segments);
             w.WriteEndObject();
         }
         try { XPrimeRay.SceneHost.Output.AtomicFileWriter.WriteAllBytes(path, stream.ToArray()); }

@@ -247,20 +247,4 @@ public sealed class AabbBvh
         public bool RightFirst(in Aabb3 left, in Aabb3 right) =>
             Double3.Dot(right.Min + right.Max - left.Min - left.Max, _d) < 0;
     }
-
-    private unsafe struct CollectVisitor : IBvhVisitor
-    {
-        private readonly int* _output;
-        private readonly int _capacity;
-        public int Count;
-
-        public CollectVisitor(int* output, int capacity) { _output = output; _capacity = capacity; Count = 0; }
-
-        public bool Visit(int itemIndex)
-        {
-            if (Count < _capacity) _output[Count] = itemIndex;
-            Count++;
-            return true;
-        }
-    }
 }

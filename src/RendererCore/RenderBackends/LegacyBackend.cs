@@ -17,14 +17,7 @@ public sealed class LegacyBackend : IRenderBackend
 
     public FilmBuffer RenderFrame(SceneDescription scene, RenderOptions options, RenderStats stats)
     {
-        // Same stages and stage names as the Core task graph, so Compare's stage ratios line up.
-        SnapshotStages stages;
-        using (new PerfScope(stats, "snapshot")) stages = SnapshotBuilder.Entities(scene);
-        stages.BuildFieldTlas();
-        stages.BuildGeometryTlas();
-        using (new PerfScope(stats, "curvatureGrid")) stages.BuildCurvatureGrid();
-        stages.BuildFieldGrid();
-        SceneSnapshot snapshot = stages.Assemble();
+        SceneSnapshot snapshot = SnapshotBuilder.Build(scene, stats);
         var film = new FilmBuffer(snapshot.Camera.Width, snapshot.Camera.Height);
         IBandRenderer bands = BandRenderers.Create(snapshot, film, options.MaxSegmentsPerRay, options.Overlay);
         FrameRenderer.Render(bands, snapshot, options with { SerialPass2 = true }, stats);

@@ -16,18 +16,23 @@ namespace XPrimeRay.RendererCore.Snapshot;
 /// </summary>
 public static class SnapshotBuilder
 {
-
-    /// <summary>Builds every stage in order on the calling thread.</summary>
-    public static SceneSnapshot Build(SceneDescription scene)
+    /// <summary>
+    /// Builds every stage in order on the calling thread. With <paramref name="stats"/>, stages are timed under the
+    /// same names as the Core task graph (snapshot, blas, curvatureGrid), so backends' stage times compare.
+    /// </summary>
+    public static SceneSnapshot Build(SceneDescription scene, Telemetry.RenderStats? stats = null)
     {
-        SnapshotStages stages = Entities(scene);
+        SnapshotStages stages;
+        using (Scope(stats, "snapshot")) stages = Entities(scene);
         stages.BuildFieldTlas();
         stages.BuildGeometryTlas();
-        for (int m = 0; m < stages.MeshCount; m++) stages.BuildBlas(m);
-        stages.BuildCurvatureGrid();
+        using (Scope(stats, "blas")) for (int m = 0; m < stages.MeshCount; m++) stages.BuildBlas(m);
+        using (Scope(stats, "curvatureGrid")) stages.BuildCurvatureGrid();
         stages.BuildFieldGrid();
         return stages.Assemble();
     }
+
+    private static IDisposable? Scope(Telemetry.RenderStats? stats, string stage) => stats is null ? null : new Telemetry.PerfScope(stats, stage);
 
     /// <summary>
     /// The first stage: entity SOAs, parameters, materials, in ordinal path order. The acceleration

@@ -72,7 +72,7 @@ public static class HeadlessRenderer
             if (config.TimeBudgetSeconds is not null)
                 throw new UsageException("--time-budget is not supported for scenes with a \"metric\" yet; render them to completion.");
             SceneSnapshot snapshot;
-            using (new PerfScope(stats, "snapshot")) snapshot = SnapshotBuilder.Build(scene);
+            snapshot = SnapshotBuilder.Build(scene, stats);
             film = RelativisticFrameRenderer.Render(snapshot, metric, options, stats);
             complete = film.RowsDone == film.Height;
             passes = complete ? scene.Camera.SamplesPerPixel : 0;
@@ -80,7 +80,7 @@ public static class HeadlessRenderer
         else if (config.TimeBudgetSeconds is { } seconds)
         {
             SceneSnapshot snapshot;
-            using (new PerfScope(stats, "snapshot")) snapshot = SnapshotBuilder.Build(scene);
+            snapshot = SnapshotBuilder.Build(scene, stats);
             var bands = BandRenderers.Create(snapshot, new FilmBuffer(scene.Camera.Width, scene.Camera.Height), options.MaxSegmentsPerRay, overlay);
             // The deadline is checked between steps, so no step may plan for more than the whole budget.
             var budgets = new FrameBudgets { UpdateEveryFrameBudgetMs = Math.Min(100, seconds * 1000), UpdateEveryFrameMaxRowsPerStep = 1 << 20 };

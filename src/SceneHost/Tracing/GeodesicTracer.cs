@@ -70,15 +70,10 @@ public static class GeodesicTracer
             var start = new RayState4(in tetrad.Position, tetrad.Momentum(direction, transport.Settings.TimeDirection));
             metric.Metric(in start.X, out Metric4 g);
             Initial = Physical(IntegralsOf(in metric, in start), transport.Settings.TimeDirection);
-            var sink = new FirstHitSink<BVHGeometryQueryProvider, ListSink>(new BVHGeometryQueryProvider(snapshot), new ListSink(Segments));
+            var sink = new FirstHitSink<BVHGeometryQueryProvider, SegmentListSink>(new BVHGeometryQueryProvider(snapshot), new SegmentListSink(Segments));
             Result = transport.Advance(in start, ref sink, 0, g.Dot(in start.K, in tetrad.U));
             FinalIntegrals = Physical(IntegralsOf(in metric, in Result.Final), transport.Settings.TimeDirection);
             if (sink.Hit) { Hit = sink.HitInfo; PathToHit = sink.PathToHit; }
         }
-    }
-
-    private readonly struct ListSink(List<RaySeg> list) : ISegmentSink
-    {
-        public bool Accept(in RaySeg segment) { list.Add(segment); return true; }
     }
 }

@@ -77,17 +77,10 @@ public static class SingleRayTracer
 
         public void Run<TTransport>(TTransport transport) where TTransport : struct, IRayTransport
         {
-            var sink = new FirstHitSink<BVHGeometryQueryProvider, ListSink>(new BVHGeometryQueryProvider(_snapshot), new ListSink(Segments));
+            var sink = new FirstHitSink<BVHGeometryQueryProvider, SegmentListSink>(new BVHGeometryQueryProvider(_snapshot), new SegmentListSink(Segments));
             Result = transport.Advance(_start, ref sink);
             if (sink.Hit) { Hit = sink.HitInfo; PathToHit = sink.PathToHit; }
         }
     }
 
-    /// <summary>Keeps every segment (one ray only, so a list is fine here).</summary>
-    private readonly struct ListSink : ISegmentSink
-    {
-        private readonly List<RaySeg> _list;
-        public ListSink(List<RaySeg> list) { _list = list; }
-        public bool Accept(in RaySeg segment) { _list.Add(segment); return true; }
-    }
 }

@@ -32,13 +32,9 @@ public static class ValidationTracer
 
         public void Run<TTransport>(TTransport transport) where TTransport : struct, IRayTransport
         {
-            var sink = new Sink(Chain, stopAfter);
+            var sink = new Tracing.SegmentListSink(Chain, stopAfter);
             Result = transport.Advance(start, ref sink);
         }
     }
 
-    private readonly struct Sink(List<RaySeg> chain, double stopAfter) : ISegmentSink
-    {
-        public bool Accept(in RaySeg segment) { chain.Add(segment); return segment.TraveledB < stopAfter; }
-    }
 }

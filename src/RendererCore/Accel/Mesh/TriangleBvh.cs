@@ -262,20 +262,4 @@ public sealed class TriangleBvh
             new Double3(MathF.Min(c[0], MathF.Min(c[3], c[6])), MathF.Min(c[1], MathF.Min(c[4], c[7])), MathF.Min(c[2], MathF.Min(c[5], c[8]))),
             new Double3(MathF.Max(c[0], MathF.Max(c[3], c[6])), MathF.Max(c[1], MathF.Max(c[4], c[7])), MathF.Max(c[2], MathF.Max(c[5], c[8]))));
     }
-
-    private unsafe struct CollectVisitor : IBvhVisitor
-    {
-        private readonly int* _output;
-        private readonly int _capacity;
-        public int Count;
-
-        public CollectVisitor(int* output, int capacity) { _output = output; _capacity = capacity; Count = 0; }
-
-        public bool Visit(int itemIndex)
-        {
-            if (Count < _capacity) _output[Count] = itemIndex;
-            Count++;
-            return true;
-        }
-    }
 }

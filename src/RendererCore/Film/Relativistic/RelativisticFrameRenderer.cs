@@ -21,8 +21,8 @@ namespace XPrimeRay.RendererCore.Film.Relativistic;
 /// </summary>
 /// <remarks>
 /// A minimal parallel renderer rather than <see cref="BandRenderer{TTransport, TGeometry}"/>: BandRenderer's
-/// Pass-2 sees only a <see cref="TransportResult"/>, which has no room for a disk emission or a frequency ratio,
-/// and changing it belongs to the mesh work in progress. Geometry, shading, background, camera, film and
+/// Pass-2 sees only a <see cref="TransportResult"/>, which has no room for a disk emission or a frequency ratio
+/// (carrying them through the chain buffer is the way to merge the two paths). Geometry, shading, background, camera, film and
 /// sample seeds are the same code, so a metric scene without a disk gives the same image through either path
 /// (BandRenderer's, via <see cref="TransportSelector.Run{TConsumer}(SceneSnapshot, MetricDesc, TConsumer)"/>,
 /// just without redshift). Rows are parallel, each written by one worker, samples in order: deterministic.

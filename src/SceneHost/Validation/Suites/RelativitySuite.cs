@@ -2,6 +2,7 @@ using System;
 using System.Collections.Generic;
 using System.Diagnostics;
 using XPrimeRay.RendererCore.Common;
+using XPrimeRay.RendererCore.Geometry;
 using XPrimeRay.RendererCore.Integrators;
 using XPrimeRay.RendererCore.Relativity;
 using XPrimeRay.RendererCore.Relativity.Metrics;
@@ -239,7 +240,7 @@ public sealed class RelativitySuite : IValidationSuite
                 // Far field: a static observer at D sees impact parameter b at angle ψ with sin ψ = b√(1 − 2M/D)/D.
                 double psi = Math.Asin(b * Math.Sqrt(1 - 2 * M / distance) / distance);
                 var local = new Double3(Math.Sin(psi) * Math.Cos(phi), Math.Sin(psi) * Math.Sin(phi), Math.Cos(psi));
-                var sink = new CountingSink();
+                var sink = new NullSink();
                 TransportResult r = transport.Advance(new RayState3(launch.Origin, launch.ToWorld(local)), ref sink);
                 steps += r.Steps;
                 return r.Termination == TerminationCode.Horizon;
@@ -252,11 +253,6 @@ public sealed class RelativitySuite : IValidationSuite
         return new ValidationCase(Name, "kerr-shadow", "largest |capture boundary − Bardeen's critical curve| over 5 screen directions (M), a = 0.9 edge-on",
             "Bardeen 1973 spherical photon orbits; observer tetrad at 1000 M", 16.0 / 512, worst, steps, clock.Elapsed.TotalMilliseconds,
             "boundary bisected along each direction to 1e-4 M");
-    }
-
-    private struct CountingSink : ISegmentSink
-    {
-        public readonly bool Accept(in RaySeg segment) => true;
     }
 
     // ---- Ellis wormhole r² = ℓ² + a², a = 1 (regular proper-length chart t, ℓ, θ, φ) ----
