@@ -24,7 +24,7 @@ internal static class RenderCommand
         var width = new Option<int?>("--width") { Description = "Film width in pixels (overrides the scene).", CustomParser = r => ValueArguments.WholeNumber(r) };
         var height = new Option<int?>("--height") { Description = "Film height in pixels (overrides the scene).", CustomParser = r => ValueArguments.WholeNumber(r) };
         var spp = new Option<int?>("--spp") { Description = "Samples per pixel (overrides the scene).", CustomParser = r => ValueArguments.WholeNumber(r) };
-        var threads = new Option<int>("--threads") { Description = "Worker threads; the image is identical for any count.", DefaultValueFactory = _ => Environment.ProcessorCount, CustomParser = ValueArguments.WholeNumber };
+        var threads = new Option<int>("--threads") { Description = "Worker threads for every stage (BVH builds, both passes); the image is identical for any count.", DefaultValueFactory = _ => Environment.ProcessorCount, CustomParser = ValueArguments.WholeNumber };
         var seed = new Option<ulong?>("--seed") { Description = "Seed of the per-pixel sample streams (overrides the scene).", CustomParser = r => ValueArguments.Seed(r) };
         var aov = new Option<string[]>("--aov") { Description = "Write an AOV: NAME=FILE.npy, repeatable. Names: " + string.Join(", ", AovWriter.Names.Keys) + ".", AllowMultipleArgumentsPerToken = false };
         var stats = new Option<string?>("--stats") { Description = "Write counters and per-stage timings as JSON." };

@@ -88,18 +88,27 @@ public sealed class BandRenderer<TTransport, TStart, TGeometry> : IBandRenderer
         return r with { Milliseconds = System.Diagnostics.Stopwatch.GetElapsedTime(start).TotalMilliseconds };
     }
 
+    /// <summary>
+    /// Rows 0..<paramref name="rows"/>−1 on at most <paramref name="threads"/> threads. One thread runs them on the calling
+    /// thread: <c>Parallel.For</c> queues thread-pool work even when limited to one, and <c>--threads 1</c> means one thread.
+    /// </summary>
+    private static void ForRows(int rows, int threads, Action<int> row)
+    {
+        if (threads <= 1) for (int r = 0; r < rows; r++) row(r);
+        else Parallel.For(0, rows, new ParallelOptions { MaxDegreeOfParallelism = threads }, row);
+    }
+
     /// <summary>Pass-1 of a band into buffer slot <paramref name="slot"/> (one slot per band in flight).</summary>
     public void Pass1(int slot, int y0, int rows, int sample0, int samples, int threads, RenderStats stats)
     {
         rows = Math.Min(rows, _film.Height - y0);
         BandSlot b = Slot(slot, rows, _deferPass2 ? _film.Width * samples : 0);
         b.Y0 = y0; b.Rows = rows; b.Sample0 = sample0; b.Samples = samples;
-        var parallel = new ParallelOptions { MaxDegreeOfParallelism = Math.Max(1, threads) };
         // Stage names say what ran: "trace" is integration and geometry fused, "pass1"/"pass2" the deferred passes.
         using (new PerfScope(stats, _deferPass2 ? "pass1" : TraceStage))
         {
-            if (_deferPass2) Parallel.For(0, rows, parallel, r => BufferRow(y0 + r, sample0, samples, b.Buffers[r], b.Records[r]));
-            else Parallel.For(0, rows, parallel, r => StreamRow(y0 + r, sample0, samples, ref b.Counters[r]));
+            if (_deferPass2) ForRows(rows, threads, r => BufferRow(y0 + r, sample0, samples, b.Buffers[r], b.Records[r]));
+            else ForRows(rows, threads, r => StreamRow(y0 + r, sample0, samples, ref b.Counters[r]));
         }
     }
 
@@ -114,12 +123,8 @@ public sealed class BandRenderer<TTransport, TStart, TGeometry> : IBandRenderer
         lock (_slotGate) b = _slots[slot];
         if (_deferPass2)
         {
-            var parallel = new ParallelOptions { MaxDegreeOfParallelism = Math.Max(1, threads) };
             using (new PerfScope(stats, "pass2"))
-            {
-                if (serialPass2) for (int r = 0; r < b.Rows; r++) ShadeBufferedRow(b.Y0 + r, b.Sample0, b.Samples, b.Buffers[r], b.Records[r], ref b.Counters[r]);
-                else Parallel.For(0, b.Rows, parallel, r => ShadeBufferedRow(b.Y0 + r, b.Sample0, b.Samples, b.Buffers[r], b.Records[r], ref b.Counters[r]));
-            }
+                ForRows(b.Rows, serialPass2 ? 1 : threads, r => ShadeBufferedRow(b.Y0 + r, b.Sample0, b.Samples, b.Buffers[r], b.Records[r], ref b.Counters[r]));
         }
         long rays = 0, segments = 0, candidates = 0, hits = 0;
         for (int r = 0; r < b.Rows; r++)

@@ -1,3 +1,4 @@
+using System;
 using XPrimeRay.RendererCore.Film;
 using XPrimeRay.RendererCore.Scene;
 using XPrimeRay.RendererCore.Snapshot;
@@ -18,7 +19,7 @@ public sealed class LegacyBackend : IRenderBackend
 
     public FilmBuffer RenderFrame(SceneDescription scene, RenderOptions options, RenderStats stats)
     {
-        SceneSnapshot snapshot = SnapshotBuilder.Build(scene, stats);
+        SceneSnapshot snapshot = SnapshotBuilder.Build(scene, stats, Math.Max(1, options.Threads));
         var film = new FilmBuffer(snapshot.Camera.Width, snapshot.Camera.Height);
         IBandRenderer bands = BandRenderers.Create(snapshot, film, options.MaxSegmentsPerRay, options.Overlay, deferPass2: true);
         FrameRenderer.Render(bands, snapshot, options with { SerialPass2 = true }, stats);

@@ -25,7 +25,7 @@ public static class FrameTaskGraph
         var graph = new TaskGraph();
         SnapshotStages? stages = null;
         IBandRenderer? bands = null;
-        TaskNode entities = graph.Add("snapshot.entities", _ => { using (new PerfScope(stats, "snapshot")) stages = SnapshotBuilder.Entities(scene); });
+        TaskNode entities = graph.Add("snapshot.entities", _ => { using (new PerfScope(stats, "snapshot")) stages = SnapshotBuilder.Entities(scene, Math.Max(1, options.Threads)); });
         TaskNode fieldTlas = graph.Add("snapshot.fieldTlas", _ => stages!.BuildFieldTlas(), entities);
         TaskNode geometryTlas = graph.Add("snapshot.geometryTlas", _ => stages!.BuildGeometryTlas(), entities);
         TaskNode curvature = graph.Add("snapshot.curvatureGrid", _ => { using (new PerfScope(stats, "curvatureGrid")) stages!.BuildCurvatureGrid(); }, fieldTlas);

@@ -19,11 +19,12 @@ public static class SnapshotBuilder
     /// <summary>
     /// Builds every stage in order on the calling thread. With <paramref name="stats"/>, stages are timed under the
     /// same names as the Core task graph (snapshot, blas, curvatureGrid), so backends' stage times compare.
+    /// <paramref name="maxThreads"/> bounds the threads of the BLAS builds (the render's thread count; −1: every core).
     /// </summary>
-    public static SceneSnapshot Build(SceneDescription scene, Telemetry.RenderStats? stats = null)
+    public static SceneSnapshot Build(SceneDescription scene, Telemetry.RenderStats? stats = null, int maxThreads = -1)
     {
         SnapshotStages stages;
-        using (Scope(stats, "snapshot")) stages = Entities(scene);
+        using (Scope(stats, "snapshot")) stages = Entities(scene, maxThreads);
         stages.BuildFieldTlas();
         stages.BuildGeometryTlas();
         using (Scope(stats, "blas")) for (int m = 0; m < stages.MeshCount; m++) stages.BuildBlas(m);
@@ -36,10 +37,12 @@ public static class SnapshotBuilder
 
     /// <summary>
     /// The first stage: entity SOAs, parameters, materials, in ordinal path order. The acceleration
-    /// structures are separate stages (<see cref="SnapshotStages"/>) so a task graph can build them in parallel.
+    /// structures are separate stages (<see cref="SnapshotStages"/>) so a task graph can build them in parallel;
+    /// <paramref name="maxThreads"/> bounds the threads each BLAS build uses (−1: every core).
     /// </summary>
-    public static SnapshotStages Entities(SceneDescription scene)
+    public static SnapshotStages Entities(SceneDescription scene, int maxThreads = -1)
     {
+        if (maxThreads == 0 || maxThreads < -1) throw new ArgumentOutOfRangeException(nameof(maxThreads), maxThreads, "a thread count is −1 (every core) or at least 1");
         var fieldOrder = scene.Fields.OrderBy(f => f.Path, StringComparer.Ordinal).ToArray();
         Aabb3[] meshBounds = scene.Meshes.Select(m => MeshLocalBounds(m.Mesh)).ToArray();
         var shapes = scene.Primitives.Select(p => new PlacedShape(p.Path, p.Kind, -1, p.WorldFromLocal, p.MaterialIndex, p.InnerRadius))
@@ -57,7 +60,7 @@ public static class SnapshotBuilder
         for (int i = 0; i < fields.Count; i++)
             if ((fields.Flags[i] & FieldFlags.Disabled) == 0) region = Aabb3.Union(region, fields.WorldBounds[i]);
         double scale = SceneScale(geometry.WorldBounds, region, scene.Camera.WorldFromCamera.T);
-        return new SnapshotStages(scene, fields, parameters, instances, geometry, BuildMaterials(scene.Materials), region, scale);
+        return new SnapshotStages(scene, fields, parameters, instances, geometry, BuildMaterials(scene.Materials), region, scale, maxThreads);
     }
 
     /// <summary>A primitive or a mesh instance, before both go into the instance arrays in path order.</summary>

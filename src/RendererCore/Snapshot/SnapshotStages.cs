@@ -28,14 +28,19 @@ public sealed class SnapshotStages
     private readonly Aabb3 _region;
     private readonly double _sceneScale;
     private readonly TriangleBvh?[] _blas;
+    private readonly TriangleBvhBuildOptions _blasOptions;
     private FieldTLAS? _fieldTlas;
     private GeometryTLAS? _geometryTlas;
     private CurvatureBoundGrid _curvature = CurvatureBoundGrid.Empty;
     private FieldGrid3D? _fieldGrid;
 
     internal SnapshotStages(SceneDescription scene, FieldEntitySOA fields, PackedParamBuffer parameters,
-        InstanceSOA instances, GeometryEntitySOA geometry, MaterialTable materials, Aabb3 region, double sceneScale)
+        InstanceSOA instances, GeometryEntitySOA geometry, MaterialTable materials, Aabb3 region, double sceneScale,
+        int maxThreads)
     {
+        _blasOptions = maxThreads == TriangleBvhBuildOptions.Default.MaxDegreeOfParallelism
+            ? TriangleBvhBuildOptions.Default
+            : new TriangleBvhBuildOptions { MaxDegreeOfParallelism = maxThreads };
         _scene = scene; _fields = fields; _parameters = parameters; _instances = instances;
         _geometry = geometry; _materials = materials; _region = region; _sceneScale = sceneScale;
         _blas = new TriangleBvh?[scene.Meshes.Count];
@@ -44,8 +49,14 @@ public sealed class SnapshotStages
     /// <summary>Number of BLAS stages (<see cref="BuildBlas"/>), one per mesh.</summary>
     public int MeshCount => _blas.Length;
 
-    /// <summary>Builds the BLAS of mesh <paramref name="mesh"/>; stages of different meshes may run concurrently.</summary>
-    public void BuildBlas(int mesh) => _blas[mesh] = TriangleBvh.Build(_scene.Meshes[mesh].Mesh);
+    /// <summary>Most threads one BLAS build may use (the render's <c>--threads</c>; −1: every core).</summary>
+    public int MaxThreads => _blasOptions.MaxDegreeOfParallelism;
+
+    /// <summary>
+    /// Builds the BLAS of mesh <paramref name="mesh"/> on at most <see cref="MaxThreads"/> threads; stages of different
+    /// meshes may run concurrently.
+    /// </summary>
+    public void BuildBlas(int mesh) => _blas[mesh] = TriangleBvh.Build(_scene.Meshes[mesh].Mesh, _blasOptions);
 
     private FieldSystem Fields => new(_fields, _parameters, _fieldTlas);
 
