@@ -1,23 +1,60 @@
 #!/usr/bin/env bash
-# Side-by-side BLAS benchmark against Embree 3 (rtcIntersect1, one thread) on the same 401k-triangle mesh and
-# 512×512 camera. Installs nothing: where Embree's header or library is missing it says so and exits 0 (skip).
-# Usage: bench/embree/run.sh [workdir]      (Debian: apt-get install libembree-dev to enable)
+# Side-by-side BLAS benchmark against Embree 3 (rtcIntersect1, one thread) on the same 401k-triangle mesh and 512×512
+# camera rays. Both run as separate processes pinned to ONE CPU (taskset -c $CPU), in interleaved rounds (the order
+# alternates), ours with tiered compilation off as the CLI ships. Each process times its build (best of 5) and its
+# closest-hit queries (best of 7) after one warm-up; the summary gives per-round ratios (median, min–max), the whole
+# process times, and hit-mask agreement. Installs Embree (Debian libembree-dev) when run as root with apt-get;
+# otherwise, where its header or library is missing, it says so and exits 0 (skip).
+# Usage: bench/embree/run.sh [workdir]      (env: CPU=core to pin to, default 0; ROUNDS, default 5)
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 work="${1:-${TMPDIR:-/tmp}/xprimeray-blas-compare}"
+cpu="${CPU:-0}"; rounds="${ROUNDS:-5}"
 mkdir -p "$work"
 
-cc_bin="${CC:-cc}"
-embree_exe=""
-if ! command -v "$cc_bin" >/dev/null 2>&1; then
-  echo "SKIP embree: no C compiler ($cc_bin)"
-elif ! echo '#include <embree3/rtcore.h>' | "$cc_bin" -E -x c - >/dev/null 2>&1; then
-  echo "SKIP embree: header embree3/rtcore.h not found (Debian: libembree-dev)"
-elif ! "$cc_bin" -O2 -o "$work/embree_bench" "$here/embree_bench.c" -lembree3 2>"$work/cc.log"; then
-  echo "SKIP embree: could not build or link against libembree3 (see $work/cc.log)"
-else
-  embree_exe="$work/embree_bench"
+has_embree() { echo '#include <embree3/rtcore.h>' | "${CC:-cc}" -E -x c - >/dev/null 2>&1; }
+if ! has_embree && [ "$(id -u)" = 0 ] && command -v apt-get >/dev/null 2>&1; then
+  echo "installing libembree-dev (apt-get)…" >&2
+  apt-get install -y -qq libembree-dev >/dev/null 2>&1 || { apt-get update -qq && apt-get install -y -qq libembree-dev >/dev/null 2>&1; } || true
 fi
+for tool in "${CC:-cc}" taskset python3; do
+  command -v "$tool" >/dev/null 2>&1 || { echo "SKIP embree: $tool not found"; exit 0; }
+done
+if ! has_embree; then
+  echo "SKIP embree: header embree3/rtcore.h not found (Debian: libembree-dev)"; exit 0
+elif ! "${CC:-cc}" -O2 -o "$work/embree_bench" "$here/embree_bench.c" -lembree3 2>"$work/cc.log"; then
+  echo "SKIP embree: could not build or link against libembree3 (see $work/cc.log)"; exit 0
+fi
+dotnet build -c Release -v q --nologo "$here/BlasCompare.csproj" >/dev/null
+ours="$here/bin/Release/net10.0/XPrimeRay.BlasCompare"
+"$ours" "$work" --write
 
-echo "machine: $(uname -m), $(grep -m1 'model name' /proc/cpuinfo 2>/dev/null | cut -d: -f2- | xargs), $(nproc) cores; $(date -u +%Y-%m-%dT%H:%MZ)"
-dotnet run -c Release --project "$here/BlasCompare.csproj" -- "$work" $embree_exe
+echo "machine: $(uname -m), $(grep -m1 'model name' /proc/cpuinfo 2>/dev/null | cut -d: -f2- | xargs), $(nproc) cores; $(date -u +%Y-%m-%dT%H:%MZ); load $(cut -d' ' -f1-3 /proc/loadavg); pinned to CPU $cpu; $rounds rounds"
+: > "$work/rounds.txt"
+for r in $(seq "$rounds"); do
+  run_ours() { s=$EPOCHREALTIME; line=$(taskset -c "$cpu" "$ours" "$work"); e=$EPOCHREALTIME; echo "$line  process_s=$(awk "BEGIN{print $e - $s}")" >> "$work/rounds.txt"; }
+  run_embree() { s=$EPOCHREALTIME; line=$(taskset -c "$cpu" "$work/embree_bench" "$work/scene.bin" "$work/embree.mask"); e=$EPOCHREALTIME; echo "$line  process_s=$(awk "BEGIN{print $e - $s}")" >> "$work/rounds.txt"; }
+  if [ $((r % 2)) = 1 ]; then run_ours; run_embree; else run_embree; run_ours; fi
+done
+python3 - "$work" <<'PY'
+import statistics, sys
+work = sys.argv[1]
+rows = {"ours": [], "embree": []}
+for line in open(work + "/rounds.txt"):
+    f = line.split()
+    rows[f[0]].append({k: float(v) for k, v in (x.split("=") for x in f[1:]) if k != "triangles"})
+def med(code, key): return statistics.median(r[key] for r in rows[code])
+pairs = list(zip(rows["ours"], rows["embree"]))
+def ratio(f):
+    v = sorted(f(o, e) for o, e in pairs)
+    return "%.3f (min %.3f, max %.3f)" % (statistics.median(v), v[0], v[-1])
+for code in ("ours", "embree"):
+    print("%-7s build 1 thread %.4f s, queries %.4f s (%.0f rays/s), whole process %.2f s (medians of %d rounds)" % (
+        code, med(code, "build_1thread_s"), med(code, "trace_s"), med(code, "rays_per_s"), med(code, "process_s"), len(rows[code])))
+print("throughput ours/embree:", ratio(lambda o, e: o["rays_per_s"] / e["rays_per_s"]))
+print("build time ours/embree, 1 thread:", ratio(lambda o, e: o["build_1thread_s"] / e["build_1thread_s"]))
+print("cpu time: throughput", ratio(lambda o, e: e["trace_cpu_s"] / o["trace_cpu_s"]), "; build", ratio(lambda o, e: o["build_cpu_s"] / e["build_cpu_s"]))
+a, b = open(work + "/ours.mask", "rb").read(), open(work + "/embree.mask", "rb").read()
+same = sum(x == y for x, y in zip(a, b))
+print("hit masks: %.4f%% equal (%d of %d differ)" % (100.0 * same / len(a), len(a) - same, len(a)))
+PY
