@@ -10,7 +10,8 @@ namespace XPrimeRay.SceneHost.Tests.Cli;
 /// <summary>
 /// The <c>./xprimeray</c> launcher in a copy of the repository layout with a fake <c>dotnet</c> that records its calls:
 /// it rebuilds after a source change, not after <c>dotnet test</c> wrote Debug builds (whose .json files under bin/
-/// and obj/ are newer than the last Release build), and says in one line when dotnet is missing.
+/// and obj/ are newer than the last Release build), and says in one line when dotnet is missing; with
+/// <c>XPRIMERAY_NATIVE=1</c> it publishes a Native AOT build instead and runs that, and refuses clearly without a linker.
 /// </summary>
 public class LauncherScriptTests
 {
@@ -42,12 +43,13 @@ public class LauncherScriptTests
             File.SetLastWriteTimeUtc(path, time);
         }
 
-        public (int Code, string StdErr) Run(string path)
+        public (int Code, string StdErr) Run(string path, bool native = false)
         {
             var start = new ProcessStartInfo("/bin/bash") { RedirectStandardError = true, RedirectStandardOutput = true, UseShellExecute = false };
             start.ArgumentList.Add(Path.Combine(Root, "xprimeray"));
             start.ArgumentList.Add("--version");
             start.Environment["PATH"] = path;
+            if (native) start.Environment["XPRIMERAY_NATIVE"] = "1";
             using var p = Process.Start(start)!;
             string err = p.StandardError.ReadToEnd();
             p.StandardOutput.ReadToEnd();
@@ -106,5 +108,49 @@ public class LauncherScriptTests
 
         Assert.Equal(127, code);
         Assert.Equal("xprimeray: 'dotnet' is not on PATH; install the .NET 10 SDK (https://dot.net) and try again.\n", err);
+    }
+
+    [SkippableFact]
+    public void NativeModePublishesAnAotBuildAndRunsIt()
+    {
+        Skip.IfNot(File.Exists("/bin/bash") && !OperatingSystem.IsWindows(), "needs bash");
+        Skip.IfNot(File.Exists("/usr/bin/gcc") || File.Exists("/usr/bin/clang"), "needs a C toolchain on /usr/bin");
+        using var repo = new FakeRepo();
+        // The fake dotnet "publishes" by leaving an executable that records that it ran.
+        string dotnet = Path.Combine(repo.Tools, "dotnet"), exe = Path.Combine(repo.Root, "src/Cli/bin/native/xprimeray");
+        File.WriteAllText(dotnet, $"#!/bin/sh\necho \"$*\" >> '{repo.Calls}'\nmkdir -p '{Path.GetDirectoryName(exe)}'\n" +
+            $"printf '#!/bin/sh\\necho \"native $*\" >> {repo.Calls}\\n' > '{exe}'\nchmod +x '{exe}'\n");
+
+        var (code, err) = repo.Run(WithFakeDotnet(repo), native: true);
+
+        Assert.True(code == 0, err);
+        string[] calls = repo.Logged();
+        Assert.StartsWith("publish ", calls[0]);
+        Assert.Contains("-p:PublishAot=true", calls[0]);
+        Assert.Equal("native --version", calls[1]);
+        Assert.Contains("building the native CLI", err);
+
+        // Built and unchanged: the second run starts the executable without publishing again.
+        File.Delete(repo.Calls);
+        Assert.Equal(0, repo.Run(WithFakeDotnet(repo), native: true).Code);
+        Assert.Equal(["native --version"], repo.Logged());
+    }
+
+    [SkippableFact]
+    public void NativeModeWithoutALinkerSaysWhatToInstall()
+    {
+        Skip.IfNot(File.Exists("/bin/bash") && File.Exists("/usr/bin/dirname") && !OperatingSystem.IsWindows(), "needs bash and dirname");
+        using var repo = new FakeRepo();
+        string bare = Path.Combine(repo.Root, "bare");
+        Directory.CreateDirectory(bare);
+        foreach (string tool in new[] { "dirname", "find", "uname", "grep", "mktemp", "cat", "rm", "touch" })
+            if (File.Exists("/usr/bin/" + tool)) File.CreateSymbolicLink(Path.Combine(bare, tool), "/usr/bin/" + tool);
+            else if (File.Exists("/bin/" + tool)) File.CreateSymbolicLink(Path.Combine(bare, tool), "/bin/" + tool);
+
+        var (code, err) = repo.Run(repo.Tools + ":" + bare, native: true);
+
+        Assert.Equal(1, code);
+        Assert.Contains("needs a C toolchain", err);
+        Assert.Empty(repo.Logged());
     }
 }
