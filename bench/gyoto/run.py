@@ -14,6 +14,7 @@ import json, os, re, statistics, subprocess, sys, tempfile, time
 
 here = os.path.dirname(os.path.abspath(__file__))
 cli, cpu, rounds = sys.argv[1], os.environ.get("CPU", "0"), int(os.environ.get("ROUNDS", "5"))
+native = sys.argv[2] if len(sys.argv) > 2 else None  # the Native AOT CLI (XPRIMERAY_NATIVE=1 ./xprimeray builds it)
 work = tempfile.mkdtemp(prefix="xprimeray-gyoto-")
 scene = json.load(open(os.path.join(here, "kerr-disk-128.json")))
 
@@ -43,9 +44,9 @@ def run(argv):
         sys.exit("failed (%d): %s\n%s" % (p.returncode, " ".join(argv), out.decode(errors="replace")))
     return wall, usage.ru_utime + usage.ru_stime, out.decode(errors="replace")
 
-def ours(path, tag):
+def ours(path, tag, exe=None):
     stats = os.path.join(work, tag + ".stats.json")
-    wall, cpu_s, _ = run([cli, "render", path, "-o", os.path.join(work, tag + ".png"), "--linear", os.path.join(work, tag + ".pfm"),
+    wall, cpu_s, _ = run([exe or cli, "render", path, "-o", os.path.join(work, tag + ".png"), "--linear", os.path.join(work, tag + ".pfm"),
                           "--threads", "1", "--stats", stats, "-q"])
     d = json.load(open(stats))
     return wall, cpu_s, d["stage_ms"]["trace"] / 1e3, d["counters"]["steps"]
@@ -58,6 +59,9 @@ def gyoto():
 # References (not timed) and GYOTO's actual escape radii.
 for path, tag in ((ref_bl, "ref-bl"), (ref_ks, "ref-ks")): ours(path, tag)
 codes = {"gyoto": gyoto, "ours-bench": lambda: ours(bench, "ours-bench"), "ours-defaults": lambda: ours(defaults, "ours-defaults")}
+if native:
+    codes["native-bench"] = lambda: ours(bench, "native-bench", native)
+    codes["native-defaults"] = lambda: ours(defaults, "native-defaults", native)
 results = {k: [] for k in codes}
 names = list(codes)
 for r in range(rounds):
@@ -73,12 +77,14 @@ print("machine: %d cores, %s; %s; load %s; pinned to CPU %s; %d interleaved roun
     os.cpu_count(), model, time.strftime("%Y-%m-%d", time.gmtime()), " ".join(load), cpu, rounds))
 label = {"gyoto": "gyoto %s (KerrBL, RKF78, defaults)" % version,
          "ours-bench": "xprimeray (DOPRI5 tol 1e-5, step <= 1.0 r)",
-         "ours-defaults": "xprimeray (defaults: tol 1e-8, step <= 0.1 r)"}
+         "ours-defaults": "xprimeray (defaults: tol 1e-8, step <= 0.1 r)",
+         "native-bench": "xprimeray native AOT (tol 1e-5, step <= 1.0 r)",
+         "native-defaults": "xprimeray native AOT (defaults)"}
 print("%-48s %22s %10s %18s %10s" % ("", "whole process s", "cpu s", "render stage s", "steps"))
 for k in names:
     print("%-48s %10.3f (min %.3f) %10.3f %10.3f (min %.3f) %10d" % (
         label[k], med(k, 0), low(k, 0), med(k, 1), med(k, 2), low(k, 2), results[k][0][3]))
-for k in ("ours-bench", "ours-defaults"):
+for k in names[1:]:
     print("speed-up of %s over gyoto: whole process %.1fx (cpu %.1fx); render stage alone %.1fx; %.0f geodesic steps/s/core" % (
         k, med("gyoto", 0) / med(k, 0), med("gyoto", 1) / med(k, 1), med("gyoto", 2) / med(k, 2), results[k][0][3] / med(k, 2)))
 
