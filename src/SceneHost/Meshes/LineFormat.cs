@@ -16,6 +16,18 @@ internal static class LineFormat
     /// </summary>
     public static string[] ReadLines(string file, string what)
     {
+        using var reader = new StringReader(ReadText(file, what));
+        var lines = new List<string>();
+        for (string? line = reader.ReadLine(); line is not null; line = reader.ReadLine()) lines.Add(line);
+        return lines.ToArray();
+    }
+
+    /// <summary>
+    /// The file's text, checked as <see cref="ReadLines"/> checks it, with a leading byte-order mark dropped; read its
+    /// lines with a <see cref="LineCursor"/>, which breaks them where <see cref="ReadLines"/> does.
+    /// </summary>
+    public static string ReadText(string file, string what)
+    {
         byte[] bytes;
         try
         {
@@ -37,11 +49,7 @@ internal static class LineFormat
         if (bad < 0) bad = Utf8Text.FirstInvalidByte(bytes);
         if (bad >= 0)
             throw new MeshImportException(file, LineOf(bytes, bad), $"byte {bad} is {(bytes[bad] == 0 ? "NUL" : "not UTF-8")}: this is not a text {what} (binary or damaged)");
-        // Line breaks as File.ReadAllLines reads them (\n, \r\n, \r), a leading byte-order mark dropped.
-        using var reader = new StringReader(System.Text.Encoding.UTF8.GetString(bytes).TrimStart('\uFEFF'));
-        var lines = new List<string>();
-        for (string? line = reader.ReadLine(); line is not null; line = reader.ReadLine()) lines.Add(line);
-        return lines.ToArray();
+        return System.Text.Encoding.UTF8.GetString(bytes).TrimStart('\uFEFF');
     }
 
     private static int LineOf(byte[] bytes, long offset)
@@ -61,6 +69,28 @@ internal static class LineFormat
         return tokens;
     }
 
+    /// <summary>The line before any <c>#</c> comment.</summary>
+    public static ReadOnlySpan<char> WithoutComment(ReadOnlySpan<char> line)
+    {
+        int hash = line.IndexOf('#');
+        return hash >= 0 ? line[..hash] : line;
+    }
+
+    /// <summary>
+    /// The next whitespace-separated token of <paramref name="rest"/> (empty when none is left), advancing past it; the
+    /// same tokens as <see cref="Tokens"/>, without allocating.
+    /// </summary>
+    public static ReadOnlySpan<char> NextToken(ref ReadOnlySpan<char> rest)
+    {
+        int start = 0;
+        while (start < rest.Length && char.IsWhiteSpace(rest[start])) start++;
+        int end = start;
+        while (end < rest.Length && !char.IsWhiteSpace(rest[end])) end++;
+        ReadOnlySpan<char> token = rest[start..end];
+        rest = rest[end..];
+        return token;
+    }
+
     /// <summary>Everything after the keyword, trimmed: names and file names may contain spaces.</summary>
     public static string Rest(string line, string keyword)
     {
@@ -71,7 +101,10 @@ internal static class LineFormat
     }
 
     /// <summary>A finite number, or a <see cref="MeshImportException"/> at this line.</summary>
-    public static float Finite(string token, string file, int line, string what)
+    public static float Finite(string token, string file, int line, string what) => Finite(token.AsSpan(), file, line, what);
+
+    /// <inheritdoc cref="Finite(string, string, int, string)"/>
+    public static float Finite(ReadOnlySpan<char> token, string file, int line, string what)
     {
         if (!double.TryParse(token, NumberStyles.Float, CultureInfo.InvariantCulture, out double v))
             throw new MeshImportException(file, line, $"{what} is not a number");

@@ -5,6 +5,9 @@ namespace XPrimeRay.SceneHost.Meshes;
 /// <summary>The faces of one OBJ (object or group, material) run, with its own vertices: one per distinct (v, vt, vn) corner.</summary>
 internal sealed class ObjGroup
 {
+    // The first corner seen with each position (its vertex index + 1; 0: none yet) answers most lookups without
+    // hashing, since exporters mostly give each position one uv and one normal; other corners go through the dictionary.
+    private int[] _firstByPosition = [];
     private readonly Dictionary<(int, int, int), int> _vertexOf = [];
     private readonly List<(int V, int Vt, int Vn)> _vertices = [];
     private readonly List<int> _indices = [];
@@ -52,10 +55,14 @@ internal sealed class ObjGroup
         _corners++;
         if (corner.Vt >= 0) _cornersWithUv++;
         if (corner.Vn >= 0) _cornersWithNormal++;
+        if (corner.V < _firstByPosition.Length && _firstByPosition[corner.V] is > 0 and int first && _vertices[first - 1] == corner)
+            return first - 1;
         if (_vertexOf.TryGetValue(corner, out int index)) return index;
         index = _vertices.Count;
-        _vertexOf[corner] = index;
         _vertices.Add(corner);
+        if (corner.V >= _firstByPosition.Length) System.Array.Resize(ref _firstByPosition, System.Math.Max(corner.V + 1, 2 * _firstByPosition.Length));
+        if (_firstByPosition[corner.V] == 0) _firstByPosition[corner.V] = index + 1;
+        else _vertexOf[corner] = index;
         return index;
     }
 }

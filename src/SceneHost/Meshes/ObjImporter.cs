@@ -1,3 +1,4 @@
+using System;
 using System.Collections.Generic;
 using System.IO;
 
@@ -13,14 +14,14 @@ internal static class ObjImporter
 {
     public static ImportedScene Import(string path)
     {
-        string[] lines = LineFormat.ReadLines(path, "OBJ file");
+        string text = LineFormat.ReadText(path, "OBJ file");
         string directory = Path.GetDirectoryName(Path.GetFullPath(path)) ?? ".";
         // Referenced files are named relative to the same folder as the caller's path, so messages read alike.
         string shownDirectory = Path.GetDirectoryName(path) ?? "";
         var stats = new ImportStats();
         var textures = new TextureFiles();
         var materials = new List<ImportedMaterial>();
-        var materialByName = new Dictionary<string, int>(System.StringComparer.Ordinal);
+        var materialByName = new Dictionary<string, int>(StringComparer.Ordinal);
         var positions = new List<float>();
         var uvs = new List<float>();
         var normals = new List<float>();
@@ -31,51 +32,57 @@ internal static class ObjImporter
         ObjGroup? current = null;
         var corners = new List<(int V, int Vt, int Vn)>();
 
-        for (int i = 0; i < lines.Length; i++)
+        // Spans into the text, no allocation per line or token: a 15 MB mesh is mostly v and f lines.
+        var cursor = new LineCursor(text);
+        int line = 0;
+        while (cursor.Next(out ReadOnlySpan<char> raw))
         {
-            int line = i + 1;
-            List<string> t = LineFormat.Tokens(lines[i]);
-            if (t.Count == 0) continue;
-            switch (t[0])
+            line++;
+            ReadOnlySpan<char> rest = LineFormat.WithoutComment(raw);
+            ReadOnlySpan<char> keyword = LineFormat.NextToken(ref rest);
+            if (keyword.IsEmpty) continue;
+            switch (keyword)
             {
                 case "v":
-                    Expect(t, 3, path, line, "v needs x y z");
-                    for (int k = 1; k <= 3; k++) positions.Add(LineFormat.Finite(t[k], path, line, "vertex coordinate"));
+                    Expect(rest, 3, path, line, "v needs x y z");
+                    for (int k = 0; k < 3; k++) positions.Add(LineFormat.Finite(LineFormat.NextToken(ref rest), path, line, "vertex coordinate"));
                     break;
                 case "vt":
-                    Expect(t, 1, path, line, "vt needs u [v]");
-                    uvs.Add(LineFormat.Finite(t[1], path, line, "texture coordinate"));
+                    Expect(rest, 1, path, line, "vt needs u [v]");
+                    uvs.Add(LineFormat.Finite(LineFormat.NextToken(ref rest), path, line, "texture coordinate"));
                     // OBJ's v grows upwards from the image's bottom row; ours (glTF's) grows downwards from the top.
-                    uvs.Add(1 - (t.Count > 2 ? LineFormat.Finite(t[2], path, line, "texture coordinate") : 0));
+                    ReadOnlySpan<char> v = LineFormat.NextToken(ref rest);
+                    uvs.Add(1 - (v.IsEmpty ? 0 : LineFormat.Finite(v, path, line, "texture coordinate")));
                     break;
                 case "vn":
-                    Expect(t, 3, path, line, "vn needs x y z");
-                    for (int k = 1; k <= 3; k++) normals.Add(LineFormat.Finite(t[k], path, line, "normal component"));
+                    Expect(rest, 3, path, line, "vn needs x y z");
+                    for (int k = 0; k < 3; k++) normals.Add(LineFormat.Finite(LineFormat.NextToken(ref rest), path, line, "normal component"));
                     break;
                 case "f":
-                    if (t.Count < 4)
-                        throw new MeshImportException(path, line, $"face has {t.Count - 1} corner{(t.Count == 2 ? "" : "s")}; a face needs at least 3");
+                    int count = TokenCount(rest);
+                    if (count < 3)
+                        throw new MeshImportException(path, line, $"face has {count} corner{(count == 1 ? "" : "s")}; a face needs at least 3");
                     corners.Clear();
-                    for (int k = 1; k < t.Count; k++)
-                        corners.Add(Corner(t[k], k, positions.Count / 3, uvs.Count / 2, normals.Count / 3, path, line));
+                    for (int k = 1; k <= count; k++)
+                        corners.Add(Corner(LineFormat.NextToken(ref rest), k, positions.Count / 3, uvs.Count / 2, normals.Count / 3, path, line));
                     current ??= Group(name, material, groups, groupByKey);
                     current.AddPolygon(corners);
                     if (corners.Count > 3) stats.PolygonsTriangulated++;
                     break;
                 case "o":
                 case "g":
-                    string rest = LineFormat.Rest(lines[i], t[0]);
-                    if (rest.Length > 0) name = rest;
+                    string label = rest.Trim().ToString();
+                    if (label.Length > 0) name = label;
                     current = null;
                     break;
                 case "usemtl":
-                    string materialName = LineFormat.Rest(lines[i], "usemtl");
+                    string materialName = rest.Trim().ToString();
                     if (materialByName.TryGetValue(materialName, out int index)) material = index;
                     else { material = -1; stats.UnknownMaterialsDefaulted++; }
                     current = null;
                     break;
                 case "mtllib":
-                    foreach (string library in Libraries(LineFormat.Rest(lines[i], "mtllib"), directory))
+                    foreach (string library in Libraries(rest.Trim().ToString(), directory))
                     {
                         if (Files.ReferencePolicy.Violation(Path.Combine(directory, library), library) is { } outside)
                             throw new MeshImportException(path, line, outside);
@@ -107,7 +114,7 @@ internal static class ObjImporter
         // Unknown statements are skipped, so a binary, truncated or non-OBJ file would otherwise import as nothing.
         if (meshes.Count == 0)
             throw new MeshImportException(path, null, string.Create(System.Globalization.CultureInfo.InvariantCulture,
-                $"the file has no faces ({positions.Count / 3} vertices, {lines.Length} lines, {stats.StatementsIgnored} statements not understood): an empty, truncated or non-OBJ file"));
+                $"the file has no faces ({positions.Count / 3} vertices, {line} lines, {stats.StatementsIgnored} statements not understood): an empty, truncated or non-OBJ file"));
         return new ImportedScene(path, meshes, materials, instances, stats);
     }
 
@@ -120,24 +127,46 @@ internal static class ObjImporter
         return g;
     }
 
-    private static void Expect(List<string> t, int count, string file, int line, string usage)
+    /// <summary>Checks that at least <paramref name="count"/> tokens follow the keyword, before any is parsed.</summary>
+    private static void Expect(ReadOnlySpan<char> rest, int count, string file, int line, string usage)
     {
-        if (t.Count - 1 < count) throw new MeshImportException(file, line, usage);
+        if (TokenCount(rest) < count) throw new MeshImportException(file, line, usage);
+    }
+
+    private static int TokenCount(ReadOnlySpan<char> rest)
+    {
+        int n = 0;
+        while (!LineFormat.NextToken(ref rest).IsEmpty) n++;
+        return n;
     }
 
     /// <summary>One face corner "v", "v/vt", "v//vn" or "v/vt/vn" as 0-based indices (−1 when absent).</summary>
-    private static (int V, int Vt, int Vn) Corner(string token, int corner, int vCount, int vtCount, int vnCount, string file, int line)
+    private static (int V, int Vt, int Vn) Corner(ReadOnlySpan<char> token, int corner, int vCount, int vtCount, int vnCount, string file, int line)
     {
-        string[] parts = token.Split('/');
-        if (parts.Length > 3 || parts[0].Length == 0)
+        int slash1 = token.IndexOf('/');
+        ReadOnlySpan<char> vPart = slash1 < 0 ? token : token[..slash1], vtPart = default, vnPart = default;
+        int parts = 1;
+        if (slash1 >= 0)
+        {
+            ReadOnlySpan<char> after = token[(slash1 + 1)..];
+            int slash2 = after.IndexOf('/');
+            vtPart = slash2 < 0 ? after : after[..slash2];
+            parts = 2;
+            if (slash2 >= 0)
+            {
+                vnPart = after[(slash2 + 1)..];
+                parts = vnPart.Contains('/') ? 4 : 3;
+            }
+        }
+        if (parts > 3 || vPart.IsEmpty)
             throw new MeshImportException(file, line, $"face corner {corner} is not v, v/vt, v//vn or v/vt/vn");
-        int v = Index(parts[0], corner, vCount, "face index", "vertices", file, line);
-        int vt = parts.Length > 1 && parts[1].Length > 0 ? Index(parts[1], corner, vtCount, "texture coordinate index", "texture coordinates", file, line) : -1;
-        int vn = parts.Length > 2 && parts[2].Length > 0 ? Index(parts[2], corner, vnCount, "normal index", "normals", file, line) : -1;
+        int v = Index(vPart, corner, vCount, "face index", "vertices", file, line);
+        int vt = !vtPart.IsEmpty ? Index(vtPart, corner, vtCount, "texture coordinate index", "texture coordinates", file, line) : -1;
+        int vn = !vnPart.IsEmpty ? Index(vnPart, corner, vnCount, "normal index", "normals", file, line) : -1;
         return (v, vt, vn);
     }
 
-    private static int Index(string s, int corner, int count, string what, string plural, string file, int line)
+    private static int Index(ReadOnlySpan<char> s, int corner, int count, string what, string plural, string file, int line)
     {
         if (!int.TryParse(s, System.Globalization.NumberStyles.AllowLeadingSign, System.Globalization.CultureInfo.InvariantCulture, out int i))
             throw new MeshImportException(file, line, $"{what} of face corner {corner} is not an integer");
@@ -154,6 +183,6 @@ internal static class ObjImporter
     {
         if (rest.Length == 0) return [];
         if (File.Exists(Path.Combine(directory, rest))) return [rest];
-        return rest.Split((char[]?)null, System.StringSplitOptions.RemoveEmptyEntries);
+        return rest.Split((char[]?)null, StringSplitOptions.RemoveEmptyEntries);
     }
 }
