@@ -87,7 +87,7 @@ public readonly struct BernsteinQuartic
     [MethodImpl(MethodImplOptions.AggressiveInlining)]
     private static double DistanceSquared(Double3 fromA, Double3 ab, double invLength2)
     {
-        double t = Math.Clamp(Double3.Dot(fromA, ab) * invLength2, 0, 1);
+        double t = ScalarMath.Clamp(Double3.Dot(fromA, ab) * invLength2, 0, 1);
         return (fromA - ab * t).LengthSquared();
     }
 

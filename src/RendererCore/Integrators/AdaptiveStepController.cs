@@ -38,6 +38,19 @@ public struct AdaptiveStepController
         if (!(safety > 0.0 && safety <= 1.0) || !(minFactor > 0.0 && minFactor < 1.0) || !(maxFactor > 1.0))
             throw new ArgumentOutOfRangeException(nameof(safety), "Need 0 < safety ≤ 1, 0 < minFactor < 1 < maxFactor.");
         if (maxRejectionsPerStep < 0) throw new ArgumentOutOfRangeException(nameof(maxRejectionsPerStep));
+        this = new AdaptiveStepController(minStep, maxStep, absTol, relTol, safety, minFactor, maxFactor, maxRejectionsPerStep, checkedAlready: true);
+    }
+
+    /// <summary>
+    /// A controller with the default safety and factors for bounds and tolerances that the caller has already validated
+    /// (e.g. <see cref="Relativity.GeodesicSettings"/>'s): no argument checks, so GPU kernels, which cannot throw, build it too.
+    /// </summary>
+    public static AdaptiveStepController Prevalidated(double minStep, double maxStep, double absTol, double relTol) =>
+        new(minStep, maxStep, absTol, relTol, 0.9, 0.2, 5.0, 16, checkedAlready: true);
+
+    private AdaptiveStepController(double minStep, double maxStep, double absTol, double relTol, double safety, double minFactor,
+        double maxFactor, int maxRejectionsPerStep, bool checkedAlready)
+    {
         MinStep = minStep; MaxStep = maxStep; AbsTol = absTol; RelTol = relTol;
         Safety = safety; MinFactor = minFactor; MaxFactor = maxFactor; MaxRejectionsPerStep = maxRejectionsPerStep;
         AcceptedSteps = 0; RejectedSteps = 0; ForcedMinSteps = 0;

@@ -22,4 +22,11 @@ public interface IStateVector<TSelf> where TSelf : struct, IStateVector<TSelf>
     /// A value ≤ 1 means the step meets the tolerance.
     /// </summary>
     double ErrorNorm(in TSelf error, in TSelf other, double absTol, double relTol);
+
+    /// <summary>
+    /// True when <paramref name="other"/> has the same bits in every component: whether an integrator may reuse the
+    /// stages it cached for that state (first-same-as-last). Per state type so that GPU kernels, which have no spans,
+    /// can compare too.
+    /// </summary>
+    bool SameBits(in TSelf other);
 }

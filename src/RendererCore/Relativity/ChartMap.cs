@@ -43,8 +43,8 @@ public static class ChartMap
     public static Vector4d VectorFromScene<TMetric>(in TMetric metric, in Vector4d x, Double3 v) where TMetric : struct, IMetricField
     {
         if (metric.Chart == MetricChart.Cartesian) return new Vector4d(0, v.X, v.Y, v.Z);
-        (double st, double ct) = Math.SinCos(x[2]);
-        (double sp, double cp) = Math.SinCos(x[3]);
+        ScalarMath.SinCos(x[2], out double st, out double ct);
+        ScalarMath.SinCos(x[3], out double sp, out double cp);
         var rHat = new Double3(st * cp, st * sp, ct);
         var thetaHat = new Double3(ct * cp, ct * sp, -st);
         var phiHat = new Double3(-sp, cp, 0);

@@ -1,3 +1,4 @@
+using XPrimeRay.RendererCore.Common;
 using System;
 using XPrimeRay.RendererCore.Relativity.Metrics;
 
@@ -73,7 +74,7 @@ public readonly struct FirstIntegrals
     {
         metric.Metric(in s.X, out Metric4 g);
         Vector4d p = g.Apply(in s.K);
-        (double st, double ct) = Math.SinCos(s.X[2]);
+        ScalarMath.SinCos(s.X[2], out double st, out double ct);
         double e = -p[0], lz = p[3];
         double q = p[2] * p[2] + ct * ct * (lz * lz / (st * st) - metric.Spin * metric.Spin * e * e);
         return new FirstIntegrals(e, lz, q, g.Norm(in s.K));

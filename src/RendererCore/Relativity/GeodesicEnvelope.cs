@@ -138,8 +138,8 @@ public static class GeodesicEnvelope
     internal static void SinCosBounds(double lo, double hi, out double sin, out double cos)
     {
         if (!(hi - lo < Math.PI)) { sin = cos = 1; return; }
-        (double sl, double cl) = Math.SinCos(lo);
-        (double sh, double ch) = Math.SinCos(hi);
+        ScalarMath.SinCos(lo, out double sl, out double cl);
+        ScalarMath.SinCos(hi, out double sh, out double ch);
         sin = Math.Max(Math.Abs(sl), Math.Abs(sh));
         cos = Math.Max(Math.Abs(cl), Math.Abs(ch));
         // Interior extrema: |sin| = 1 at π/2 + kπ, |cos| = 1 at kπ.

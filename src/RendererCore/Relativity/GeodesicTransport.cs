@@ -101,9 +101,25 @@ public readonly struct GeodesicTransport<TMetric, TIntegrator> : IRayTransport<G
     {
         if (!_launch.Enabled) return Run(LaunchFromScene(in start), ref sink, ref starts, start.PathLength, double.NaN);
         ObserverTetrad tetrad = start.Position.Equals(_launch.Origin) ? _cameraTetrad : TetradAt(start.Position);
-        var s = new RayState4(in tetrad.Position, tetrad.Momentum(_launch.ToLocal(start.Direction), _settings.TimeDirection));
+        RayState4 s = LaunchThrough(in tetrad, start.Direction, out double observerFrequency);
+        return Run(in s, ref sink, ref starts, start.PathLength, observerFrequency);
+    }
+
+    /// <summary>
+    /// The chart state of a ray leaving the camera origin along scene direction <paramref name="direction"/> through the
+    /// cached camera tetrad (<see cref="TetradLaunch"/> enabled), and its g(k, u_obs) for
+    /// <see cref="Advance{TSink}(in RayState4, ref TSink, double, double)"/>: what <see cref="AdvanceScene{TSink}(RayState3, ref TSink)"/>
+    /// does for a camera ray, without the tetrad construction for other origins (which can throw, so GPU kernels cannot compile it).
+    /// </summary>
+    public RayState4 LaunchFromCamera(Double3 direction, out double observerFrequency) =>
+        LaunchThrough(in _cameraTetrad, direction, out observerFrequency);
+
+    private RayState4 LaunchThrough(in ObserverTetrad tetrad, Double3 direction, out double observerFrequency)
+    {
+        var s = new RayState4(in tetrad.Position, tetrad.Momentum(_launch.ToLocal(direction), _settings.TimeDirection));
         _metric.Metric(in s.X, out Metric4 g);
-        return Run(in s, ref sink, ref starts, start.PathLength, g.Dot(in s.K, in tetrad.U));
+        observerFrequency = g.Dot(in s.K, in tetrad.U);
+        return s;
     }
 
     /// <summary>The chart state <see cref="Advance{TSink}(RayState3, ref TSink)"/> starts from.</summary>
@@ -140,7 +156,7 @@ public readonly struct GeodesicTransport<TMetric, TIntegrator> : IRayTransport<G
     {
         TIntegrator integrator = default;
         var system = new GeodesicSystem<TMetric>(_metric);
-        var controller = new AdaptiveStepController(_settings.MinStep, _settings.MaxStep, _settings.Tolerance, _settings.Tolerance);
+        var controller = AdaptiveStepController.Prevalidated(_settings.MinStep, _settings.MaxStep, _settings.Tolerance, _settings.Tolerance);
         GeodesicResult result = default;
         RayState4 y = start;
         _metric.Metric(in y.X, out Metric4 g0);

@@ -73,7 +73,7 @@ public interface IMetricField
     /// (<paramref name="slope"/>) and |d²R/dx¹²| (<paramref name="bend"/>), for the envelope of geodesic segments
     /// (<see cref="GeodesicEnvelope"/>). R = r in a Spherical chart, r(ℓ) on a wormhole.
     /// </summary>
-    /// <exception cref="NotSupportedException">A Cartesian chart, which has no radial map.</exception>
+    /// <remarks>A Cartesian chart has no radial map and reports NaN for all three.</remarks>
     void SceneRadiusBounds(double lo, double hi, out double radius, out double slope, out double bend);
 
     /// <summary>

@@ -13,7 +13,9 @@ public readonly struct MetricPlacement
     private readonly Affine3 _sceneFromMetric, _metricFromScene;
 
     /// <summary>False for the identity: the transport then skips the transform entirely.</summary>
-    public readonly bool IsPlaced;
+    public bool IsPlaced => _isPlaced != 0;
+    // A byte, not a bool: bool is not blittable, and GPU kernels take this struct by value.
+    private readonly byte _isPlaced;
 
     /// <exception cref="ArgumentException">The transform is not a rotation plus a translation.</exception>
     public MetricPlacement(Affine3 sceneFromMetric)
@@ -22,7 +24,7 @@ public readonly struct MetricPlacement
             throw new ArgumentException("a metric placement must be a rotation and a translation (no scale, shear or mirror)", nameof(sceneFromMetric));
         _sceneFromMetric = sceneFromMetric;
         _metricFromScene = sceneFromMetric.Inverse();
-        IsPlaced = !IsIdentity(in sceneFromMetric);
+        _isPlaced = IsIdentity(in sceneFromMetric) ? (byte)0 : (byte)1;
     }
 
     public Affine3 SceneFromMetric => IsPlaced ? _sceneFromMetric : Affine3.Identity;

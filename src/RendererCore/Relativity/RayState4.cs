@@ -41,9 +41,17 @@ public struct RayState4 : IStateVector<RayState4>
             r.ConstraintDrift = ConstraintDrift + h * d.ConstraintDrift;
             return r;
         }
-        return new(Vector4d.AddScaled(in X, in d.X, h), Vector4d.AddScaled(in K, in d.K, h), Lambda + h * d.Lambda,
-            ConstraintDrift + h * d.ConstraintDrift);
+        return AddScaledScalar(in d, h);
     }
+
+    /// <summary>
+    /// <see cref="AddScaled"/> one double at a time: the fallback without 256-bit lanes, and what GPU kernels run
+    /// (through <see cref="ScalarRayState4"/>), since kernel compilers cannot translate SIMD intrinsics.
+    /// </summary>
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    public readonly RayState4 AddScaledScalar(in RayState4 d, double h) =>
+        new(Vector4d.AddScaled(in X, in d.X, h), Vector4d.AddScaled(in K, in d.K, h), Lambda + h * d.Lambda,
+            ConstraintDrift + h * d.ConstraintDrift);
 
     [MethodImpl(MethodImplOptions.AggressiveInlining)]
     private static ref Vector256<double> Writable(ref Vector4d v) => ref Unsafe.As<Vector4d, Vector256<double>>(ref v);
@@ -72,6 +80,15 @@ public struct RayState4 : IStateVector<RayState4>
     [MethodImpl(MethodImplOptions.AggressiveInlining)]
     private static double Component(double e, double a, double b, double absTol, double relTol) =>
         Math.Abs(e) / (absTol + relTol * Math.Max(Math.Abs(a), Math.Abs(b)));
+
+    /// <summary>Bit-for-bit equality of all ten doubles (x, k, λ, drift), without spans so GPU kernels can run it.</summary>
+    public readonly bool SameBits(in RayState4 other) =>
+        Same(Lambda, other.Lambda) && Same(ConstraintDrift, other.ConstraintDrift)
+        && Same(X[0], other.X[0]) && Same(X[1], other.X[1]) && Same(X[2], other.X[2]) && Same(X[3], other.X[3])
+        && Same(K[0], other.K[0]) && Same(K[1], other.K[1]) && Same(K[2], other.K[2]) && Same(K[3], other.K[3]);
+
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    private static bool Same(double a, double b) => BitConverter.DoubleToInt64Bits(a) == BitConverter.DoubleToInt64Bits(b);
 
     public readonly bool IsFinite() => X.IsFinite() && K.IsFinite() && double.IsFinite(Lambda);
 }

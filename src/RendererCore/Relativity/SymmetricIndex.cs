@@ -9,23 +9,40 @@ namespace XPrimeRay.RendererCore.Relativity;
 /// </summary>
 public static class SymmetricIndex
 {
-    private static ReadOnlySpan<byte> Map => [0, 1, 2, 3, 1, 4, 5, 6, 2, 5, 7, 8, 3, 6, 8, 9];
-
-    /// <summary>Packed slot of (μ, ν) = (ν, μ).</summary>
+    /// <summary>Packed slot of (μ, ν) = (ν, μ): row i = min(μ, ν) starts at 4i − i(i − 1)/2, minus its i skipped lower entries.</summary>
+    /// <remarks>Arithmetic rather than a lookup table, so GPU kernels (which have no static data segment) can index it too.</remarks>
     [MethodImpl(MethodImplOptions.AggressiveInlining)]
-    public static int Of(int mu, int nu) => Map[mu * 4 + nu];
+    public static int Of(int mu, int nu)
+    {
+        int i = mu < nu ? mu : nu, j = mu < nu ? nu : mu;
+        return 4 * i - ((i * (i + 1)) >> 1) + j;
+    }
 }
 
 /// <summary>Ten packed doubles (a symmetric 4×4).</summary>
-[InlineArray(10)]
-public struct Packed10
+/// <remarks>
+/// A fixed buffer rather than an inline array: its size is in the metadata, which GPU kernel compilers (ILGPU) read to
+/// lay the struct out; an inline array's length exists only for the .NET runtime. Same memory layout, same arithmetic.
+/// </remarks>
+public unsafe struct Packed10
 {
-    private double _e0;
+    private fixed double _e[10];
+
+    public double this[int i]
+    {
+        [MethodImpl(MethodImplOptions.AggressiveInlining)] readonly get => _e[i];
+        [MethodImpl(MethodImplOptions.AggressiveInlining)] set => _e[i] = value;
+    }
 }
 
-/// <summary>Forty doubles: four packed symmetric 4×4 blocks.</summary>
-[InlineArray(40)]
-public struct Packed40
+/// <summary>Forty doubles: four packed symmetric 4×4 blocks (a fixed buffer, as <see cref="Packed10"/>).</summary>
+public unsafe struct Packed40
 {
-    private double _e0;
+    private fixed double _e[40];
+
+    public double this[int i]
+    {
+        [MethodImpl(MethodImplOptions.AggressiveInlining)] readonly get => _e[i];
+        [MethodImpl(MethodImplOptions.AggressiveInlining)] set => _e[i] = value;
+    }
 }

@@ -12,7 +12,9 @@ namespace XPrimeRay.RendererCore.Relativity;
 /// </summary>
 public readonly struct TetradLaunch
 {
-    public readonly bool Enabled;
+    public bool Enabled => _enabled != 0;
+    // A byte, not a bool: bool is not blittable, and GPU kernels take this struct by value.
+    private readonly byte _enabled;
     public readonly ObserverKind Observer;
     /// <summary>Orbit radius for <see cref="ObserverKind.Circular"/> (≤ 0: the camera's own orbital radius).</summary>
     public readonly double OrbitRadius;
@@ -21,7 +23,7 @@ public readonly struct TetradLaunch
 
     public TetradLaunch(ObserverKind observer, double orbitRadius, Double3 origin, Double3 right, Double3 up, Double3 forward)
     {
-        Enabled = true; Observer = observer; OrbitRadius = orbitRadius;
+        _enabled = 1; Observer = observer; OrbitRadius = orbitRadius;
         Origin = origin; Right = right.Normalized(); Up = up.Normalized(); Forward = forward.Normalized();
     }
 

@@ -4,12 +4,19 @@ namespace XPrimeRay.RendererCore.Relativity;
 
 /// <summary>
 /// Four doubles indexed 0..3 (t, then the chart's three spatial coordinates): a point x^μ, a vector k^μ
-/// or a covector p_μ. An inline array, so loops over μ index it directly with no copies or dispatch.
+/// or a covector p_μ. A fixed buffer, so loops over μ index it directly with no copies or dispatch; not an inline
+/// array, whose length GPU kernel compilers (ILGPU) cannot see (a fixed buffer's size is in the metadata).
 /// </summary>
-[InlineArray(4)]
-public struct Vector4d
+public unsafe struct Vector4d
 {
-    private double _e0;
+    private fixed double _e[4];
+
+    /// <summary>Component μ (0 = t).</summary>
+    public double this[int mu]
+    {
+        [MethodImpl(MethodImplOptions.AggressiveInlining)] readonly get => _e[mu];
+        [MethodImpl(MethodImplOptions.AggressiveInlining)] set => _e[mu] = value;
+    }
 
     [MethodImpl(MethodImplOptions.AggressiveInlining)]
     public Vector4d(double t, double x, double y, double z)

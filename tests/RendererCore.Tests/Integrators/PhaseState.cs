@@ -30,4 +30,6 @@ public readonly struct PhaseState : IStateVector<PhaseState>
 
     private static double Scaled(double e, double a, double b, double absTol, double relTol) =>
         Math.Abs(e) / (absTol + relTol * Math.Max(Math.Abs(a), Math.Abs(b)));
+
+    public readonly bool SameBits(in PhaseState other) => StateComparison.SameBytes(in this, in other);
 }

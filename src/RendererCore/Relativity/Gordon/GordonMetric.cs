@@ -50,9 +50,10 @@ public readonly struct GordonMetric<TIndex> : IMetricField where TIndex : struct
     public double KeplerianAngularVelocity(double r) => 0;
 
     /// <summary>Not a spherical-type chart: the scene position is (x, y, z) itself.</summary>
-    /// <exception cref="NotSupportedException">Always.</exception>
+    /// <remarks>All three bounds are NaN (the envelope never asks a Cartesian chart; were it to, the NaN bound would end the ray as a
+    /// numerical failure). Not an exception, so GPU kernels, which cannot throw, compile the shared envelope code.</remarks>
     public void SceneRadiusBounds(double lo, double hi, out double radius, out double slope, out double bend) =>
-        throw new NotSupportedException("a Cartesian chart has no radial scene map; its envelope uses the chart path itself");
+        radius = slope = bend = double.NaN;
 
     /// <summary>
     /// Outside every medium box (n ≡ 1, so ĝ = η): the distance along the spatial direction of k to the nearest box

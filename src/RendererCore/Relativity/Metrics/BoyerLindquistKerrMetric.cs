@@ -42,7 +42,7 @@ public readonly struct BoyerLindquistKerrMetric : IMetricField
     public void MetricDerivatives(in Vector4d x, out Metric4 g, out Metric4 inverse, out MetricDerivative4 dg)
     {
         double r = x[1], M = Mass, a = Spin, a2 = a * a;
-        (double st, double ct) = Math.SinCos(x[2]);
+        ScalarMath.SinCos(x[2], out double st, out double ct);
         double S = st * st, St = 2 * st * ct;           // sin²θ and its θ-derivative
         double sig = r * r + a2 * ct * ct, sigR = 2 * r, sigT = -a2 * St;
         double del = r * r - 2 * M * r + a2, delR = 2 * r - 2 * M;

@@ -41,7 +41,7 @@ public readonly struct MorrisThorneMetric<TProfile> : IMetricField where TProfil
     public void MetricDerivatives(in Vector4d x, out Metric4 g, out Metric4 inverse, out MetricDerivative4 dg)
     {
         double r = Profile.Radius(x[1], out double rl), phi = Profile.Redshift(x[1], out double phil);
-        (double st, double ct) = Math.SinCos(x[2]);
+        ScalarMath.SinCos(x[2], out double st, out double ct);
         double e2 = Math.Exp(2 * phi);
         g = Metric4.Diagonal(-e2, 1, r * r, r * r * st * st);
         inverse = Metric4.Diagonal(-1 / e2, 1, 1 / (r * r), 1 / (r * r * st * st));
@@ -57,7 +57,7 @@ public readonly struct MorrisThorneMetric<TProfile> : IMetricField where TProfil
         double r = Profile.Radius(x[1], out double rl);
         Profile.Redshift(x[1], out double phil);
         double e2 = Math.Exp(2 * Profile.Redshift(x[1], out _));
-        (double st, double ct) = Math.SinCos(x[2]);
+        ScalarMath.SinCos(x[2], out double st, out double ct);
         gamma = default;
         gamma[0, 0, 1] = phil;
         gamma[1, 0, 0] = phil * e2;

@@ -44,7 +44,7 @@ public readonly struct SchwarzschildMetric : IMetricField
     public void MetricDerivatives(in Vector4d x, out Metric4 g, out Metric4 inverse, out MetricDerivative4 dg)
     {
         double r = x[1], M = Mass, F = 1 - 2 * M / r, Fr = 2 * M / (r * r);
-        (double st, double ct) = Math.SinCos(x[2]);
+        ScalarMath.SinCos(x[2], out double st, out double ct);
         g = Metric4.Diagonal(-F, 1 / F, r * r, r * r * st * st);
         inverse = Metric4.Diagonal(-1 / F, F, 1 / (r * r), 1 / (r * r * st * st));
         dg = default;
@@ -58,7 +58,7 @@ public readonly struct SchwarzschildMetric : IMetricField
     public void Christoffel(in Vector4d x, out Christoffel4 gamma)
     {
         double r = x[1], M = Mass, F = 1 - 2 * M / r;
-        (double st, double ct) = Math.SinCos(x[2]);
+        ScalarMath.SinCos(x[2], out double st, out double ct);
         gamma = default;
         gamma[0, 0, 1] = M / (r * r * F);
         gamma[1, 0, 0] = M * F / (r * r);

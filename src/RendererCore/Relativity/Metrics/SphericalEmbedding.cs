@@ -9,8 +9,8 @@ public static class SphericalEmbedding
     /// <summary>radius·(sinθ cosφ, sinθ sinφ, cosθ).</summary>
     public static Double3 ToCartesian(double radius, double theta, double phi)
     {
-        (double st, double ct) = Math.SinCos(theta);
-        (double sp, double cp) = Math.SinCos(phi);
+        ScalarMath.SinCos(theta, out double st, out double ct);
+        ScalarMath.SinCos(phi, out double sp, out double cp);
         return new Double3(radius * st * cp, radius * st * sp, radius * ct);
     }
 

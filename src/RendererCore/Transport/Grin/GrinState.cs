@@ -36,4 +36,6 @@ public struct GrinState : IStateVector<GrinState>
         Math.Abs(e) / (absTol + relTol * Math.Max(Math.Abs(a), Math.Abs(b)));
 
     public readonly bool IsFinite() => X.IsFinite() && P.IsFinite() && double.IsFinite(S);
+
+    public readonly bool SameBits(in GrinState other) => StateComparison.SameBytes(in this, in other);
 }

@@ -1,0 +1,28 @@
+using XPrimeRay.RendererCore.Common;
+using System;
+using System.Runtime.CompilerServices;
+
+namespace XPrimeRay.RendererCore.Common;
+
+/// <summary>
+/// Scalar forms of library math that GPU kernel compilers (ILGPU) cannot translate: <see cref="Math.SinCos"/> goes
+/// through a JIT-only constant test and <see cref="Math.Clamp(double, double, double)"/> can throw, so the physics calls
+/// these instead and runs the same code on CPU and GPU.
+/// </summary>
+public static class ScalarMath
+{
+    /// <summary>sin x and cos x, each from its own library call (on .NET both match <see cref="Math.SinCos"/> bit for bit).</summary>
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    public static void SinCos(double x, out double sin, out double cos)
+    {
+        sin = Math.Sin(x);
+        cos = Math.Cos(x);
+    }
+
+    /// <summary>
+    /// <paramref name="value"/> limited to [min, max] with <see cref="Math.Clamp(double, double, double)"/>'s exact results
+    /// (NaN stays NaN, −0 stays −0), for callers whose bounds are ordered by construction (no argument check, which a kernel cannot throw).
+    /// </summary>
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    public static double Clamp(double value, double min, double max) => value < min ? min : value > max ? max : value;
+}
