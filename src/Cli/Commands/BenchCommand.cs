@@ -17,7 +17,8 @@ internal static class BenchCommand
         var height = new Option<int>("--height") { Description = "Film height for the benchmark.", DefaultValueFactory = _ => 180, CustomParser = ValueArguments.WholeNumber };
         var threads = new Option<int>("--threads") { Description = "Threads for the all-threads run.", DefaultValueFactory = _ => Environment.ProcessorCount, CustomParser = ValueArguments.WholeNumber };
         var repeats = new Option<int>("--repeats") { Description = "Timed runs per scene (best is reported).", DefaultValueFactory = _ => 3, CustomParser = ValueArguments.WholeNumber };
-        var command = new Command("bench", "Measure rendering speed and hot-path allocations of scenes.") { scenes, width, height, threads, repeats };
+        var backend = new Option<string>("--backend") { Description = "core (the table below) or gpu (CPU and GPU side by side: ms/frame, Mrays/s, ns per photon-step).", DefaultValueFactory = _ => "core" };
+        var command = new Command("bench", "Measure rendering speed and hot-path allocations of scenes.") { scenes, width, height, threads, repeats, backend };
         command.SetAction(parse => ErrorReporting.Run(() =>
         {
             IReadOnlyList<string> list = parse.GetValue(scenes) is { Length: > 0 } given ? given : QuickBench.BundledScenes();
@@ -25,6 +26,9 @@ internal static class BenchCommand
             int w = parse.GetValue(width), h = parse.GetValue(height), t = parse.GetValue(threads), n = parse.GetValue(repeats);
             if (w < 1 || h < 1 || t < 1 || n < 1) throw new UsageException("--width, --height, --threads and --repeats must be at least 1.");
             var inv = CultureInfo.InvariantCulture;
+            string which = parse.GetValue(backend)!.Trim().ToLowerInvariant();
+            if (which == "gpu") return GpuBench.Print(list, w, h, t, n);
+            if (which != "core") throw new UsageException($"bench --backend '{which}': use core or gpu.");
             Console.WriteLine(string.Create(inv, $"{Environment.ProcessorCount} logical cores, .NET {Environment.Version}, {w}x{h}, 1 spp, best of {n}"));
             Console.WriteLine("scene                      ms/frame(1t)  ms/frame(Nt)  rays/s(Nt)   steps/s/core   steps/ray  bytes/ray");
             foreach (string scene in list)

@@ -9,4 +9,9 @@ public enum BackendMode : byte
     Core = 1,
     /// <summary>Two renders (backends or configurations) and their differences.</summary>
     Compare = 2,
+    /// <summary>
+    /// Kernels on a GPU through ILGPU (XPrimeRay.GpuBackend, which a program registers with
+    /// <see cref="BackendSelector.Register"/>; RendererCore itself has no GPU dependency).
+    /// </summary>
+    Gpu = 3,
 }

@@ -20,7 +20,7 @@ public static class ConfigOverrides
     /// <summary>Short keys, with what each sets.</summary>
     public static IReadOnlyDictionary<string, string> Keys { get; } = new Dictionary<string, string>(StringComparer.Ordinal)
     {
-        ["backend"] = "legacy | core",
+        ["backend"] = "legacy | core | gpu",
         ["threads"] = "worker threads",
         ["integrator"] = "raymarch.integrator, or metric.integrator in a metric scene",
         ["tolerance"] = "raymarch.tolerance, or metric.tolerance",

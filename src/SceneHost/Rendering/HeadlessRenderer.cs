@@ -167,6 +167,9 @@ public static class HeadlessRenderer
                 bool done = film.RowsDone == film.Height;
                 return new FrameOutcome(film, done ? scene.Camera.SamplesPerPixel : 0, done);
             }
+            if (backend == BackendMode.Gpu)
+                throw new UsageException("a time budget renders progressively through the CPU band renderer; the gpu backend renders whole frames: " +
+                    "drop the budget, or use --backend core");
             SceneSnapshot snapshot = SnapshotBuilder.Build(scene, stats);
             bool legacy = backend == BackendMode.Legacy;
             var bands = BandRenderers.Create(snapshot, new FilmBuffer(scene.Camera.Width, scene.Camera.Height), options.MaxSegmentsPerRay, overlay,

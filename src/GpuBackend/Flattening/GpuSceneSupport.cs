@@ -1,0 +1,50 @@
+using XPrimeRay.RendererCore.Config;
+using XPrimeRay.RendererCore.Film;
+using XPrimeRay.RendererCore.Integrators;
+using XPrimeRay.RendererCore.Scene;
+using XPrimeRay.RendererCore.Snapshot;
+using XPrimeRay.RendererCore.Transport;
+
+namespace XPrimeRay.GpuBackend.Flattening;
+
+/// <summary>
+/// What the GPU backend renders, checked before any work: a scene it cannot render exactly as the CPU would is refused
+/// with what is unsupported and what to do instead (a setting that does not apply is an error, never ignored).
+/// </summary>
+public static class GpuSceneSupport
+{
+    private const string UseCore = "render it with --backend core";
+
+    /// <summary>The checks a scene description answers (made before the snapshot is built, so refusals cost nothing).</summary>
+    /// <exception cref="ConfigRefusedException">The scene or options use something the GPU kernels do not implement.</exception>
+    public static void Check(SceneDescription scene, RenderOptions options)
+    {
+        if (scene.Metric is not { } metric)
+            throw Refuse($"scene '{scene.Name}' has no metric (a GRIN, Gordon-medium or analytic-bend scene): the gpu backend renders metric scenes " +
+                "(Kerr, Schwarzschild, Minkowski) with their thin disk and sky");
+        if (!IsSupported(metric.Kind))
+            throw Refuse($"metric.type {metric.Kind} has no GPU kernel (supported: Kerr, Schwarzschild, Minkowski)" +
+                (metric.Kind == MetricKind.Expression ? "; Expression metrics evaluate an interpreted expression tree (classes), which kernels cannot run" : ""));
+        if (metric.Integrator is not (IntegratorKind.DOPRI5 or IntegratorKind.RK4 or IntegratorKind.RKF45))
+            throw Refuse($"metric.integrator {metric.Integrator} has no GPU kernel (use DOPRI5, RK4 or RKF45)");
+        int geometry = scene.Primitives.Count + scene.MeshInstances.Count;
+        if (geometry > 0)
+            throw Refuse($"the scene has {geometry} object(s) (meshes or primitives); the gpu backend traces metric scenes without geometry");
+        if (options.Overlay is not null)
+            throw Refuse("the debug overlay (--debug-pixel, --overlay) records segment chains on the CPU");
+    }
+
+    /// <summary>The checks that need the built snapshot.</summary>
+    /// <exception cref="ConfigRefusedException">The snapshot uses something the GPU kernels do not implement.</exception>
+    public static void Check(SceneSnapshot snapshot)
+    {
+        if (TransportSelector.HasMedia(snapshot))
+            throw Refuse("the scene places GRIN media on its metric (a curved Gordon medium), which the gpu backend does not trace");
+        if (snapshot.Instances.Count > 0)
+            throw Refuse($"the scene has {snapshot.Instances.Count} geometry instance(s); the gpu backend traces metric scenes without geometry");
+    }
+
+    private static bool IsSupported(MetricKind kind) => kind is MetricKind.Kerr or MetricKind.Schwarzschild or MetricKind.Minkowski;
+
+    private static ConfigRefusedException Refuse(string what) => new($"gpu backend: {what}; {UseCore}.");
+}

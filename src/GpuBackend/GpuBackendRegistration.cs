@@ -1,0 +1,24 @@
+using System;
+using System.Threading;
+using XPrimeRay.GpuBackend.Devices;
+using XPrimeRay.RendererCore.RenderBackends;
+
+namespace XPrimeRay.GpuBackend;
+
+/// <summary>Links the GPU backend into a program: <see cref="BackendMode.Gpu"/> then renders on one device shared by the process.</summary>
+public static class GpuBackendRegistration
+{
+    private static Lazy<GpuDevice>? _device;
+
+    /// <summary>
+    /// Registers the factory with <see cref="BackendSelector"/> (once per process; later calls keep the first registration, so
+    /// the device and its compiled kernels are shared). The device opens on the first GPU render, not at start-up, and
+    /// <paramref name="notice"/> gets <see cref="GpuDevice.CpuFallbackNotice"/> then if no CUDA device is found.
+    /// </summary>
+    public static void Register(Action<string>? notice)
+    {
+        var device = new Lazy<GpuDevice>(() => GpuDevice.Open(notice), LazyThreadSafetyMode.ExecutionAndPublication);
+        if (Interlocked.CompareExchange(ref _device, device, null) is not null) return;
+        BackendSelector.Register(BackendMode.Gpu, () => new GpuRenderBackend(device.Value));
+    }
+}

@@ -1,0 +1,105 @@
+using System;
+using System.Reflection;
+using System.Runtime.ExceptionServices;
+using ILGPU;
+using ILGPU.Runtime;
+using XPrimeRay.GpuBackend.Devices;
+using XPrimeRay.GpuBackend.Flattening;
+using XPrimeRay.GpuBackend.Kernels;
+using XPrimeRay.GpuBackend.Shading;
+using XPrimeRay.RendererCore.Film;
+using XPrimeRay.RendererCore.Integrators;
+using XPrimeRay.RendererCore.Relativity;
+using XPrimeRay.RendererCore.RenderBackends;
+using XPrimeRay.RendererCore.Scene;
+using XPrimeRay.RendererCore.Snapshot;
+using XPrimeRay.RendererCore.Telemetry;
+
+namespace XPrimeRay.GpuBackend;
+
+/// <summary>
+/// <see cref="BackendMode.Gpu"/>: the snapshot flattened into a <see cref="GeodesicFrame{TMetric, TIntegrator}"/>, every
+/// camera ray (pixel × sample) traced by <see cref="GeodesicKernel{TMetric, TIntegrator}"/> on the device in batches of
+/// <see cref="BatchRays"/>, and the outcomes shaded on the host in ray order (<see cref="EndShading"/>). Stages: "snapshot",
+/// "trace" (kernel, including upload and download) and "shade". Scenes outside <see cref="GpuSceneSupport"/> are refused.
+/// </summary>
+public sealed class GpuRenderBackend(GpuDevice device) : IRenderBackend
+{
+    /// <summary>Rays per kernel launch (bounds device memory: 112 bytes each). Results do not depend on it.</summary>
+    public int BatchRays { get; init; } = 1 << 18;
+
+    public BackendMode Mode => BackendMode.Gpu;
+
+    public GpuDevice Device => device;
+
+    public FilmBuffer RenderFrame(SceneDescription scene, RenderOptions options, RenderStats stats)
+    {
+        GpuSceneSupport.Check(scene, options);
+        SceneSnapshot snapshot = SnapshotBuilder.Build(scene, stats);
+        GpuSceneSupport.Check(snapshot);
+        var film = new FilmBuffer(snapshot.Camera.Width, snapshot.Camera.Height);
+        int spp = Math.Max(1, snapshot.Camera.SamplesPerPixel);
+        var run = new Launch(this, snapshot, film, stats, options);
+        GeodesicFrameBuilder.Build(snapshot, 0, spp, options.MaxSegmentsPerRay, run);
+        return film;
+    }
+
+    /// <summary>The compiled kernel of one metric × integrator (compiled once per device).</summary>
+    private Action<Index1D, ArrayView<GeodesicFrame<TMetric, TIntegrator>>, ArrayView<RayOutcome>, long> KernelOf<TMetric, TIntegrator>()
+        where TMetric : unmanaged, IMetricField where TIntegrator : unmanaged, IIntegrator<RayState4> =>
+        (Action<Index1D, ArrayView<GeodesicFrame<TMetric, TIntegrator>>, ArrayView<RayOutcome>, long>)device.Kernels.GetOrAdd(
+            typeof(GeodesicFrame<TMetric, TIntegrator>),
+            _ => device.Accelerator.LoadAutoGroupedStreamKernel<Index1D, ArrayView<GeodesicFrame<TMetric, TIntegrator>>, ArrayView<RayOutcome>, long>(
+                GeodesicKernel<TMetric, TIntegrator>.Trace));
+
+    private sealed class Launch(GpuRenderBackend backend, SceneSnapshot snapshot, FilmBuffer film, RenderStats stats, RenderOptions options)
+        : IGeodesicFrameConsumer
+    {
+        private static readonly MethodInfo OnDeviceMethod = typeof(Launch).GetMethod(nameof(OnDevice), BindingFlags.NonPublic | BindingFlags.Instance)!;
+
+        /// <summary>
+        /// Device buffers need unmanaged types, which the transport selector's struct-constrained visitor cannot promise the
+        /// compiler; every metric and integrator struct is unmanaged, so the one call per frame goes through reflection.
+        /// </summary>
+        public void Run<TMetric, TIntegrator>(GeodesicFrame<TMetric, TIntegrator> frame)
+            where TMetric : struct, IMetricField where TIntegrator : struct, IIntegrator<RayState4>
+        {
+            try { OnDeviceMethod.MakeGenericMethod(typeof(TMetric), typeof(TIntegrator)).Invoke(this, [frame]); }
+            catch (TargetInvocationException e) when (e.InnerException is { } inner) { ExceptionDispatchInfo.Capture(inner).Throw(); }
+        }
+
+        private void OnDevice<TMetric, TIntegrator>(GeodesicFrame<TMetric, TIntegrator> frame)
+            where TMetric : unmanaged, IMetricField where TIntegrator : unmanaged, IIntegrator<RayState4>
+        {
+            Accelerator accelerator = backend.Device.Accelerator;
+            var kernel = backend.KernelOf<TMetric, TIntegrator>();
+            long rays = (long)film.Width * film.Height * frame.Samples;
+            int batch = (int)Math.Min(rays, Math.Max(1, backend.BatchRays));
+            var shading = new EndShading(snapshot, film);
+            var outcomes = new RayOutcome[batch];
+            RowCounters counters = default;
+            using MemoryBuffer1D<GeodesicFrame<TMetric, TIntegrator>, Stride1D.Dense> frameBuffer = accelerator.Allocate1D(new[] { frame });
+            using MemoryBuffer1D<RayOutcome, Stride1D.Dense> outcomeBuffer = accelerator.Allocate1D<RayOutcome>(batch);
+            for (long first = 0; first < rays; first += batch)
+            {
+                if (options.Cancellation.IsCancellationRequested) break;
+                int n = (int)Math.Min(batch, rays - first);
+                using (new PerfScope(stats, "trace"))
+                {
+                    kernel(n, frameBuffer.View, outcomeBuffer.View, first);
+                    accelerator.Synchronize();
+                    outcomeBuffer.View.SubView(0, n).AsContiguous().CopyToCPU(outcomes.AsSpan(0, n));
+                }
+                using (new PerfScope(stats, "shade"))
+                    for (int i = 0; i < n; i++)
+                    {
+                        long ray = first + i;
+                        shading.Add((int)(ray / frame.Samples), frame.Sample0 + (int)(ray % frame.Samples), outcomes[i].ToTransportResult(), ref counters);
+                    }
+                options.Progress?.Report(new RenderProgress((int)((first + n) / frame.Samples / film.Width), film.Height));
+            }
+            stats.Add(counters);
+            if (!options.Cancellation.IsCancellationRequested) shading.Resolve();
+        }
+    }
+}

@@ -1,0 +1,91 @@
+using System;
+using XPrimeRay.GpuBackend.Tests.Support;
+using XPrimeRay.RendererCore.Config;
+using XPrimeRay.RendererCore.Film;
+using XPrimeRay.RendererCore.RenderBackends;
+using XPrimeRay.RendererCore.Scene;
+using XPrimeRay.RendererCore.Telemetry;
+using Xunit;
+
+namespace XPrimeRay.GpuBackend.Tests.Rendering;
+
+/// <summary>
+/// Every bundled scene at a small size through the GPU backend against the CPU (Core) backend, the reference.
+/// Tolerances: on ILGPU's CPU accelerator the kernel's IL, once ILGPU's compiler has accepted it, runs through the .NET JIT
+/// (no fused multiply-add contraction, the same libm), and the kernel integrates <c>ScalarRayState4</c>, whose sums are the
+/// same IEEE operations as the CPU's 256-bit lanes: the films must be equal bit for bit (measured: max |Δ| = 0, 0 mask
+/// mismatches on all four supported bundled scenes). On a CUDA device, PTX contracts a·b + c into FMA and uses NVIDIA's
+/// libdevice for sqrt/sin/pow (within 1–2 ulp), which perturbs step sizes by ~1e-16 relative; chaotic rays near the
+/// photon ring can then end differently, so there the bound is the issue's: ≥ 99.9 % of termination masks agree and a
+/// per-pixel radiance difference ≤ 1e-3 (absolute, linear radiance of order 1) outside the disagreeing pixels — a bound
+/// that could only be checked on a CUDA card, which these tests then use.
+/// </summary>
+[Collection(DeviceCollection.Name)]
+public sealed class CpuAgreementTests(SharedDevice shared)
+{
+    public static TheoryData<string> Supported => new() { "kerr-disk", "gargantua-disk", "gargantua-orbit", "gargantua-zamo" };
+
+    [Theory]
+    [MemberData(nameof(Supported))]
+    public void BundledMetricSceneMatchesTheCpuBackend(string name)
+    {
+        SceneDescription scene = Scenes.Load(name, 32, 24);
+        (FilmBuffer cpu, FilmBuffer gpu) = RenderBoth(scene);
+        AssertAgree(cpu, gpu, name);
+    }
+
+    [Fact]
+    public void JitteredSamplesUseTheCpuSeeds()
+    {
+        // spp > 1: each sample's sub-pixel offset comes from the per-pixel hash; a wrong seed or sample order changes the mean.
+        SceneDescription scene = Scenes.Load("kerr-disk", 24, 24, spp: 3);
+        (FilmBuffer cpu, FilmBuffer gpu) = RenderBoth(scene);
+        AssertAgree(cpu, gpu, "kerr-disk spp 3");
+        Assert.All(gpu.SampleCount, n => Assert.Equal(3, n));
+    }
+
+    [Fact]
+    public void EveryOtherBundledSceneIsRefusedWithTheReason()
+    {
+        foreach (string name in Scenes.Names())
+        {
+            if (Array.IndexOf(["kerr-disk", "gargantua-disk", "gargantua-orbit", "gargantua-zamo"], name) >= 0) continue;
+            var e = Assert.Throws<ConfigRefusedException>(() => shared.Backend.RenderFrame(Scenes.Load(name, 8, 8), new RenderOptions(), new RenderStats()));
+            Assert.StartsWith("gpu backend: ", e.Message);
+            Assert.EndsWith("render it with --backend core.", e.Message);
+        }
+    }
+
+    private (FilmBuffer Cpu, FilmBuffer Gpu) RenderBoth(SceneDescription scene)
+    {
+        var options = new RenderOptions { Threads = 2 };
+        FilmBuffer cpu = new CoreBackend().RenderFrame(scene, options, new RenderStats());
+        FilmBuffer gpu = shared.Backend.RenderFrame(scene, options, new RenderStats());
+        return (cpu, gpu);
+    }
+
+    private void AssertAgree(FilmBuffer cpu, FilmBuffer gpu, string what)
+    {
+        CompareMetrics m = CompareMetrics.Of(cpu, gpu);
+        int pixels = cpu.Width * cpu.Height;
+        int terminationMismatches = 0;
+        for (int p = 0; p < pixels; p++) if (cpu.Termination[p] != gpu.Termination[p]) terminationMismatches++;
+        if (!shared.Device.IsCuda)
+        {
+            Assert.True(m.MaxAbsDifference == 0, $"{what}: max |Δ radiance| = {m.MaxAbsDifference:G3} on the CPU accelerator (must be 0)");
+            Assert.Equal(0, terminationMismatches);
+            Assert.Equal(cpu.StepCount, gpu.StepCount);
+            Assert.Equal(cpu.FrequencyRatio, gpu.FrequencyRatio);
+            Assert.Equal(cpu.HitDistance, gpu.HitDistance);
+            Assert.Equal(cpu.Normal, gpu.Normal);
+            return;
+        }
+        Assert.True(terminationMismatches <= pixels / 1000, $"{what}: {terminationMismatches} of {pixels} termination codes differ (> 0.1 %)");
+        for (int p = 0; p < pixels; p++)
+        {
+            if (cpu.Termination[p] != gpu.Termination[p]) continue;
+            for (int c = 0; c < 3; c++)
+                Assert.True(Math.Abs(cpu.Radiance[3 * p + c] - gpu.Radiance[3 * p + c]) <= 1e-3, $"{what}: pixel {p} channel {c} differs by more than 1e-3");
+        }
+    }
+}

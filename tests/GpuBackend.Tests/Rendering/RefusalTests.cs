@@ -1,0 +1,50 @@
+using XPrimeRay.GpuBackend.Tests.Support;
+using XPrimeRay.RendererCore.Common;
+using XPrimeRay.RendererCore.Config;
+using XPrimeRay.RendererCore.Film;
+using XPrimeRay.RendererCore.Integrators;
+using XPrimeRay.RendererCore.Scene;
+using XPrimeRay.RendererCore.Telemetry;
+using Xunit;
+
+namespace XPrimeRay.GpuBackend.Tests.Rendering;
+
+/// <summary>What the GPU backend cannot render exactly as the CPU does is refused, naming the feature.</summary>
+[Collection(DeviceCollection.Name)]
+public sealed class RefusalTests(SharedDevice shared)
+{
+    [Theory]
+    [InlineData("default", "has no metric")]
+    [InlineData("mesh-lens", "has no metric")]
+    [InlineData("wormhole", "metric.type Interstellar has no GPU kernel")]
+    [InlineData("kerr-lens", "GRIN media on its metric")]
+    public void UnsupportedBundledScenesNameWhatIsMissing(string scene, string reason) =>
+        Assert.Contains(reason, Refused(Scenes.Load(scene, 8, 8)));
+
+    [Fact]
+    public void ExpressionMetricsAreRefusedWithTheReason()
+    {
+        SceneDescription s = Scenes.Load("kerr-disk", 8, 8);
+        s = s with { Metric = s.Metric! with { Kind = MetricKind.Expression } };
+        Assert.Contains("Expression metrics evaluate an interpreted expression tree", Refused(s));
+    }
+
+    [Fact]
+    public void AnUnsupportedIntegratorIsRefused()
+    {
+        SceneDescription s = Scenes.Load("kerr-disk", 8, 8);
+        s = s with { Metric = s.Metric! with { Integrator = IntegratorKind.Euler } };
+        Assert.Contains("metric.integrator Euler has no GPU kernel", Refused(s));
+    }
+
+    [Fact]
+    public void TheDebugOverlayIsRefused()
+    {
+        var options = new RenderOptions { Overlay = new DebugOverlayBus([(1, 1)]) };
+        var e = Assert.Throws<ConfigRefusedException>(() => shared.Backend.RenderFrame(Scenes.Load("kerr-disk", 8, 8), options, new RenderStats()));
+        Assert.Contains("debug overlay", e.Message);
+    }
+
+    private string Refused(SceneDescription scene) =>
+        Assert.Throws<ConfigRefusedException>(() => shared.Backend.RenderFrame(scene, new RenderOptions(), new RenderStats())).Message;
+}
