@@ -26,7 +26,20 @@ internal static class ErrorReporting
         catch (FileNotFoundException e) { return Fail($"error: {e.Message}", ExitCodes.BadInput); }
         catch (OutputException e) { return Fail($"error: {e.Message}", ExitCodes.OutputError); }
         catch (XPrimeRay.RendererCore.Config.ConfigRefusedException e) { return Fail($"error: {e.Message}", ExitCodes.BadInput); }
-        catch (Exception e) { return Fail($"internal error: {e}", ExitCodes.InternalError); }
+        catch (Exception e) { return Fail(InternalError(e), ExitCodes.InternalError); }
+    }
+
+    /// <summary>
+    /// A bug, said in one paragraph: the innermost exception's type and message, and how to get the stack trace
+    /// (<c>XPRIMERAY_DEBUG=1</c>) for a report, which is not shown by default.
+    /// </summary>
+    internal static string InternalError(Exception e)
+    {
+        if (Environment.GetEnvironmentVariable("XPRIMERAY_DEBUG") == "1") return $"internal error: {e}";
+        Exception inner = e;
+        while (inner.InnerException is not null) inner = inner.InnerException;
+        return $"internal error (a bug in xPRIMEray, please report it): {inner.GetType().Name}: {inner.Message}" +
+               Environment.NewLine + "  rerun with XPRIMERAY_DEBUG=1 for the stack trace";
     }
 
     private static int Fail(string message, int code)

@@ -1,6 +1,8 @@
 using System;
+using System.Runtime.CompilerServices;
 using System.Threading;
 using XPrimeRay.GpuBackend.Devices;
+using XPrimeRay.RendererCore.Config;
 using XPrimeRay.RendererCore.RenderBackends;
 
 namespace XPrimeRay.GpuBackend;
@@ -17,7 +19,12 @@ public static class GpuBackendRegistration
     /// </summary>
     public static void Register(Action<string>? notice)
     {
-        var device = new Lazy<GpuDevice>(() => GpuDevice.Open(notice), LazyThreadSafetyMode.ExecutionAndPublication);
+        var device = new Lazy<GpuDevice>(() => RuntimeFeature.IsDynamicCodeSupported
+            ? GpuDevice.Open(notice)
+            // ILGPU compiles kernels at run time through Reflection.Emit, which a Native AOT executable does not have.
+            : throw new ConfigRefusedException("gpu backend: this is a Native AOT build (XPRIMERAY_NATIVE=1), which cannot compile " +
+                "GPU kernels at run time; run the JIT build (./xprimeray without XPRIMERAY_NATIVE) for --backend gpu, or use --backend core."),
+            LazyThreadSafetyMode.ExecutionAndPublication);
         if (Interlocked.CompareExchange(ref _device, device, null) is not null) return;
         BackendSelector.Register(BackendMode.Gpu, () => new GpuRenderBackend(device.Value));
     }
