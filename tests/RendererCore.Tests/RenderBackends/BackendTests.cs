@@ -19,7 +19,9 @@ public class BackendTests
         Assert.Throws<ArgumentOutOfRangeException>(() => BackendSelector.Create((BackendMode)9));
         Assert.Equal(BackendMode.Legacy, BackendSelector.Parse(" Legacy "));
         Assert.Equal(BackendMode.Core, BackendSelector.Parse("CORE"));
-        Assert.Contains("gpu", Assert.Throws<FormatException>(() => BackendSelector.Parse("gpu")).Message);
+        Assert.Equal(BackendMode.Gpu, BackendSelector.Parse("GPU"));
+        // The error lists every backend, the GPU one included.
+        Assert.Contains("legacy, core or gpu", Assert.Throws<FormatException>(() => BackendSelector.Parse("cuda")).Message);
     }
 
     [Fact]
