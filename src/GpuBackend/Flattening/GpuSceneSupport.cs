@@ -21,9 +21,9 @@ public static class GpuSceneSupport
     {
         if (scene.Metric is not { } metric)
             throw Refuse($"scene '{scene.Name}' has no metric (a GRIN, Gordon-medium or analytic-bend scene): the gpu backend renders metric scenes " +
-                "(Kerr, Schwarzschild, Minkowski) with their thin disk and sky");
+                "(Kerr, Schwarzschild, KerrBL, Minkowski, Morris–Thorne wormholes) with their thin disk and sky");
         if (!IsSupported(metric.Kind))
-            throw Refuse($"metric.type {metric.Kind} has no GPU kernel (supported: Kerr, Schwarzschild, Minkowski)" +
+            throw Refuse($"metric.type {metric.Kind} has no GPU kernel (supported: Kerr, Schwarzschild, KerrBL, Minkowski, Ellis, Interstellar)" +
                 (metric.Kind == MetricKind.Expression ? "; Expression metrics evaluate an interpreted expression tree (classes), which kernels cannot run" : ""));
         if (metric.Integrator is not (IntegratorKind.DOPRI5 or IntegratorKind.RK4 or IntegratorKind.RKF45))
             throw Refuse($"metric.integrator {metric.Integrator} has no GPU kernel (use DOPRI5, RK4 or RKF45)");
@@ -44,7 +44,8 @@ public static class GpuSceneSupport
             throw Refuse($"the scene has {snapshot.Instances.Count} geometry instance(s); the gpu backend traces metric scenes without geometry");
     }
 
-    private static bool IsSupported(MetricKind kind) => kind is MetricKind.Kerr or MetricKind.Schwarzschild or MetricKind.Minkowski;
+    private static bool IsSupported(MetricKind kind) =>
+        kind is MetricKind.Kerr or MetricKind.Schwarzschild or MetricKind.KerrBL or MetricKind.Minkowski or MetricKind.Ellis or MetricKind.Interstellar;
 
     private static ConfigRefusedException Refuse(string what) => new($"gpu backend: {what}; {UseCore}.");
 }

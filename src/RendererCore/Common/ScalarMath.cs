@@ -6,7 +6,7 @@ namespace XPrimeRay.RendererCore.Common;
 
 /// <summary>
 /// Scalar forms of library math that GPU kernel compilers (ILGPU) cannot translate: <see cref="Math.SinCos"/> goes
-/// through a JIT-only constant test and <see cref="Math.Clamp(double, double, double)"/> can throw, so the physics calls
+/// through a JIT-only constant test, and <see cref="Math.Clamp(double, double, double)"/> and <see cref="Math.Sign(double)"/> can throw, so the physics calls
 /// these instead and runs the same code on CPU and GPU.
 /// </summary>
 public static class ScalarMath
@@ -25,4 +25,11 @@ public static class ScalarMath
     /// </summary>
     [MethodImpl(MethodImplOptions.AggressiveInlining)]
     public static double Clamp(double value, double min, double max) => value < min ? min : value > max ? max : value;
+
+    /// <summary>
+    /// The sign of <paramref name="value"/> as −1, 0 or +1, as <see cref="Math.Sign(double)"/> gives it, except that NaN gives 0
+    /// where Math.Sign throws (kernels cannot throw; a NaN state ends its ray as a numerical failure anyway).
+    /// </summary>
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    public static int Sign(double value) => value > 0 ? 1 : value < 0 ? -1 : 0;
 }

@@ -2,6 +2,7 @@ using System;
 using XPrimeRay.GpuBackend.Tests.Support;
 using XPrimeRay.RendererCore.Config;
 using XPrimeRay.RendererCore.Film;
+using XPrimeRay.RendererCore.Integrators;
 using XPrimeRay.RendererCore.RenderBackends;
 using XPrimeRay.RendererCore.Scene;
 using XPrimeRay.RendererCore.Telemetry;
@@ -23,7 +24,7 @@ namespace XPrimeRay.GpuBackend.Tests.Rendering;
 [Collection(DeviceCollection.Name)]
 public sealed class CpuAgreementTests(SharedDevice shared)
 {
-    public static TheoryData<string> Supported => new() { "kerr-disk", "gargantua-disk", "gargantua-orbit", "gargantua-zamo" };
+    public static TheoryData<string> Supported => new() { "kerr-disk", "gargantua-disk", "gargantua-orbit", "gargantua-zamo", "wormhole" };
 
     [Theory]
     [MemberData(nameof(Supported))]
@@ -32,6 +33,21 @@ public sealed class CpuAgreementTests(SharedDevice shared)
         SceneDescription scene = Scenes.Load(name, 32, 24);
         (FilmBuffer cpu, FilmBuffer gpu) = RenderBoth(scene);
         AssertAgree(cpu, gpu, name);
+    }
+
+    /// <summary>The other metrics and integrators the backend accepts, each on a bundled scene it suits.</summary>
+    [Theory]
+    [InlineData("kerr-disk", MetricKind.Schwarzschild, IntegratorKind.DOPRI5)]
+    [InlineData("kerr-disk", MetricKind.KerrBL, IntegratorKind.DOPRI5)]
+    [InlineData("kerr-disk", MetricKind.Kerr, IntegratorKind.RK4)]
+    [InlineData("kerr-disk", MetricKind.Kerr, IntegratorKind.RKF45)]
+    [InlineData("wormhole", MetricKind.Ellis, IntegratorKind.DOPRI5)]
+    public void MetricAndIntegratorVariantsMatchTheCpuBackend(string name, MetricKind kind, IntegratorKind integrator)
+    {
+        SceneDescription scene = Scenes.Load(name, 24, 18);
+        scene = scene with { Metric = scene.Metric! with { Kind = kind, Integrator = integrator } };
+        (FilmBuffer cpu, FilmBuffer gpu) = RenderBoth(scene);
+        AssertAgree(cpu, gpu, $"{name} as {kind} with {integrator}");
     }
 
     [Fact]
@@ -49,7 +65,7 @@ public sealed class CpuAgreementTests(SharedDevice shared)
     {
         foreach (string name in Scenes.Names())
         {
-            if (Array.IndexOf(["kerr-disk", "gargantua-disk", "gargantua-orbit", "gargantua-zamo"], name) >= 0) continue;
+            if (Array.IndexOf(["kerr-disk", "gargantua-disk", "gargantua-orbit", "gargantua-zamo", "wormhole"], name) >= 0) continue;
             var e = Assert.Throws<ConfigRefusedException>(() => shared.Backend.RenderFrame(Scenes.Load(name, 8, 8), new RenderOptions(), new RenderStats()));
             Assert.StartsWith("gpu backend: ", e.Message);
             Assert.EndsWith("render it with --backend core.", e.Message);

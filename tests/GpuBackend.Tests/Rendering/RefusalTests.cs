@@ -16,7 +16,6 @@ public sealed class RefusalTests(SharedDevice shared)
     [Theory]
     [InlineData("default", "has no metric")]
     [InlineData("mesh-lens", "has no metric")]
-    [InlineData("wormhole", "metric.type Interstellar has no GPU kernel")]
     [InlineData("kerr-lens", "GRIN media on its metric")]
     public void UnsupportedBundledScenesNameWhatIsMissing(string scene, string reason) =>
         Assert.Contains(reason, Refused(Scenes.Load(scene, 8, 8)));

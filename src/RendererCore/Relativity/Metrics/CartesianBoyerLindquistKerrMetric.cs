@@ -190,10 +190,12 @@ public readonly struct CartesianBoyerLindquistKerrMetric : IMetricField
         double wx = -x[2], wy = x[1];
         double sn = n.X * kx + n.Y * ky + n.Z * kz, sw = wx * kx + wy * ky, kk = kx * kx + ky * ky + kz * kz;
         // Scalar gradients ∇S = S_r n + S_c (ẑ − c n)/r: along k (D) and as vectors.
-        double gnR(double sr, double sc) => sr - sc * c / r; // coefficient of n in ∇S
-        double zc(double sc) => sc / r;                     // coefficient of ẑ in ∇S
-        double Dof(double sr, double sc) => gnR(sr, sc) * sn + zc(sc) * kz;
-        double dF = Dof(p.FR, p.FC), dG = Dof(p.GR, p.GC), dA = Dof(p.AR, p.AC), dC = Dof(p.CR, p.CC), dD = Dof(p.DR, p.DC);
+        // Static local functions (no captured closure, which GPU kernel compilers cannot lay out).
+        static double GnR(double sr, double sc, double c, double r) => sr - sc * c / r; // coefficient of n in ∇S
+        static double Zc(double sc, double r) => sc / r;                                // coefficient of ẑ in ∇S
+        static double Dof(double sr, double sc, double c, double r, double sn, double kz) => GnR(sr, sc, c, r) * sn + Zc(sc, r) * kz;
+        double dF = Dof(p.FR, p.FC, c, r, sn, kz), dG = Dof(p.GR, p.GC, c, r, sn, kz), dA = Dof(p.AR, p.AC, c, r, sn, kz),
+            dC = Dof(p.CR, p.CC, c, r, sn, kz), dD = Dof(p.DR, p.DC, c, r, sn, kz);
         double dwx = -ky, dwy = kx;
         double dnx = (kx - n.X * sn) / r, dny = (ky - n.Y * sn) / r, dnz = (kz - n.Z * sn) / r, dsn = (kk - sn * sn) / r;
         // D ℓ_ν.
@@ -203,8 +205,9 @@ public readonly struct CartesianBoyerLindquistKerrMetric : IMetricField
         double t1z = dA * kz + dC * n.Z * sn + s.C * (dnz * sn + n.Z * dsn);
         // ½ ∂_j g(k, k) with g(k, k) = −(1 − f)k_t² + 2G k_t s_w + A|k|² + C s_n² + D s_w².
         double q = 0.5 * kt * kt, h = kt * sw, e = 0.5 * kk, u = 0.5 * sn * sn, v = 0.5 * sw * sw;
-        double an = gnR(p.FR, p.FC) * q + gnR(p.GR, p.GC) * h + gnR(p.AR, p.AC) * e + gnR(p.CR, p.CC) * u + gnR(p.DR, p.DC) * v;
-        double az = zc(p.FC) * q + zc(p.GC) * h + zc(p.AC) * e + zc(p.CC) * u + zc(p.DC) * v;
+        double an = GnR(p.FR, p.FC, c, r) * q + GnR(p.GR, p.GC, c, r) * h + GnR(p.AR, p.AC, c, r) * e + GnR(p.CR, p.CC, c, r) * u
+            + GnR(p.DR, p.DC, c, r) * v;
+        double az = Zc(p.FC, r) * q + Zc(p.GC, r) * h + Zc(p.AC, r) * e + Zc(p.CC, r) * u + Zc(p.DC, r) * v;
         double ws = s.G * kt + s.D * sw, cs = s.C * sn / r; // from ∂_j s_w and ∂_j s_n = (k_j − n_j s_n)/r
         double t2x = an * n.X + ws * ky + cs * (kx - n.X * sn);
         double t2y = an * n.Y - ws * kx + cs * (ky - n.Y * sn);

@@ -1,4 +1,5 @@
 using System;
+using XPrimeRay.RendererCore.Common;
 
 namespace XPrimeRay.RendererCore.Relativity.Metrics;
 
@@ -34,7 +35,7 @@ public readonly struct InterstellarProfile : IWormholeProfile
         }
         double x = 2 * outside / (Math.PI * LensingMass);
         double atan = Math.Atan(x);
-        drdl = Math.Sign(l) * (2 / Math.PI) * atan;
+        drdl = ScalarMath.Sign(l) * (2 / Math.PI) * atan;
         return Rho + LensingMass * (x * atan - 0.5 * Math.Log(1 + x * x));
     }
 
