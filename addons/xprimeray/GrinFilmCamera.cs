@@ -122,6 +122,13 @@ public partial class GrinFilmCamera : Camera3D
     {
         Node? root = SceneRootPath.IsEmpty ? GetTree().CurrentScene ?? Owner : GetNodeOrNull(SceneRootPath);
         if (root is null) return;
+        if (Backend is not (BackendMode.Legacy or BackendMode.Core))
+        {
+            // Gpu (and Compare) are not film-camera backends: the camera renders progressively through CPU bands.
+            GD.PushError($"xPRIMEray: GrinFilmCamera.Backend {Backend} does not apply to the film camera; set it to Legacy or Core");
+            Rendering = false;
+            return;
+        }
         var settings = new FilmFrameSettings(Budgets(), Threads > 0 ? Threads : System.Environment.ProcessorCount, OverlayColumns, OverlayRows);
         FilmBandsFactory bands = Backend == BackendMode.Legacy ? (snapshot, film, overlay) => LegacyBands(snapshot, root, film, overlay) : FilmFrame.CoreBands;
         FilmFrame? frame = FilmFrame.TryStart(LiveSceneReader.Read(root), root.Name, settings, bands, out IReadOnlyList<string> warnings, out string? error);
