@@ -18,8 +18,9 @@ internal static class Program
     /// </remarks>
     internal static int Run(string[] args, InvocationConfiguration? configuration = null)
     {
-        // --backend gpu: kernels on CUDA when present, else on ILGPU's CPU accelerator, announced on stderr once.
-        XPrimeRay.GpuBackend.GpuBackendRegistration.Register(notice => (configuration?.Error ?? System.Console.Error).WriteLine(notice));
+        // --backend gpu: kernels on CUDA when present, else on ILGPU's CPU accelerator, announced once on the stderr of the
+        // moment (registration happens once per process, so no writer of one particular run is captured).
+        XPrimeRay.GpuBackend.GpuBackendRegistration.Register(notice => System.Console.Error.WriteLine(notice));
         RootCommand root = BuildRoot(args.Length > 0 ? args[0] : null);
         ParseResult parse = root.Parse(args);
         if (parse.Errors.Count == 0) return parse.Invoke(configuration);

@@ -1,0 +1,48 @@
+using System.IO;
+using XPrimeRay.SceneHost.Tests.TestSupport;
+using Xunit;
+
+namespace XPrimeRay.SceneHost.Tests.Cli;
+
+/// <summary>
+/// <c>--backend gpu</c> through the real command tree: wired into render, refused where it does not apply. Without a CUDA
+/// device the kernels run on ILGPU's CPU accelerator, where the image must equal the core backend's byte for byte.
+/// </summary>
+[Collection(ConsoleCollection.Name)]
+public class CliGpuBackendTests
+{
+    [Fact]
+    public void GpuRenderWritesTheCoreImage()
+    {
+        using var dir = new OutputFolder();
+        string[] common = [BundledScenes.Scene("kerr-disk"), "--width", "24", "--height", "16"];
+        CliResult gpu = CliRunner.Run(["render", .. common, "-o", dir.File("gpu.png"), "--backend", "gpu"]);
+        Assert.True(gpu.ExitCode == 0, gpu.ToString());
+        CliResult core = CliRunner.Run(["render", .. common, "-o", dir.File("core.png"), "--backend", "core"]);
+        Assert.True(core.ExitCode == 0, core.ToString());
+        var backend = (XPrimeRay.GpuBackend.GpuRenderBackend)XPrimeRay.RendererCore.RenderBackends.BackendSelector.Create(
+            XPrimeRay.RendererCore.RenderBackends.BackendMode.Gpu);
+        if (backend.Device.IsCuda) return; // on a card the films agree within the tolerance GpuBackend.Tests states, not byte for byte
+        Assert.Equal(File.ReadAllBytes(dir.File("core.png")), File.ReadAllBytes(dir.File("gpu.png")));
+    }
+
+    [Fact]
+    public void AGrinSceneIsRefusedNamingTheAlternative()
+    {
+        using var dir = new OutputFolder();
+        CliResult r = CliRunner.Run("render", BundledScenes.Scene("luneburg"), "-o", dir.File("x.png"), "--width", "8", "--height", "8", "--backend", "gpu");
+        Assert.Equal(2, r.ExitCode);
+        Assert.Contains("error: gpu backend: scene 'luneburg' has no metric", r.StdErr);
+        Assert.Contains("render it with --backend core", r.StdErr);
+    }
+
+    [Fact]
+    public void ATimeBudgetIsRefusedWithTheGpuBackend()
+    {
+        using var dir = new OutputFolder();
+        CliResult r = CliRunner.Run("render", BundledScenes.Scene("kerr-disk"), "-o", dir.File("x.png"), "--width", "8", "--height", "8",
+            "--backend", "gpu", "--time-budget", "5");
+        Assert.Equal(2, r.ExitCode);
+        Assert.Contains("the gpu backend renders whole frames", r.StdErr);
+    }
+}
