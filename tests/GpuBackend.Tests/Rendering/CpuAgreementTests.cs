@@ -2,6 +2,7 @@ using System;
 using XPrimeRay.GpuBackend.Tests.Support;
 using XPrimeRay.RendererCore.Config;
 using XPrimeRay.RendererCore.Film;
+using XPrimeRay.RendererCore.Integrators;
 using XPrimeRay.RendererCore.RenderBackends;
 using XPrimeRay.RendererCore.Scene;
 using XPrimeRay.RendererCore.Telemetry;
@@ -14,7 +15,7 @@ namespace XPrimeRay.GpuBackend.Tests.Rendering;
 /// Tolerances: on ILGPU's CPU accelerator the kernel's IL, once ILGPU's compiler has accepted it, runs through the .NET JIT
 /// (no fused multiply-add contraction, the same libm), and the kernel integrates <c>ScalarRayState4</c>, whose sums are the
 /// same IEEE operations as the CPU's 256-bit lanes: the films must be equal bit for bit (measured: max |Δ| = 0, 0 mask
-/// mismatches on all four supported bundled scenes). On a CUDA device, PTX contracts a·b + c into FMA and uses NVIDIA's
+/// mismatches on all five supported bundled scenes and every variant). On a CUDA device, PTX contracts a·b + c into FMA and uses NVIDIA's
 /// libdevice for sqrt/sin/pow (within 1–2 ulp), which perturbs step sizes by ~1e-16 relative; chaotic rays near the
 /// photon ring can then end differently, so there the bound is the issue's: ≥ 99.9 % of termination masks agree and a
 /// per-pixel radiance difference ≤ 1e-3 (absolute, linear radiance of order 1) outside the disagreeing pixels — a bound
@@ -23,7 +24,7 @@ namespace XPrimeRay.GpuBackend.Tests.Rendering;
 [Collection(DeviceCollection.Name)]
 public sealed class CpuAgreementTests(SharedDevice shared)
 {
-    public static TheoryData<string> Supported => new() { "kerr-disk", "gargantua-disk", "gargantua-orbit", "gargantua-zamo" };
+    public static TheoryData<string> Supported => new() { "kerr-disk", "gargantua-disk", "gargantua-orbit", "gargantua-zamo", "wormhole" };
 
     [Theory]
     [MemberData(nameof(Supported))]
@@ -32,6 +33,21 @@ public sealed class CpuAgreementTests(SharedDevice shared)
         SceneDescription scene = Scenes.Load(name, 32, 24);
         (FilmBuffer cpu, FilmBuffer gpu) = RenderBoth(scene);
         AssertAgree(cpu, gpu, name);
+    }
+
+    /// <summary>The other metrics and integrators the backend accepts, each on a bundled scene it suits.</summary>
+    [Theory]
+    [InlineData("kerr-disk", MetricKind.Schwarzschild, IntegratorKind.DOPRI5)]
+    [InlineData("kerr-disk", MetricKind.KerrBL, IntegratorKind.DOPRI5)]
+    [InlineData("kerr-disk", MetricKind.Kerr, IntegratorKind.RK4)]
+    [InlineData("kerr-disk", MetricKind.Kerr, IntegratorKind.RKF45)]
+    [InlineData("wormhole", MetricKind.Ellis, IntegratorKind.DOPRI5)]
+    public void MetricAndIntegratorVariantsMatchTheCpuBackend(string name, MetricKind kind, IntegratorKind integrator)
+    {
+        SceneDescription scene = Scenes.Load(name, 24, 18);
+        scene = scene with { Metric = scene.Metric! with { Kind = kind, Integrator = integrator } };
+        (FilmBuffer cpu, FilmBuffer gpu) = RenderBoth(scene);
+        AssertAgree(cpu, gpu, $"{name} as {kind} with {integrator}");
     }
 
     [Fact]
@@ -49,7 +65,7 @@ public sealed class CpuAgreementTests(SharedDevice shared)
     {
         foreach (string name in Scenes.Names())
         {
-            if (Array.IndexOf(["kerr-disk", "gargantua-disk", "gargantua-orbit", "gargantua-zamo"], name) >= 0) continue;
+            if (Array.IndexOf(["kerr-disk", "gargantua-disk", "gargantua-orbit", "gargantua-zamo", "wormhole"], name) >= 0) continue;
             var e = Assert.Throws<ConfigRefusedException>(() => shared.Backend.RenderFrame(Scenes.Load(name, 8, 8), new RenderOptions(), new RenderStats()));
             Assert.StartsWith("gpu backend: ", e.Message);
             Assert.EndsWith("render it with --backend core.", e.Message);
@@ -78,6 +94,8 @@ public sealed class CpuAgreementTests(SharedDevice shared)
             Assert.Equal(cpu.FrequencyRatio, gpu.FrequencyRatio);
             Assert.Equal(cpu.HitDistance, gpu.HitDistance);
             Assert.Equal(cpu.Normal, gpu.Normal);
+            Assert.Equal(cpu.Universe, gpu.Universe);
+            Assert.Equal(cpu.InstanceId, gpu.InstanceId);
             return;
         }
         Assert.True(terminationMismatches <= pixels / 1000, $"{what}: {terminationMismatches} of {pixels} termination codes differ (> 0.1 %)");
