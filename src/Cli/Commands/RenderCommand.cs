@@ -26,9 +26,10 @@ internal static class RenderCommand
         var spp = new Option<int?>("--spp") { Description = "Samples per pixel (overrides the scene).", CustomParser = r => ValueArguments.WholeNumber(r) };
         var threads = new Option<int>("--threads") { Description = "Worker threads; the image is identical for any count.", DefaultValueFactory = _ => Environment.ProcessorCount, CustomParser = ValueArguments.WholeNumber };
         var seed = new Option<ulong?>("--seed") { Description = "Seed of the per-pixel sample streams (overrides the scene).", CustomParser = r => ValueArguments.Seed(r) };
-        var aov = new Option<string[]>("--aov") { Description = "Write an AOV: NAME=FILE.npy, repeatable. Names: " + string.Join(", ", AovWriter.Names.Keys) + ".", AllowMultipleArgumentsPerToken = false };
+        var aov = new Option<string[]>("--aov") { Description = "Write an AOV: NAME=FILE.npy, repeatable; an .exr or .fits --linear image holds it too, and NAME alone stores it there only. Names: " + string.Join(", ", AovWriter.Names.Keys) + ".", AllowMultipleArgumentsPerToken = false };
         var stats = new Option<string?>("--stats") { Description = "Write counters and per-stage timings as JSON." };
-        var linear = new Option<string?>("--linear") { Description = "Also write the linear radiance as a float image (.pfm or .hdr)." };
+        var linear = new Option<string?>("--linear") { Description = "Also write the linear radiance as a float image: .pfm, .hdr, .exr (with the AOVs as channels) or .fits (with the AOVs as extensions)." };
+        var exrType = new Option<string>("--exr-precision") { Description = "half or float: the precision of an .exr's R, G, B channels.", DefaultValueFactory = _ => "half" };
         var tone = new Option<ToneCurve>("--tonemap") { Description = "Tone curve for the PNG: Clamp, Reinhard or AcesFitted.", DefaultValueFactory = _ => ToneCurve.AcesFitted, CustomParser = ValueArguments.Choice<ToneCurve> };
         var quiet = new Option<bool>("--quiet", "-q") { Description = "No progress bar or summary." };
         var backend = new Option<string>("--backend") { Description = "core (task graph, all parallel) or legacy (Pass-2 on one thread, as a host physics engine needs).", DefaultValueFactory = _ => "core" };
@@ -43,7 +44,7 @@ internal static class RenderCommand
         var set = new Option<string[]>("--set") { Description = "Research Mode override GROUP.KEY=VALUE, repeatable (e.g. raymarch.tolerance=1e-9). Keys: " + string.Join(", ", ResearchOverrideParser.Keys.Keys) + ".", AllowMultipleArgumentsPerToken = false };
 
         var confine = new Option<bool>("--confine") { Description = "Refuse files the scene references outside its folder (absolute paths, ../, res://../, links leading out): for rendering scenes written by others." };
-        var command = new Command("render", "Render a scene to a PNG.") { scene, output, width, height, spp, threads, seed, aov, stats, linear, tone, quiet, backend, budget, debugPixel, overlay, polylines, preset, tier, deterministic, set, confine };
+        var command = new Command("render", "Render a scene to a PNG.") { scene, output, width, height, spp, threads, seed, aov, stats, linear, exrType, tone, quiet, backend, budget, debugPixel, overlay, polylines, preset, tier, deterministic, set, confine };
         command.SetAction(parse => ErrorReporting.Run(() =>
         {
             string scenePath = parse.GetValue(scene) ?? SceneLoading.DefaultScenePath;
@@ -57,7 +58,10 @@ internal static class RenderCommand
                 Confine = parse.GetValue(confine),
                 OutputPng = png,
                 OutputLinear = parse.GetValue(linear),
-                Aovs = ParseAovs(parse.GetValue(aov) ?? []),
+                Aovs = ParseAovs(parse.GetValue(aov) ?? [], out var embedded),
+                EmbeddedAovs = embedded,
+                ExrSampleType = ParseExrPrecision(parse.GetValue(exrType)!),
+                CommandLine = CommandLineText.Of(parse),
                 StatsJson = parse.GetValue(stats),
                 Width = parse.GetValue(width),
                 Height = parse.GetValue(height),
@@ -108,13 +112,28 @@ internal static class RenderCommand
         catch (FormatException e) { throw new UsageException(e.Message); }
     }
 
-    private static Dictionary<string, string> ParseAovs(string[] items)
+    internal static SampleType ParseExrPrecision(string text) => text.Trim().ToLowerInvariant() switch
+    {
+        "half" => SampleType.Half,
+        "float" => SampleType.Float,
+        _ => throw new UsageException($"--exr-precision '{text}' must be half or float."),
+    };
+
+    /// <summary>NAME=FILE pairs, and the NAMEs given alone (stored in the .exr/.fits only) in <paramref name="embedded"/>.</summary>
+    internal static Dictionary<string, string> ParseAovs(string[] items, out List<string> embedded)
     {
         var map = new Dictionary<string, string>(StringComparer.Ordinal);
+        embedded = [];
         foreach (string item in items)
         {
             int eq = item.IndexOf('=');
-            if (eq <= 0 || eq == item.Length - 1) throw new UsageException($"--aov '{item}' must look like NAME=FILE.npy (names: {string.Join(", ", AovWriter.Names.Keys)}).");
+            if (eq < 0 && item.Length > 0)
+            {
+                if (embedded.Contains(item)) throw new UsageException($"--aov {item} is given twice.");
+                embedded.Add(item);
+                continue;
+            }
+            if (eq <= 0 || eq == item.Length - 1) throw new UsageException($"--aov '{item}' must look like NAME=FILE.npy, or NAME alone to store it in an .exr/.fits --linear image (names: {string.Join(", ", AovWriter.Names.Keys)}).");
             string name = item[..eq], path = item[(eq + 1)..];
             if (!map.TryAdd(name, path)) throw new UsageException($"--aov {name} is given twice.");
         }

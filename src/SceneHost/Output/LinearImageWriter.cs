@@ -15,13 +15,15 @@ public static class LinearImageWriter
 
     /// <summary>What <see cref="Write"/> puts in the file, for writing it as part of an <see cref="OutputSet"/>.</summary>
     /// <exception cref="OutputException">Unsupported extension.</exception>
-    public static Action<Stream> Encoder(string path, float[] rgb, int width, int height)
+    /// <remarks><paramref name="header"/>: provenance for the formats that carry it (.hdr header lines; .pfm has no room for any).</remarks>
+    public static Action<Stream> Encoder(string path, float[] rgb, int width, int height,
+        System.Collections.Generic.IReadOnlyList<System.Collections.Generic.KeyValuePair<string, string>>? header = null)
     {
         LinearImageChecks.RequireRgb(rgb.Length, width, height);
         return FormatOf(path) switch
         {
             ".pfm" => stream => PfmWriter.Write(stream, rgb, width, height),
-            ".hdr" => stream => RadianceHdrWriter.Write(stream, rgb, width, height),
+            ".hdr" => stream => RadianceHdrWriter.Write(stream, rgb, width, height, header),
             _ => throw new OutputException($"Cannot write linear image '{path}': unsupported extension '{Path.GetExtension(path)}' (use .pfm or .hdr)."),
         };
     }

@@ -15,12 +15,19 @@ public static class RadianceHdrWriter
     private const int MinRleWidth = 8, MaxRleWidth = 32767;
 
     /// <summary>Writes top-to-bottom interleaved linear RGB as a Radiance HDR stream.</summary>
-    /// <remarks>NaN and negative channels are stored as 0; +∞ and values beyond the RGBE range as the largest representable value.</remarks>
-    public static void Write(Stream stream, ReadOnlySpan<float> rgb, int width, int height)
+    /// <remarks>NaN and negative channels are stored as 0; +∞ and values beyond the RGBE range as the largest representable value.
+    /// Each <paramref name="header"/> entry becomes a <c>KEY=value</c> header line (Radiance readers skip variables they
+    /// do not know); entries whose value spans lines are left out, since a header line cannot hold a line break.</remarks>
+    public static void Write(Stream stream, ReadOnlySpan<float> rgb, int width, int height,
+        System.Collections.Generic.IReadOnlyList<System.Collections.Generic.KeyValuePair<string, string>>? header = null)
     {
         ArgumentNullException.ThrowIfNull(stream);
         LinearImageChecks.RequireRgb(rgb.Length, width, height);
-        stream.Write(Encoding.ASCII.GetBytes($"#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Y {height} +X {width}\n"));
+        var head = new StringBuilder("#?RADIANCE\n");
+        foreach (var (key, value) in header ?? [])
+            if (!value.Contains('\n') && !value.Contains('\r') && !key.Contains('=')) head.Append(key).Append('=').Append(value).Append('\n');
+        head.Append($"FORMAT=32-bit_rle_rgbe\n\n-Y {height} +X {width}\n");
+        stream.Write(Encoding.UTF8.GetBytes(head.ToString()));
 
         bool rle = width is >= MinRleWidth and <= MaxRleWidth;
         var pixels = new byte[width * 4];

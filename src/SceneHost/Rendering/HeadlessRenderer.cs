@@ -78,14 +78,7 @@ public static class HeadlessRenderer
         if (write)
             using (new PerfScope(stats, "output"))
             {
-                var tone = new ToneMapSettings(scene.Render.Exposure, request.ToneCurve);
-                byte[] rgb = ToneMapper.Map(film.Radiance, tone, out nanPixels);
-                byte[] png = PngEncoder.Encode(rgb, film.Width, film.Height, 3, PngMetadata(config, request, film));
-                if (request.OutputPng == RenderRequest.StandardOutput)
-                    set.AddStream("standard output", png, request.OpenStandardOutput ?? Console.OpenStandardOutput);
-                else set.Add(request.OutputPng, png);
-                if (request.OutputLinear is { } linearPath) set.Add(linearPath, LinearImageWriter.Encoder(linearPath, film.Radiance, film.Width, film.Height));
-                foreach (var (name, path) in request.Aovs.OrderBy(a => a.Key, StringComparer.Ordinal)) set.Add(path, AovWriter.Encoder(name, film));
+                byte[] rgb = FilmOutputs.Add(set, config, request, film, film.RowsDone, out nanPixels);
                 if (overlay is not null && request.OverlayPng is { } overlayPath)
                 {
                     OverlayPainter.Paint(rgb, film.Width, film.Height, scene.Camera, overlay.Rays);
@@ -124,8 +117,15 @@ public static class HeadlessRenderer
         if (duplicate is not null) throw new UsageException($"two outputs would both be written to '{duplicate.Key}'; give each output its own path.");
         if (request.OutputPng != RenderRequest.StandardOutput) RequireExtension("--output", request.OutputPng, ".png", "xPRIMEray writes 8-bit PNG; float images go to --linear FILE.pfm or FILE.hdr");
         if (request.OverlayPng is { } overlayPng) RequireExtension("--overlay", overlayPng, ".png", "the overlay is an 8-bit PNG");
-        if (request.OutputLinear is { } linear && !LinearImageWriter.IsSupported(linear))
-            throw new UsageException($"linear image '{linear}' must end in .pfm or .hdr.");
+        if (request.OutputLinear is { } linear && !LinearImageWriter.IsSupported(linear) && !LayeredImage.IsSupported(linear))
+            throw new UsageException($"linear image '{linear}' must end in .pfm, .hdr, .exr or .fits.");
+        foreach (string name in request.EmbeddedAovs)
+        {
+            if (!AovWriter.Names.ContainsKey(name))
+                throw new UsageException($"unknown AOV '{name}'; known AOVs: {string.Join(", ", AovWriter.Names.Keys)}.");
+            if (request.OutputLinear is not { } layered || !LayeredImage.IsSupported(layered))
+                throw new UsageException($"--aov {name} without a file stores the AOV inside the linear image, which must then be an .exr or .fits (--linear FILE.exr); or give it a file: --aov {name}=FILE.npy.");
+        }
         foreach (var (name, path) in request.Aovs)
         {
             if (!AovWriter.Names.ContainsKey(name))
@@ -226,17 +226,4 @@ public static class HeadlessRenderer
         if (r.StatsJson is not null) list.Add(r.StatsJson);
         return list;
     }
-
-    private static List<KeyValuePair<string, string>> PngMetadata(EffectiveConfig config, RenderRequest r, FilmBuffer film) =>
-    [
-        new("Software", $"{Software} {Version}"),
-        new("Source", Path.GetFileName(r.ScenePath)),
-        new("xprimeray.scene", config.Scene.Name),
-        new("xprimeray.integrator", config.Integrator),
-        new("xprimeray.spp", config.Values["film.spp"]),
-        new("xprimeray.seed", config.Values["film.seed"]),
-        new("xprimeray.config_hash", config.Hash),
-        new("xprimeray.config", config.CanonicalText),
-        new("xprimeray.rows", $"{film.RowsDone}/{film.Height}"),
-    ];
 }

@@ -16,10 +16,16 @@ public sealed record RenderRequest
     public required string OutputPng { get; init; }
     /// <summary>Opens the stream <c>-o -</c> writes to (default: the process's standard output).</summary>
     public System.Func<System.IO.Stream>? OpenStandardOutput { get; init; }
-    /// <summary>Optional linear float image (.pfm or .hdr).</summary>
+    /// <summary>Optional linear float image: .pfm, .hdr, or .exr/.fits, which also hold the AOVs (<see cref="LayeredImage"/>).</summary>
     public string? OutputLinear { get; init; }
-    /// <summary>AOV name → .npy path; names in <see cref="AovWriter.Names"/>.</summary>
+    /// <summary>AOV name → .npy path; names in <see cref="AovWriter.Names"/>. An .exr or .fits <see cref="OutputLinear"/> holds them too.</summary>
     public IReadOnlyDictionary<string, string> Aovs { get; init; } = new Dictionary<string, string>();
+    /// <summary>AOVs stored only inside an .exr or .fits <see cref="OutputLinear"/> (CLI: <c>--aov NAME</c> without a file).</summary>
+    public IReadOnlyList<string> EmbeddedAovs { get; init; } = [];
+    /// <summary>Precision of an .exr's R, G, B channels: Half (the default, as compositing tools expect) or Float.</summary>
+    public SampleType ExrSampleType { get; init; } = SampleType.Half;
+    /// <summary>The command line recorded in the outputs' provenance (<see cref="Provenance"/>); null: none recorded.</summary>
+    public string? CommandLine { get; init; }
     public string? StatsJson { get; init; }
     public int? Width { get; init; }
     public int? Height { get; init; }
