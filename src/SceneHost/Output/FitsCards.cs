@@ -8,7 +8,9 @@ namespace XPrimeRay.SceneHost.Output;
 /// <summary>
 /// The 80-character header cards of a FITS header (FITS Standard 4.0, §4): fixed-format values, strings longer than a
 /// card through the CONTINUE long-string convention, and the ESO HIERARCH convention for keywords longer than 8
-/// characters. Text outside printable ASCII (which FITS headers cannot hold) is written as <c>\uXXXX</c>.
+/// characters. Text outside printable ASCII (which FITS headers cannot hold, line breaks included) and the backslash
+/// itself are written as <c>\uXXXX</c>, so the text can be recovered exactly. HIERARCH keywords are written in upper case: readers (astropy, CFITSIO) match keywords without regard
+/// to case by upper-casing the name they are asked for, so a lower-case HIERARCH keyword could not be looked up.
 /// </summary>
 public sealed class FitsCards
 {
@@ -30,11 +32,11 @@ public sealed class FitsCards
         for (int i = 0; i < Math.Max(1, t.Length); i += 72) Add("COMMENT " + t.Substring(i, Math.Min(72, t.Length - i)));
     }
 
-    /// <summary>A string value; a keyword of more than 8 characters (or not upper case) becomes a HIERARCH card.</summary>
+    /// <summary>A string value; a keyword of more than 8 characters (or not upper case) becomes an upper-case HIERARCH card.</summary>
     public void String(string keyword, string value)
     {
         bool plain = keyword.Length <= 8 && IsStandardKeyword(keyword);
-        string prefix = plain ? keyword.PadRight(8) + "= " : "HIERARCH " + Printable(keyword) + " = ";
+        string prefix = plain ? keyword.PadRight(8) + "= " : "HIERARCH " + Printable(keyword).ToUpperInvariant() + " = ";
         if (prefix.Length > 70) throw new ArgumentException($"FITS keyword '{keyword}' is too long for a card.");
         string escaped = Printable(value);
         string quoted = escaped.Replace("'", "''");
@@ -97,7 +99,7 @@ public sealed class FitsCards
     {
         var sb = new StringBuilder(text.Length);
         foreach (char c in text)
-            if (c is >= ' ' and <= '~') sb.Append(c);
+            if (c is >= ' ' and <= '~' and not '\\') sb.Append(c);
             else sb.Append("\\u").Append(((int)c).ToString("X4", CultureInfo.InvariantCulture));
         return sb.ToString();
     }

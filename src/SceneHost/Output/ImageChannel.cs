@@ -5,7 +5,8 @@ namespace XPrimeRay.SceneHost.Output;
 /// <summary>How a channel's samples are stored in a file that holds several typed channels (OpenEXR, FITS).</summary>
 public enum SampleType : byte
 {
-    /// <summary>32-bit unsigned integer (EXR UINT; FITS BITPIX 32 with an offset of 2³¹ is not used: see <see cref="FitsWriter"/>).</summary>
+    /// <summary>32-bit unsigned integer (EXR UINT). FITS stores the film's element type instead (<see cref="FitsImage"/>): the
+    /// film's counts are int[] or byte[], whose values fit BITPIX 32 and 8 without FITS' unsigned-offset convention.</summary>
     UInt,
     /// <summary>IEEE 754 binary16 (EXR HALF), round to nearest even; beyond ±65504 it becomes ±∞.</summary>
     Half,

@@ -173,7 +173,7 @@ public class CliBadInputTests
     }
 
     [Theory]
-    [InlineData("steps")]
+    [InlineData("")]
     [InlineData("=x.npy")]
     [InlineData("steps=")]
     public void MalformedAovSpecIsRejected(string spec)
@@ -210,10 +210,10 @@ public class CliBadInputTests
         using var dir = new OutputFolder();
         string scene = dir.WriteScene("scene.json", SmallScene.Text);
 
-        CliResult r = CliRunner.Run("render", scene, "-o", dir.File("out.png"), "--linear", dir.File("out.exr"), "-q");
+        CliResult r = CliRunner.Run("render", scene, "-o", dir.File("out.png"), "--linear", dir.File("out.tiff"), "-q");
 
         Assert.True(r.ExitCode == BadInput, r.ToString());
-        Assert.Contains("must end in .pfm or .hdr", r.StdErr);
+        Assert.Contains("must end in .pfm, .hdr, .exr or .fits", r.StdErr);
         dir.AssertOnly(["scene.json"]);
     }
 

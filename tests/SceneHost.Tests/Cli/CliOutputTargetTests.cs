@@ -22,8 +22,9 @@ public class CliOutputTargetTests
 
         Assert.True(code == 0, stderr);
         Assert.Equal(0, file.ExitCode);
-        // The same render to a file: byte for byte the same PNG (renders are deterministic, see DeterminismTests).
-        Assert.Equal(File.ReadAllBytes(dir.File("file.png")), stdout);
+        // The same render to a file: byte for byte the same PNG (renders are deterministic, see DeterminismTests) but for
+        // the recorded command line, which names a different output.
+        Assert.Equal(PngText.ChunksBesidesCommandLine(File.ReadAllBytes(dir.File("file.png"))), PngText.ChunksBesidesCommandLine(stdout));
         Assert.Contains("wrote standard output", stderr);
         dir.AssertOnly(["scene.json", "file.png"]);
     }

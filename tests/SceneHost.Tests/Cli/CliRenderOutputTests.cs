@@ -101,10 +101,14 @@ public class CliRenderOutputTests
         Render(dir, "--linear", dir.File("out.hdr"), "-q");
 
         byte[] file = File.ReadAllBytes(dir.File("out.hdr"));
-        string head = Encoding.ASCII.GetString(file, 0, Math.Min(file.Length, 200));
+        // The header runs up to the resolution line; provenance lines (one per single-line entry) come first.
+        string head = Encoding.UTF8.GetString(file, 0, Math.Min(file.Length, 4000));
+        head = head[..(head.IndexOf("\n-Y ", StringComparison.Ordinal) + 40)];
         Assert.StartsWith("#?RADIANCE\n", head);
         Assert.Contains("FORMAT=32-bit_rle_rgbe\n", head);
         Assert.Contains($"\n-Y {H} +X {W}\n", head);
+        Assert.Contains("\nxprimeray.config_hash=", head);
+        Assert.Contains("\nxprimeray.command_line=xprimeray render ", head);
 
         LinearRgbImage image = ImageLoader.Load(dir.File("out.hdr"));
         Assert.Equal((W, H), (image.Width, image.Height));
@@ -206,7 +210,8 @@ public class CliRenderOutputTests
         string scene = BundledScenes.Scene("luneburg");
         Assert.Equal(0, CliRunner.Run("render", scene, "-o", dir.File("t1.png"), "--width", "40", "--height", "24", "--spp", "4", "--seed", "5", "--threads", "1", "-q").ExitCode);
         Assert.Equal(0, CliRunner.Run("render", scene, "-o", dir.File("t2.png"), "--width", "40", "--height", "24", "--spp", "4", "--seed", "5", "--threads", "2", "-q").ExitCode);
-        Assert.Equal(File.ReadAllBytes(dir.File("t1.png")), File.ReadAllBytes(dir.File("t2.png")));
+        // The two command lines differ (--threads), so the recorded command line is the only chunk allowed to differ.
+        Assert.Equal(PngText.ChunksBesidesCommandLine(dir.File("t1.png")), PngText.ChunksBesidesCommandLine(dir.File("t2.png")));
     }
 
     [Theory]

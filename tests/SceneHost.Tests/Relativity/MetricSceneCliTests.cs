@@ -92,7 +92,8 @@ public class MetricSceneCliTests(ITestOutputHelper output)
         Render(scene, dir, "one", [.. Outputs("one"), "--threads", "1"]);
         foreach (string other in new[] { "legacy", "one" })
         {
-            Assert.Equal(File.ReadAllBytes(dir.File("core.png")), File.ReadAllBytes(dir.File(other + ".png")));
+            // Byte for byte but for the recorded command line, which differs (--backend, --threads, output names).
+            Assert.Equal(PngText.ChunksBesidesCommandLine(dir.File("core.png")), PngText.ChunksBesidesCommandLine(dir.File(other + ".png")));
             Assert.Equal(File.ReadAllBytes(dir.File("core.pfm")), File.ReadAllBytes(dir.File(other + ".pfm")));
             foreach (string a in Aovs)
                 Assert.True(File.ReadAllBytes(dir.File($"core-{a}.npy")).SequenceEqual(File.ReadAllBytes(dir.File($"{other}-{a}.npy"))), $"{scene}: AOV {a} differs ({other})");
