@@ -26,18 +26,21 @@ public static class SceneLoading
     };
 
     /// <summary>Reads and validates a scene file, mesh objects included; throws <see cref="SceneFileException"/> on bad input.</summary>
-    public static SceneDescription Load(string path)
+    public static SceneDescription Load(string path) => Load(path, frame: null);
+
+    /// <summary>As <see cref="Load(string)"/>, an animated scene at <paramref name="frame"/> (<see cref="SceneLoadOptions.Frame"/>).</summary>
+    public static SceneDescription Load(string path, int? frame)
     {
-        (SceneDescription scene, IReadOnlyList<MeshInstanceRef> meshes) = SceneFileLoader.LoadWithMeshes(path, Options);
+        (SceneDescription scene, IReadOnlyList<MeshInstanceRef> meshes) = SceneFileLoader.LoadWithMeshes(path, frame is null ? Options : Options.AtFrame(frame));
         return WithMeshes(scene, meshes);
     }
 
-    /// <summary>As <see cref="Load(string)"/>; with <paramref name="confine"/> every file the scene references must lie in its folder (<see cref="Files.ReferencePolicy"/>).</summary>
-    public static SceneDescription Load(string path, bool confine)
+    /// <summary>As <see cref="Load(string, int?)"/>; with <paramref name="confine"/> every file the scene references must lie in its folder (<see cref="Files.ReferencePolicy"/>).</summary>
+    public static SceneDescription Load(string path, bool confine, int? frame = null)
     {
-        if (!confine) return Load(path);
+        if (!confine) return Load(path, frame);
         using (Files.ReferencePolicy.Confine(System.IO.Path.GetDirectoryName(System.IO.Path.GetFullPath(path)) ?? "."))
-            return Load(path);
+            return Load(path, frame);
     }
 
     /// <summary>

@@ -43,8 +43,10 @@ internal static class RenderCommand
         var deterministic = new Option<bool>("--deterministic") { Description = "DeterministicMode: no unseeded randomness, fixed work order." };
         var set = new Option<string[]>("--set") { Description = "Research Mode override GROUP.KEY=VALUE, repeatable (e.g. raymarch.tolerance=1e-9). Keys: " + string.Join(", ", ResearchOverrideParser.Keys.Keys) + ".", AllowMultipleArgumentsPerToken = false };
 
+        var frames = new Option<string?>("--frames") { Description = "Render frames A..B (both included) of an animated scene, each to numbered files: shot.png → shot.0001.png …, or the place marked by #s (shot.###.png → shot.001.png)." };
+        var movie = new Option<string?>("--movie") { Description = "With --frames: assemble the PNG frames into OUT.mp4 with ffmpeg (H.264, the scene's fps)." };
         var confine = new Option<bool>("--confine") { Description = "Refuse files the scene references outside its folder (absolute paths, ../, res://../, links leading out): for rendering scenes written by others." };
-        var command = new Command("render", "Render a scene to a PNG.") { scene, output, width, height, spp, threads, seed, aov, stats, linear, exrType, tone, quiet, backend, budget, debugPixel, overlay, polylines, preset, tier, deterministic, set, confine };
+        var command = new Command("render", "Render a scene to a PNG.") { scene, output, width, height, spp, threads, seed, aov, stats, linear, exrType, tone, quiet, backend, budget, debugPixel, overlay, polylines, preset, tier, deterministic, set, confine, frames, movie };
         command.SetAction(parse => ErrorReporting.Run(() =>
         {
             string scenePath = parse.GetValue(scene) ?? SceneLoading.DefaultScenePath;
@@ -84,6 +86,8 @@ internal static class RenderCommand
                 Overrides = ResearchOverrideParser.Parse(parse.GetValue(set) ?? []),
                 Log = parse.GetValue(quiet) ? null : line => Console.Error.WriteLine(line),
             };
+            if (parse.GetValue(frames) is { } frameRange) return FrameSequence.Execute(request, frameRange, parse.GetValue(movie), parse.GetValue(quiet));
+            if (parse.GetValue(movie) is not null) throw new UsageException("--movie assembles the frames of --frames A..B; give the frames to render.");
             return Execute(request, parse.GetValue(quiet));
         }));
         return command;

@@ -190,7 +190,7 @@ public static class HeadlessRenderer
         if (r.Width is <= 0 or > 16384) throw new UsageException($"--width must be in 1..16384 (got {r.Width}).");
         if (r.Height is <= 0 or > 16384) throw new UsageException($"--height must be in 1..16384 (got {r.Height}).");
         if (r.SamplesPerPixel is < 1) throw new UsageException($"--spp must be at least 1 (got {r.SamplesPerPixel}).");
-        SceneDescription scene = LoadScene(r.ScenePath, r.Log, r.Confine);
+        SceneDescription scene = LoadScene(r.ScenePath, r.Log, r.Confine, r.Frame);
         string sceneHash = Convert.ToHexString(SHA256.HashData(File.ReadAllBytes(r.ScenePath))).ToLowerInvariant();
         var flags = new ResearchModeOverrides
         {
@@ -205,9 +205,11 @@ public static class HeadlessRenderer
     /// <param name="path">The scene file.</param>
     /// <param name="log">Receives the warnings of a .tscn.</param>
     /// <param name="confine">Refuse references outside the scene's folder (a .tscn: its project folder); see <see cref="Files.ReferencePolicy"/>.</param>
-    public static SceneDescription LoadScene(string path, Action<string>? log, bool confine = false)
+    /// <param name="frame">The frame of an animated scene file (<see cref="SceneFile.SceneLoadOptions.Frame"/>); a .tscn has none.</param>
+    public static SceneDescription LoadScene(string path, Action<string>? log, bool confine = false, int? frame = null)
     {
-        if (!path.EndsWith(".tscn", StringComparison.OrdinalIgnoreCase)) return SceneLoading.Load(path, confine);
+        if (!path.EndsWith(".tscn", StringComparison.OrdinalIgnoreCase)) return SceneLoading.Load(path, confine, frame);
+        if (frame is not null) throw new UsageException($"--frames needs a scene file with an \"animation\"; '{path}' is a Godot scene, which has none.");
         SceneDescription scene;
         IReadOnlyList<string> warnings;
         using (confine ? Files.ReferencePolicy.Confine(Godot.TscnSceneLoader.ProjectRoot(path)) : null)

@@ -18,6 +18,9 @@ public static class Provenance
     /// <summary>The entry holding the command line (<see cref="RenderRequest.CommandLine"/>), present when one is known.</summary>
     public const string CommandLineKey = "xprimeray.command_line";
 
+    /// <summary>The entry holding the frame of an animated scene (<see cref="RenderRequest.Frame"/>), present for a frame of a sequence.</summary>
+    public const string FrameKey = "xprimeray.frame";
+
     /// <summary>The entries, in the order PNG writes them.</summary>
     public static IReadOnlyList<KeyValuePair<string, string>> Entries(EffectiveConfig config, RenderRequest r, int rowsDone)
     {
@@ -33,6 +36,7 @@ public static class Provenance
             new(ConfigKey, config.CanonicalText),
             new("xprimeray.rows", $"{rowsDone}/{config.Scene.Camera.Height}"),
         };
+        if (r.Frame is { } frame) list.Add(new(FrameKey, frame.ToString(System.Globalization.CultureInfo.InvariantCulture)));
         if (r.CommandLine is { } command) list.Add(new(CommandLineKey, command));
         return list;
     }

@@ -26,6 +26,9 @@ public sealed record RenderRequest
     public SampleType ExrSampleType { get; init; } = SampleType.Half;
     /// <summary>The command line recorded in the outputs' provenance (<see cref="Provenance"/>); null: none recorded.</summary>
     public string? CommandLine { get; init; }
+    /// <summary>The frame of an animated scene to render (its tracks' values at that frame); null: a still scene, or an
+    /// animated one at its first frame (<see cref="SceneFile.SceneLoadOptions.Frame"/>).</summary>
+    public int? Frame { get; init; }
     public string? StatsJson { get; init; }
     public int? Width { get; init; }
     public int? Height { get; init; }

@@ -12,7 +12,10 @@ public static class SceneFileKeys
     /// <summary>Table name → allowed keys, in documentation order.</summary>
     public static IReadOnlyDictionary<string, IReadOnlyList<string>> Tables { get; } = new Dictionary<string, IReadOnlyList<string>>
     {
-        ["scene"] = ["$schema", "format", "name", "camera", "fields", "materials", "meshes", "objects", "light", "background", "render", "metric"],
+        ["scene"] = ["$schema", "format", "name", "camera", "fields", "materials", "meshes", "objects", "light", "background", "render", "metric", "animation"],
+        ["animation"] = ["frames", "fps", "tracks"],
+        ["track"] = ["target", "interpolation", "center", "keys"],
+        ["keyframe"] = ["frame", "value"],
         ["camera"] = ["position", "lookAt", "rotation", "up", "fovY", "resolution", "samplesPerPixel"],
         ["field"] = ["name", "model", "shape", "curve", "profile", "a", "b", "c", "rInner", "rOuter", "amplitude",
                      "profileRadius", "n", "flags", "transform", "velocity", "allowSubluminalIndex"],

@@ -2,6 +2,8 @@ using System;
 using System.Collections.Generic;
 using System.IO;
 using System.Text;
+using System.Linq;
+using XPrimeRay.SceneHost.Animation;
 using XPrimeRay.SceneHost.Files;
 using XPrimeRay.RendererCore.Scene;
 
@@ -81,11 +83,63 @@ public static class SceneFileLoader
         if (InvalidUtf8(utf8, file, "$") is { } invalid) throw new SceneFileException([invalid]);
         var diagnostics = new SceneDiagnostics(file);
         JsonNode? root = PositionedJsonParser.Parse(utf8, diagnostics);
+        options ??= new SceneLoadOptions();
+        if (root is { Kind: JsonKind.Object }) ApplyAnimation(root, diagnostics, options.Frame);
+        else if (root is not null && options.Frame is { } f)
+            diagnostics.Error(root, $"frame {f} was asked for, but the file is not a scene object", "render a scene file that has an \"animation\"");
         (SceneDescription? scene, IReadOnlyList<MeshInstanceRef> meshes) = root is null
             ? (null, [])
-            : SceneReader.Read(root, diagnostics, baseDirectory, options ?? new SceneLoadOptions());
+            : SceneReader.Read(root, diagnostics, baseDirectory, options);
         diagnostics.ThrowIfAny();
         return (scene!, meshes);
+    }
+
+    /// <summary>
+    /// The <c>"animation"</c> of the scene file at <paramref name="path"/> (null for a still scene), with every keyframe
+    /// checked: the scene is read at each key's frame, so a key whose value the scene cannot take (a field of view out
+    /// of range, a target the scene lacks) is reported at that key's line and column before anything is rendered.
+    /// </summary>
+    /// <exception cref="SceneFileException">The file is unreadable or malformed, or its animation or a keyframe is invalid.</exception>
+    public static AnimationDesc? ReadAnimation(string path, SceneLoadOptions? options = null)
+    {
+        byte[] bytes = ReadScene(path, "$");
+        if (InvalidUtf8(bytes, path, "$") is { } invalid) throw new SceneFileException([invalid]);
+        var diagnostics = new SceneDiagnostics(path);
+        JsonNode? root = PositionedJsonParser.Parse(bytes, diagnostics);
+        ReadAnimation? animation = root is { Kind: JsonKind.Object } ? AnimationReader.Read(root, diagnostics) : null;
+        diagnostics.ThrowIfAny();
+        if (animation is null) return null;
+        string baseDirectory = Path.GetDirectoryName(SafeFullPath(path)) ?? Directory.GetCurrentDirectory();
+        var errors = new List<SceneFileError>();
+        foreach (int frame in animation.Desc.Tracks.SelectMany(t => t.Keys).Select(k => k.Frame).Append(animation.Desc.FirstFrame).Distinct().Order())
+        {
+            try { LoadUtf8(bytes, path, baseDirectory, (options ?? new SceneLoadOptions()).AtFrame(frame)); }
+            catch (SceneFileException e) { errors.AddRange(e.Errors.Where(x => !errors.Contains(x))); }
+        }
+        if (errors.Count > 0) throw new SceneFileException(errors);
+        return animation.Desc;
+    }
+
+    /// <summary>Replaces <paramref name="root"/> by the still scene of <paramref name="frame"/> (the first frame when null).</summary>
+    private static void ApplyAnimation(JsonNode root, SceneDiagnostics diagnostics, int? frame)
+    {
+        ReadAnimation? animation = AnimationReader.Read(root, diagnostics);
+        if (animation is null)
+        {
+            if (frame is { } f)
+                diagnostics.Error(root, $"frame {f} was asked for, but the scene has no \"animation\"", "add an \"animation\" section (docs/SCENE_FORMAT.md, Animation) or render without --frames");
+            return;
+        }
+        if (diagnostics.HasErrors) return;
+        int at = frame ?? animation.Desc.FirstFrame;
+        if (at < animation.Desc.FirstFrame || at > animation.Desc.LastFrame)
+        {
+            JsonNode frames = root.Find("animation")!.Value.Find("frames")!.Value;
+            diagnostics.Error(frames, $"frame {at} lies outside the animation's frames {animation.Desc.FirstFrame}..{animation.Desc.LastFrame}",
+                $"render frames {animation.Desc.FirstFrame}..{animation.Desc.LastFrame}, or widen \"frames\"");
+            return;
+        }
+        AnimationApplier.Apply(root, animation, at, diagnostics);
     }
 
     private static string SafeFullPath(string path)

@@ -22,4 +22,16 @@ public sealed class SceneLoadOptions
     /// <see cref="Meshes.MeshImporter.Import"/>; a host that reloads scenes can pass a memoising wrapper.
     /// </summary>
     public Func<string, Meshes.ImportedScene>? ImportMesh { get; init; }
+
+    /// <summary>
+    /// The frame of an animated scene to load (its <c>"animation"</c> applied at that frame); null loads an animated
+    /// scene at its first frame. A frame for a scene without an animation is an error.
+    /// </summary>
+    public int? Frame { get; init; }
+
+    /// <summary>These options with <see cref="Frame"/> set to <paramref name="frame"/>.</summary>
+    public SceneLoadOptions AtFrame(int? frame) => new()
+    {
+        ValidateExpression = ValidateExpression, LoadImage = LoadImage, ImportMesh = ImportMesh, Frame = frame,
+    };
 }
