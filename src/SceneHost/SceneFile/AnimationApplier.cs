@@ -7,9 +7,10 @@ namespace XPrimeRay.SceneHost.SceneFile;
 /// <summary>
 /// Turns an animated scene's JSON into the still scene of one frame: the <c>"animation"</c> member is removed and each
 /// track's target gets the track's value at the frame, in place of the file's value (or added, with any missing
-/// objects on its way, when the file leaves it at its default). The new values are nodes placed at the key they come
-/// from (the key at or before the frame), so the scene readers' checks of the frame's values — a field of view out of
-/// range, lookAt at the position — point at that keyframe, with its line and column.
+/// objects on its way, when the file leaves it at its default; such a key is placed at the track's target). The new
+/// values are nodes placed at the key they come from (the key at or before the frame), so the scene readers' checks of
+/// the frame's values — a field of view out of range, lookAt at the position — point at that keyframe, with its line
+/// and column.
 /// </summary>
 internal static class AnimationApplier
 {
@@ -25,7 +26,9 @@ internal static class AnimationApplier
             (JsonNode parent, string key) = place;
             var value = Node(t.Track.ValueAt(frame), at);
             int i = parent.Members.FindIndex(m => m.Key == key);
-            var member = new JsonMember(key, at.Line, at.Column, at.Path, value);
+            // A key the file leaves out is placed at the track's target, so an unknown key is reported there once;
+            // its value stays at the keyframe, where a value the scene cannot take is reported.
+            var member = i >= 0 ? parent.Members[i] with { Value = value } : new JsonMember(key, t.TargetNode.Line, t.TargetNode.Column, t.TargetNode.Path, value);
             if (i >= 0) parent.Members[i] = member; else parent.Members.Add(member);
         }
     }

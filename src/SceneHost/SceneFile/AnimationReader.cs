@@ -93,7 +93,8 @@ internal static class AnimationReader
             t.Error("keys", "the track has no keys", "give at least one { \"frame\": N, \"value\": … }");
         var keys = new List<Keyframe>();
         var valueNodes = new List<JsonNode>();
-        bool ok = target is not null && keyNodes is { Count: > 0 };
+        // After a bad key the checks between keys (increasing frames, one shape, orbit steps) would only echo it.
+        bool ok = true;
         foreach (JsonNode kn in keyNodes ?? [])
         {
             ObjectReader? k = ObjectReader.Open(kn, "keyframe", "a keyframe", d);
@@ -103,7 +104,7 @@ internal static class AnimationReader
             JsonNode? valueNode = k.Get("value");
             double[]? value = valueNode is null ? null : Value(valueNode, d);
             if (valueNode is null) d.Error(k.Node, "the keyframe has no 'value'", "add \"value\": a number or an array of numbers, like the key it animates");
-            if (frame is not { } f || value is null) { ok = false; continue; }
+            if (frame is not { } f || value is null || !ok) { ok = false; continue; }
             if (keys.Count > 0 && f <= keys[^1].Frame)
             {
                 k.Error("frame", $"keyframe frames must increase along the track, but frame {f} follows frame {keys[^1].Frame}", "list the keys in increasing frame order, each frame once");
@@ -135,7 +136,7 @@ internal static class AnimationReader
             keys.Add(new Keyframe(f, value));
             valueNodes.Add(valueNode!);
         }
-        if (!ok) return null;
+        if (!ok || target is null || keys.Count == 0) return null;
         return new ReadTrack(new AnimationTrack(target!, interpolation, keys, center), t.Get("target")!, valueNodes);
     }
 

@@ -96,7 +96,7 @@ public static class SceneFileLoader
 
     /// <summary>
     /// The <c>"animation"</c> of the scene file at <paramref name="path"/> (null for a still scene), with every keyframe
-    /// checked: the scene is read at each key's frame, so a key whose value the scene cannot take (a field of view out
+    /// checked: the scene is read at each key's frame (the first or last frame of the shot for a key beyond it), so a key whose value the scene cannot take (a field of view out
     /// of range, a target the scene lacks) is reported at that key's line and column before anything is rendered.
     /// </summary>
     /// <exception cref="SceneFileException">The file is unreadable or malformed, or its animation or a keyframe is invalid.</exception>
@@ -111,7 +111,9 @@ public static class SceneFileLoader
         if (animation is null) return null;
         string baseDirectory = Path.GetDirectoryName(SafeFullPath(path)) ?? Directory.GetCurrentDirectory();
         var errors = new List<SceneFileError>();
-        foreach (int frame in animation.Desc.Tracks.SelectMany(t => t.Keys).Select(k => k.Frame).Append(animation.Desc.FirstFrame).Distinct().Order())
+        // Keys outside the shot are checked through the frames nearest them that are rendered.
+        AnimationDesc a = animation.Desc;
+        foreach (int frame in a.Tracks.SelectMany(t => t.Keys).Select(k => Math.Clamp(k.Frame, a.FirstFrame, a.LastFrame)).Append(a.FirstFrame).Distinct().Order())
         {
             try { LoadUtf8(bytes, path, baseDirectory, (options ?? new SceneLoadOptions()).AtFrame(frame)); }
             catch (SceneFileException e) { errors.AddRange(e.Errors.Where(x => !errors.Contains(x))); }
