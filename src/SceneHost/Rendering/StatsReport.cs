@@ -46,6 +46,10 @@ public static class StatsReport
             w.WriteNumber("steps_per_second", transport > 0 ? s.Steps / (transport / 1000) : 0);
             w.WriteNumber("segments_per_ray", s.Rays > 0 ? (double)s.Segments / s.Rays : 0);
             w.WriteEndObject();
+            // Provenance beside the PFM and NPY files, whose fixed headers cannot hold it (Provenance).
+            w.WriteString("software", $"{HeadlessRenderer.Software} {HeadlessRenderer.Version}");
+            if (r.CommandLine is { } command) w.WriteString("command_line", command);
+            if (r.Frame is { } frame) w.WriteNumber("frame", frame);
             if (o.Config is { } config)
             {
                 w.WriteString("config_hash", config.Hash);

@@ -32,9 +32,16 @@ public class CliLayeredOutputTests
     public void PngRecordsCommandLineAndAConfigTextMatchingItsHash()
     {
         using var dir = new OutputFolder();
-        Render(dir, "--seed", "3");
+        Render(dir, "--seed", "3", "--stats", dir.File("s.json"));
         Dictionary<string, string> text = PngText.Read(dir.File("out.png"));
-        Assert.Equal($"xprimeray render {BundledScenes.Scene("luneburg")} -o {dir.File("out.png")} --width 20 --height 12 -q --seed 3", text["xprimeray.command_line"]);
+        string command = $"xprimeray render {BundledScenes.Scene("luneburg")} -o {dir.File("out.png")} --width 20 --height 12 -q --seed 3 --stats {dir.File("s.json")}";
+        Assert.Equal(command, text["xprimeray.command_line"]);
+        using (var stats = System.Text.Json.JsonDocument.Parse(File.ReadAllBytes(dir.File("s.json"))))
+        {
+            Assert.Equal(command, stats.RootElement.GetProperty("command_line").GetString());
+            Assert.Equal(text["xprimeray.config_hash"], stats.RootElement.GetProperty("config_hash").GetString());
+            Assert.Equal(text["Software"], stats.RootElement.GetProperty("software").GetString());
+        }
         Assert.Equal(HashOf(text["xprimeray.config"]), text["xprimeray.config_hash"]);
         Assert.Contains("film.seed=3\n", text["xprimeray.config"]);
     }
