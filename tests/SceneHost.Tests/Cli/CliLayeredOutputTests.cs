@@ -67,6 +67,46 @@ public class CliLayeredOutputTests
         Assert.Equal("luneburg", Attribute("xprimeray.scene"));
     }
 
+    [Fact]
+    public void ExrChannelsHoldTheFilmAndTheAovsBitForBit()
+    {
+        // Read back with the test's own EXR reader (written from the file layout, no writer code) and compared with the
+        // PFM (float radiance) and the .npy files of the same render: same bits, channel by channel.
+        using var dir = new OutputFolder();
+        Render(dir, "--linear", dir.File("out.exr"), "--exr-precision", "float", "--aov", "normal=" + dir.File("n.npy"), "--aov", "steps=" + dir.File("s.npy"),
+            "--aov", "termination=" + dir.File("t.npy"));
+        ExrTestReader.Image exr = ExrTestReader.Read(File.ReadAllBytes(dir.File("out.exr")));
+        Render(dir, "--linear", dir.File("out.pfm"));
+        const int W = 20, H = 12;
+        Assert.Equal((W, H), (exr.Width, exr.Height));
+
+        byte[] pfm = File.ReadAllBytes(dir.File("out.pfm"));
+        int data = pfm.Length - 12 * W * H;   // PFM: float32 RGB after the header, bottom row first
+        for (int y = 0; y < H; y++)
+            for (int x = 0; x < W; x++)
+                for (int c = 0; c < 3; c++)
+                    Assert.Equal(BitConverter.ToUInt32(pfm, data + 4 * (3 * ((H - 1 - y) * W + x) + c)), exr.Bits["RGB"[c].ToString()][y * W + x]);
+
+        uint[] Npy(string file, out string descr)
+        {
+            byte[] b = File.ReadAllBytes(dir.File(file));
+            NpyHeader head = NpyHeader.Parse(b);
+            descr = head.Descr;
+            int size = descr.EndsWith('1') ? 1 : 4;
+            return Enumerable.Range(0, (int)head.ElementCount).Select(i => size == 1 ? b[head.DataOffset + i] : BitConverter.ToUInt32(b, head.DataOffset + 4 * i)).ToArray();
+        }
+        uint[] normal = Npy("n.npy", out _);
+        for (int c = 0; c < 3; c++)
+            Assert.Equal(Enumerable.Range(0, W * H).Select(p => normal[3 * p + c]), exr.Bits["normal." + "XYZ"[c]]);
+        Assert.Equal(2, exr.Types["normal.X"]);   // FLOAT
+        Assert.Equal(0, exr.Types["steps"]);      // UINT, as the counts are
+        Assert.Equal(0, exr.Types["termination"]);
+        Assert.Equal(Npy("s.npy", out _), exr.Bits["steps"]);
+        Assert.Equal(Npy("t.npy", out _), exr.Bits["termination"]);
+        Assert.Contains(exr.Bits["termination"], v => v != 0);   // the lens scene has hits and escapes: not an all-zero AOV
+        Assert.Contains(exr.Bits["termination"], v => v == 0);
+    }
+
     private const string FitsScript = """
         import sys, hashlib, codecs
         from astropy.io import fits
