@@ -29,7 +29,7 @@ internal static class RenderCommand
         var aov = new Option<string[]>("--aov") { Description = "Write an AOV: NAME=FILE.npy, repeatable; an .exr or .fits --linear image holds it too, and NAME alone stores it there only. Names: " + string.Join(", ", AovWriter.Names.Keys) + ".", AllowMultipleArgumentsPerToken = false };
         var stats = new Option<string?>("--stats") { Description = "Write counters and per-stage timings as JSON." };
         var linear = new Option<string?>("--linear") { Description = "Also write the linear radiance as a float image: .pfm, .hdr, .exr (with the AOVs as channels) or .fits (with the AOVs as extensions)." };
-        var exrType = new Option<string>("--exr-precision") { Description = "half or float: the precision of an .exr's R, G, B channels.", DefaultValueFactory = _ => "half" };
+        var exrType = new Option<string?>("--exr-precision") { Description = "half (default) or float: the precision of an .exr --linear image's R, G, B channels." };
         var tone = new Option<ToneCurve>("--tonemap") { Description = "Tone curve for the PNG: Clamp, Reinhard or AcesFitted.", DefaultValueFactory = _ => ToneCurve.AcesFitted, CustomParser = ValueArguments.Choice<ToneCurve> };
         var quiet = new Option<bool>("--quiet", "-q") { Description = "No progress bar or summary." };
         var backend = new Option<string>("--backend") { Description = "core (task graph, all parallel) or legacy (Pass-2 on one thread, as a host physics engine needs).", DefaultValueFactory = _ => "core" };
@@ -62,7 +62,7 @@ internal static class RenderCommand
                 OutputLinear = parse.GetValue(linear),
                 Aovs = ParseAovs(parse.GetValue(aov) ?? [], out var embedded),
                 EmbeddedAovs = embedded,
-                ExrSampleType = ParseExrPrecision(parse.GetValue(exrType)!),
+                ExrSampleType = ParseExrPrecision(parse.GetValue(exrType), parse.GetValue(linear)),
                 CommandLine = CommandLineText.Of(parse),
                 StatsJson = parse.GetValue(stats),
                 Width = parse.GetValue(width),
@@ -116,12 +116,19 @@ internal static class RenderCommand
         catch (FormatException e) { throw new UsageException(e.Message); }
     }
 
-    internal static SampleType ParseExrPrecision(string text) => text.Trim().ToLowerInvariant() switch
+    /// <summary>The EXR radiance precision; given without an .exr --linear image it would change nothing, so it is refused.</summary>
+    internal static SampleType ParseExrPrecision(string? text, string? linear)
     {
-        "half" => SampleType.Half,
-        "float" => SampleType.Float,
-        _ => throw new UsageException($"--exr-precision '{text}' must be half or float."),
-    };
+        if (text is null) return SampleType.Half;
+        if (linear is null || !linear.EndsWith(".exr", StringComparison.OrdinalIgnoreCase))
+            throw new UsageException($"--exr-precision sets the precision of an .exr --linear image, and there is none here (--linear {linear ?? "not given"}); add --linear FILE.exr or drop --exr-precision.");
+        return text.Trim().ToLowerInvariant() switch
+        {
+            "half" => SampleType.Half,
+            "float" => SampleType.Float,
+            _ => throw new UsageException($"--exr-precision '{text}' must be half or float."),
+        };
+    }
 
     /// <summary>NAME=FILE pairs, and the NAMEs given alone (stored in the .exr/.fits only) in <paramref name="embedded"/>.</summary>
     internal static Dictionary<string, string> ParseAovs(string[] items, out List<string> embedded)
@@ -133,13 +140,13 @@ internal static class RenderCommand
             int eq = item.IndexOf('=');
             if (eq < 0 && item.Length > 0)
             {
-                if (embedded.Contains(item)) throw new UsageException($"--aov {item} is given twice.");
+                if (embedded.Contains(item) || map.ContainsKey(item)) throw new UsageException($"--aov {item} is given twice.");
                 embedded.Add(item);
                 continue;
             }
             if (eq <= 0 || eq == item.Length - 1) throw new UsageException($"--aov '{item}' must look like NAME=FILE.npy, or NAME alone to store it in an .exr/.fits --linear image (names: {string.Join(", ", AovWriter.Names.Keys)}).");
             string name = item[..eq], path = item[(eq + 1)..];
-            if (!map.TryAdd(name, path)) throw new UsageException($"--aov {name} is given twice.");
+            if (embedded.Contains(name) || !map.TryAdd(name, path)) throw new UsageException($"--aov {name} is given twice.");
         }
         return map;
     }

@@ -146,6 +146,12 @@ public class CliLayeredOutputTests
         r = CliRunner.Run("render", BundledScenes.Scene("luneburg"), "-o", dir.File("out.png"), "--linear", dir.File("out.exr"), "--exr-precision", "double");
         Assert.Equal(2, r.ExitCode);
         Assert.Contains("--exr-precision 'double' must be half or float.", r.StdErr);
+        r = CliRunner.Run("render", BundledScenes.Scene("luneburg"), "-o", dir.File("out.png"), "--linear", dir.File("out.fits"), "--exr-precision", "float");
+        Assert.Equal(2, r.ExitCode);
+        Assert.Contains("--exr-precision sets the precision of an .exr --linear image, and there is none here", r.StdErr);
+        r = CliRunner.Run("render", BundledScenes.Scene("luneburg"), "-o", dir.File("out.png"), "--linear", dir.File("out.exr"), "--aov", "steps", "--aov", "steps=" + dir.File("s.npy"));
+        Assert.Equal(2, r.ExitCode);
+        Assert.Contains("--aov steps is given twice", r.StdErr);
         dir.AssertOnly([]);
     }
 }
