@@ -26,9 +26,10 @@ internal static class RenderCommand
         var spp = new Option<int?>("--spp") { Description = "Samples per pixel (overrides the scene).", CustomParser = r => ValueArguments.WholeNumber(r) };
         var threads = new Option<int>("--threads") { Description = "Worker threads for every stage (BVH builds, both passes); the image is identical for any count.", DefaultValueFactory = _ => Environment.ProcessorCount, CustomParser = ValueArguments.WholeNumber };
         var seed = new Option<ulong?>("--seed") { Description = "Seed of the per-pixel sample streams (overrides the scene).", CustomParser = r => ValueArguments.Seed(r) };
-        var aov = new Option<string[]>("--aov") { Description = "Write an AOV: NAME=FILE.npy, repeatable. Names: " + string.Join(", ", AovWriter.Names.Keys) + ".", AllowMultipleArgumentsPerToken = false };
+        var aov = new Option<string[]>("--aov") { Description = "Write an AOV: NAME=FILE.npy, repeatable; an .exr or .fits --linear image holds it too, and NAME alone stores it there only. Names: " + string.Join(", ", AovWriter.Names.Keys) + ".", AllowMultipleArgumentsPerToken = false };
         var stats = new Option<string?>("--stats") { Description = "Write counters and per-stage timings as JSON." };
-        var linear = new Option<string?>("--linear") { Description = "Also write the linear radiance as a float image (.pfm or .hdr)." };
+        var linear = new Option<string?>("--linear") { Description = "Also write the linear radiance as a float image: .pfm, .hdr, .exr (with the AOVs as channels) or .fits (with the AOVs as extensions)." };
+        var exrType = new Option<string?>("--exr-precision") { Description = "half (default) or float: the precision of an .exr --linear image's R, G, B channels." };
         var tone = new Option<ToneCurve>("--tonemap") { Description = "Tone curve for the PNG: Clamp, Reinhard or AcesFitted.", DefaultValueFactory = _ => ToneCurve.AcesFitted, CustomParser = ValueArguments.Choice<ToneCurve> };
         var quiet = new Option<bool>("--quiet", "-q") { Description = "No progress bar or summary." };
         var backend = new Option<string>("--backend") { Description = "core (task graph, all parallel), legacy (Pass-2 on one thread, as a host physics engine needs) or gpu (ILGPU kernels: CUDA, else the CPU accelerator; metric scenes without geometry).", DefaultValueFactory = _ => "core" };
@@ -42,8 +43,10 @@ internal static class RenderCommand
         var deterministic = new Option<bool>("--deterministic") { Description = "DeterministicMode: no unseeded randomness, fixed work order." };
         var set = new Option<string[]>("--set") { Description = "Research Mode override GROUP.KEY=VALUE, repeatable (e.g. raymarch.tolerance=1e-9). Keys: " + string.Join(", ", ResearchOverrideParser.Keys.Keys) + ".", AllowMultipleArgumentsPerToken = false };
 
+        var frames = new Option<string?>("--frames") { Description = "Render frames A..B (both included) of an animated scene, each to numbered files: shot.png → shot.0001.png …, or the place marked by #s (shot.###.png → shot.001.png)." };
+        var movie = new Option<string?>("--movie") { Description = "With --frames: assemble the PNG frames into OUT.mp4 with ffmpeg (H.264, the scene's fps)." };
         var confine = new Option<bool>("--confine") { Description = "Refuse files the scene references outside its folder (absolute paths, ../, res://../, links leading out): for rendering scenes written by others." };
-        var command = new Command("render", "Render a scene to a PNG.") { scene, output, width, height, spp, threads, seed, aov, stats, linear, tone, quiet, backend, budget, debugPixel, overlay, polylines, preset, tier, deterministic, set, confine };
+        var command = new Command("render", "Render a scene to a PNG.") { scene, output, width, height, spp, threads, seed, aov, stats, linear, exrType, tone, quiet, backend, budget, debugPixel, overlay, polylines, preset, tier, deterministic, set, confine, frames, movie };
         command.SetAction(parse => ErrorReporting.Run(() =>
         {
             string scenePath = parse.GetValue(scene) ?? SceneLoading.DefaultScenePath;
@@ -57,7 +60,10 @@ internal static class RenderCommand
                 Confine = parse.GetValue(confine),
                 OutputPng = png,
                 OutputLinear = parse.GetValue(linear),
-                Aovs = ParseAovs(parse.GetValue(aov) ?? []),
+                Aovs = ParseAovs(parse.GetValue(aov) ?? [], out var embedded),
+                EmbeddedAovs = embedded,
+                ExrSampleType = ParseExrPrecision(parse.GetValue(exrType), parse.GetValue(linear)),
+                CommandLine = CommandLineText.Of(parse),
                 StatsJson = parse.GetValue(stats),
                 Width = parse.GetValue(width),
                 Height = parse.GetValue(height),
@@ -80,6 +86,8 @@ internal static class RenderCommand
                 Overrides = ResearchOverrideParser.Parse(parse.GetValue(set) ?? []),
                 Log = parse.GetValue(quiet) ? null : line => Console.Error.WriteLine(line),
             };
+            if (parse.GetValue(frames) is { } frameRange) return FrameSequence.Execute(request, frameRange, parse.GetValue(movie), parse.GetValue(quiet));
+            if (parse.GetValue(movie) is not null) throw new UsageException("--movie assembles the frames of --frames A..B; give the frames to render.");
             return Execute(request, parse.GetValue(quiet));
         }));
         return command;
@@ -108,15 +116,37 @@ internal static class RenderCommand
         catch (FormatException e) { throw new UsageException(e.Message); }
     }
 
-    private static Dictionary<string, string> ParseAovs(string[] items)
+    /// <summary>The EXR radiance precision; given without an .exr --linear image it would change nothing, so it is refused.</summary>
+    internal static SampleType ParseExrPrecision(string? text, string? linear)
+    {
+        if (text is null) return SampleType.Half;
+        if (linear is null || !linear.EndsWith(".exr", StringComparison.OrdinalIgnoreCase))
+            throw new UsageException($"--exr-precision sets the precision of an .exr --linear image, and there is none here (--linear {linear ?? "not given"}); add --linear FILE.exr or drop --exr-precision.");
+        return text.Trim().ToLowerInvariant() switch
+        {
+            "half" => SampleType.Half,
+            "float" => SampleType.Float,
+            _ => throw new UsageException($"--exr-precision '{text}' must be half or float."),
+        };
+    }
+
+    /// <summary>NAME=FILE pairs, and the NAMEs given alone (stored in the .exr/.fits only) in <paramref name="embedded"/>.</summary>
+    internal static Dictionary<string, string> ParseAovs(string[] items, out List<string> embedded)
     {
         var map = new Dictionary<string, string>(StringComparer.Ordinal);
+        embedded = [];
         foreach (string item in items)
         {
             int eq = item.IndexOf('=');
-            if (eq <= 0 || eq == item.Length - 1) throw new UsageException($"--aov '{item}' must look like NAME=FILE.npy (names: {string.Join(", ", AovWriter.Names.Keys)}).");
+            if (eq < 0 && item.Length > 0)
+            {
+                if (embedded.Contains(item) || map.ContainsKey(item)) throw new UsageException($"--aov {item} is given twice.");
+                embedded.Add(item);
+                continue;
+            }
+            if (eq <= 0 || eq == item.Length - 1) throw new UsageException($"--aov '{item}' must look like NAME=FILE.npy, or NAME alone to store it in an .exr/.fits --linear image (names: {string.Join(", ", AovWriter.Names.Keys)}).");
             string name = item[..eq], path = item[(eq + 1)..];
-            if (!map.TryAdd(name, path)) throw new UsageException($"--aov {name} is given twice.");
+            if (embedded.Contains(name) || !map.TryAdd(name, path)) throw new UsageException($"--aov {name} is given twice.");
         }
         return map;
     }
