@@ -26,7 +26,10 @@ internal static class Program
         if (parse.Errors.Count == 0) return parse.Invoke(configuration);
         if (parse.Action is ParseErrorAction errorAction) errorAction.ShowHelp = false;
         parse.Invoke(configuration);
-        string command = parse.CommandResult.Command == root ? "xprimeray" : "xprimeray " + parse.CommandResult.Command.Name;
+        // The whole path of a nested command (farm slurm), so the hint names a command that exists.
+        var names = new System.Collections.Generic.List<string>();
+        for (var r = parse.CommandResult; r is not null && r.Command != root; r = r.Parent as System.CommandLine.Parsing.CommandResult) names.Insert(0, r.Command.Name);
+        string command = string.Join(" ", ["xprimeray", .. names]);
         (configuration?.Error ?? System.Console.Error).WriteLine($"Run '{command} --help' for usage.");
         return ExitCodes.BadInput;
     }
@@ -35,6 +38,7 @@ internal static class Program
     [
         ("render", RenderCommand.Create), ("trace", TraceCommand.Create), ("probe", ProbeCommand.Create),
         ("bench", BenchCommand.Create), ("compare", CompareCommand.Create), ("validate", ValidateCommand.Create),
+        ("merge", MergeCommand.Create), ("farm", FarmCommand.Create), ("sweep", SweepCommand.Create),
     ];
 
     /// <summary>

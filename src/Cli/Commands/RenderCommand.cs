@@ -47,6 +47,8 @@ internal static class RenderCommand
         var movie = new Option<string?>("--movie") { Description = "With --frames: assemble the PNG frames into OUT.mp4 with ffmpeg (H.264, the scene's fps)." };
         var confine = new Option<bool>("--confine") { Description = "Refuse files the scene references outside its folder (absolute paths, ../, res://../, links leading out): for rendering scenes written by others." };
         var command = new Command("render", "Render a scene to a PNG.") { scene, output, width, height, spp, threads, seed, aov, stats, linear, exrType, tone, quiet, backend, budget, debugPixel, overlay, polylines, preset, tier, deterministic, set, confine, frames, movie };
+        var split = new SplitOptions();
+        split.AddTo(command);
         command.SetAction(parse => ErrorReporting.Run(() =>
         {
             string scenePath = parse.GetValue(scene) ?? SceneLoading.DefaultScenePath;
@@ -86,6 +88,8 @@ internal static class RenderCommand
                 Overrides = ResearchOverrideParser.Parse(parse.GetValue(set) ?? []),
                 Log = parse.GetValue(quiet) ? null : line => Console.Error.WriteLine(line),
             };
+            if (split.Requested(parse)) return split.Execute(parse, request, parse.GetValue(quiet), parse.GetResult(tone) is { Implicit: false },
+                parse.GetValue(frames) is not null || parse.GetValue(movie) is not null);
             if (parse.GetValue(frames) is { } frameRange) return FrameSequence.Execute(request, frameRange, parse.GetValue(movie), parse.GetValue(quiet));
             if (parse.GetValue(movie) is not null) throw new UsageException("--movie assembles the frames of --frames A..B; give the frames to render.");
             return Execute(request, parse.GetValue(quiet));

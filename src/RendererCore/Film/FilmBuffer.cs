@@ -45,6 +45,13 @@ public sealed class FilmBuffer
     /// <summary>Per-pixel radiance sums in double (3 per pixel), accumulated in sample order.</summary>
     internal double[] RadianceSum { get; }
 
+    /// <summary>
+    /// The per-pixel radiance sums (3 doubles per pixel) that <see cref="Radiance"/> is the mean of. A film that received one
+    /// sample holds that sample's exact radiance here, which is what a sample-range part of a split render stores so that
+    /// a merge can add the samples in the one-machine order (SceneHost.Farm).
+    /// </summary>
+    public ReadOnlySpan<double> RadianceSums => RadianceSum;
+
     public FilmBuffer(int width, int height)
     {
         if (width <= 0 || height <= 0) throw new ArgumentOutOfRangeException(nameof(width), "Film size must be positive.");
