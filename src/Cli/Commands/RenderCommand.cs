@@ -24,6 +24,7 @@ internal static class RenderCommand
         var width = new Option<int?>("--width") { Description = "Film width in pixels (overrides the scene).", CustomParser = r => ValueArguments.WholeNumber(r) };
         var height = new Option<int?>("--height") { Description = "Film height in pixels (overrides the scene).", CustomParser = r => ValueArguments.WholeNumber(r) };
         var spp = new Option<int?>("--spp") { Description = "Samples per pixel (overrides the scene).", CustomParser = r => ValueArguments.WholeNumber(r) };
+        var camera = new Option<string?>("--camera") { Description = "Camera model (overrides the scene's camera.model): " + XPrimeRay.RendererCore.CameraModel.FilmCamera.Names + "." };
         var threads = new Option<int>("--threads") { Description = "Worker threads; the image is identical for any count.", DefaultValueFactory = _ => Environment.ProcessorCount, CustomParser = ValueArguments.WholeNumber };
         var seed = new Option<ulong?>("--seed") { Description = "Seed of the per-pixel sample streams (overrides the scene).", CustomParser = r => ValueArguments.Seed(r) };
         var aov = new Option<string[]>("--aov") { Description = "Write an AOV: NAME=FILE.npy, repeatable. Names: " + string.Join(", ", AovWriter.Names.Keys) + ".", AllowMultipleArgumentsPerToken = false };
@@ -43,7 +44,7 @@ internal static class RenderCommand
         var set = new Option<string[]>("--set") { Description = "Research Mode override GROUP.KEY=VALUE, repeatable (e.g. raymarch.tolerance=1e-9). Keys: " + string.Join(", ", ResearchOverrideParser.Keys.Keys) + ".", AllowMultipleArgumentsPerToken = false };
 
         var confine = new Option<bool>("--confine") { Description = "Refuse files the scene references outside its folder (absolute paths, ../, res://../, links leading out): for rendering scenes written by others." };
-        var command = new Command("render", "Render a scene to a PNG.") { scene, output, width, height, spp, threads, seed, aov, stats, linear, tone, quiet, backend, budget, debugPixel, overlay, polylines, preset, tier, deterministic, set, confine };
+        var command = new Command("render", "Render a scene to a PNG.") { scene, output, width, height, spp, camera, threads, seed, aov, stats, linear, tone, quiet, backend, budget, debugPixel, overlay, polylines, preset, tier, deterministic, set, confine };
         command.SetAction(parse => ErrorReporting.Run(() =>
         {
             string scenePath = parse.GetValue(scene) ?? SceneLoading.DefaultScenePath;
@@ -63,6 +64,7 @@ internal static class RenderCommand
                 Height = parse.GetValue(height),
                 SamplesPerPixel = parse.GetValue(spp),
                 Seed = parse.GetValue(seed),
+                CameraModel = parse.GetValue(camera) is { } model ? ParseCameraModel(model) : null,
                 Threads = parse.GetValue(threads),
                 ToneCurve = parse.GetValue(tone),
                 Backend = ParseBackend(parse.GetValue(backend)!),
@@ -101,6 +103,10 @@ internal static class RenderCommand
         }
         return list.ToArray();
     }
+
+    private static XPrimeRay.RendererCore.CameraModel.CameraModelKind ParseCameraModel(string text) =>
+        XPrimeRay.RendererCore.CameraModel.FilmCamera.Parse(text)
+        ?? throw new UsageException($"--camera '{text}' is not a camera model; use one of: {XPrimeRay.RendererCore.CameraModel.FilmCamera.Names}.");
 
     private static XPrimeRay.RendererCore.RenderBackends.BackendMode ParseBackend(string text)
     {

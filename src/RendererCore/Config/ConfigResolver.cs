@@ -64,6 +64,7 @@ public static class ConfigResolver
             {
                 Width = o.Film.Width ?? cam.Width, Height = o.Film.Height ?? cam.Height,
                 SamplesPerPixel = o.Film.SamplesPerPixel ?? cam.SamplesPerPixel,
+                Model = o.Film.CameraModel ?? cam.Model,
             };
             r = r with
             {
@@ -94,6 +95,7 @@ public static class ConfigResolver
         if (deterministic) probeChance = 0;
         CheckRayMarchApplies(scene, r, layers.Skip(research.Enabled ? 1 : 0).ToArray());
         ValidateRanges(cam, r, rowsPerBand, maxSegments, timeBudget, probeChance);
+        CheckCameraModel(cam);
         if (metric is null) CheckTier(tier, r, deterministic, projection, timeBudget);
         else
         {
@@ -111,6 +113,7 @@ public static class ConfigResolver
             ["research.tier"] = tier.ToString(),
             ["research.deterministic"] = B(deterministic),
             ["film.width"] = I(cam.Width), ["film.height"] = I(cam.Height), ["film.spp"] = I(cam.SamplesPerPixel),
+            ["film.camera"] = CameraModel.FilmCamera.Name(cam.Model),
             ["film.seed"] = r.Seed.ToString(CultureInfo.InvariantCulture), ["film.exposure"] = D(r.Exposure),
             ["raymarch.transport"] = r.Transport.ToString(), ["raymarch.transportModel"] = r.TransportModel.ToString(),
             ["raymarch.integrator"] = r.Integrator.ToString(),
@@ -202,6 +205,22 @@ public static class ConfigResolver
     /// A user override of a key the scene's transport does not read is refused, naming the key and what does apply:
     /// raymarch keys in a metric scene (or ones an analytic-bend or Gordon-bridge scene ignores), metric keys without a metric.
     /// </summary>
+    /// <summary>
+    /// A camera whose model was replaced (<c>--camera</c>) must still be buildable, and the scene's lens or window settings
+    /// must belong to the model now in use: a setting that no longer applies is refused, not dropped.
+    /// </summary>
+    private static void CheckCameraModel(CameraDesc c)
+    {
+        string model = CameraModel.FilmCamera.Name(c.Model);
+        if (c.Model != CameraModel.CameraModelKind.ThinLens && (c.Aperture ?? c.FocusDistance) is not null)
+            throw new ConfigRefusedException($"the scene's camera sets {(c.Aperture is not null ? "aperture" : "focusDistance")}, which only the thinLens model uses, "
+                + $"but the camera model is {model}; remove it from the scene or use the thinLens model.");
+        if (c.Model != CameraModel.CameraModelKind.Orthographic && c.ViewHeight is not null)
+            throw new ConfigRefusedException($"the scene's camera sets viewHeight, which only the orthographic model uses, but the camera model is {model}; "
+                + "remove it from the scene or use the orthographic model.");
+        if (CameraModel.FilmCamera.Problem(c) is { } problem) throw new ConfigRefusedException(problem + ".");
+    }
+
     private static void CheckApplies(SceneDescription scene, ResearchModeOverrides o)
     {
         if (scene.Metric is { } m)

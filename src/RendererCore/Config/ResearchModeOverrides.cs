@@ -10,6 +10,8 @@ public sealed record FilmOverrides
     public int? SamplesPerPixel { get; init; }
     public ulong? Seed { get; init; }
     public double? Exposure { get; init; }
+    /// <summary>The camera model (<c>--camera</c>, <c>film.camera</c>), replacing the scene's <c>camera.model</c>.</summary>
+    public CameraModel.CameraModelKind? CameraModel { get; init; }
 }
 
 /// <summary>Broadphase group: how segments find geometry candidates.</summary>

@@ -5,6 +5,7 @@ using System.Threading.Tasks;
 using XPrimeRay.RendererCore.CameraModel;
 using XPrimeRay.RendererCore.Common;
 using XPrimeRay.RendererCore.Film.Relativistic;
+using XPrimeRay.RendererCore.Film.Sampling;
 using XPrimeRay.RendererCore.Geometry;
 using XPrimeRay.RendererCore.Snapshot;
 using XPrimeRay.RendererCore.Telemetry;
@@ -24,7 +25,9 @@ public readonly record struct BandResult(int Rows, long Rays, long Segments, lon
 /// with <c>deferPass2</c> (host physics engines that are not thread-safe) the band's chains are buffered and Pass-2
 /// runs afterwards, serially or in parallel. Each row is written by exactly one worker and samples are added in
 /// sample order, so results do not depend on threads, band sizes, how samples are split across calls, or whether
-/// Pass-2 was deferred.
+/// Pass-2 was deferred. Rays come from the scene camera's model (<see cref="FilmCamera"/>) at low-discrepancy film and
+/// lens points (<see cref="SampleSequence"/>) placed by the reconstruction filter (<see cref="FilterSampler"/>); with
+/// adaptive sampling a pixel stops once its own samples meet the noise target.
 /// </summary>
 public sealed class BandRenderer<TTransport, TStart, TGeometry> : IBandRenderer
     where TTransport : struct, IRayTransport<TStart>
@@ -35,7 +38,9 @@ public sealed class BandRenderer<TTransport, TStart, TGeometry> : IBandRenderer
     private readonly TTransport _transport;
     private readonly TGeometry _geometry;
     private readonly FilmBuffer _film;
-    private readonly PinholeCamera _camera;
+    private readonly FilmCamera _camera;
+    private readonly FilterSampler _filter;
+    private readonly AdaptiveSampling _adaptive;
     private readonly Background _sky, _farSky;
     private readonly RelativisticShading _shading;
     private readonly Double3 _diskAxis;
@@ -54,10 +59,20 @@ public sealed class BandRenderer<TTransport, TStart, TGeometry> : IBandRenderer
     /// Pass-2 runs in <see cref="Pass2"/> (a geometry provider that must be called from one thread); otherwise Pass-2 runs
     /// per segment inside Pass-1.
     /// </summary>
+    /// <exception cref="ArgumentException">The camera model lacks a setting it needs (<see cref="FilmCamera.Problem"/>).</exception>
+    /// <exception cref="NotSupportedException">Adaptive sampling with a deferred Pass-2.</exception>
     public BandRenderer(SceneSnapshot snapshot, TTransport transport, TGeometry geometry, FilmBuffer film, int maxSegmentsPerRay, bool deferPass2 = false)
     {
         _snapshot = snapshot; _transport = transport; _geometry = geometry; _film = film; _deferPass2 = deferPass2;
-        _camera = new PinholeCamera(snapshot.Camera);
+        _camera = new FilmCamera(snapshot.Camera);
+        _filter = new FilterSampler(snapshot.Camera.Filter);
+        _adaptive = snapshot.Camera.Adaptive;
+        // A pixel's stopping test needs its shaded samples as they are taken, which a deferred Pass-2 shades later.
+        if (_adaptive.Enabled && deferPass2)
+            throw new NotSupportedException("adaptive sampling (camera.adaptive) needs the core backend, whose Pass-2 shades each sample as it is traced; "
+                + "render with --backend core or remove camera.adaptive");
+        // A signed filter's sample weight is its sign; the film divides by the sign's mean to stay unbiased.
+        film.WeightMean = snapshot.Camera.SamplesPerPixel > 1 ? _filter.SignMean1D * _filter.SignMean1D : 1;
         _sky = new Background(snapshot.Background);
         _farSky = snapshot.Metric?.FarBackground is { } far ? new Background(far) : _sky;
         _shading = new RelativisticShading(snapshot.Metric?.Disk, snapshot.Metric?.Redshift ?? false);
@@ -167,16 +182,34 @@ public sealed class BandRenderer<TTransport, TStart, TGeometry> : IBandRenderer
         }
     }
 
-    private RayState3 CameraRay(int px, int py, int s)
+    /// <summary>
+    /// Sample <paramref name="s"/>'s ray of pixel (px, py) and its filter weight; false where the camera has no ray there.
+    /// One sample per pixel takes the pixel's centre (the image of a 1-spp render is the centre ray's).
+    /// </summary>
+    private bool CameraRay(int px, int py, int s, out RayState3 ray, out double weight)
     {
-        double u = 0.5, v = 0.5;
+        (double u, double v, double lu, double lv) = SampleSequence.Sample(px, py, s, _snapshot.Render.Seed);
+        double dx = 0, dy = 0;
+        weight = 1;
         if (_snapshot.Camera.SamplesPerPixel > 1)
         {
-            ulong state = Hashing.PixelSeed(px, py, s, _snapshot.Render.Seed);
-            u = Hashing.NextUnit(ref state);
-            v = Hashing.NextUnit(ref state);
+            dx = _filter.Sample(u, out double sx);
+            dy = _filter.Sample(v, out double sy);
+            weight = sx * sy;
         }
-        return _camera.GenerateRay(px, py, u, v);
+        return _camera.TryGenerateRay(px + 0.5 + dx, py + 0.5 + dy, lu, lv, out ray);
+    }
+
+    /// <summary>Whether pixel <paramref name="pixel"/> has met the adaptive noise target with the samples it holds.</summary>
+    private bool Converged(int pixel) =>
+        _adaptive.Enabled && _adaptive.Converged(_film.SampleCount[pixel], _film.LuminanceSum[pixel], _film.LuminanceSquares[pixel]);
+
+    /// <summary>A sample whose film point has no ray: black, counted as a sample but not as a ray.</summary>
+    private void FinishNoRay(int px, int py, int s)
+    {
+        int pixel = py * _film.Width + px;
+        _film.AddSample(pixel, default);
+        if (s == 0) _film.Termination[pixel] = (byte)TerminationCode.NoRay;
     }
 
     /// <summary>Pass-1 and Pass-2 of a row together: each segment is tested as the transport produces it.</summary>
@@ -189,15 +222,16 @@ public sealed class BandRenderer<TTransport, TStart, TGeometry> : IBandRenderer
             int pixel = py * width + px;
             tally.PixelLeft = _refine.PixelBudget - _film.RefinedSegments[pixel];
             long refinedBefore = tally.Refined;
-            for (int k = 0; k < samples; k++)
+            for (int k = 0; k < samples && !Converged(pixel); k++)
             {
                 int s = sample0 + k;
+                if (!CameraRay(px, py, s, out RayState3 ray, out double weight)) { FinishNoRay(px, py, s); continue; }
                 List<RaySeg>? recorded = s == 0 && Overlay is { } o && o.Watches(px, py) ? new List<RaySeg>() : null;
                 var sink = new RefinedFirstHitSink<TTransport, TStart, TGeometry, CappedRecorder>(
                     new RayHitSearch<TTransport, TStart, TGeometry>(_transport, _geometry, _refine, tally), new CappedRecorder(_maxSegmentsPerRay, recorded));
-                TransportResult result = _transport.Advance(CameraRay(px, py, s), ref sink, ref sink);
+                TransportResult result = _transport.Advance(ray, ref sink, ref sink);
                 tally = sink.Search.Tally;
-                Finish(px, py, s, in result, ref sink.Search, recorded is null ? default : CollectionsMarshal.AsSpan(recorded), ref counters);
+                Finish(px, py, s, weight, in result, ref sink.Search, recorded is null ? default : CollectionsMarshal.AsSpan(recorded), ref counters);
             }
             _film.RefinedSegments[pixel] += (int)(tally.Refined - refinedBefore);
         }
@@ -212,10 +246,15 @@ public sealed class BandRenderer<TTransport, TStart, TGeometry> : IBandRenderer
         for (int px = 0; px < width; px++)
         for (int k = 0; k < samples; k++)
         {
-            var sink = new ChainSink<TStart>(buffer, _maxSegmentsPerRay);
             int start = buffer.Count;
-            TransportResult result = _transport.Advance(CameraRay(px, py, sample0 + k), ref sink, ref sink);
-            records[px * samples + k] = new RayRecord { Start = start, Count = buffer.Count - start, Result = result };
+            if (!CameraRay(px, py, sample0 + k, out RayState3 ray, out double weight))
+            {
+                records[px * samples + k] = new RayRecord { Start = start, Count = 0, Result = new TransportResult { Termination = TerminationCode.NoRay } };
+                continue;
+            }
+            var sink = new ChainSink<TStart>(buffer, _maxSegmentsPerRay);
+            TransportResult result = _transport.Advance(ray, ref sink, ref sink);
+            records[px * samples + k] = new RayRecord { Start = start, Count = buffer.Count - start, Result = result, Weight = weight };
         }
     }
 
@@ -232,6 +271,7 @@ public sealed class BandRenderer<TTransport, TStart, TGeometry> : IBandRenderer
             for (int k = 0; k < samples; k++)
             {
                 ref RayRecord rec = ref records[px * samples + k];
+                if (rec.Result.Termination == TerminationCode.NoRay) { FinishNoRay(px, py, sample0 + k); continue; }
                 ReadOnlySpan<RaySeg> chain = buffer.Slice(rec.Start, rec.Count);
                 ReadOnlySpan<TStart> starts = buffer.Starts(rec.Start, rec.Count);
                 ReadOnlySpan<int> steps = buffer.Steps(rec.Start, rec.Count);
@@ -241,7 +281,7 @@ public sealed class BandRenderer<TTransport, TStart, TGeometry> : IBandRenderer
                 // What the streamed ray would have reported: it stops at the hit segment.
                 TransportResult result = rec.Result;
                 if (search.Hit) { result.Steps = search.HitSteps; result.Segments = search.HitSegment + 1; }
-                Finish(px, py, sample0 + k, in result, ref search, search.Hit ? chain[..(search.HitSegment + 1)] : chain, ref counters);
+                Finish(px, py, sample0 + k, rec.Weight, in result, ref search, search.Hit ? chain[..(search.HitSegment + 1)] : chain, ref counters);
             }
             _film.RefinedSegments[pixel] += (int)(tally.Refined - refinedBefore);
         }
@@ -265,14 +305,14 @@ public sealed class BandRenderer<TTransport, TStart, TGeometry> : IBandRenderer
     }
 
     /// <summary>Shades one sample, adds it to the film, writes AOVs for sample 0 and counts it.</summary>
-    private void Finish(int px, int py, int s, in TransportResult result, ref RayHitSearch<TTransport, TStart, TGeometry> search,
+    private void Finish(int px, int py, int s, double weight, in TransportResult result, ref RayHitSearch<TTransport, TStart, TGeometry> search,
         ReadOnlySpan<RaySeg> chain, ref RowCounters c)
     {
         int pixel = py * _film.Width + px;
         Double3 normal = default;
         Double3 radiance = search.Hit ? ShadeHit(ref search.HitInfo, search.HitDirection, out normal) : ShadeEnd(in result, ref c);
         if (search.Hit) c.Hits++;
-        _film.AddSample(pixel, radiance);
+        _film.AddSample(pixel, radiance, weight);
         c.Rays++;
         c.Steps += result.Steps;
         c.Segments += result.Segments;

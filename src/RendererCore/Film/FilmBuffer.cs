@@ -44,6 +44,14 @@ public sealed class FilmBuffer
     public int[] SampleCount { get; }
     /// <summary>Per-pixel radiance sums in double (3 per pixel), accumulated in sample order.</summary>
     internal double[] RadianceSum { get; }
+    /// <summary>Per-pixel sums of sample luminance and of its square (adaptive sampling's variance estimate).</summary>
+    internal double[] LuminanceSum { get; }
+    internal double[] LuminanceSquares { get; }
+    /// <summary>
+    /// The mean weight of a sample under the film's reconstruction filter (<see cref="Sampling.FilterSampler"/>):
+    /// a pixel's value is Σ wᵢLᵢ / (n × this), 1 for positive filters.
+    /// </summary>
+    internal double WeightMean { get; set; } = 1;
 
     public FilmBuffer(int width, int height)
     {
@@ -64,19 +72,28 @@ public sealed class FilmBuffer
         Refinement = new RefinementCounters(height);
         SampleCount = new int[n];
         RadianceSum = new double[n * 3];
+        LuminanceSum = new double[n];
+        LuminanceSquares = new double[n];
         Array.Fill(HitDistance, -1f);
         Array.Fill(InstanceId, -1);
         Array.Fill(PrimitiveId, -1);
         Array.Fill(FrequencyRatio, float.NaN);
     }
 
-    /// <summary>Adds one sample's radiance to a pixel.</summary>
-    internal void AddSample(int pixel, Double3 radiance)
+    /// <summary>Adds one sample's radiance, times its filter weight, to a pixel.</summary>
+    internal void AddSample(int pixel, Double3 radiance, double weight = 1)
     {
         int o = pixel * 3;
-        RadianceSum[o] += radiance.X; RadianceSum[o + 1] += radiance.Y; RadianceSum[o + 2] += radiance.Z;
+        Double3 w = radiance * weight;
+        RadianceSum[o] += w.X; RadianceSum[o + 1] += w.Y; RadianceSum[o + 2] += w.Z;
+        double y = Luminance(w) / WeightMean;
+        LuminanceSum[pixel] += y;
+        LuminanceSquares[pixel] += y * y;
         SampleCount[pixel]++;
     }
+
+    /// <summary>Rec. 709 luminance of linear RGB.</summary>
+    internal static double Luminance(Double3 rgb) => 0.2126 * rgb.X + 0.7152 * rgb.Y + 0.0722 * rgb.Z;
 
     /// <summary>Recomputes <see cref="Radiance"/> (the per-pixel mean) for a row.</summary>
     internal void ResolveRow(int y)
@@ -86,9 +103,10 @@ public sealed class FilmBuffer
             int n = SampleCount[p];
             if (n == 0) continue;
             int o = p * 3;
-            Radiance[o] = (float)(RadianceSum[o] / n);
-            Radiance[o + 1] = (float)(RadianceSum[o + 1] / n);
-            Radiance[o + 2] = (float)(RadianceSum[o + 2] / n);
+            double norm = n * WeightMean;
+            Radiance[o] = (float)(RadianceSum[o] / norm);
+            Radiance[o + 1] = (float)(RadianceSum[o + 1] / norm);
+            Radiance[o + 2] = (float)(RadianceSum[o + 2] / norm);
         }
     }
 }

@@ -7,4 +7,6 @@ internal struct RayRecord
 {
     public int Start, Count;
     public TransportResult Result;
+    /// <summary>The sample's reconstruction-filter weight (±1).</summary>
+    public double Weight;
 }

@@ -15,4 +15,6 @@ public enum TerminationCode : byte
     Horizon = 4,
     /// <summary>The segment consumer asked the transport to stop (e.g. a segment budget).</summary>
     Stopped = 5,
+    /// <summary>The camera has no ray for the film point (outside a fisheye's image circle): no light.</summary>
+    NoRay = 6,
 }

@@ -31,7 +31,7 @@ public static class ConfigOverrides
         ["collisionEveryNSteps"] = "raymarch.collisionEveryNSteps",
         ["transport"] = "raymarch.transport: IntegratedField | AnalyticBend",
         ["fieldGrid"] = "raymarch.fieldGrid: true | false", ["fieldGridResolution"] = "raymarch.fieldGridResolution",
-        ["spp"] = "film.spp", ["seed"] = "film.seed", ["width"] = "film.width", ["height"] = "film.height",
+        ["spp"] = "film.spp", ["seed"] = "film.seed", ["width"] = "film.width", ["height"] = "film.height", ["camera"] = "film.camera",
     };
 
     public static ConfiguredRender Apply(SceneDescription scene, IEnumerable<string> assignments, string label, int defaultThreads)
@@ -70,7 +70,7 @@ public static class ConfigOverrides
         "transport" => "raymarch.transport",
         "fieldGrid" => "raymarch.fieldGrid",
         "fieldGridResolution" => "raymarch.fieldGridResolution",
-        "spp" => "film.spp", "seed" => "film.seed", "width" => "film.width", "height" => "film.height",
+        "spp" => "film.spp", "seed" => "film.seed", "width" => "film.width", "height" => "film.height", "camera" => "film.camera",
         _ => null,
     };
 }

@@ -63,6 +63,10 @@ public static class HeadlessRenderer
         foreach (var (x, y) in request.DebugPixels)
             if (x < 0 || y < 0 || x >= scene.Camera.Width || y >= scene.Camera.Height)
                 throw new UsageException($"--debug-pixel {x},{y} is outside the {scene.Camera.Width}x{scene.Camera.Height} film.");
+        // The overlay draws chains through the pinhole projection; on another model's film its lines would be in the wrong place.
+        if (request.OverlayPng is not null && scene.Camera.Model is not (RendererCore.CameraModel.CameraModelKind.Pinhole or RendererCore.CameraModel.CameraModelKind.ThinLens))
+            throw new UsageException($"--overlay draws rays with the perspective projection, which the {RendererCore.CameraModel.FilmCamera.Name(scene.Camera.Model)} camera does not use; "
+                + "render the overlay with --camera pinhole, or export the rays with --polylines.");
         RenderMemoryEstimate.Of(config, request).ThrowIfTooLarge(request.MemoryLimitBytes);
         var overlay = request.DebugPixels.Count > 0 ? new DebugOverlayBus(request.DebugPixels) : null;
         FrameOutcome frame = SceneFile.EntityLocator.Located(request.ScenePath,
@@ -194,7 +198,7 @@ public static class HeadlessRenderer
         string sceneHash = Convert.ToHexString(SHA256.HashData(File.ReadAllBytes(r.ScenePath))).ToLowerInvariant();
         var flags = new ResearchModeOverrides
         {
-            Film = new FilmOverrides { Width = r.Width, Height = r.Height, SamplesPerPixel = r.SamplesPerPixel, Seed = r.Seed },
+            Film = new FilmOverrides { Width = r.Width, Height = r.Height, SamplesPerPixel = r.SamplesPerPixel, Seed = r.Seed, CameraModel = r.CameraModel },
             Budget = new BudgetOverrides { TimeBudgetSeconds = r.TimeBudgetSeconds },
         };
         try { return ConfigResolver.Resolve(scene, sceneHash, r.Research, r.Overrides, flags); }

@@ -25,6 +25,8 @@ public sealed record RenderRequest
     public int? Height { get; init; }
     public int? SamplesPerPixel { get; init; }
     public ulong? Seed { get; init; }
+    /// <summary>The camera model replacing the scene's <c>camera.model</c> (<c>--camera</c>).</summary>
+    public RendererCore.CameraModel.CameraModelKind? CameraModel { get; init; }
     public int Threads { get; init; } = System.Environment.ProcessorCount;
     public ToneCurve ToneCurve { get; init; } = ToneCurve.AcesFitted;
     /// <summary>Legacy or Core (identical images headless; Legacy runs Pass-2 on one thread).</summary>

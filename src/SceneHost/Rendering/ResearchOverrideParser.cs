@@ -11,7 +11,7 @@ public static class ResearchOverrideParser
     public static IReadOnlyDictionary<string, string> Keys { get; } = new Dictionary<string, string>(StringComparer.Ordinal)
     {
         ["film.width"] = "pixels", ["film.height"] = "pixels", ["film.spp"] = "samples per pixel", ["film.seed"] = "whole number ≥ 0",
-        ["film.exposure"] = "positive number",
+        ["film.exposure"] = "positive number", ["film.camera"] = RendererCore.CameraModel.FilmCamera.Names.Replace(", ", " | "),
         ["broadphase.maxSegmentsPerRay"] = "whole number ≥ 1",
         ["raymarch.integrator"] = "Euler | Midpoint | RK4 | RKF45 | DOPRI5 | Verlet | ImplicitMidpoint", ["raymarch.tolerance"] = "positive number",
         ["raymarch.stepLength"] = "positive number", ["raymarch.dtMin"] = "positive number", ["raymarch.dtMax"] = "positive number",
@@ -25,6 +25,10 @@ public static class ResearchOverrideParser
         ["debug.strictInvariants"] = "true | false",
         [MetricKeys] = "a metric scene's own settings, named as in its \"metric\" object (metric.tolerance, metric.spin, metric.observer.kind, metric.disk.innerRadius…; docs/SCENE_FORMAT.md)",
     };
+
+    /// <summary>A camera model from its scene-file name (any letter case).</summary>
+    public static RendererCore.CameraModel.CameraModelKind CameraModelName(string value) =>
+        RendererCore.CameraModel.FilmCamera.Parse(value) ?? throw new FormatException($"'{value}' is not a camera model.");
 
     /// <summary>The key family of a metric scene's settings: <c>metric.</c> then the scene file's key.</summary>
     public const string MetricKeys = "metric.KEY";
@@ -49,6 +53,7 @@ public static class ResearchOverrideParser
                 "film.height" => o with { Film = o.Film with { Height = ValueParsing.Positive(key, value, expected) } },
                 "film.spp" => o with { Film = o.Film with { SamplesPerPixel = ValueParsing.Positive(key, value, expected) } },
                 "film.seed" => o with { Film = o.Film with { Seed = ValueParsing.Seed(key, value, expected) } },
+                "film.camera" => o with { Film = o.Film with { CameraModel = ValueParsing.Parse(key, value, expected, CameraModelName) } },
                 "film.exposure" => o with { Film = o.Film with { Exposure = ValueParsing.PositiveReal(key, value, expected) } },
                 "broadphase.maxSegmentsPerRay" => o with { Broadphase = o.Broadphase with { MaxSegmentsPerRay = ValueParsing.Positive(key, value, expected) } },
                 "raymarch.integrator" => o with { RayMarch = o.RayMarch with { Integrator = ValueParsing.Parse(key, value, expected, ValueParsing.EnumName<IntegratorKind>) } },

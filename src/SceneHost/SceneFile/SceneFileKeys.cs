@@ -13,7 +13,10 @@ public static class SceneFileKeys
     public static IReadOnlyDictionary<string, IReadOnlyList<string>> Tables { get; } = new Dictionary<string, IReadOnlyList<string>>
     {
         ["scene"] = ["$schema", "format", "name", "camera", "fields", "materials", "meshes", "objects", "light", "background", "render", "metric"],
-        ["camera"] = ["position", "lookAt", "rotation", "up", "fovY", "resolution", "samplesPerPixel"],
+        ["camera"] = ["position", "lookAt", "rotation", "up", "model", "fovY", "aperture", "focusDistance", "viewHeight", "resolution",
+                      "samplesPerPixel", "filter", "adaptive"],
+        ["filter"] = ["type", "radius"],
+        ["adaptive"] = ["minSamples", "noiseTarget"],
         ["field"] = ["name", "model", "shape", "curve", "profile", "a", "b", "c", "rInner", "rOuter", "amplitude",
                      "profileRadius", "n", "flags", "transform", "velocity", "allowSubluminalIndex"],
         ["velocity"] = ["kind", "v", "omega", "center", "axis", "circulation", "coreRadius", "components"],
