@@ -17,13 +17,13 @@ public static class LivePropertyNames
     private static readonly Dictionary<string, string[]> Nodes = new(StringComparer.Ordinal)
     {
         ["MeshInstance3D"] = ["mesh", "material_override", "surface_material_override/0"],
-        ["Camera3D"] = ["fov", "projection", "keep_aspect", "current"],
+        ["Camera3D"] = ["fov", "size", "projection", "keep_aspect", "current"],
         ["DirectionalLight3D"] = ["light_color", "light_energy"],
         ["WorldEnvironment"] = ["environment"],
         [AddonNames.FieldSource3D] = Constants(typeof(AddonNames.Field)),
         [AddonNames.FieldGrid3D] = Constants(typeof(AddonNames.Grid)),
         [AddonNames.MetricSource3D] = [.. AddonNames.Metric.All],
-        [AddonNames.GrinFilmCamera] = [.. Constants(typeof(AddonNames.Camera)), "fov", "projection", "keep_aspect", "current"],
+        [AddonNames.GrinFilmCamera] = [.. Constants(typeof(AddonNames.Camera)), "fov", "size", "projection", "keep_aspect", "current"],
     };
 
     private static readonly Dictionary<string, string[]> Resources = new(StringComparer.Ordinal)

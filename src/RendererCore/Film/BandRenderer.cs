@@ -72,6 +72,7 @@ public sealed class BandRenderer<TTransport, TStart, TGeometry> : IBandRenderer
             throw new NotSupportedException("adaptive sampling (camera.adaptive) needs the core backend, whose Pass-2 shades each sample as it is traced; "
                 + "render with --backend core or remove camera.adaptive");
         // A signed filter's sample weight is its sign; the film divides by the sign's mean to stay unbiased.
+        if (_adaptive.Enabled) film.TrackVariance();
         film.WeightMean = snapshot.Camera.SamplesPerPixel > 1 ? _filter.SignMean1D * _filter.SignMean1D : 1;
         _sky = new Background(snapshot.Background);
         _farSky = snapshot.Metric?.FarBackground is { } far ? new Background(far) : _sky;

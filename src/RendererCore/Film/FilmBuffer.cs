@@ -44,9 +44,12 @@ public sealed class FilmBuffer
     public int[] SampleCount { get; }
     /// <summary>Per-pixel radiance sums in double (3 per pixel), accumulated in sample order.</summary>
     internal double[] RadianceSum { get; }
-    /// <summary>Per-pixel sums of sample luminance and of its square (adaptive sampling's variance estimate).</summary>
-    internal double[] LuminanceSum { get; }
-    internal double[] LuminanceSquares { get; }
+    /// <summary>
+    /// Per-pixel sums of sample luminance and of its square: adaptive sampling's variance estimate, allocated by
+    /// <see cref="TrackVariance"/> (empty otherwise, so a plain frame does not pay 16 bytes per pixel for them).
+    /// </summary>
+    internal double[] LuminanceSum { get; private set; } = [];
+    internal double[] LuminanceSquares { get; private set; } = [];
     /// <summary>
     /// The mean weight of a sample under the film's reconstruction filter (<see cref="Sampling.FilterSampler"/>):
     /// a pixel's value is Σ wᵢLᵢ / (n × this), 1 for positive filters.
@@ -72,8 +75,6 @@ public sealed class FilmBuffer
         Refinement = new RefinementCounters(height);
         SampleCount = new int[n];
         RadianceSum = new double[n * 3];
-        LuminanceSum = new double[n];
-        LuminanceSquares = new double[n];
         Array.Fill(HitDistance, -1f);
         Array.Fill(InstanceId, -1);
         Array.Fill(PrimitiveId, -1);
@@ -86,10 +87,21 @@ public sealed class FilmBuffer
         int o = pixel * 3;
         Double3 w = radiance * weight;
         RadianceSum[o] += w.X; RadianceSum[o + 1] += w.Y; RadianceSum[o + 2] += w.Z;
-        double y = Luminance(w) / WeightMean;
-        LuminanceSum[pixel] += y;
-        LuminanceSquares[pixel] += y * y;
+        if (LuminanceSum.Length > 0)
+        {
+            double y = Luminance(w) / WeightMean;
+            LuminanceSum[pixel] += y;
+            LuminanceSquares[pixel] += y * y;
+        }
         SampleCount[pixel]++;
+    }
+
+    /// <summary>Starts keeping per-pixel luminance sums (before the first sample; idempotent).</summary>
+    internal void TrackVariance()
+    {
+        if (LuminanceSum.Length > 0) return;
+        LuminanceSum = new double[Width * Height];
+        LuminanceSquares = new double[Width * Height];
     }
 
     /// <summary>Rec. 709 luminance of linear RGB.</summary>

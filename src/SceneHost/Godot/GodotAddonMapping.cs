@@ -1,5 +1,6 @@
 using System;
 using System.Collections.Generic;
+using XPrimeRay.RendererCore.CameraModel;
 using XPrimeRay.RendererCore.Common;
 using XPrimeRay.RendererCore.Fields;
 using XPrimeRay.RendererCore.Integrators;
@@ -81,7 +82,9 @@ internal static class GodotAddonMapping
         var camera = new CameraDesc
         {
             WorldFromCamera = Orthonormal(world),
+            Model = Projection(p, owner, warn),
             FovYDegrees = VerticalFov(p, width, height, owner, warn),
+            ViewHeight = OrthogonalHeight(p, width, height, owner, warn),
             Width = width,
             Height = height,
             SamplesPerPixel = Math.Max(1, film ? GodotValues.Integer(p, K.SamplesPerPixel, CameraDefaults.SamplesPerPixel, owner, warn) : 1),
@@ -116,10 +119,37 @@ internal static class GodotAddonMapping
     {
         double fov = GodotValues.Number(p, "fov", 75, owner, warn);
         if (!(fov > 0 && fov < 180)) { warn($"{owner}: fov {fov} is outside (0, 180); using 75"); fov = 75; }
-        if (GodotValues.Integer(p, "projection", 0, owner, warn) != 0) warn($"{owner}: only the perspective projection is supported; rendering as perspective");
         if (GodotValues.Integer(p, "keep_aspect", 1, owner, warn) != 0) return fov;
         double halfX = fov * Math.PI / 360;
         return 360 / Math.PI * Math.Atan(Math.Tan(halfX) * height / width);
+    }
+
+    /// <summary>Camera3D.projection: PROJECTION_PERSPECTIVE (0) and PROJECTION_ORTHOGONAL (1) map to camera models.</summary>
+    private static CameraModelKind Projection(IReadOnlyDictionary<string, object?> p, string owner, Action<string> warn)
+    {
+        switch (GodotValues.Integer(p, "projection", 0, owner, warn))
+        {
+            case 0: return CameraModelKind.Pinhole;
+            case 1: return CameraModelKind.Orthographic;
+            case 2:
+                warn($"{owner}: the frustum projection (an off-axis perspective) has no camera model here; rendering as perspective");
+                return CameraModelKind.Pinhole;
+            case int other:
+                warn($"{owner}: projection {other} is not a Camera3D projection (0 perspective, 1 orthogonal, 2 frustum); rendering as perspective");
+                return CameraModelKind.Pinhole;
+        }
+    }
+
+    /// <summary>
+    /// An orthogonal Camera3D's window height: its size (default 1 m) spans the height under keep_aspect = KEEP_HEIGHT
+    /// and the width under KEEP_WIDTH. Null for the other projections (their size does not apply).
+    /// </summary>
+    private static double? OrthogonalHeight(IReadOnlyDictionary<string, object?> p, int width, int height, string owner, Action<string> warn)
+    {
+        if (GodotValues.Integer(p, "projection", 0, owner, warn) != 1) return null;
+        double size = GodotValues.Number(p, "size", 1, owner, warn);
+        if (!(size > 0)) { warn($"{owner}: orthogonal size {size} must be positive; using 1"); size = 1; }
+        return GodotValues.Integer(p, "keep_aspect", 1, owner, warn) != 0 ? size : size * height / width;
     }
 
     /// <summary>Rotation and position only: a scaled camera node does not scale the view in Godot.</summary>

@@ -25,11 +25,12 @@ namespace XPrimeRay.SceneHost.Rendering;
 public readonly record struct RenderMemoryEstimate(long FilmBytes, long OutputBytes, long RayBufferBytes, int Width, int Height, int SamplesPerCall, bool Legacy)
 {
     /// <summary>
-    /// Bytes per film pixel: radiance (3 float), radiance sums (3 double), luminance sum and square sum (2 double), termination and universe (byte each), hit
+    /// Bytes per film pixel: radiance (3 float), radiance sums (3 double), termination and universe (byte each), hit
     /// distance, frequency ratio (float each), normal (3 float), barycentrics (2 float), instance, steps, primitive,
-    /// refinements and sample count (int each). Mirrors FilmBuffer's arrays (a test measures the real allocation).
+    /// refinements and sample count (int each). Mirrors FilmBuffer's arrays (a test measures the real allocation); adaptive
+    /// sampling adds its luminance sums (2 double), allocated only when a frame uses it.
     /// </summary>
-    public const long FilmBytesPerPixel = 12 + 24 + 16 + 1 + 1 + 4 + 4 + 12 + 8 + 4 * 5;
+    public const long FilmBytesPerPixel = 12 + 24 + 1 + 1 + 4 + 4 + 12 + 8 + 4 * 5;
 
     /// <summary>8-bit RGB (3 bytes) plus the PNG in memory, at most about 3 bytes per pixel twice (deflate stream, file).</summary>
     public const long PngBytesPerPixel = 3 + 2 * 3;

@@ -63,8 +63,9 @@ internal static class CameraReader
         if (camera.Adaptive.Enabled && camera.Adaptive.MinSamples > camera.SamplesPerPixel)
             c.Error("adaptive", $"adaptive.minSamples ({camera.Adaptive.MinSamples}) exceeds samplesPerPixel ({camera.SamplesPerPixel}), the cap of every pixel",
                 "raise samplesPerPixel (the most samples a pixel may take) or lower minSamples");
-        if (FilmCamera.Problem(camera) is { } problem && !c.Diagnostics.HasErrors)
-            c.Error("model", problem, $"or choose another model ({FilmCamera.Names})");
+        // Problem() reads "what is missing: how to supply it".
+        if (FilmCamera.Problem(camera) is { } problem && !c.Diagnostics.HasErrors && problem.IndexOf(": ", StringComparison.Ordinal) is var colon and > 0)
+            c.Error("model", problem[..colon], problem[(colon + 2)..] + $"; or choose another model ({FilmCamera.Names})");
         return camera;
     }
 
