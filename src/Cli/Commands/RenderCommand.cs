@@ -25,6 +25,7 @@ internal static class RenderCommand
         var height = new Option<int?>("--height") { Description = "Film height in pixels (overrides the scene).", CustomParser = r => ValueArguments.WholeNumber(r) };
         var spp = new Option<int?>("--spp") { Description = "Samples per pixel (overrides the scene).", CustomParser = r => ValueArguments.WholeNumber(r) };
         var camera = new Option<string?>("--camera") { Description = "Camera model (overrides the scene's camera.model): " + XPrimeRay.RendererCore.CameraModel.FilmCamera.Names + "." };
+        var quality = new Option<RenderQuality?>("--quality") { Description = "draft: 1 centre sample per pixel, box filter. final: adaptive 8–64 spp to 2 % noise, Gaussian filter, integration tolerance tightened to 1e-8 (GRIN) or 1e-9 (metric). Flags and --set still override it.", CustomParser = r => ValueArguments.Choice<RenderQuality>(r) };
         var threads = new Option<int>("--threads") { Description = "Worker threads; the image is identical for any count.", DefaultValueFactory = _ => Environment.ProcessorCount, CustomParser = ValueArguments.WholeNumber };
         var seed = new Option<ulong?>("--seed") { Description = "Seed of the per-pixel sample streams (overrides the scene).", CustomParser = r => ValueArguments.Seed(r) };
         var aov = new Option<string[]>("--aov") { Description = "Write an AOV: NAME=FILE.npy, repeatable. Names: " + string.Join(", ", AovWriter.Names.Keys) + ".", AllowMultipleArgumentsPerToken = false };
@@ -44,7 +45,7 @@ internal static class RenderCommand
         var set = new Option<string[]>("--set") { Description = "Research Mode override GROUP.KEY=VALUE, repeatable (e.g. raymarch.tolerance=1e-9). Keys: " + string.Join(", ", ResearchOverrideParser.Keys.Keys) + ".", AllowMultipleArgumentsPerToken = false };
 
         var confine = new Option<bool>("--confine") { Description = "Refuse files the scene references outside its folder (absolute paths, ../, res://../, links leading out): for rendering scenes written by others." };
-        var command = new Command("render", "Render a scene to a PNG.") { scene, output, width, height, spp, camera, threads, seed, aov, stats, linear, tone, quiet, backend, budget, debugPixel, overlay, polylines, preset, tier, deterministic, set, confine };
+        var command = new Command("render", "Render a scene to a PNG.") { scene, output, width, height, spp, camera, quality, threads, seed, aov, stats, linear, tone, quiet, backend, budget, debugPixel, overlay, polylines, preset, tier, deterministic, set, confine };
         command.SetAction(parse => ErrorReporting.Run(() =>
         {
             string scenePath = parse.GetValue(scene) ?? SceneLoading.DefaultScenePath;
@@ -65,6 +66,7 @@ internal static class RenderCommand
                 SamplesPerPixel = parse.GetValue(spp),
                 Seed = parse.GetValue(seed),
                 CameraModel = parse.GetValue(camera) is { } model ? ParseCameraModel(model) : null,
+                Quality = parse.GetValue(quality),
                 Threads = parse.GetValue(threads),
                 ToneCurve = parse.GetValue(tone),
                 Backend = ParseBackend(parse.GetValue(backend)!),
@@ -103,6 +105,11 @@ internal static class RenderCommand
         }
         return list.ToArray();
     }
+
+    /// <summary>The sample count, or with adaptive sampling the mean a pixel took against the cap.</summary>
+    private static string SamplesText(RenderOutcome o) => o.Scene.Camera.Adaptive.Enabled
+        ? string.Create(CultureInfo.InvariantCulture, $"adaptive {System.Linq.Enumerable.Average(o.Film.SampleCount):F1} spp on average (cap {o.Scene.Camera.SamplesPerPixel})")
+        : $"{o.Scene.Camera.SamplesPerPixel} spp";
 
     private static XPrimeRay.RendererCore.CameraModel.CameraModelKind ParseCameraModel(string text) =>
         XPrimeRay.RendererCore.CameraModel.FilmCamera.Parse(text)
@@ -163,7 +170,7 @@ internal static class RenderCommand
         }
         foreach (var v in o.Violations) Console.Error.WriteLine($"{(o.Config?.StrictInvariants == true ? "error" : "warning")}: invariant '{v.Check}' failed: {v.Detail}");
         Console.Error.WriteLine(string.Create(inv,
-            $"rendered {o.Scene.Name}: {o.Film.Width}x{o.Film.Height}, {o.Scene.Camera.SamplesPerPixel} spp, rows {o.Film.RowsDone}/{o.Film.Height} in {o.WallSeconds:F2} s — {s.Rays} rays, {s.Steps} steps, {s.Segments} segments, {s.Hits} hits"));
+            $"rendered {o.Scene.Name}: {o.Film.Width}x{o.Film.Height}, {SamplesText(o)}, rows {o.Film.RowsDone}/{o.Film.Height} in {o.WallSeconds:F2} s — {s.Rays} rays, {s.Steps} steps, {s.Segments} segments, {s.Hits} hits"));
         if (o.NanPixels > 0) Console.Error.WriteLine($"warning: {o.NanPixels} pixels had NaN radiance and were written black.");
         foreach (string f in o.WrittenFiles) Console.Error.WriteLine($"wrote {f}");
     }

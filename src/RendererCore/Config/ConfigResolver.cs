@@ -27,8 +27,9 @@ public static class ConfigResolver
     /// </summary>
     public const double SmallestTolerance = 1e-14;
 
+    /// <param name="quality">A quality preset's layer (<c>--quality</c>), between the Research Mode preset and <paramref name="overrides"/>.</param>
     public static EffectiveConfig Resolve(SceneDescription scene, string sceneContentHash, ResearchModeConfig research,
-        ResearchModeOverrides? overrides = null, ResearchModeOverrides? cliFlags = null)
+        ResearchModeOverrides? overrides = null, ResearchModeOverrides? cliFlags = null, ResearchModeOverrides? quality = null)
     {
         var layers = new List<ResearchModeOverrides>();
         IntegratorTier tier = IntegratorTier.Tier0_Preview;
@@ -40,6 +41,7 @@ public static class ConfigResolver
             tier = research.Tier ?? presetTier;
             deterministic |= presetDeterministic;
         }
+        if (quality is not null) layers.Add(quality);
         if (overrides is not null) layers.Add(overrides);
         if (cliFlags is not null) layers.Add(cliFlags);
 
@@ -65,6 +67,7 @@ public static class ConfigResolver
                 Width = o.Film.Width ?? cam.Width, Height = o.Film.Height ?? cam.Height,
                 SamplesPerPixel = o.Film.SamplesPerPixel ?? cam.SamplesPerPixel,
                 Model = o.Film.CameraModel ?? cam.Model,
+                Filter = o.Film.Filter ?? cam.Filter, Adaptive = o.Film.Adaptive ?? cam.Adaptive,
             };
             r = r with
             {
@@ -114,6 +117,9 @@ public static class ConfigResolver
             ["research.deterministic"] = B(deterministic),
             ["film.width"] = I(cam.Width), ["film.height"] = I(cam.Height), ["film.spp"] = I(cam.SamplesPerPixel),
             ["film.camera"] = CameraModel.FilmCamera.Name(cam.Model),
+            ["film.filter"] = string.Create(CultureInfo.InvariantCulture, $"{cam.Filter.Kind.ToString().ToLowerInvariant()} r={cam.Filter.Radius:G}"),
+            ["film.adaptive"] = cam.Adaptive.Enabled
+                ? string.Create(CultureInfo.InvariantCulture, $"min {cam.Adaptive.MinSamples}, noise {cam.Adaptive.NoiseTarget:G}") : "off",
             ["film.seed"] = r.Seed.ToString(CultureInfo.InvariantCulture), ["film.exposure"] = D(r.Exposure),
             ["raymarch.transport"] = r.Transport.ToString(), ["raymarch.transportModel"] = r.TransportModel.ToString(),
             ["raymarch.integrator"] = r.Integrator.ToString(),
@@ -219,6 +225,9 @@ public static class ConfigResolver
             throw new ConfigRefusedException($"the scene's camera sets viewHeight, which only the orthographic model uses, but the camera model is {model}; "
                 + "remove it from the scene or use the orthographic model.");
         if (CameraModel.FilmCamera.Problem(c) is { } problem) throw new ConfigRefusedException(problem + ".");
+        if (c.Adaptive.Enabled && c.Adaptive.MinSamples > c.SamplesPerPixel)
+            throw new ConfigRefusedException($"adaptive sampling's minSamples ({c.Adaptive.MinSamples}) exceeds film.spp ({c.SamplesPerPixel}), the most a pixel may take; "
+                + "raise the sample count or lower camera.adaptive.minSamples.");
     }
 
     private static void CheckApplies(SceneDescription scene, ResearchModeOverrides o)

@@ -12,6 +12,10 @@ public sealed record FilmOverrides
     public double? Exposure { get; init; }
     /// <summary>The camera model (<c>--camera</c>, <c>film.camera</c>), replacing the scene's <c>camera.model</c>.</summary>
     public CameraModel.CameraModelKind? CameraModel { get; init; }
+    /// <summary>The reconstruction filter, replacing the scene's <c>camera.filter</c>.</summary>
+    public Film.Sampling.PixelFilter? Filter { get; init; }
+    /// <summary>Adaptive sampling, replacing the scene's <c>camera.adaptive</c> (<see cref="Film.Sampling.AdaptiveSampling.Off"/> turns it off).</summary>
+    public Film.Sampling.AdaptiveSampling? Adaptive { get; init; }
 }
 
 /// <summary>Broadphase group: how segments find geometry candidates.</summary>

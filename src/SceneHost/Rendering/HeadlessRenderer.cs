@@ -187,7 +187,7 @@ public static class HeadlessRenderer
 
     /// <summary>
     /// Loads the scene and resolves the effective configuration: scene file, then the Research Mode preset,
-    /// then <see cref="RenderRequest.Overrides"/>, then the command-line flags (resolution, samples, seed, budget).
+    /// then the quality preset, then <see cref="RenderRequest.Overrides"/>, then the command-line flags (resolution, samples, seed, budget).
     /// </summary>
     public static EffectiveConfig ResolveConfig(RenderRequest r)
     {
@@ -201,7 +201,8 @@ public static class HeadlessRenderer
             Film = new FilmOverrides { Width = r.Width, Height = r.Height, SamplesPerPixel = r.SamplesPerPixel, Seed = r.Seed, CameraModel = r.CameraModel },
             Budget = new BudgetOverrides { TimeBudgetSeconds = r.TimeBudgetSeconds },
         };
-        try { return ConfigResolver.Resolve(scene, sceneHash, r.Research, r.Overrides, flags); }
+        ResearchModeOverrides? quality = r.Quality is { } q ? RenderQualityPresets.For(scene, q, r.SamplesPerPixel) : null;
+        try { return ConfigResolver.Resolve(scene, sceneHash, r.Research, r.Overrides, flags, quality); }
         catch (ConfigRefusedException e) { throw new UsageException(e.Message); }
     }
 

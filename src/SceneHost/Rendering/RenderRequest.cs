@@ -27,6 +27,8 @@ public sealed record RenderRequest
     public ulong? Seed { get; init; }
     /// <summary>The camera model replacing the scene's <c>camera.model</c> (<c>--camera</c>).</summary>
     public RendererCore.CameraModel.CameraModelKind? CameraModel { get; init; }
+    /// <summary>A quality preset (<c>--quality</c>), applied under <see cref="Overrides"/> and the flags.</summary>
+    public RenderQuality? Quality { get; init; }
     public int Threads { get; init; } = System.Environment.ProcessorCount;
     public ToneCurve ToneCurve { get; init; } = ToneCurve.AcesFitted;
     /// <summary>Legacy or Core (identical images headless; Legacy runs Pass-2 on one thread).</summary>
