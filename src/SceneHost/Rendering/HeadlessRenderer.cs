@@ -163,6 +163,9 @@ public static class HeadlessRenderer
         };
         try
         {
+            if (backend == BackendMode.Legacy && scene.Camera.Adaptive.Enabled)
+                throw new UsageException("adaptive sampling (camera.adaptive, --quality final) needs the core backend, whose Pass-2 shades each sample as it "
+                    + "is traced; drop --backend legacy, or render with --quality draft or without camera.adaptive.");
             // Refused before any work, with the message trace gives for the same launch.
             if (scene.Metric is { } metric) TransportSelector.CheckCamera(metric, scene.Camera);
             if (config.TimeBudgetSeconds is not { } seconds)

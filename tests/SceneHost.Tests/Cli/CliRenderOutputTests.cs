@@ -52,7 +52,7 @@ public class CliRenderOutputTests
         Assert.StartsWith("xPRIMEray ", text["Software"]);
         Assert.Equal("luneburg.json", text["Source"]);
         Assert.Equal("luneburg", text["xprimeray.scene"]);
-        Assert.Equal("RK4", text["xprimeray.integrator"]);
+        Assert.Equal("DOPRI5", text["xprimeray.integrator"]); // luneburg's own
         Assert.Equal("2", text["xprimeray.spp"]);
         Assert.Equal("7", text["xprimeray.seed"]);
         Assert.Equal($"{H}/{H}", text["xprimeray.rows"]);

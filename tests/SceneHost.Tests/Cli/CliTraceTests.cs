@@ -48,7 +48,7 @@ public class CliTraceTests
             Assert.True(s.GetProperty("radius_bound").GetDouble() >= 0);
         }
         Assert.Equal(JsonValueKind.Object, t.GetProperty("hit").ValueKind);
-        Assert.Equal("RK4", t.GetProperty("integrator").GetString());
+        Assert.Equal("DOPRI5", t.GetProperty("integrator").GetString()); // luneburg's own
     }
 
     [Fact]

@@ -106,12 +106,12 @@ public class MetricResearchModeTests(ITestOutputHelper output)
         Assert.Contains("unknown metric key 'bogus'", e.Message);
         e = Assert.Throws<UsageException>(() => HeadlessRenderer.ResolveConfig(Request(["metric.spin=0.5"]) with { ScenePath = BundledScenes.Scene("luneburg") }));
         Assert.Contains("applies only to scenes with a \"metric\"", e.Message);
-        // GRIN too: a tolerance means nothing to luneburg's fixed-step RK4, but applies with an adaptive integrator.
-        RenderRequest lune = Request(["raymarch.tolerance=1e-9"]) with { ScenePath = BundledScenes.Scene("luneburg") };
+        // GRIN too: a tolerance means nothing to a fixed-step RK4 (luneburg switched to it), but applies with its own DOPRI5.
+        RenderRequest lune = Request(["raymarch.tolerance=1e-9", "raymarch.integrator=RK4"]) with { ScenePath = BundledScenes.Scene("luneburg") };
         e = Assert.Throws<UsageException>(() => HeadlessRenderer.ResolveConfig(lune));
         Assert.Contains("only the adaptive integrators", e.Message);
-        Assert.DoesNotContain("raymarch.tolerance", HeadlessRenderer.ResolveConfig(lune with { Overrides = null }).Values.Keys);
-        EffectiveConfig adaptive = HeadlessRenderer.ResolveConfig(lune with { Overrides = ResearchOverrideParser.Parse(["raymarch.tolerance=1e-9", "raymarch.integrator=DOPRI5"]) });
+        Assert.DoesNotContain("raymarch.tolerance", HeadlessRenderer.ResolveConfig(lune with { Overrides = ResearchOverrideParser.Parse(["raymarch.integrator=RK4"]) }).Values.Keys);
+        EffectiveConfig adaptive = HeadlessRenderer.ResolveConfig(lune with { Overrides = ResearchOverrideParser.Parse(["raymarch.tolerance=1e-9"]) });
         Assert.Equal("1E-09", adaptive.Values["raymarch.tolerance"]);
     }
 }
