@@ -73,21 +73,22 @@ public static class QuickBench
 
         public void Run<TTransport, TStart>(TTransport transport) where TTransport : struct, IRayTransport<TStart> where TStart : struct
         {
-            var camera = new PinholeCamera(_snapshot.Camera);
+            var camera = new FilmCamera(_snapshot.Camera); // the scene's own model, as the frame traces it
             TraceAll(transport, camera); // warm-up: JIT and static initialisation allocate once
             long before = GC.GetAllocatedBytesForCurrentThread();
             long rays = TraceAll(transport, camera);
             BytesPerRay = (double)(GC.GetAllocatedBytesForCurrentThread() - before) / Math.Max(1, rays);
         }
 
-        private static long TraceAll<TTransport>(in TTransport transport, in PinholeCamera camera) where TTransport : struct, IRayTransport
+        private static long TraceAll<TTransport>(in TTransport transport, in FilmCamera camera) where TTransport : struct, IRayTransport
         {
             long rays = 0;
             for (int y = 0; y < camera.Height; y += 4)
             for (int x = 0; x < camera.Width; x += 4)
             {
+                if (!camera.TryGenerateRay(x + 0.5, y + 0.5, 0.5, 0.5, out RayState3 ray)) continue;
                 var sink = new CountingSink();
-                transport.Advance(camera.GenerateRay(x, y, 0.5, 0.5), ref sink);
+                transport.Advance(ray, ref sink);
                 rays++;
             }
             return rays;
