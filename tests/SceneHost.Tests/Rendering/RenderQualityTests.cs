@@ -46,6 +46,14 @@ public class RenderQualityTests
     }
 
     [Fact]
+    public void AdaptiveSamplingOnTheLegacyBackendIsAUsageError()
+    {
+        EffectiveConfig f = Resolve(Dopri with { Camera = Dopri.Camera with { Width = 8, Height = 4 } }, RenderQuality.Final);
+        var e = Assert.Throws<UsageException>(() => HeadlessRenderer.RenderFilm(f, RendererCore.RenderBackends.BackendMode.Legacy, 1, null, new RendererCore.Telemetry.RenderStats()));
+        Assert.Contains("needs the core backend", e.Message);
+    }
+
+    [Fact]
     public void FlagsAndSetStillOverrideFinal()
     {
         EffectiveConfig f = Resolve(Dopri, RenderQuality.Final, spp: 4, set: new ResearchModeOverrides { RayMarch = new RayMarchOverrides { Tolerance = 1e-5 } });
