@@ -24,6 +24,8 @@ internal static class RenderCommand
         var width = new Option<int?>("--width") { Description = "Film width in pixels (overrides the scene).", CustomParser = r => ValueArguments.WholeNumber(r) };
         var height = new Option<int?>("--height") { Description = "Film height in pixels (overrides the scene).", CustomParser = r => ValueArguments.WholeNumber(r) };
         var spp = new Option<int?>("--spp") { Description = "Samples per pixel (overrides the scene).", CustomParser = r => ValueArguments.WholeNumber(r) };
+        var camera = new Option<string?>("--camera") { Description = "Camera model (overrides the scene's camera.model): " + XPrimeRay.RendererCore.CameraModel.FilmCamera.Names + "." };
+        var quality = new Option<RenderQuality?>("--quality") { Description = "draft: 1 centre sample per pixel, box filter. final: adaptive 8–64 spp to 2 % noise, Gaussian filter, integration tolerance tightened to 1e-8 (GRIN) or 1e-9 (metric). Flags and --set still override it.", CustomParser = r => ValueArguments.Choice<RenderQuality>(r) };
         var threads = new Option<int>("--threads") { Description = "Worker threads for every stage (BVH builds, both passes); the image is identical for any count.", DefaultValueFactory = _ => Environment.ProcessorCount, CustomParser = ValueArguments.WholeNumber };
         var seed = new Option<ulong?>("--seed") { Description = "Seed of the per-pixel sample streams (overrides the scene).", CustomParser = r => ValueArguments.Seed(r) };
         var aov = new Option<string[]>("--aov") { Description = "Write an AOV: NAME=FILE.npy, repeatable; an .exr or .fits --linear image holds it too, and NAME alone stores it there only. Names: " + string.Join(", ", AovWriter.Names.Keys) + ".", AllowMultipleArgumentsPerToken = false };
@@ -46,7 +48,7 @@ internal static class RenderCommand
         var frames = new Option<string?>("--frames") { Description = "Render frames A..B (both included) of an animated scene, each to numbered files: shot.png → shot.0001.png …, or the place marked by #s (shot.###.png → shot.001.png)." };
         var movie = new Option<string?>("--movie") { Description = "With --frames: assemble the PNG frames into OUT.mp4 with ffmpeg (H.264, the scene's fps)." };
         var confine = new Option<bool>("--confine") { Description = "Refuse files the scene references outside its folder (absolute paths, ../, res://../, links leading out): for rendering scenes written by others." };
-        var command = new Command("render", "Render a scene to a PNG.") { scene, output, width, height, spp, threads, seed, aov, stats, linear, exrType, tone, quiet, backend, budget, debugPixel, overlay, polylines, preset, tier, deterministic, set, confine, frames, movie };
+        var command = new Command("render", "Render a scene to a PNG.") { scene, output, width, height, spp, camera, quality, threads, seed, aov, stats, linear, exrType, tone, quiet, backend, budget, debugPixel, overlay, polylines, preset, tier, deterministic, set, confine, frames, movie };
         var split = new SplitOptions();
         split.AddTo(command);
         command.SetAction(parse => ErrorReporting.Run(() =>
@@ -71,6 +73,8 @@ internal static class RenderCommand
                 Height = parse.GetValue(height),
                 SamplesPerPixel = parse.GetValue(spp),
                 Seed = parse.GetValue(seed),
+                CameraModel = parse.GetValue(camera) is { } model ? ParseCameraModel(model) : null,
+                Quality = parse.GetValue(quality),
                 Threads = parse.GetValue(threads),
                 ToneCurve = parse.GetValue(tone),
                 Backend = ParseBackend(parse.GetValue(backend)!),
@@ -113,6 +117,15 @@ internal static class RenderCommand
         }
         return list.ToArray();
     }
+
+    /// <summary>The sample count, or with adaptive sampling the mean a pixel took against the cap.</summary>
+    private static string SamplesText(RenderOutcome o) => o.Scene.Camera.Adaptive.Enabled
+        ? string.Create(CultureInfo.InvariantCulture, $"adaptive {System.Linq.Enumerable.Average(o.Film.SampleCount):F1} spp on average (cap {o.Scene.Camera.SamplesPerPixel})")
+        : $"{o.Scene.Camera.SamplesPerPixel} spp";
+
+    private static XPrimeRay.RendererCore.CameraModel.CameraModelKind ParseCameraModel(string text) =>
+        XPrimeRay.RendererCore.CameraModel.FilmCamera.Parse(text)
+        ?? throw new UsageException($"--camera '{text}' is not a camera model; use one of: {XPrimeRay.RendererCore.CameraModel.FilmCamera.Names}.");
 
     private static XPrimeRay.RendererCore.RenderBackends.BackendMode ParseBackend(string text)
     {
@@ -191,7 +204,7 @@ internal static class RenderCommand
         }
         foreach (var v in o.Violations) Console.Error.WriteLine($"{(o.Config?.StrictInvariants == true ? "error" : "warning")}: invariant '{v.Check}' failed: {v.Detail}");
         Console.Error.WriteLine(string.Create(inv,
-            $"rendered {o.Scene.Name}: {o.Film.Width}x{o.Film.Height}, {o.Scene.Camera.SamplesPerPixel} spp, rows {o.Film.RowsDone}/{o.Film.Height} in {o.WallSeconds:F2} s — {s.Rays} rays, {s.Steps} steps, {s.Segments} segments, {s.Hits} hits"));
+            $"rendered {o.Scene.Name}: {o.Film.Width}x{o.Film.Height}, {SamplesText(o)}, rows {o.Film.RowsDone}/{o.Film.Height} in {o.WallSeconds:F2} s — {s.Rays} rays, {s.Steps} steps, {s.Segments} segments, {s.Hits} hits"));
         if (o.NanPixels > 0) Console.Error.WriteLine($"warning: {o.NanPixels} pixels had NaN radiance and were written black.");
         foreach (string f in o.WrittenFiles) Console.Error.WriteLine($"wrote {f}");
     }

@@ -44,6 +44,17 @@ public sealed class FilmBuffer
     public int[] SampleCount { get; }
     /// <summary>Per-pixel radiance sums in double (3 per pixel), accumulated in sample order.</summary>
     internal double[] RadianceSum { get; }
+    /// <summary>
+    /// Per-pixel sums of sample luminance and of its square: adaptive sampling's variance estimate, allocated by
+    /// <see cref="TrackVariance"/> (empty otherwise, so a plain frame does not pay 16 bytes per pixel for them).
+    /// </summary>
+    internal double[] LuminanceSum { get; private set; } = [];
+    internal double[] LuminanceSquares { get; private set; } = [];
+    /// <summary>
+    /// The mean weight of a sample under the film's reconstruction filter (<see cref="Sampling.FilterSampler"/>):
+    /// a pixel's value is Σ wᵢLᵢ / (n × this), 1 for positive filters.
+    /// </summary>
+    internal double WeightMean { get; set; } = 1;
 
     /// <summary>
     /// The per-pixel radiance sums (3 doubles per pixel) that <see cref="Radiance"/> is the mean of. A film that received one
@@ -77,13 +88,31 @@ public sealed class FilmBuffer
         Array.Fill(FrequencyRatio, float.NaN);
     }
 
-    /// <summary>Adds one sample's radiance to a pixel.</summary>
-    internal void AddSample(int pixel, Double3 radiance)
+    /// <summary>Adds one sample's radiance, times its filter weight, to a pixel.</summary>
+    internal void AddSample(int pixel, Double3 radiance, double weight = 1)
     {
         int o = pixel * 3;
-        RadianceSum[o] += radiance.X; RadianceSum[o + 1] += radiance.Y; RadianceSum[o + 2] += radiance.Z;
+        Double3 w = radiance * weight;
+        RadianceSum[o] += w.X; RadianceSum[o + 1] += w.Y; RadianceSum[o + 2] += w.Z;
+        if (LuminanceSum.Length > 0)
+        {
+            double y = Luminance(w) / WeightMean;
+            LuminanceSum[pixel] += y;
+            LuminanceSquares[pixel] += y * y;
+        }
         SampleCount[pixel]++;
     }
+
+    /// <summary>Starts keeping per-pixel luminance sums (before the first sample; idempotent).</summary>
+    internal void TrackVariance()
+    {
+        if (LuminanceSum.Length > 0) return;
+        LuminanceSum = new double[Width * Height];
+        LuminanceSquares = new double[Width * Height];
+    }
+
+    /// <summary>Rec. 709 luminance of linear RGB.</summary>
+    internal static double Luminance(Double3 rgb) => 0.2126 * rgb.X + 0.7152 * rgb.Y + 0.0722 * rgb.Z;
 
     /// <summary>Recomputes <see cref="Radiance"/> (the per-pixel mean) for a row.</summary>
     internal void ResolveRow(int y)
@@ -93,9 +122,10 @@ public sealed class FilmBuffer
             int n = SampleCount[p];
             if (n == 0) continue;
             int o = p * 3;
-            Radiance[o] = (float)(RadianceSum[o] / n);
-            Radiance[o + 1] = (float)(RadianceSum[o + 1] / n);
-            Radiance[o + 2] = (float)(RadianceSum[o + 2] / n);
+            double norm = n * WeightMean;
+            Radiance[o] = (float)(RadianceSum[o] / norm);
+            Radiance[o + 1] = (float)(RadianceSum[o + 1] / norm);
+            Radiance[o + 2] = (float)(RadianceSum[o + 2] / norm);
         }
     }
 }

@@ -27,7 +27,8 @@ public readonly record struct RenderMemoryEstimate(long FilmBytes, long OutputBy
     /// <summary>
     /// Bytes per film pixel: radiance (3 float), radiance sums (3 double), termination and universe (byte each), hit
     /// distance, frequency ratio (float each), normal (3 float), barycentrics (2 float), instance, steps, primitive,
-    /// refinements and sample count (int each). Mirrors FilmBuffer's arrays (a test measures the real allocation).
+    /// refinements and sample count (int each). Mirrors FilmBuffer's arrays (a test measures the real allocation); adaptive
+    /// sampling adds its luminance sums (2 double), allocated only when a frame uses it.
     /// </summary>
     public const long FilmBytesPerPixel = 12 + 24 + 1 + 1 + 4 + 4 + 12 + 8 + 4 * 5;
 
