@@ -98,10 +98,20 @@ public sealed class FieldGrid3D
     public FieldGridIndex AsField() => new(this);
 }
 
-/// <summary>Struct adapter so transport code can be specialised on a <see cref="FieldGrid3D"/>.</summary>
-public readonly struct FieldGridIndex : IRefractiveIndexField
+/// <summary>
+/// Struct adapter so transport code can be specialised on a <see cref="FieldGrid3D"/>. Trilinear samples are
+/// continuous, so the grid has no index jumps: a jump of the analytic fields is spread over one cell and bends the ray
+/// there instead of refracting it (docs/GEOMETRY.md, "Index jumps").
+/// </summary>
+public readonly struct FieldGridIndex : IIndexJumpField
 {
     private readonly FieldGrid3D _grid;
     public FieldGridIndex(FieldGrid3D grid) { _grid = grid; }
     public double IndexAt(Double3 p, out Double3 gradient) => _grid.Sample(p, out gradient);
+
+    /// <inheritdoc />
+    public bool FirstJumpCrossing(Double3 a, Double3 b, out int surface, out double t) { surface = -1; t = 0; return false; }
+
+    /// <inheritdoc />
+    public double JumpLevel(int surface, Double3 p, out Double3 gradient) { gradient = default; return 1; }
 }

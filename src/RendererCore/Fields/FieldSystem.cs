@@ -10,7 +10,7 @@ namespace XPrimeRay.RendererCore.Fields;
 /// local frame and its gradient carried back to world space. A readonly struct over the snapshot's arrays,
 /// so transport code specialised on it pays no dispatch per step.
 /// </summary>
-public readonly struct FieldSystem : IRefractiveIndexField
+public readonly partial struct FieldSystem : IIndexJumpField
 {
     /// <summary>Candidate lists longer than this fall back to testing every field's box.</summary>
     private const int MaxCandidates = 64;
@@ -145,7 +145,7 @@ public readonly struct FieldSystem : IRefractiveIndexField
     }
 
     /// <summary>Box radius ρ = |q|∞ and its gradient (the sign of the dominant axis; ties go to the lowest axis).</summary>
-    private static void BoxRadius(Double3 q, out double rho, out Double3 dRho)
+    internal static void BoxRadius(Double3 q, out double rho, out Double3 dRho)
     {
         double ax = Math.Abs(q.X), ay = Math.Abs(q.Y), az = Math.Abs(q.Z);
         if (ax >= ay && ax >= az) { rho = ax; dRho = new Double3(Math.Sign(q.X), 0, 0); }

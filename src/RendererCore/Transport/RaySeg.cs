@@ -25,10 +25,15 @@ public struct RaySeg
     /// black-hole transport emits 0.
     /// </summary>
     public int Universe;
+    /// <summary>
+    /// What happened at <see cref="B"/>: an index jump's refraction or total internal reflection ends a segment there
+    /// (the next segment starts just off the surface, on the side the ray leaves into). Fits in the struct's padding.
+    /// </summary>
+    public Optics.InterfaceEvent EndEvent;
 
     public RaySeg(Double3 a, Double3 b, double traveledB, double radiusBound, int universe = 0)
     {
-        A = a; B = b; TraveledB = traveledB; RadiusBound = radiusBound; Universe = universe;
+        A = a; B = b; TraveledB = traveledB; RadiusBound = radiusBound; Universe = universe; EndEvent = Optics.InterfaceEvent.None;
     }
 
     /// <summary>

@@ -32,4 +32,14 @@ public struct TransportResult
     /// 0 when the transport has no notion of frequency (Tiers 0–1): no shift.
     /// </summary>
     public double FrequencyRatio;
+    /// <summary>Index jumps the ray met and refracted or reflected at (GRIN transport; 0 elsewhere).</summary>
+    public int InterfaceEvents;
+    /// <summary>
+    /// Fraction of the ray's power left on the branches it did not follow at index jumps (the Fresnel reflections of
+    /// refracted rays): what arrives along the ray is 1 − InterfaceLoss of what left its end. 0 without interfaces.
+    /// </summary>
+    public double InterfaceLoss;
+
+    /// <summary>The power weight 1 − <see cref="InterfaceLoss"/> of the followed branch.</summary>
+    public readonly double Throughput => 1 - InterfaceLoss;
 }

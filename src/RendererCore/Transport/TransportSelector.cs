@@ -212,7 +212,7 @@ public static class TransportSelector
     }
 
     private static void WithIntegrator<TField, TConsumer>(TField field, TransportSettings s, FieldVolumes v, TConsumer c)
-        where TField : struct, IRefractiveIndexField where TConsumer : ITransportConsumer
+        where TField : struct, IIndexJumpField where TConsumer : ITransportConsumer
     {
         switch (s.Integrator)
         {

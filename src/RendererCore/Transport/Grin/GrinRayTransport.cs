@@ -5,7 +5,7 @@ namespace XPrimeRay.RendererCore.Transport.Grin;
 
 /// <summary>Tier-0 GRIN transport for one field representation and one integrator (a fresh integrator per ray).</summary>
 public readonly struct GrinRayTransport<TField, TIntegrator> : IRayTransport<RayState3>
-    where TField : struct, IRefractiveIndexField
+    where TField : struct, IIndexJumpField
     where TIntegrator : struct, IIntegrator<GrinState>
 {
     private readonly TField _field;

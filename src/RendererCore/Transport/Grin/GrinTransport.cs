@@ -2,13 +2,17 @@ using System;
 using XPrimeRay.RendererCore.Common;
 using XPrimeRay.RendererCore.Fields;
 using XPrimeRay.RendererCore.Integrators;
+using XPrimeRay.RendererCore.Optics;
 
 namespace XPrimeRay.RendererCore.Transport.Grin;
 
 /// <summary>
 /// Tier-0 transport: integrates the ray equation through a refractive-index field and emits RaySeg chains
 /// into a sink as it goes. Static and generic over struct field, integrator and sink, so each combination
-/// is specialised by the JIT with no allocation or dispatch per step.
+/// is specialised by the JIT with no allocation or dispatch per step. Where n jumps (a field's edge, docs/GEOMETRY.md
+/// "Index jumps") the step is cut at the surface, located on the curved path to
+/// <see cref="GrinInterfaces.LocateTolerance"/>, and the ray refracts by Snell's law (carrying the Fresnel weight T) or
+/// reflects totally; the interface ends a segment, so each segment's RadiusBound covers a smooth path.
 /// </summary>
 public static class GrinTransport
 {
@@ -17,7 +21,7 @@ public static class GrinTransport
 
     public static TransportResult Advance<TField, TIntegrator, TSink>(in TField field, ref TIntegrator integrator,
         RayState3 start, in TransportSettings settings, in FieldVolumes volumes, ref TSink sink)
-        where TField : struct, IRefractiveIndexField
+        where TField : struct, IIndexJumpField
         where TIntegrator : struct, IIntegrator<GrinState>
         where TSink : struct, ISegmentSink
     {
@@ -28,7 +32,7 @@ public static class GrinTransport
     /// <summary>As the plain overload, also reporting each segment's start state to <paramref name="starts"/> (curved-hit refinement).</summary>
     public static TransportResult Advance<TField, TIntegrator, TSink, TStarts>(in TField field, ref TIntegrator integrator,
         RayState3 start, in TransportSettings settings, in FieldVolumes volumes, ref TSink sink, ref TStarts starts)
-        where TField : struct, IRefractiveIndexField
+        where TField : struct, IIndexJumpField
         where TIntegrator : struct, IIntegrator<GrinState>
         where TSink : struct, ISegmentSink
         where TStarts : struct, ISegmentStartSink<RayState3>
@@ -52,6 +56,21 @@ public static class GrinTransport
                 Double3 xn = x + d * t;
                 result.Steps++;
                 starts.SegmentStart(new RayState3 { Position = x, Direction = d, PathLength = s }, result.Steps);
+                // The straight flight is exact, so a jump surface at the field's face is crossed where the chord crosses it.
+                if (field.FirstJumpCrossing(x, xn, out int face, out double tc))
+                {
+                    Double3 xs = x + (xn - x) * tc;
+                    InterfaceEvent e = GrinInterfaces.Cross(in field, face, xs, x, d, out Double3 xOut, out Double3 dOut, out double w, out _);
+                    if (e != InterfaceEvent.None)
+                    {
+                        if (!Emit(ref sink, ref result, new RaySeg(x, xs, s + t * tc, 0) { EndEvent = e }))
+                            return Finish(ref result, TerminationCode.Stopped, xs, d, s + t * tc);
+                        Record(ref result, w);
+                        x = xOut; d = dOut; s += t * tc; hSigmaNext = 0;
+                        if (result.Steps >= settings.MaxSteps) return Finish(ref result, TerminationCode.MaxSteps, x, d, s);
+                        continue;
+                    }
+                }
                 if (!Emit(ref sink, ref result, new RaySeg(x, xn, s + t, 0)))
                     return Finish(ref result, TerminationCode.Stopped, xn, d, s + t);
                 x = xn; s += t;
@@ -82,11 +101,13 @@ public static class GrinTransport
                     return Finish(ref result, TerminationCode.MaxSteps, y.X, y.P.Normalized(), y.S);
                 }
                 GrinState next;
+                double hTaken;
                 if (adaptive)
                 {
                     next = controller.Advance<GrinState, TIntegrator, GrinRaySystem<TField>>(ref integrator, ref system, in y,
                         hSigmaNext, out AdaptiveStepReport report);
                     hSigmaNext = report.NextStep;
+                    hTaken = report.StepTaken;
                     result.RejectedSteps += report.Rejections;
                 }
                 else
@@ -94,11 +115,28 @@ public static class GrinTransport
                     double pLen = y.P.Length();
                     Double3 t = y.P / pLen;
                     double kappa = (g - Double3.Dot(g, t) * t).Length() / n;
-                    double h = StepPolicy.ComputeStep(settings.StepLength, settings.MinStepLength, settings.MaxStepLength,
+                    hTaken = StepPolicy.ComputeStep(settings.StepLength, settings.MinStepLength, settings.MaxStepLength,
                         settings.StepAdaptGain, settings.LowCurvatureBoost, kappa) / pLen;
-                    next = integrator.Step(ref system, in y, h, settings.Tolerance, settings.Tolerance, out _);
+                    next = integrator.Step(ref system, in y, hTaken, settings.Tolerance, settings.Tolerance, out _);
                 }
                 if (!next.IsFinite()) return Finish(ref result, TerminationCode.NumericalFailure, y.X, y.P.Normalized(), y.S);
+                if (field.FirstJumpCrossing(y.X, next.X, out int surface, out double chordT))
+                {
+                    GrinState at = GrinInterfaces.Locate(in field, ref integrator, ref system, in y, in next, hTaken, surface, chordT, settings.Tolerance);
+                    InterfaceEvent e = GrinInterfaces.Cross(in field, surface, at.X, y.X, at.P.Normalized(),
+                        out Double3 xOut, out Double3 dOut, out double w, out _);
+                    if (e != InterfaceEvent.None && at.IsFinite())
+                    {
+                        result.Steps++;
+                        starts.SegmentStart(new RayState3 { Position = segA, Direction = segD, PathLength = segS }, result.Steps);
+                        if (!FlushSegment(ref sink, ref result, segA, at, segS, segK, volumes, e))
+                            return Finish(ref result, TerminationCode.Stopped, at.X, at.P.Normalized(), at.S);
+                        Record(ref result, w);
+                        x = xOut; d = dOut; s = at.S; hSigmaNext = 0;
+                        if (result.Steps >= settings.MaxSteps) return Finish(ref result, TerminationCode.MaxSteps, x, d, s);
+                        break;
+                    }
+                }
                 y = next;
                 result.Steps++;
                 stepsInSeg++;
@@ -127,13 +165,20 @@ public static class GrinTransport
     }
 
     internal static bool FlushSegment<TSink>(ref TSink sink, ref TransportResult result, Double3 a, in GrinState y,
-        double segS, double segK, in FieldVolumes volumes) where TSink : struct, ISegmentSink
+        double segS, double segK, in FieldVolumes volumes, InterfaceEvent endEvent = InterfaceEvent.None) where TSink : struct, ISegmentSink
     {
         double length = y.S - segS;
-        if (length <= 0) return true;
-        double radius = EnvelopeBound.Radius(a, y.X, length, segK, volumes.Curvature, out bool capped);
+        if (length <= 0 && endEvent == InterfaceEvent.None) return true;
+        double radius = EnvelopeBound.Radius(a, y.X, Math.Max(0, length), segK, volumes.Curvature, out bool capped);
         if (capped) result.CappedRadiusBounds++;
-        return Emit(ref sink, ref result, new RaySeg(a, y.X, y.S, radius));
+        return Emit(ref sink, ref result, new RaySeg(a, y.X, y.S, radius) { EndEvent = endEvent });
+    }
+
+    /// <summary>Counts an interface event and multiplies the followed branch's power weight by <paramref name="weight"/>.</summary>
+    private static void Record(ref TransportResult result, double weight)
+    {
+        result.InterfaceEvents++;
+        result.InterfaceLoss = 1 - (1 - result.InterfaceLoss) * weight;
     }
 
     private static bool Emit<TSink>(ref TSink sink, ref TransportResult result, in RaySeg seg) where TSink : struct, ISegmentSink

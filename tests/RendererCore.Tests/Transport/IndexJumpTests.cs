@@ -1,0 +1,139 @@
+using System;
+using System.Linq;
+using XPrimeRay.RendererCore.Common;
+using XPrimeRay.RendererCore.Fields;
+using XPrimeRay.RendererCore.Integrators;
+using XPrimeRay.RendererCore.Optics;
+using XPrimeRay.RendererCore.Scene;
+using XPrimeRay.RendererCore.Snapshot;
+using XPrimeRay.RendererCore.Tests.TestSupport;
+using XPrimeRay.RendererCore.Transport;
+using Xunit;
+using Xunit.Abstractions;
+
+namespace XPrimeRay.RendererCore.Tests.Transport;
+
+/// <summary>
+/// Refraction where n jumps at a field's edge, against closed forms: a plane-parallel slab of index n and thickness d
+/// shifts a ray at incidence θ sideways by d·sin(θ − θₜ)/cos θₜ and leaves it parallel to itself; the power carried
+/// is (1 − R)² with R from Fresnel's sine/tangent laws; rays inside glass beyond asin(1/n) are totally reflected.
+/// </summary>
+public class IndexJumpTests
+{
+    private const double Glass = 1.5;
+    private readonly ITestOutputHelper _out;
+    public IndexJumpTests(ITestOutputHelper output) { _out = output; }
+
+    /// <summary>A homogeneous n = 1.5 slab, |x|, |y| ≤ 10 and |z| ≤ 0.5 (thickness 1): Linear curve a = 1, b = 0, amplitude 0.5.</summary>
+    private static SceneSnapshot Slab() => TransportHarness.Snapshot(new FieldSourceDesc
+    {
+        Path = "fields/slab", Shape = FieldShapeType.BoxVolume, Curve = FieldCurveType.Linear, A = 1, B = 0, Amplitude = Glass - 1,
+        ROuter = 1, WorldFromLocal = Affine3.FromTrs(default, default, new Double3(10, 10, 0.5)),
+    });
+
+    private static double UnpolarisedR(double n1, double n2, double ti)
+    {
+        if (ti == 0) return Math.Pow((n1 - n2) / (n1 + n2), 2);
+        double tt = Math.Asin(n1 / n2 * Math.Sin(ti));
+        double rs = Math.Sin(ti - tt) / Math.Sin(ti + tt), rp = Math.Tan(ti - tt) / Math.Tan(ti + tt);
+        return 0.5 * (rs * rs + rp * rp);
+    }
+
+    [Theory]
+    [InlineData(IntegratorKind.RK4)]
+    [InlineData(IntegratorKind.DOPRI5)]
+    [InlineData(IntegratorKind.Verlet)]
+    public void SlabShiftsRaysSidewaysBySnellsLaw(IntegratorKind kind)
+    {
+        SceneSnapshot slab = Slab();
+        var settings = TransportHarness.Settings(kind, 0.05, collisionEvery: 4);
+        double worstShift = 0, worstDirection = 0, worstPower = 0;
+        foreach (double deg in new[] { 0.0, 15, 30, 45, 60, 75 })
+        {
+            double ti = deg * Math.PI / 180;
+            var d0 = new Double3(Math.Sin(ti), 0, Math.Cos(ti));
+            var p0 = new Double3(-2, 0.3, -3);
+            var sink = new SegmentRecorder();
+            TransportResult r = TransportHarness.Trace(slab, settings, new RayState3(p0, d0), ref sink);
+            Assert.Equal(TerminationCode.Escaped, r.Termination);
+            Assert.Equal(2, r.InterfaceEvents);
+            Assert.Equal(2, sink.Segments.Count(s => s.EndEvent == InterfaceEvent.Refract));
+            // The exit line: through the final point along the final direction; its distance from the entry line.
+            Double3 shift = Double3.Cross(r.Final.Position - p0, d0);
+            double tt = Math.Asin(Math.Sin(ti) / Glass);
+            double expected = Math.Sin(ti - tt) / Math.Cos(tt);
+            worstShift = Math.Max(worstShift, Math.Abs(shift.Length() - expected));
+            worstDirection = Math.Max(worstDirection, (r.Final.Direction - d0).Length());
+            // Entry and exit transmit the same T (Stokes reciprocity), so the followed branch carries (1 − R)².
+            worstPower = Math.Max(worstPower, Math.Abs(r.Throughput - Math.Pow(1 - UnpolarisedR(1, Glass, ti), 2)));
+            if (kind == IntegratorKind.RK4 && deg == 30) _out.WriteLine($"30°: shift {shift.Length():F12} (closed form {expected:F12})");
+        }
+        _out.WriteLine($"{kind}: worst shift error {worstShift:E2}, direction {worstDirection:E2}, power {worstPower:E2}");
+        // Inside the homogeneous slab every step is exact, so what is left is the interface location (1e-10 relative) and
+        // the restart offset 1e-9·(1 + |x|) off each surface, a few 1e-9 at |x| ≈ 3 (measured 3e-9).
+        Assert.True(worstShift < 2e-8, $"{kind}: lateral shift off by {worstShift:E2}");
+        Assert.True(worstDirection < 1e-12, $"{kind}: exit direction off by {worstDirection:E2}");
+        Assert.True(worstPower < 1e-13, $"{kind}: carried power off by {worstPower:E2}");
+    }
+
+    [Fact]
+    public void EveryInterfaceSplitsPowerIntoReflectedAndTransmitted()
+    {
+        // At each event the loss added is the reflected fraction R and the rest goes on: (1 − loss) multiplies by 1 − R.
+        SceneSnapshot slab = Slab();
+        var settings = TransportHarness.Settings(IntegratorKind.RK4, 0.05);
+        double ti = 50 * Math.PI / 180;
+        var sink = new SegmentRecorder();
+        TransportResult r = TransportHarness.Trace(slab, settings, new RayState3(new Double3(0, 0, -3), new Double3(Math.Sin(ti), 0, Math.Cos(ti))), ref sink);
+        double rEntry = UnpolarisedR(1, Glass, ti);
+        double rExit = UnpolarisedR(Glass, 1, Math.Asin(Math.Sin(ti) / Glass));
+        Assert.Equal(rEntry, rExit, 14);
+        Assert.Equal(1 - (1 - rEntry) * (1 - rExit), r.InterfaceLoss, 14);
+    }
+
+    [Fact]
+    public void RaysInsideGlassBeyondTheCriticalAngleAreTotallyReflected()
+    {
+        // Bisect on the launch angle inside the slab for where the first event turns from refraction into total internal
+        // reflection; it must sit at the closed-form critical angle asin(1/n).
+        SceneSnapshot slab = Slab();
+        var settings = TransportHarness.Settings(IntegratorKind.RK4, 0.05, maxSteps: 2000);
+        InterfaceEvent FirstEvent(double angle, out RayState3 final)
+        {
+            var sink = new SegmentRecorder(4);
+            TransportResult r = TransportHarness.Trace(slab, settings, new RayState3(default, new Double3(Math.Sin(angle), 0, Math.Cos(angle))), ref sink);
+            final = r.Final;
+            return sink.Segments.First(s => s.EndEvent != InterfaceEvent.None).EndEvent;
+        }
+        double lo = 0.5, hi = 1.0;
+        Assert.Equal(InterfaceEvent.Refract, FirstEvent(lo, out _));
+        Assert.Equal(InterfaceEvent.TotalInternalReflection, FirstEvent(hi, out _));
+        for (int k = 0; k < 50; k++)
+        {
+            double mid = 0.5 * (lo + hi);
+            if (FirstEvent(mid, out _) == InterfaceEvent.Refract) lo = mid; else hi = mid;
+        }
+        double critical = Math.Asin(1 / Glass);
+        _out.WriteLine($"critical angle: transport {lo:F15}, closed form {critical:F15}");
+        // The decision is sin²θₜ ≥ 1 on the located ray's direction, exact to rounding (measured 1e-16).
+        Assert.True(Math.Abs(lo - critical) < 1e-12, $"critical angle off by {lo - critical:E2}");
+    }
+
+    [Fact]
+    public void ReflectedRayIsTheMirrorImageAndStaysInside()
+    {
+        SceneSnapshot slab = Slab();
+        var settings = TransportHarness.Settings(IntegratorKind.RK4, 0.05);
+        double angle = 60 * Math.PI / 180; // incidence 60° on the faces z = ±0.5, beyond the critical 41.8°
+        var sink = new SegmentRecorder(1.2);
+        TransportResult r = TransportHarness.Trace(slab, settings, new RayState3(default, new Double3(Math.Sin(angle), 0, Math.Cos(angle))), ref sink);
+        RaySeg first = sink.Segments.First(s => s.EndEvent != InterfaceEvent.None);
+        Assert.Equal(InterfaceEvent.TotalInternalReflection, first.EndEvent);
+        Assert.Equal(0.5, first.B.Z, 9);
+        Assert.Equal(0.5 * Math.Tan(angle), first.B.X, 9);
+        // After the bounce the ray heads down with the same tangential part; TIR loses nothing.
+        Assert.Equal(-Math.Cos(angle), r.Final.Direction.Z, 12);
+        Assert.Equal(Math.Sin(angle), r.Final.Direction.X, 12);
+        Assert.Equal(0, r.InterfaceLoss);
+    }
+}
