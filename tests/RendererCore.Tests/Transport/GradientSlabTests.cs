@@ -58,6 +58,9 @@ public class GradientSlabTests
             int inside = 0;
             foreach (RaySeg s in sink.Segments)
             {
+                // n jumps from 1.5 to 1 at the top face and by n(y) − 1 at the sides: the catenary holds up to the
+                // first interface (IndexJumpTests checks what happens there).
+                if (s.EndEvent != XPrimeRay.RendererCore.Optics.InterfaceEvent.None) break;
                 if (!Inside(s.B)) continue;
                 inside++;
                 double yCatenary = (c * Math.Cosh(Beta * (s.B.X - start.X) / c + Math.Asinh(Math.Tan(theta0))) - Alpha) / Beta;

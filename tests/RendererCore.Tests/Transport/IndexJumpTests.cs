@@ -69,9 +69,9 @@ public class IndexJumpTests
             if (kind == IntegratorKind.RK4 && deg == 30) _out.WriteLine($"30°: shift {shift.Length():F12} (closed form {expected:F12})");
         }
         _out.WriteLine($"{kind}: worst shift error {worstShift:E2}, direction {worstDirection:E2}, power {worstPower:E2}");
-        // Inside the homogeneous slab every step is exact, so what is left is the interface location (1e-10 relative) and
-        // the restart offset 1e-9·(1 + |x|) off each surface, a few 1e-9 at |x| ≈ 3 (measured 3e-9).
-        Assert.True(worstShift < 2e-8, $"{kind}: lateral shift off by {worstShift:E2}");
+        // Inside the homogeneous slab every step is exact and the restart moves along the ray, so what is left is the
+        // interface location (1e-12·(1 + |x|), |x| ≈ 3) and rounding (measured 2.9e-14; direction 3e-16, power 3e-16).
+        Assert.True(worstShift < 1e-10, $"{kind}: lateral shift off by {worstShift:E2}");
         Assert.True(worstDirection < 1e-12, $"{kind}: exit direction off by {worstDirection:E2}");
         Assert.True(worstPower < 1e-13, $"{kind}: carried power off by {worstPower:E2}");
     }

@@ -14,15 +14,20 @@ internal static class GrinInterfaces
 {
     /// <summary>
     /// A located crossing lies within this distance of its surface, relative to 1 + |x| (world units): the distance is
-    /// |level| / |∇level|, exact for spheres and box faces up to the local map's rounding.
+    /// |level| / |∇level|, exact for spheres and box faces up to the local map's rounding (~1e-16 relative), so 1e-12
+    /// leaves a margin of 10⁴ over rounding.
     /// </summary>
-    public const double LocateTolerance = 1e-10;
+    public const double LocateTolerance = 1e-12;
 
     /// <summary>
-    /// After an event the ray restarts this far (relative to 1 + |x|) off the surface, on the side it leaves into, and the
-    /// two indices are read this far on either side: 10× the location tolerance, so both points are on their own side.
+    /// The two indices are read this far (relative to 1 + |x|) on either side of the surface, and after an event the ray
+    /// restarts this far off it on the side it leaves into: 10× the location tolerance, so every such point is on its
+    /// own side. The restart point is moved along the outgoing ray, not across it, so the ray keeps its line.
     /// </summary>
-    public const double SideOffset = 1e-9;
+    public const double SideOffset = 1e-11;
+
+    /// <summary>Below this |cos| between the outgoing ray and the normal the restart moves along the normal instead (grazing rays).</summary>
+    private const double GrazingCosine = 1e-3;
 
     /// <summary>Secant/bisection iterations at most when locating a crossing (each one integration step).</summary>
     private const int MaxLocateIterations = 80;
@@ -90,7 +95,9 @@ internal static class GrinInterfaces
         xOut = x; dOut = d; weight = 1; otherWeight = 0;
         if (Math.Abs(n2 - n1) <= FieldSystem.JumpThreshold || !(n1 > 0) || !(n2 > 0)) return InterfaceEvent.None;
         InterfaceEvent e = Interface.FollowTransmitted(d, normal, n1, n2, out dOut, out weight, out otherWeight);
-        xOut = e == InterfaceEvent.Refract ? beyond : incoming;
+        // Along the outgoing ray far enough to be SideOffset off the surface (its normal part is |dOut·n|).
+        double cosOut = Math.Abs(Double3.Dot(dOut, normal));
+        xOut = cosOut > GrazingCosine ? x + dOut * (eps / cosOut) : e == InterfaceEvent.Refract ? beyond : incoming;
         return e;
     }
 }

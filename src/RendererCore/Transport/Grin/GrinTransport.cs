@@ -136,6 +136,9 @@ public static class GrinTransport
                         if (result.Steps >= settings.MaxSteps) return Finish(ref result, TerminationCode.MaxSteps, x, d, s);
                         break;
                     }
+                    // No jump after all (overlapping fields cancel there): retake the step so the integrator's memory
+                    // (FSAL stage, dense output) is that of the step the ray goes on with.
+                    next = integrator.Step(ref system, in y, hTaken, settings.Tolerance, settings.Tolerance, out _);
                 }
                 y = next;
                 result.Steps++;
