@@ -1,5 +1,6 @@
 using System;
 using System.Collections.Generic;
+using System.Runtime.CompilerServices;
 using System.Runtime.InteropServices;
 using System.Threading.Tasks;
 using XPrimeRay.RendererCore.CameraModel;
@@ -43,6 +44,7 @@ public sealed class BandRenderer<TTransport, TStart, TGeometry> : IBandRenderer
     private readonly int _maxSegmentsPerRay;
     private readonly RefinePolicy _refine;
     private readonly long _rowBudget;
+    private readonly SurfacePaths<TTransport, TStart, TGeometry> _paths;
     private readonly object _slotGate = new();
     private readonly Dictionary<int, BandSlot> _slots = new();
 
@@ -66,6 +68,7 @@ public sealed class BandRenderer<TTransport, TStart, TGeometry> : IBandRenderer
         _refine = RefinePolicy.Of(snapshot, transport.CanRetrace);
         // The frame budget is split evenly over rows so that no row's share depends on how fast other rows ran.
         _rowBudget = (long)_refine.FrameBudgetPerPixel * film.Width;
+        _paths = new SurfacePaths<TTransport, TStart, TGeometry>(snapshot, transport, geometry, _sky, _refine, maxSegmentsPerRay);
     }
 
     /// <summary>Stats stage of a streaming renderer's Pass-1, which runs Pass-2 on each segment as it is produced.</summary>
@@ -196,8 +199,8 @@ public sealed class BandRenderer<TTransport, TStart, TGeometry> : IBandRenderer
                 var sink = new RefinedFirstHitSink<TTransport, TStart, TGeometry, CappedRecorder>(
                     new RayHitSearch<TTransport, TStart, TGeometry>(_transport, _geometry, _refine, tally), new CappedRecorder(_maxSegmentsPerRay, recorded));
                 TransportResult result = _transport.Advance(CameraRay(px, py, s), ref sink, ref sink);
-                tally = sink.Search.Tally;
                 Finish(px, py, s, in result, ref sink.Search, recorded is null ? default : CollectionsMarshal.AsSpan(recorded), ref counters);
+                tally = sink.Search.Tally;
             }
             _film.RefinedSegments[pixel] += (int)(tally.Refined - refinedBefore);
         }
@@ -237,11 +240,16 @@ public sealed class BandRenderer<TTransport, TStart, TGeometry> : IBandRenderer
                 ReadOnlySpan<int> steps = buffer.Steps(rec.Start, rec.Count);
                 var search = new RayHitSearch<TTransport, TStart, TGeometry>(_transport, _geometry, _refine, tally);
                 for (int j = 0; j < chain.Length && search.Offer(in chain[j], in starts[j], steps[j]); j++) { }
-                tally = search.Tally;
-                // What the streamed ray would have reported: it stops at the hit segment.
+                // What the streamed ray would have reported: it stops at the hit segment, with the interface loss before it.
                 TransportResult result = rec.Result;
-                if (search.Hit) { result.Steps = search.HitSteps; result.Segments = search.HitSegment + 1; }
+                if (search.Hit)
+                {
+                    result.Steps = search.HitSteps; result.Segments = search.HitSegment + 1;
+                    if (typeof(TStart) == typeof(RayState3))
+                        result.InterfaceLoss = Unsafe.As<TStart, RayState3>(ref Unsafe.AsRef(in starts[search.HitSegment])).InterfaceLoss;
+                }
                 Finish(px, py, sample0 + k, in result, ref search, search.Hit ? chain[..(search.HitSegment + 1)] : chain, ref counters);
+                tally = search.Tally;
             }
             _film.RefinedSegments[pixel] += (int)(tally.Refined - refinedBefore);
         }
@@ -270,7 +278,10 @@ public sealed class BandRenderer<TTransport, TStart, TGeometry> : IBandRenderer
     {
         int pixel = py * _film.Width + px;
         Double3 normal = default;
-        Double3 radiance = search.Hit ? ShadeHit(ref search.HitInfo, search.HitDirection, out normal) : ShadeEnd(in result, ref c);
+        // The followed branch carries the Fresnel transmittances of the index jumps it crossed.
+        Double3 radiance = result.Throughput * (search.Hit
+            ? _paths.Shade(in search.HitInfo, search.HitDirection, 1, result.Throughput, ref search.Tally, ref c, out normal)
+            : ShadeEnd(in result, ref c));
         if (search.Hit) c.Hits++;
         _film.AddSample(pixel, radiance);
         c.Rays++;
@@ -304,19 +315,6 @@ public sealed class BandRenderer<TTransport, TStart, TGeometry> : IBandRenderer
             case TerminationCode.NumericalFailure: c.Failures++; return default;
             default: return default; // a horizon, or a ray its sink stopped (segment cap): no light
         }
-    }
-
-    private Double3 ShadeHit(ref GeometryHit h, Double3 direction, out Double3 facingNormal)
-    {
-        facingNormal = Double3.Dot(h.Normal, direction) > 0 ? -h.Normal : h.Normal;
-        int instance = h.InstanceIndex;
-        int material = _snapshot.Instances.MaterialIndex[instance];
-        if (h.PrimitiveId < 0)
-            return SurfaceShading.Shade(_snapshot.Materials, material, _snapshot.Light, h.Position, facingNormal);
-        var mesh = _snapshot.Meshes[_snapshot.Instances.MeshId[instance]].Mesh;
-        MeshSurface surface = MeshSurface.At(mesh, _snapshot.Instances.LocalFromWorld[instance], h.PrimitiveId, h.U, h.V, facingNormal);
-        facingNormal = surface.Normal;
-        return SurfaceShading.Shade(_snapshot.Materials, material, _snapshot.Light, h.Position, surface.Normal, surface.HasUv, surface.Uv);
     }
 
     /// <summary>The disk plane's normal (the metric's placed spin axis) facing the arriving ray.</summary>

@@ -5,7 +5,10 @@ using XPrimeRay.RendererCore.Snapshot;
 
 namespace XPrimeRay.RendererCore.Film;
 
-/// <summary>Lambert under one directional light plus ambient, plus emission. No shadow rays in Tier 0.</summary>
+/// <summary>
+/// Lambert under one directional light plus ambient, plus emission; the direct term is scaled by the light's visibility
+/// from the point (its shadow ray's verdict, 1 where shadows are not traced).
+/// </summary>
 public static class SurfaceShading
 {
     /// <summary>Outgoing radiance at a hit; <paramref name="normal"/> is the unit normal facing the incoming ray.</summary>
@@ -17,7 +20,7 @@ public static class SurfaceShading
     /// textures, when present, multiply its base colour and emission there (bilinear, wrapping).
     /// </summary>
     public static Double3 Shade(MaterialTable materials, int material, LightDesc light, Double3 position, Double3 normal,
-        bool hasUv, (double U, double V) uv)
+        bool hasUv, (double U, double V) uv, double visibility = 1)
     {
         Double3 albedo = materials.BaseColor[material];
         Double3 emission = materials.Emission[material];
@@ -33,7 +36,18 @@ public static class SurfaceShading
             if ((parity & 1) != 0) albedo = materials.CheckerColor[material];
         }
         double diffuse = Math.Max(0, -Double3.Dot(normal, light.Direction.Normalized()));
-        Double3 lit = light.Color * (light.Intensity * diffuse) + new Double3(light.Ambient, light.Ambient, light.Ambient);
+        Double3 lit = light.Color * (light.Intensity * diffuse * visibility) + new Double3(light.Ambient, light.Ambient, light.Ambient);
         return Double3.Mul(albedo, lit) + emission;
+    }
+
+    /// <summary>Cosine of the light's incidence on a surface with unit facing <paramref name="normal"/> (0 when the light is behind it).</summary>
+    public static double LightCosine(LightDesc light, Double3 normal) => Math.Max(0, -Double3.Dot(normal, light.Direction.Normalized()));
+
+    /// <summary>A material's emission at a point (its emissive texture applied on meshes with UVs).</summary>
+    public static Double3 Emission(MaterialTable materials, int material, bool hasUv, (double U, double V) uv)
+    {
+        Double3 emission = materials.Emission[material];
+        TextureDesc? texture = hasUv && materials.EmissiveTexture.Length > material ? materials.EmissiveTexture[material] : null;
+        return texture is null ? emission : Double3.Mul(emission, TextureSampling.Bilinear(texture, uv.U, uv.V));
     }
 }

@@ -2,10 +2,16 @@ using XPrimeRay.RendererCore.Common;
 
 namespace XPrimeRay.RendererCore.Scene;
 
-/// <summary>Surface material: Lambert base colour, emission, optional checker pattern (linear RGB).</summary>
+/// <summary>Surface material: its kind, Lambert base colour, emission, optional checker pattern (linear RGB), index of a dielectric.</summary>
 public sealed record MaterialDesc
 {
+    /// <summary>Index of refraction of a <see cref="MaterialKind.Dielectric"/> interior (crown glass by default).</summary>
+    public const double DefaultIor = 1.5;
+
     public string Name { get; init; } = "default";
+    public MaterialKind Kind { get; init; } = MaterialKind.Diffuse;
+    /// <summary>Index of refraction inside a dielectric (the outside is vacuum, n = 1); used by dielectrics only.</summary>
+    public double Ior { get; init; } = DefaultIor;
     public Double3 BaseColor { get; init; } = new(0.8, 0.8, 0.8);
     public Double3 Emission { get; init; }
     /// <summary>Second colour of the checker; null means no checker.</summary>

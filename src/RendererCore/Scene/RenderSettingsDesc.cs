@@ -43,6 +43,13 @@ public sealed record RenderSettingsDesc
     /// <summary>A RaySeg is emitted every this many integration steps.</summary>
     public int CollisionEveryNSteps { get; init; } = 4;
     public int MaxSteps { get; init; } = 4000;
+    /// <summary>
+    /// Surfaces a path may meet at mirrors and dielectrics, the camera ray's hit included; a branch that would go
+    /// deeper adds no light and counts as <see cref="Transport.TerminationCode.PathDepth"/>.
+    /// </summary>
+    public int MaxPathDepth { get; init; } = 8;
+    /// <summary>Trace a shadow ray towards the light from every diffuse hit (Tier-0 GRIN scenes; docs/GEOMETRY.md "Shadows").</summary>
+    public bool Shadows { get; init; } = true;
     /// <summary>Rays farther than this from the origin, leaving, with no field ahead, escape.</summary>
     public double EscapeRadius { get; init; } = 200;
     public ulong Seed { get; init; }

@@ -9,6 +9,9 @@ public sealed class MaterialTable
     public int Count => BaseColor.Length;
     public string[] Names { get; init; } = [];
     public Double3[] BaseColor { get; init; } = [];
+    public MaterialKind[] Kind { get; init; } = [];
+    /// <summary>Interior index of each dielectric (1 for other kinds).</summary>
+    public double[] Ior { get; init; } = [];
     public Double3[] Emission { get; init; } = [];
     public bool[] HasChecker { get; init; } = [];
     public Double3[] CheckerColor { get; init; } = [];

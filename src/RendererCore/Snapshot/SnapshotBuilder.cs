@@ -53,6 +53,7 @@ public static class SnapshotBuilder
             WorldBounds = Enumerable.Range(0, instances.Count).Select(i => WorldBounds(instances, i, meshBounds)).ToArray(),
             InstanceIndex = Enumerable.Range(0, instances.Count).ToArray(),
         };
+        CheckMaterials(scene, shapes.Select(p => p.Path).ToArray(), instances.MaterialIndex, geometry.WorldBounds, fields);
         Aabb3 region = Aabb3.Empty;
         for (int i = 0; i < fields.Count; i++)
             if ((fields.Flags[i] & FieldFlags.Disabled) == 0) region = Aabb3.Union(region, fields.WorldBounds[i]);
@@ -189,10 +190,43 @@ public static class SnapshotBuilder
         return box.Expanded(1e-9 * pad);
     }
 
+    /// <summary>
+    /// Mirrors and dielectrics spawn rays from their surfaces, which only the Tier-0 GRIN transport starts anywhere (a
+    /// metric's rays start from the camera's observer, the analytic bend and the Gordon bridge bend relative to the
+    /// camera ray); a dielectric's interior is homogeneous, so it may not overlap a field.
+    /// </summary>
+    private static void CheckMaterials(SceneDescription scene, string[] paths, int[] materialIndex, Aabb3[] bounds, FieldEntitySOA fields)
+    {
+        if (scene.Render.MaxPathDepth < 1)
+            throw new SnapshotBuildException("render", $"maxPathDepth must be at least 1 (got {scene.Render.MaxPathDepth}).");
+        for (int i = 0; i < paths.Length; i++)
+        {
+            MaterialDesc m = scene.Materials[materialIndex[i]];
+            if (m.Kind is not (MaterialKind.Mirror or MaterialKind.Dielectric)) continue;
+            string kind = m.Kind == MaterialKind.Mirror ? "mirror" : "dielectric";
+            string why = scene.Metric is not null ? $"the scene has a {scene.Metric.Kind} metric, whose rays start only from the camera's observer"
+                : scene.Render.Transport == TransportMode.AnalyticBend ? "the analytic bend transport bends rays relative to the camera only"
+                : scene.Render.TransportModel == TransportModel.GordonGeodesic ? "the Gordon transport model launches rays from the camera only"
+                : null;
+            if (why is not null)
+                throw new SnapshotBuildException(paths[i], $"material '{m.Name}' is a {kind}, which spawns rays at the surface, but {why}; "
+                    + "make the material diffuse or emissive, or render with the GRIN transport.");
+            if (m.Kind != MaterialKind.Dielectric) continue;
+            if (!(m.Ior > 0) || !double.IsFinite(m.Ior))
+                throw new SnapshotBuildException(paths[i], $"material '{m.Name}': ior must be a positive finite number (got {m.Ior}).");
+            for (int f = 0; f < fields.Count; f++)
+                if ((fields.Flags[f] & FieldFlags.Disabled) == 0 && fields.WorldBounds[f].Overlaps(bounds[i]))
+                    throw new SnapshotBuildException(paths[i], $"dielectric material '{m.Name}' overlaps field '{fields.Paths[f]}': a dielectric's "
+                        + "interior is homogeneous (index ior), so no field may reach into it; move the object or the field apart, or model the glass as a field.");
+        }
+    }
+
     private static MaterialTable BuildMaterials(IReadOnlyList<MaterialDesc> src) => new()
     {
         Names = src.Select(m => m.Name).ToArray(),
         BaseColor = src.Select(m => m.BaseColor).ToArray(),
+        Kind = src.Select(m => m.Kind).ToArray(),
+        Ior = src.Select(m => m.Kind == MaterialKind.Dielectric ? m.Ior : 1).ToArray(),
         Emission = src.Select(m => m.Emission).ToArray(),
         HasChecker = src.Select(m => m.CheckerColor.HasValue).ToArray(),
         CheckerColor = src.Select(m => m.CheckerColor ?? m.BaseColor).ToArray(),

@@ -10,6 +10,12 @@ public struct RayState3
     public Double3 Direction;
     /// <summary>Arc length travelled from the ray origin.</summary>
     public double PathLength;
+    /// <summary>
+    /// Power fraction lost to unfollowed branches at index jumps before this state (see
+    /// <see cref="TransportResult.InterfaceLoss"/>): the GRIN transport's segment start states carry it so that a
+    /// buffered chain knows the loss up to any of its segments. 0 for a ray's own start.
+    /// </summary>
+    public double InterfaceLoss;
 
     public RayState3(Double3 position, Double3 direction, double pathLength = 0)
     {

@@ -15,4 +15,6 @@ public enum TerminationCode : byte
     Horizon = 4,
     /// <summary>The segment consumer asked the transport to stop (e.g. a segment budget).</summary>
     Stopped = 5,
+    /// <summary>A branch of a path through mirrors and dielectrics reached the render's path depth limit (it adds no light).</summary>
+    PathDepth = 6,
 }

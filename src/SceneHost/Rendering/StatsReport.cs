@@ -35,6 +35,8 @@ public static class StatsReport
             w.WriteNumber("escaped", s.Escaped);
             w.WriteNumber("max_steps", s.MaxStepsReached);
             w.WriteNumber("numerical_failures", s.NumericalFailures);
+            w.WriteNumber("secondary_rays", s.SecondaryRays);
+            w.WriteNumber("path_depth_limited", s.PathDepthLimited);
             w.WriteNumber("rejected_steps", s.RejectedSteps);
             w.WriteEndObject();
             w.WriteStartObject("stage_ms");

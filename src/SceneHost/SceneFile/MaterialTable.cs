@@ -73,15 +73,34 @@ internal sealed class MaterialTable
         return 0;
     }
 
+    private static readonly MaterialKind[] Kinds = [MaterialKind.Diffuse, MaterialKind.Mirror, MaterialKind.Dielectric, MaterialKind.Emissive];
+
+    /// <summary>The keys each kind reads besides "type"; any other is an error (it would be ignored).</summary>
+    private static string[] KeysOf(MaterialKind kind) => kind switch
+    {
+        MaterialKind.Mirror => ["baseColor"],
+        MaterialKind.Dielectric => ["ior"],
+        MaterialKind.Emissive => ["emission"],
+        _ => ["baseColor", "emission", "checker"],
+    };
+
     private static MaterialDesc ReadMaterial(ObjectReader? m, string name)
     {
         var defaults = new MaterialDesc();
         if (m is null) return new MaterialDesc { Name = name };
+        MaterialKind kind = m.Enum("type", "material type", Kinds, lowerCase: true) ?? MaterialKind.Diffuse;
+        string[] applies = KeysOf(kind);
+        foreach (string key in new[] { "baseColor", "emission", "checker", "ior" })
+            if (m.Has(key) && Array.IndexOf(applies, key) < 0)
+                m.ErrorAtKey(key, $"\"{key}\" does not apply to a {kind.ToString().ToLowerInvariant()} material",
+                    $"remove it (a {kind.ToString().ToLowerInvariant()} material reads {string.Join(", ", applies.Select(k => "\"" + k + "\""))})");
         ObjectReader? checker = m.Object("checker", "checker", "the checker pattern");
         Double3? checkerColor = checker is null ? null : checker.Color("color") ?? new Double3(0.1, 0.1, 0.1);
         return new MaterialDesc
         {
             Name = name,
+            Kind = kind,
+            Ior = m.Number("ior", NumberRule.Positive) ?? MaterialDesc.DefaultIor,
             BaseColor = m.Color("baseColor") ?? defaults.BaseColor,
             Emission = m.Color("emission") ?? defaults.Emission,
             CheckerColor = checkerColor,

@@ -74,8 +74,8 @@ internal sealed class ObjectReader
 
     public Double3? Color(string key) => Get(key) is { } n ? JsonValueReader.Color(n, Diagnostics, key) : null;
 
-    public T? Enum<T>(string key, string what, IReadOnlyList<T> allowed) where T : struct, System.Enum =>
-        Get(key) is { } n ? JsonValueReader.Enum(n, Diagnostics, what, allowed) : null;
+    public T? Enum<T>(string key, string what, IReadOnlyList<T> allowed, bool lowerCase = false) where T : struct, System.Enum =>
+        Get(key) is { } n ? JsonValueReader.Enum(n, Diagnostics, what, allowed, lowerCase) : null;
 
     public ObjectReader? Object(string key, string table, string what) => Open(Get(key), table, what, Diagnostics);
 

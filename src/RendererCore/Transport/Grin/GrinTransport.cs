@@ -55,7 +55,7 @@ public static class GrinTransport
                 double t = escapes ? tEscape : tEntry + EntryNudge * (1 + tEntry);
                 Double3 xn = x + d * t;
                 result.Steps++;
-                starts.SegmentStart(new RayState3 { Position = x, Direction = d, PathLength = s }, result.Steps);
+                starts.SegmentStart(new RayState3 { Position = x, Direction = d, PathLength = s, InterfaceLoss = result.InterfaceLoss }, result.Steps);
                 // The straight flight is exact, so a jump surface at the field's face is crossed where the chord crosses it.
                 if (field.FirstJumpCrossing(x, xn, out int face, out double tc))
                 {
@@ -96,7 +96,7 @@ public static class GrinTransport
             {
                 if (result.Steps >= settings.MaxSteps)
                 {
-                    starts.SegmentStart(new RayState3 { Position = segA, Direction = segD, PathLength = segS }, result.Steps);
+                    starts.SegmentStart(new RayState3 { Position = segA, Direction = segD, PathLength = segS, InterfaceLoss = result.InterfaceLoss }, result.Steps);
                     FlushSegment(ref sink, ref result, segA, y, segS, segK, volumes);
                     return Finish(ref result, TerminationCode.MaxSteps, y.X, y.P.Normalized(), y.S);
                 }
@@ -128,7 +128,7 @@ public static class GrinTransport
                     if (e != InterfaceEvent.None && at.IsFinite())
                     {
                         result.Steps++;
-                        starts.SegmentStart(new RayState3 { Position = segA, Direction = segD, PathLength = segS }, result.Steps);
+                        starts.SegmentStart(new RayState3 { Position = segA, Direction = segD, PathLength = segS, InterfaceLoss = result.InterfaceLoss }, result.Steps);
                         if (!FlushSegment(ref sink, ref result, segA, at, segS, segK, volumes, e))
                             return Finish(ref result, TerminationCode.Stopped, at.X, at.P.Normalized(), at.S);
                         Record(ref result, w);
@@ -156,7 +156,7 @@ public static class GrinTransport
                 bool escaped = y.X.LengthSquared() > settings.EscapeRadius * settings.EscapeRadius && Double3.Dot(y.X, y.P) > 0;
                 if (stepsInSeg >= settings.CollisionEveryNSteps || leaving || escaped)
                 {
-                    starts.SegmentStart(new RayState3 { Position = segA, Direction = segD, PathLength = segS }, result.Steps);
+                    starts.SegmentStart(new RayState3 { Position = segA, Direction = segD, PathLength = segS, InterfaceLoss = result.InterfaceLoss }, result.Steps);
                     if (!FlushSegment(ref sink, ref result, segA, y, segS, segK, volumes))
                         return Finish(ref result, TerminationCode.Stopped, y.X, y.P.Normalized(), y.S);
                     segA = y.X; segD = y.P.Normalized(); segS = y.S; segK = g.Length() / n; stepsInSeg = 0;

@@ -1,0 +1,165 @@
+using System;
+using XPrimeRay.RendererCore.Common;
+using XPrimeRay.RendererCore.Geometry;
+using XPrimeRay.RendererCore.Optics;
+using XPrimeRay.RendererCore.Scene;
+using XPrimeRay.RendererCore.Snapshot;
+using XPrimeRay.RendererCore.Telemetry;
+using XPrimeRay.RendererCore.Transport;
+
+namespace XPrimeRay.RendererCore.Film;
+
+/// <summary>
+/// The light leaving a surface hit towards the ray that found it, by the hit's material: diffuse (Lambert with the
+/// light's shadow ray), emissive, mirror (one reflected ray) or dielectric (both the Fresnel-reflected and the
+/// refracted ray). Spawned rays go through the same transport and Pass-2 search as camera rays, so they bend in GRIN
+/// fields and refract at index jumps too. The split rule is deterministic: every branch is followed to the path depth
+/// limit, except branches whose weight falls below <see cref="MinBranchWeight"/>. Recursion depth is bounded by the
+/// limit; nothing is allocated per ray.
+/// </summary>
+public sealed class SurfacePaths<TTransport, TStart, TGeometry>
+    where TTransport : struct, IRayTransport<TStart>
+    where TStart : struct
+    where TGeometry : struct, IGeometryQueryProvider
+{
+    /// <summary>A branch carrying less than this fraction of the camera ray's power is dropped (it could change a pixel by at most this much of the brightest radiance it could see).</summary>
+    public const double MinBranchWeight = 1e-3;
+
+    /// <summary>
+    /// Spawned rays start this far off the surface (relative to 1 + |x|∞, world units), on the side they leave into:
+    /// 100× the primitives' self-intersection band (<see cref="Geometry.Primitives.PrimitiveEpsilon.Relative"/>).
+    /// </summary>
+    public const double SpawnOffset = 1e-7;
+
+    private readonly SceneSnapshot _snapshot;
+    private readonly TTransport _transport;
+    private readonly TGeometry _geometry;
+    private readonly Background _sky;
+    private readonly RefinePolicy _refine;
+    private readonly int _maxSegmentsPerRay, _maxDepth;
+    private readonly bool _shadows;
+    private readonly Double3 _toLight;
+
+    public SurfacePaths(SceneSnapshot snapshot, TTransport transport, TGeometry geometry, Background sky, RefinePolicy refine, int maxSegmentsPerRay)
+    {
+        _snapshot = snapshot; _transport = transport; _geometry = geometry; _sky = sky; _refine = refine;
+        _maxSegmentsPerRay = maxSegmentsPerRay;
+        _maxDepth = snapshot.Render.MaxPathDepth;
+        _shadows = CastsShadows(snapshot);
+        _toLight = -snapshot.Light.Direction.Normalized();
+    }
+
+    /// <summary>
+    /// Whether diffuse hits trace a shadow ray: in Tier-0 GRIN scenes with shadows on. A metric's, the analytic bend's
+    /// and the Gordon bridge's rays start only from the camera, so their surfaces are lit unshadowed.
+    /// </summary>
+    public static bool CastsShadows(SceneSnapshot s) => s.Render.Shadows && s.Metric is null
+        && s.Render.Transport == TransportMode.IntegratedField && s.Render.TransportModel == TransportModel.Grin;
+
+    /// <summary>
+    /// Radiance leaving hit <paramref name="h"/> back along <paramref name="direction"/> (the arriving chord), the hit being
+    /// the <paramref name="depth"/>-th surface of the path (1 for a camera ray's hit); <paramref name="weight"/> is the
+    /// power fraction the path carries there. <paramref name="facingNormal"/> is the shading normal facing the ray.
+    /// </summary>
+    public Double3 Shade(in GeometryHit h, Double3 direction, int depth, double weight, ref RefineTally tally, ref RowCounters c,
+        out Double3 facingNormal)
+    {
+        Double3 d = direction.Normalized();
+        facingNormal = Double3.Dot(h.Normal, d) > 0 ? -h.Normal : h.Normal;
+        int instance = h.InstanceIndex;
+        int material = _snapshot.Instances.MaterialIndex[instance];
+        MaterialTable m = _snapshot.Materials;
+        bool hasUv = false;
+        (double U, double V) uv = default;
+        if (h.PrimitiveId >= 0)
+        {
+            var mesh = _snapshot.Meshes[_snapshot.Instances.MeshId[instance]].Mesh;
+            MeshSurface surface = MeshSurface.At(mesh, _snapshot.Instances.LocalFromWorld[instance], h.PrimitiveId, h.U, h.V, facingNormal);
+            facingNormal = surface.Normal; hasUv = surface.HasUv; uv = surface.Uv;
+        }
+        MaterialKind kind = m.Kind.Length > material ? m.Kind[material] : MaterialKind.Diffuse;
+        switch (kind)
+        {
+            case MaterialKind.Emissive:
+                return SurfaceShading.Emission(m, material, hasUv, uv);
+            case MaterialKind.Mirror:
+            {
+                if (depth >= _maxDepth) { c.PathDepthLimited++; return default; }
+                Double3 tint = m.BaseColor[material];
+                double w = weight * Math.Max(tint.X, Math.Max(tint.Y, tint.Z));
+                if (w < MinBranchWeight) return default;
+                Double3 r = Interface.Reflect(d, facingNormal);
+                return Double3.Mul(tint, Trace(Spawn(h.Position, facingNormal), r, depth, w, ref tally, ref c));
+            }
+            case MaterialKind.Dielectric:
+                return Dielectric(in h, d, m.Ior[material], depth, weight, ref tally, ref c);
+            default:
+            {
+                double visibility = 1;
+                if (_shadows && SurfaceShading.LightCosine(_snapshot.Light, facingNormal) > 0)
+                    visibility = Lit(Spawn(h.Position, facingNormal), ref tally, ref c) ? 1 : 0;
+                return SurfaceShading.Shade(m, material, _snapshot.Light, h.Position, facingNormal, hasUv, uv, visibility);
+            }
+        }
+    }
+
+    /// <summary>
+    /// Both branches at a dielectric: outside is vacuum (n = 1, no field reaches a dielectric), inside the material's
+    /// index; the side is told by the geometric normal (outward for primitives, counter-clockwise for meshes).
+    /// </summary>
+    private Double3 Dielectric(in GeometryHit h, Double3 d, double ior, int depth, double weight, ref RefineTally tally, ref RowCounters c)
+    {
+        if (depth >= _maxDepth) { c.PathDepthLimited++; return default; }
+        bool entering = Double3.Dot(d, h.Normal) < 0;
+        double n1 = entering ? 1 : ior, n2 = entering ? ior : 1;
+        Double3 facing = entering ? h.Normal : -h.Normal;
+        double cosI = -Double3.Dot(d, facing);
+        double reflectance = Fresnel.Reflectance(n1, n2, cosI);
+        Double3 radiance = default;
+        if (Interface.Refract(d, facing, n1, n2, out Double3 t) && weight * (1 - reflectance) >= MinBranchWeight)
+            radiance += (1 - reflectance) * Trace(Spawn(h.Position, -facing), t, depth, weight * (1 - reflectance), ref tally, ref c);
+        if (weight * reflectance >= MinBranchWeight)
+            radiance += reflectance * Trace(Spawn(h.Position, facing), Interface.Reflect(d, facing), depth, weight * reflectance, ref tally, ref c);
+        return radiance;
+    }
+
+    /// <summary>Radiance arriving at <paramref name="from"/> against <paramref name="direction"/>: a spawned ray through the transport and Pass-2.</summary>
+    private Double3 Trace(Double3 from, Double3 direction, int depth, double weight, ref RefineTally tally, ref RowCounters c)
+    {
+        var sink = new RefinedFirstHitSink<TTransport, TStart, TGeometry, SegmentCap>(
+            new RayHitSearch<TTransport, TStart, TGeometry>(_transport, _geometry, _refine, tally), new SegmentCap(_maxSegmentsPerRay));
+        TransportResult r = _transport.Advance(new RayState3(from, direction), ref sink, ref sink);
+        tally = sink.Search.Tally;
+        c.SecondaryRays++;
+        c.Steps += r.Steps; c.Segments += r.Segments; c.Candidates += sink.Search.Candidates;
+        double throughput = r.Throughput;
+        if (sink.Search.Hit)
+            return throughput * Shade(in sink.Search.HitInfo, sink.Search.HitDirection, depth + 1, weight * throughput, ref tally, ref c, out _);
+        return r.Termination == TerminationCode.Escaped && r.Universe == 0 ? throughput * _sky.Radiance(r.Final.Direction) : default;
+    }
+
+    /// <summary>The light's shadow ray from <paramref name="from"/>: true when it escapes without meeting a surface.</summary>
+    private bool Lit(Double3 from, ref RefineTally tally, ref RowCounters c)
+    {
+        var sink = new RefinedFirstHitSink<TTransport, TStart, TGeometry, SegmentCap>(
+            new RayHitSearch<TTransport, TStart, TGeometry>(_transport, _geometry, _refine, tally), new SegmentCap(_maxSegmentsPerRay));
+        TransportResult r = _transport.Advance(new RayState3(from, _toLight), ref sink, ref sink);
+        tally = sink.Search.Tally;
+        c.Steps += r.Steps; c.Segments += r.Segments; c.Candidates += sink.Search.Candidates;
+        return !sink.Search.Hit && r.Termination == TerminationCode.Escaped;
+    }
+
+    private Double3 Spawn(Double3 p, Double3 side)
+    {
+        double offset = SpawnOffset * (1 + p.MaxAbsComponent());
+        if (_refine.Enabled) offset = Math.Max(offset, 2 * _refine.Tau);
+        return p + side * offset;
+    }
+
+    /// <summary>Caps a spawned ray's segments like a camera ray's; keeps nothing.</summary>
+    private struct SegmentCap(int cap) : ISegmentSink
+    {
+        private int _count;
+        public bool Accept(in RaySeg segment) => ++_count < cap;
+    }
+}
