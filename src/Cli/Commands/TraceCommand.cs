@@ -104,6 +104,20 @@ internal static class TraceCommand
         w.WriteNumber("segment_count", r.Segments.Count);
         w.WriteNumber("capped_radius_bounds", r.Transport.CappedRadiusBounds);
         WriteSegments(w, r.Segments);
+        w.WriteNumber("interface_loss", r.Transport.InterfaceLoss);
+        w.WriteStartArray("interfaces");
+        foreach (var e in r.Interfaces)
+        {
+            w.WriteStartObject();
+            w.WriteString("event", JsonOutput.Snake(e.Event));
+            w.WriteNumber("segment", e.Segment);
+            w.Vector("position", e.Position);
+            w.FiniteOrNull("path_length", e.PathLength);
+            w.FiniteOrNull("followed_weight", e.FollowedWeight);
+            w.FiniteOrNull("other_branch_weight", e.OtherBranchWeight);
+            w.WriteEndObject();
+        }
+        w.WriteEndArray();
         if (r.Hit is { } h)
         {
             w.WriteStartObject("hit");
@@ -205,6 +219,8 @@ internal static class TraceCommand
         Console.WriteLine(string.Create(inv, $"final direction: {r.Transport.Final.Direction}"));
         Console.WriteLine(string.Create(inv, $"path length:     {r.PathLength:R}"));
         Console.WriteLine(string.Create(inv, $"steps:           {r.Transport.Steps} ({r.Transport.RejectedSteps} rejected), {r.Segments.Count} segments, {r.Integrator}"));
+        foreach (var e in r.Interfaces)
+            Console.WriteLine(string.Create(inv, $"interface:       {JsonOutput.Snake(e.Event)} at {e.Position} (followed weight {e.FollowedWeight:G6}, other branch {e.OtherBranchWeight:G6})"));
         if (r.Hit is { } h) Console.WriteLine(string.Create(inv, $"hit:             {r.HitPath} at {h.Position}, normal {h.Normal}"));
         if (r.Transport.CappedRadiusBounds is var capped and > 0)
             Console.WriteLine(string.Create(inv, $"note:            {capped} segment(s) crossed an unbounded ∇n (e.g. a pole of the index formula): their envelope radius is the arc-length bound √(L² − |AB|²)/2"));

@@ -63,7 +63,8 @@ public static class SingleRayTracer
             runner.Hit is not null ? runner.PathToHit : runner.Result.Final.PathLength,
             r.Transport == TransportMode.AnalyticBend ? "AnalyticBend"
             // The Gordon bridge integrates with DOPRI5 whatever the scene's Tier-0 integrator (GordonTransportSelector).
-            : r.TransportModel == TransportModel.GordonGeodesic ? nameof(RendererCore.Integrators.IntegratorKind.DOPRI5) : r.Integrator.ToString(), r.Tolerance);
+            : r.TransportModel == TransportModel.GordonGeodesic ? nameof(RendererCore.Integrators.IntegratorKind.DOPRI5) : r.Integrator.ToString(), r.Tolerance)
+        { Interfaces = runner.Interfaces };
     }
 
     private sealed class OneRay : ITransportConsumer
@@ -74,6 +75,7 @@ public static class SingleRayTracer
         public readonly List<RaySeg> Segments = new();
         public GeometryHit? Hit;
         public double PathToHit;
+        public IReadOnlyList<TraceInterfaceEvent> Interfaces = [];
 
         public OneRay(SceneSnapshot snapshot, RayState3 start) { _snapshot = snapshot; _start = start; }
 
@@ -81,10 +83,11 @@ public static class SingleRayTracer
         {
             // Geometry as the renderer tests it, curved-hit refinement included (with one pixel's budget).
             var policy = RefinePolicy.Of(_snapshot, transport.CanRetrace);
-            var sink = new RefinedFirstHitSink<TTransport, TStart, BVHGeometryQueryProvider, SegmentListSink>(
-                new(transport, new BVHGeometryQueryProvider(_snapshot), policy, policy.SingleRay), new SegmentListSink(Segments));
+            var sink = new InterfaceEventSink<TStart, RefinedFirstHitSink<TTransport, TStart, BVHGeometryQueryProvider, SegmentListSink>>(new(
+                new(transport, new BVHGeometryQueryProvider(_snapshot), policy, policy.SingleRay), new SegmentListSink(Segments)));
             Result = transport.Advance(_start, ref sink, ref sink);
-            if (sink.Search.Hit) { Hit = sink.Search.HitInfo; PathToHit = sink.Search.PathToHit; }
+            if (sink.Inner.Search.Hit) { Hit = sink.Inner.Search.HitInfo; PathToHit = sink.Inner.Search.PathToHit; }
+            Interfaces = sink.Events(Segments, Result.InterfaceLoss);
         }
     }
 

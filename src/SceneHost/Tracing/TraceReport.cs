@@ -17,4 +17,7 @@ public sealed record TraceReport(
 {
     /// <summary>Curved-spacetime details when the ray followed a metric (null for Tiers 0–1).</summary>
     public GeodesicTraceInfo? Geodesic { get; init; }
+
+    /// <summary>Index jumps the ray refracted or reflected at, in path order (GRIN transport; empty elsewhere).</summary>
+    public IReadOnlyList<TraceInterfaceEvent> Interfaces { get; init; } = [];
 }

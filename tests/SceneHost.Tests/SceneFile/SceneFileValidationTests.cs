@@ -14,6 +14,12 @@ public class SceneFileValidationTests
     [InlineData("\"fields\": [ {}, { §\"Router\": 2 } ] }", "$.fields[1].Router", "unknown key 'Router'", "keys are case-sensitive: did you mean 'rOuter'?")]
     [InlineData("§\"camra\": {} }", "$.camra", "unknown key 'camra' in the scene", "did you mean 'camera'?")]
     [InlineData("\"objects\": [ { \"type\": \"plane\", §\"radius\": 1 } ] }", "$.objects[0].radius", "unknown key 'radius' in a 'plane' object", "known keys here: type, name, point, normal, material")]
+    // material kinds: a key the kind does not read is an error, not ignored
+    [InlineData("\"materials\": { \"m\": { §\"ior\": 1.3 } } }", "$.materials.m.ior", "\"ior\" does not apply to a diffuse material", "a diffuse material reads \"baseColor\", \"emission\", \"checker\"")]
+    [InlineData("\"materials\": { \"m\": { \"type\": \"mirror\", §\"emission\": [1, 1, 1] } } }", "$.materials.m.emission", "does not apply to a mirror material", "")]
+    [InlineData("\"materials\": { \"m\": { \"type\": §\"glass\" } } }", "$.materials.m.type", "unknown material type 'glass'", "allowed values: diffuse, mirror, dielectric, emissive")]
+    [InlineData("\"materials\": { \"m\": { \"type\": \"dielectric\", \"ior\": §0 } } }", "$.materials.m.ior", "ior must be greater than 0", "")]
+    [InlineData("\"render\": { \"maxPathDepth\": §0 } }", "$.render.maxPathDepth", "maxPathDepth must be", "")]
     // wrong types
     [InlineData("\"camera\": { \"fovY\": §\"60\" } }", "$.camera.fovY", "expected a number but found the string \"60\"", "remove the quotes")]
     [InlineData("\"name\": §3 }", "$.name", "expected a string but found the number 3", "double quotes")]
