@@ -1,4 +1,5 @@
 using System;
+using XPrimeRay.RendererCore.Common;
 using XPrimeRay.RendererCore.Film;
 using XPrimeRay.RendererCore.RenderBackends;
 using XPrimeRay.RendererCore.Scene;
@@ -39,6 +40,35 @@ public class BackendTests
             Assert.True(r.Metrics.StageTimeRatio.TryGetValue(stage, out double ratio) && ratio > 0, $"stage {stage} has no ratio");
         Assert.Contains(r.StatsA.StageMilliseconds, kv => kv.Key == "pass2");
         Assert.Contains(r.StatsB.StageMilliseconds, kv => kv.Key == "trace");
+    }
+
+    [Fact]
+    public void LegacyAndCoreAgreeExactlyWithGlassMirrorsShadowsAndIndexJumps()
+    {
+        // A diffuse ball in front of an n = 1.5 slab field: Legacy integrates each chain to its end before Pass-2, so the
+        // slab's Fresnel loss lies beyond the ball's hit there and must not dim it (the loss is read at the hit segment).
+        var scene = new SceneDescription
+        {
+            Camera = new CameraDesc { WorldFromCamera = Affine3.Translation(new Double3(0, 0.8, 4)), Width = 40, Height = 24, SamplesPerPixel = 2 },
+            Fields = [new FieldSourceDesc { Path = "fields/slab", Shape = XPrimeRay.RendererCore.Fields.FieldShapeType.BoxVolume, A = 1, B = 0, Amplitude = 0.5,
+                WorldFromLocal = Affine3.FromTrs(new Double3(0.3, 0.7, -1.5), default, new Double3(1.5, 0.7, 0.2)) }],
+            Primitives =
+            [
+                new PrimitiveDesc { Path = "objects/floor", Kind = PrimitiveKind.Plane },
+                new PrimitiveDesc { Path = "objects/ball", Kind = PrimitiveKind.Sphere, WorldFromLocal = Affine3.FromTrs(new Double3(0.4, 0.5, 0), default, new Double3(0.4, 0.4, 0.4)) },
+                new PrimitiveDesc { Path = "objects/glass", Kind = PrimitiveKind.Sphere, MaterialIndex = 1, WorldFromLocal = Affine3.FromTrs(new Double3(-0.7, 0.5, 0.5), default, new Double3(0.45, 0.45, 0.45)) },
+                new PrimitiveDesc { Path = "objects/mirror", Kind = PrimitiveKind.Box, MaterialIndex = 2, WorldFromLocal = Affine3.FromTrs(new Double3(-1.5, 1, -1), new Double3(0, 40, 0), new Double3(0.8, 1, 0.05)) },
+            ],
+            Materials = [new MaterialDesc(), new MaterialDesc { Name = "glass", Kind = MaterialKind.Dielectric }, new MaterialDesc { Name = "mirror", Kind = MaterialKind.Mirror }],
+            Render = new RenderSettingsDesc { Seed = 3 },
+        };
+        CompareResult r = CompareBackend.Run(
+            new CompareSide("a", scene, new LegacyBackend(), new RenderOptions { Threads = 1 }),
+            new CompareSide("b", scene, new CoreBackend(), new RenderOptions { Threads = 2 }));
+        Assert.True(r.StatsB.SecondaryRays > 0, "the glass and the mirror must spawn rays");
+        Assert.Equal(0, r.Metrics.Rmse);
+        Assert.Equal(0, r.Metrics.HitMaskMismatches);
+        OrchestrationScenes.AssertIdentical(r.A, r.B);
     }
 
     [Fact]

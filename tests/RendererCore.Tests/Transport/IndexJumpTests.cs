@@ -167,3 +167,44 @@ public class BallLensFieldTests
         }
     }
 }
+
+/// <summary>
+/// A SELFOC rod: n(r) = n₀(1 − A r²/2) inside a box with flat end faces (index jumps at every face). Paraxially the
+/// meridional ray equation is x″ = −A x, so a ray entering parallel to the axis at height h crosses the axis after a
+/// quarter period π/(2√A) and is back at h, parallel again, after the period 2π/√A; the corrections are O(A h²).
+/// </summary>
+public class SelfocRodTests
+{
+    private const double A = 1, N0 = 1.5;
+    private readonly ITestOutputHelper _out;
+    public SelfocRodTests(ITestOutputHelper output) { _out = output; }
+
+    [Fact]
+    public void RodImagesWithPeriodTwoPiOverRootA()
+    {
+        double period = 2 * Math.PI / Math.Sqrt(A), halfLength = period / 2;
+        // Local x, y ∈ [−1, 1] are world ±0.5, so world r² = (x² + y²)/4 in the local variables of the formula.
+        SceneSnapshot rod = TransportHarness.Snapshot(new FieldSourceDesc
+        {
+            Path = "fields/rod", Shape = FieldShapeType.BoxVolume, Curve = FieldCurveType.Expression, ROuter = 1,
+            Expression = FormattableString.Invariant($"{N0:R} * (1 - {A:R} * (x^2 + y^2) / 8)"),
+            WorldFromLocal = Affine3.FromTrs(default, default, new Double3(0.5, 0.5, halfLength)),
+        });
+        const double h = 1e-3;
+        var settings = TransportHarness.Settings(IntegratorKind.RK4, 0.01);
+        var sink = new SegmentRecorder();
+        TransportResult r = TransportHarness.Trace(rod, settings, new RayState3(new Double3(h, 0, -halfLength - 1), Double3.UnitZ), ref sink);
+        Assert.Equal(2, r.InterfaceEvents); // the two end faces, both at normal incidence
+        // First axis crossing inside the rod, by linear interpolation between segment ends (x″ ≈ 0 there).
+        RaySeg cross = sink.Segments.First(s => s.A.X > 0 && s.B.X <= 0);
+        double zCross = cross.A.Z + (cross.B.Z - cross.A.Z) * cross.A.X / (cross.A.X - cross.B.X);
+        double quarter = zCross + halfLength;
+        double exitHeight = sink.Segments.Last(s => s.EndEvent == InterfaceEvent.Refract).B.X;
+        _out.WriteLine($"quarter period {quarter:F9} (π/2√A = {Math.PI / 2:F9}); exit height {exitHeight:E9} (h = {h}), exit slope {r.Final.Direction.X:E2}");
+        // O(A h²) = 1e-6 relative from the profile's departure from paraxial; RK4 at 0.01 adds ~1e-10. Measured: quarter
+        // period −4.8e-7 off (3e-7 relative), exit height within 1e-12 of h, exit slope 2.9e-9 (h·2π·phase error).
+        Assert.True(Math.Abs(quarter - Math.PI / 2) < 1e-5, $"quarter period {quarter}");
+        Assert.True(Math.Abs(exitHeight - h) < 1e-8, $"exit height {exitHeight}");
+        Assert.True(Math.Abs(r.Final.Direction.X) < 1e-8, $"exit slope {r.Final.Direction.X}");
+    }
+}

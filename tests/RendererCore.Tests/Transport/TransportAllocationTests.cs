@@ -49,6 +49,22 @@ public class TransportAllocationTests
         Assert.Equal(0, allocated);
     }
 
+    [Fact]
+    public void RefractingAtIndexJumpsAllocatesNothing()
+    {
+        // A homogeneous n = 1.5 ball with a jump at its rim: every ray that meets it locates two interfaces.
+        SceneSnapshot ball = TransportHarness.Snapshot(new FieldSourceDesc { Path = "ball", Curve = FieldCurveType.Linear, A = 1, B = 0, Amplitude = 0.5, ROuter = 1 });
+        FieldSystem field = ball.FieldSystem;
+        FieldVolumes volumes = FieldVolumes.Of(ball);
+        var settings = TransportSettings.From(new RenderSettingsDesc()).With(IntegratorKind.RK4, 1e-6, 0.05);
+        for (int warm = 0; warm < 3; warm++) TraceMany(IntegratorKind.RK4, in field, in settings, in volumes);
+        long before = GC.GetAllocatedBytesForCurrentThread();
+        long work = TraceMany(IntegratorKind.RK4, in field, in settings, in volumes);
+        long allocated = GC.GetAllocatedBytesForCurrentThread() - before;
+        Assert.True(work > 1000, "the rays must have done work");
+        Assert.Equal(0, allocated);
+    }
+
     private static long TraceMany(IntegratorKind kind, in FieldSystem field, in TransportSettings settings, in FieldVolumes volumes) =>
         kind == IntegratorKind.RK4
             ? TraceMany<RungeKutta4<GrinState>>(in field, in settings, in volumes, 1000)
