@@ -25,12 +25,6 @@ public sealed class SurfacePaths<TTransport, TStart, TGeometry>
     /// <summary>A branch carrying less than this fraction of the camera ray's power is dropped (it could change a pixel by at most this much of the brightest radiance it could see).</summary>
     public const double MinBranchWeight = 1e-3;
 
-    /// <summary>
-    /// Spawned rays start this far off the surface (relative to 1 + |x|∞, world units), on the side they leave into:
-    /// 100× the primitives' self-intersection band (<see cref="Geometry.Primitives.PrimitiveEpsilon.Relative"/>).
-    /// </summary>
-    public const double SpawnOffset = 1e-7;
-
     private readonly SceneSnapshot _snapshot;
     private readonly TTransport _transport;
     private readonly TGeometry _geometry;
@@ -151,7 +145,7 @@ public sealed class SurfacePaths<TTransport, TStart, TGeometry>
 
     private Double3 Spawn(Double3 p, Double3 side)
     {
-        double offset = SpawnOffset * (1 + p.MaxAbsComponent());
+        double offset = SpawnedRays.Offset * (1 + p.MaxAbsComponent());
         if (_refine.Enabled) offset = Math.Max(offset, 2 * _refine.Tau);
         return p + side * offset;
     }

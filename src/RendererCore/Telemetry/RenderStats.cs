@@ -11,6 +11,7 @@ public sealed class RenderStats
     private readonly Dictionary<string, double> _stageMs = new();
 
     public long Rays => Interlocked.Read(ref _rays);
+    /// <summary>Integration steps of every ray: camera rays and the shadow and secondary rays spawned at their hits.</summary>
     public long Steps => Interlocked.Read(ref _steps);
     public long Segments => Interlocked.Read(ref _segments);
     /// <summary>Broadphase candidates handed to the narrowphase.</summary>

@@ -57,14 +57,39 @@ public static class SingleRayTracer
         SceneSnapshot snapshot = SnapshotBuilder.Build(scene with { Render = r });
         var runner = new OneRay(snapshot, new RayState3(request.From, direction));
         TransportSelector.Run(snapshot, runner);
-        TerminationCode termination = runner.Hit is not null ? TerminationCode.Hit : runner.Result.Termination;
-        return new TraceReport(runner.Result, termination, runner.Segments, runner.Hit,
+        var segments = new List<RaySeg>(runner.Segments);
+        var interfaces = new List<TraceInterfaceEvent>(runner.Interfaces);
+        double weight = runner.Result.Throughput;
+        int steps = runner.Result.Steps, depth = 1;
+        TerminationCode? cut = null;
+        // Through mirrors and dielectrics the ray goes on along the branch the renderer's first split would follow:
+        // the refracted ray where there is one, the reflected ray under total internal reflection and at mirrors.
+        while (runner.Hit is { } hit && SurfaceBranch.Follow(snapshot, hit, runner.HitDirection, out RayState3 next, out TraceInterfaceEvent e, segments.Count - 1, runner.PathToHit))
+        {
+            if (depth >= r.MaxPathDepth) { cut = TerminationCode.PathDepth; break; }
+            interfaces.Add(e);
+            weight *= e.FollowedWeight;
+            int offset = segments.Count;
+            runner = new OneRay(snapshot, next);
+            TransportSelector.Run(snapshot, runner);
+            segments.AddRange(runner.Segments);
+            foreach (var later in runner.Interfaces) interfaces.Add(later with { Segment = later.Segment + offset });
+            weight *= runner.Result.Throughput;
+            steps += runner.Result.Steps;
+            depth++;
+        }
+        TransportResult transport = runner.Result;
+        transport.Steps = steps;
+        transport.Segments = segments.Count;
+        transport.InterfaceLoss = 1 - weight;
+        TerminationCode termination = cut ?? (runner.Hit is not null ? TerminationCode.Hit : runner.Result.Termination);
+        return new TraceReport(transport, termination, segments, runner.Hit,
             runner.Hit is { } h ? snapshot.Geometry.Paths[h.InstanceIndex] : null,
             runner.Hit is not null ? runner.PathToHit : runner.Result.Final.PathLength,
             r.Transport == TransportMode.AnalyticBend ? "AnalyticBend"
             // The Gordon bridge integrates with DOPRI5 whatever the scene's Tier-0 integrator (GordonTransportSelector).
             : r.TransportModel == TransportModel.GordonGeodesic ? nameof(RendererCore.Integrators.IntegratorKind.DOPRI5) : r.Integrator.ToString(), r.Tolerance)
-        { Interfaces = runner.Interfaces };
+        { Interfaces = interfaces };
     }
 
     private sealed class OneRay : ITransportConsumer
@@ -75,6 +100,7 @@ public static class SingleRayTracer
         public readonly List<RaySeg> Segments = new();
         public GeometryHit? Hit;
         public double PathToHit;
+        public Double3 HitDirection;
         public IReadOnlyList<TraceInterfaceEvent> Interfaces = [];
 
         public OneRay(SceneSnapshot snapshot, RayState3 start) { _snapshot = snapshot; _start = start; }
@@ -86,7 +112,7 @@ public static class SingleRayTracer
             var sink = new InterfaceEventSink<TStart, RefinedFirstHitSink<TTransport, TStart, BVHGeometryQueryProvider, SegmentListSink>>(new(
                 new(transport, new BVHGeometryQueryProvider(_snapshot), policy, policy.SingleRay), new SegmentListSink(Segments)));
             Result = transport.Advance(_start, ref sink, ref sink);
-            if (sink.Inner.Search.Hit) { Hit = sink.Inner.Search.HitInfo; PathToHit = sink.Inner.Search.PathToHit; }
+            if (sink.Inner.Search.Hit) { Hit = sink.Inner.Search.HitInfo; PathToHit = sink.Inner.Search.PathToHit; HitDirection = sink.Inner.Search.HitDirection; }
             Interfaces = sink.Events(Segments, Result.InterfaceLoss);
         }
     }

@@ -12,7 +12,7 @@ namespace XPrimeRay.RendererCore.Tests.Film;
 
 public class FrameRendererTests
 {
-    private static SceneSnapshot LensScene(int spp) => SnapshotBuilder.Build(new SceneDescription
+    private static SceneSnapshot LensScene(int spp, bool shadows = true) => SnapshotBuilder.Build(new SceneDescription
     {
         Camera = new CameraDesc { WorldFromCamera = Affine3.Translation(new Double3(0, 0.5, 4)), Width = 48, Height = 27, SamplesPerPixel = spp },
         Fields = [new FieldSourceDesc { Path = "fields/lens", Curve = FieldCurveType.Luneburg, ROuter = 0.8, WorldFromLocal = Affine3.Translation(new Double3(0, 0.5, 1)) }],
@@ -22,7 +22,7 @@ public class FrameRendererTests
             new PrimitiveDesc { Path = "objects/ball", Kind = PrimitiveKind.Sphere, WorldFromLocal = Affine3.FromTrs(new Double3(0.5, 0.4, -1), default, new Double3(0.4, 0.4, 0.4)) },
         ],
         Materials = [new MaterialDesc(), new MaterialDesc { Name = "checker", CheckerColor = new Double3(0.1, 0.1, 0.1), CheckerScale = 0.25 }],
-        Render = new RenderSettingsDesc { StepLength = 0.05, Seed = 7 },
+        Render = new RenderSettingsDesc { StepLength = 0.05, Seed = 7, Shadows = shadows },
     });
 
     [Fact]
@@ -41,11 +41,16 @@ public class FrameRendererTests
     [Fact]
     public void CountersAddUpAndAovsAgreeWithEachOther()
     {
-        SceneSnapshot s = LensScene(spp: 1);
+        // Without shadow rays every integration step is a camera ray's (shadow and other spawned rays add theirs to the
+        // stats' steps, not to any pixel's step count).
+        SceneSnapshot s = LensScene(spp: 1, shadows: false);
         var stats = new RenderStats();
         FilmBuffer f = FrameRenderer.Render(s, new RenderOptions { Threads = 2 }, stats);
         Assert.Equal(48 * 27, stats.Rays);
         Assert.Equal(f.StepCount.Sum(), stats.Steps);
+        var shadowed = new RenderStats();
+        FrameRenderer.Render(LensScene(spp: 1), new RenderOptions { Threads = 2 }, shadowed);
+        Assert.True(shadowed.Steps > stats.Steps, "shadow rays' steps are counted");
         int hits = f.Termination.Count(t => t == (byte)TerminationCode.Hit);
         Assert.Equal(hits, stats.Hits);
         for (int i = 0; i < f.Termination.Length; i++)

@@ -37,7 +37,9 @@ public class MetricSceneRenderTests(ITestOutputHelper output)
     [Fact]
     public void MinkowskiGeodesicFrameEqualsTheFlatFrame()
     {
+        // Shadow rays start at surfaces, which only Tier 0 does (docs/GEOMETRY.md, "Shadows"): compare the same lighting.
         SceneDescription s = Small(SceneLoading.Load(BundledScenes.Scene("default")), 96, 54) with { Fields = [] };
+        s = s with { Render = s.Render with { Shadows = false } };
         SceneSnapshot snap = SnapshotBuilder.Build(s);
         FilmBuffer flat = FrameRenderer.Render(snap, new RenderOptions { Threads = 2 }, new RenderStats());
         var metric = new MetricDesc { Kind = MetricKind.Minkowski, EscapeRadius = 400, Tolerance = 1e-9 };

@@ -41,4 +41,34 @@ public class TraceInterfaceTests
         }
         finally { File.Delete(path); }
     }
+
+    [Fact]
+    public void TraceFollowsTheRefractedRayThroughADielectricBallToItsParaxialFocus()
+    {
+        // A glass ball of diameter D = 2 and n = 1.5 as a dielectric sphere: the refracted ray crosses the axis at the
+        // paraxial focal length f = nD/(4(n − 1)) = 1.5 from the centre, shifted by spherical aberration O(h²).
+        string path = Path.Combine(Path.GetTempPath(), $"xprimeray-trace-ball-{Environment.ProcessId}.json");
+        File.WriteAllText(path, """
+            { "format": "xprimeray-scene/1",
+              "materials": { "glass": { "type": "dielectric", "ior": 1.5 } },
+              "objects": [ { "type": "sphere", "center": [0, 0, 0], "radius": 1, "material": "glass" } ] }
+            """);
+        try
+        {
+            foreach (double h in new[] { 1e-3, 2e-3 })
+            {
+                TraceReport r = SingleRayTracer.Trace(new TraceRequest { ScenePath = path, From = new Double3(h, 0, -3), Direction = new Double3(0, 0, 1) });
+                Assert.Equal(2, r.Interfaces.Count);
+                Assert.All(r.Interfaces, e => Assert.Equal(InterfaceEvent.Refract, e.Event));
+                Double3 p = r.Transport.Final.Position, d = r.Transport.Final.Direction;
+                double zFocus = p.Z - p.X / d.X * d.Z;
+                // Same aberration as the field ball (BallLensFieldTests): −4.2e-7 at h = 1e-3; the spawn offset 1e-7 adds less.
+                Assert.True(Math.Abs(zFocus - 1.5) < 10 * h * h, $"h = {h}: focus at {zFocus:F9}");
+                // Normal-ish incidence: R ≈ 0.04 at each surface, and the followed weight is the product of both T.
+                Assert.Equal(r.Interfaces[0].FollowedWeight * r.Interfaces[1].FollowedWeight, 1 - r.Transport.InterfaceLoss, 12);
+                Assert.Equal(0.04, r.Interfaces[0].OtherBranchWeight, 5);
+            }
+        }
+        finally { File.Delete(path); }
+    }
 }

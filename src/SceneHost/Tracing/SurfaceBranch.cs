@@ -1,0 +1,46 @@
+using XPrimeRay.RendererCore.Common;
+using XPrimeRay.RendererCore.Film;
+using XPrimeRay.RendererCore.Geometry;
+using XPrimeRay.RendererCore.Optics;
+using XPrimeRay.RendererCore.Scene;
+using XPrimeRay.RendererCore.Snapshot;
+using XPrimeRay.RendererCore.Transport;
+
+namespace XPrimeRay.SceneHost.Tracing;
+
+/// <summary>The one branch <c>trace</c> follows at a mirror or dielectric surface, with the same optics as the renderer's <see cref="SurfacePaths{TTransport, TStart, TGeometry}"/>.</summary>
+internal static class SurfaceBranch
+{
+    /// <summary>
+    /// False for a surface that ends the ray (diffuse, emissive). Otherwise the spawned ray's start and the event: at a
+    /// dielectric the refracted ray with weight T (the reflected one under total internal reflection), at a mirror the
+    /// reflection with its largest channel reflectance as weight.
+    /// </summary>
+    public static bool Follow(SceneSnapshot snapshot, in GeometryHit hit, Double3 arriving, out RayState3 next, out TraceInterfaceEvent e,
+        int segment, double pathLength)
+    {
+        next = default; e = null!;
+        int material = snapshot.Instances.MaterialIndex[hit.InstanceIndex];
+        MaterialKind kind = snapshot.Materials.Kind[material];
+        if (kind is not (MaterialKind.Mirror or MaterialKind.Dielectric)) return false;
+        Double3 d = arriving.Normalized();
+        bool entering = Double3.Dot(d, hit.Normal) < 0;
+        Double3 facing = entering ? hit.Normal : -hit.Normal;
+        double offset = SpawnedRays.Offset * (1 + hit.Position.MaxAbsComponent());
+        if (kind == MaterialKind.Mirror)
+        {
+            Double3 tint = snapshot.Materials.BaseColor[material];
+            double w = System.Math.Max(tint.X, System.Math.Max(tint.Y, tint.Z));
+            next = new RayState3(hit.Position + facing * offset, Interface.Reflect(d, facing), pathLength);
+            e = new TraceInterfaceEvent(InterfaceEvent.Reflect, segment, hit.Position, pathLength, w, 0);
+            return true;
+        }
+        double ior = snapshot.Materials.Ior[material];
+        double n1 = entering ? 1 : ior, n2 = entering ? ior : 1;
+        InterfaceEvent ev = Interface.FollowTransmitted(d, facing, n1, n2, out Double3 outgoing, out double weight, out double other);
+        Double3 side = ev == InterfaceEvent.Refract ? -facing : facing;
+        next = new RayState3(hit.Position + side * offset, outgoing, pathLength);
+        e = new TraceInterfaceEvent(ev, segment, hit.Position, pathLength, weight, other);
+        return true;
+    }
+}
