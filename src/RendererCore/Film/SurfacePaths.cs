@@ -125,7 +125,7 @@ public sealed class SurfacePaths<TTransport, TStart, TGeometry>
         TransportResult r = _transport.Advance(new RayState3(from, direction), ref sink, ref sink);
         tally = sink.Search.Tally;
         c.SecondaryRays++;
-        c.Steps += r.Steps; c.Segments += r.Segments; c.Candidates += sink.Search.Candidates;
+        c.Steps += r.Steps; c.SecondarySteps += r.Steps; c.Segments += r.Segments; c.Candidates += sink.Search.Candidates;
         double throughput = r.Throughput;
         if (sink.Search.Hit)
             return throughput * Shade(in sink.Search.HitInfo, sink.Search.HitDirection, depth + 1, weight * throughput, ref tally, ref c, out _);
@@ -139,7 +139,7 @@ public sealed class SurfacePaths<TTransport, TStart, TGeometry>
             new RayHitSearch<TTransport, TStart, TGeometry>(_transport, _geometry, _refine, tally), new SegmentCap(_maxSegmentsPerRay));
         TransportResult r = _transport.Advance(new RayState3(from, _toLight), ref sink, ref sink);
         tally = sink.Search.Tally;
-        c.Steps += r.Steps; c.Segments += r.Segments; c.Candidates += sink.Search.Candidates;
+        c.Steps += r.Steps; c.SecondarySteps += r.Steps; c.Segments += r.Segments; c.Candidates += sink.Search.Candidates;
         return !sink.Search.Hit && r.Termination == TerminationCode.Escaped;
     }
 

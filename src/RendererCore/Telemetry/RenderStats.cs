@@ -6,7 +6,7 @@ namespace XPrimeRay.RendererCore.Telemetry;
 /// <summary>Counters and per-stage timings of one render (charter §12 PerfScope/FramePerf). Thread-safe adds.</summary>
 public sealed class RenderStats
 {
-    private long _rays, _steps, _segments, _candidates, _hits, _rejectedSteps, _escaped, _maxSteps, _failures, _secondary, _depthLimited;
+    private long _rays, _steps, _segments, _candidates, _hits, _rejectedSteps, _escaped, _maxSteps, _failures, _secondary, _secondarySteps, _depthLimited;
     private readonly object _gate = new();
     private readonly Dictionary<string, double> _stageMs = new();
 
@@ -23,6 +23,8 @@ public sealed class RenderStats
     public long NumericalFailures => Interlocked.Read(ref _failures);
     /// <summary>Rays spawned at mirror and dielectric surfaces.</summary>
     public long SecondaryRays => Interlocked.Read(ref _secondary);
+    /// <summary>The part of <see cref="Steps"/> taken by shadow and secondary rays (the rest are camera rays', the step-count AOV's sum).</summary>
+    public long SecondarySteps => Interlocked.Read(ref _secondarySteps);
     /// <summary>Branches of such paths cut by the path depth limit (<see cref="Transport.TerminationCode.PathDepth"/>).</summary>
     public long PathDepthLimited => Interlocked.Read(ref _depthLimited);
     /// <summary>Largest constraint drift of any ray (see TransportResult.MaxConstraintDrift).</summary>
@@ -64,7 +66,7 @@ public sealed class RenderStats
         {
             Rays = other.Rays, Steps = other.Steps, Segments = other.Segments, Candidates = other.Candidates, Hits = other.Hits,
             RejectedSteps = other.RejectedSteps, Escaped = other.Escaped, MaxSteps = other.MaxStepsReached, Failures = other.NumericalFailures,
-            SecondaryRays = other.SecondaryRays, PathDepthLimited = other.PathDepthLimited, MaxConstraintDrift = other.MaxConstraintDrift, MaxSegmentsPerRay = other.MaxSegmentsPerRay,
+            SecondaryRays = other.SecondaryRays, SecondarySteps = other.SecondarySteps, PathDepthLimited = other.PathDepthLimited, MaxConstraintDrift = other.MaxConstraintDrift, MaxSegmentsPerRay = other.MaxSegmentsPerRay,
         });
         foreach (var (stage, ms) in other.StageMilliseconds) AddStage(stage, ms);
     }
@@ -82,6 +84,7 @@ public sealed class RenderStats
         Interlocked.Add(ref _maxSteps, c.MaxSteps);
         Interlocked.Add(ref _failures, c.Failures);
         Interlocked.Add(ref _secondary, c.SecondaryRays);
+        Interlocked.Add(ref _secondarySteps, c.SecondarySteps);
         Interlocked.Add(ref _depthLimited, c.PathDepthLimited);
         long segSeen = Interlocked.Read(ref _maxSegments);
         while (c.MaxSegmentsPerRay > segSeen)
@@ -104,8 +107,8 @@ public sealed class RenderStats
 public struct RowCounters
 {
     public long Rays, Steps, Segments, Candidates, Hits, RejectedSteps, Escaped, MaxSteps, Failures;
-    /// <summary>Rays spawned at mirrors and dielectrics, and branches cut by the path depth limit.</summary>
-    public long SecondaryRays, PathDepthLimited;
+    /// <summary>Rays spawned at mirrors and dielectrics, their and the shadow rays' steps (also in <see cref="Steps"/>), and branches cut by the path depth limit.</summary>
+    public long SecondaryRays, SecondarySteps, PathDepthLimited;
     public double MaxConstraintDrift;
     public long MaxSegmentsPerRay;
 }

@@ -36,6 +36,7 @@ public static class StatsReport
             w.WriteNumber("max_steps", s.MaxStepsReached);
             w.WriteNumber("numerical_failures", s.NumericalFailures);
             w.WriteNumber("secondary_rays", s.SecondaryRays);
+            w.WriteNumber("secondary_steps", s.SecondarySteps);
             w.WriteNumber("path_depth_limited", s.PathDepthLimited);
             w.WriteNumber("rejected_steps", s.RejectedSteps);
             w.WriteEndObject();

@@ -41,16 +41,16 @@ public class FrameRendererTests
     [Fact]
     public void CountersAddUpAndAovsAgreeWithEachOther()
     {
-        // Without shadow rays every integration step is a camera ray's (shadow and other spawned rays add theirs to the
-        // stats' steps, not to any pixel's step count).
-        SceneSnapshot s = LensScene(spp: 1, shadows: false);
+        SceneSnapshot s = LensScene(spp: 1);
         var stats = new RenderStats();
         FilmBuffer f = FrameRenderer.Render(s, new RenderOptions { Threads = 2 }, stats);
         Assert.Equal(48 * 27, stats.Rays);
-        Assert.Equal(f.StepCount.Sum(), stats.Steps);
-        var shadowed = new RenderStats();
-        FrameRenderer.Render(LensScene(spp: 1), new RenderOptions { Threads = 2 }, shadowed);
-        Assert.True(shadowed.Steps > stats.Steps, "shadow rays' steps are counted");
+        // Shadow rays' steps are in the total but in no pixel's step count.
+        Assert.Equal(f.StepCount.Sum(), stats.Steps - stats.SecondarySteps);
+        Assert.True(stats.SecondarySteps > 0, "diffuse hits trace shadow rays");
+        var unshadowed = new RenderStats();
+        FrameRenderer.Render(LensScene(spp: 1, shadows: false), new RenderOptions { Threads = 2 }, unshadowed);
+        Assert.Equal(0, unshadowed.SecondarySteps);
         int hits = f.Termination.Count(t => t == (byte)TerminationCode.Hit);
         Assert.Equal(hits, stats.Hits);
         for (int i = 0; i < f.Termination.Length; i++)

@@ -196,7 +196,9 @@ public class CliRenderOutputTests
         Assert.Equal("objects/floor", instances[instance[(H - 1) * W + W / 2]]);
         long stepSum = 0;
         foreach (int s in steps) stepSum += s;
-        Assert.Equal(stepSum, counters.GetProperty("steps").GetInt64());
+        // Shadow rays' steps are in the total but in no pixel's step count.
+        Assert.Equal(stepSum, counters.GetProperty("steps").GetInt64() - counters.GetProperty("secondary_steps").GetInt64());
+        Assert.True(counters.GetProperty("secondary_steps").GetInt64() > 0, "diffuse hits trace shadow rays");
     }
 
     [Fact]
