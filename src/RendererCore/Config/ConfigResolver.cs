@@ -130,6 +130,12 @@ public static class ConfigResolver
         IReadOnlyCollection<string> rayMarch = RayMarchKeys.For(scene, r);
         foreach (string key in values.Keys.Where(k => k.StartsWith("raymarch.", StringComparison.Ordinal) && !rayMarch.Contains(k)).ToArray())
             values.Remove(key);
+        // Shadow and spawned rays start at surfaces, which only the Tier-0 GRIN transport does (docs/GEOMETRY.md).
+        if (metric is null && r.Transport == TransportMode.IntegratedField && r.TransportModel == TransportModel.Grin)
+        {
+            values["shading.shadows"] = B(r.Shadows);
+            values["shading.maxPathDepth"] = I(r.MaxPathDepth);
+        }
         if (metric is not null) MetricLayer.AddValues(values, metric, scene.Fields.Count(f => (f.Flags & Fields.FieldFlags.Disabled) == 0));
         return new EffectiveConfig
         {
