@@ -60,6 +60,7 @@ public sealed class SurfacePaths<TTransport, TStart, TGeometry>
     {
         Double3 d = direction.Normalized();
         facingNormal = Double3.Dot(h.Normal, d) > 0 ? -h.Normal : h.Normal;
+        Double3 geometric = facingNormal; // spawned rays leave on the geometric surface's side
         int instance = h.InstanceIndex;
         int material = _snapshot.Instances.MaterialIndex[instance];
         MaterialTable m = _snapshot.Materials;
@@ -83,15 +84,15 @@ public sealed class SurfacePaths<TTransport, TStart, TGeometry>
                 double w = weight * Math.Max(tint.X, Math.Max(tint.Y, tint.Z));
                 if (w < MinBranchWeight) return default;
                 Double3 r = Interface.Reflect(d, facingNormal);
-                return Double3.Mul(tint, Trace(Spawn(h.Position, facingNormal), r, depth, w, ref tally, ref c));
+                return Double3.Mul(tint, Trace(Spawn(h.Position, geometric), r, depth, w, ref tally, ref c));
             }
             case MaterialKind.Dielectric:
-                return Dielectric(in h, d, m.Ior[material], depth, weight, ref tally, ref c);
+                return Dielectric(in h, d, facingNormal, m.Ior[material], depth, weight, ref tally, ref c);
             default:
             {
                 double visibility = 1;
                 if (_shadows && SurfaceShading.LightCosine(_snapshot.Light, facingNormal) > 0)
-                    visibility = Lit(Spawn(h.Position, facingNormal), ref tally, ref c) ? 1 : 0;
+                    visibility = Lit(Spawn(h.Position, geometric), ref tally, ref c) ? 1 : 0;
                 return SurfaceShading.Shade(m, material, _snapshot.Light, h.Position, facingNormal, hasUv, uv, visibility);
             }
         }
@@ -99,21 +100,24 @@ public sealed class SurfacePaths<TTransport, TStart, TGeometry>
 
     /// <summary>
     /// Both branches at a dielectric: outside is vacuum (n = 1, no field reaches a dielectric), inside the material's
-    /// index; the side is told by the geometric normal (outward for primitives, counter-clockwise for meshes).
+    /// index; the side is told by the geometric normal (outward for primitives, counter-clockwise for meshes); directions
+    /// and weights use <see cref="DielectricSurface.Normal"/>.
     /// </summary>
-    private Double3 Dielectric(in GeometryHit h, Double3 d, double ior, int depth, double weight, ref RefineTally tally, ref RowCounters c)
+    private Double3 Dielectric(in GeometryHit h, Double3 d, Double3 shading, double ior, int depth, double weight, ref RefineTally tally, ref RowCounters c)
     {
         if (depth >= _maxDepth) { c.PathDepthLimited++; return default; }
         bool entering = Double3.Dot(d, h.Normal) < 0;
         double n1 = entering ? 1 : ior, n2 = entering ? ior : 1;
-        Double3 facing = entering ? h.Normal : -h.Normal;
-        double cosI = -Double3.Dot(d, facing);
-        double reflectance = Fresnel.Reflectance(n1, n2, cosI);
+        Double3 geometric = entering ? h.Normal : -h.Normal;
+        Double3 facing = DielectricSurface.Normal(d, shading, geometric, n1, n2);
+        bool refracts = Interface.Refract(d, facing, n1, n2, out Double3 t);
+        Double3 r = Interface.Reflect(d, facing);
+        double reflectance = Fresnel.Reflectance(n1, n2, -Double3.Dot(d, facing));
         Double3 radiance = default;
-        if (Interface.Refract(d, facing, n1, n2, out Double3 t) && weight * (1 - reflectance) >= MinBranchWeight)
-            radiance += (1 - reflectance) * Trace(Spawn(h.Position, -facing), t, depth, weight * (1 - reflectance), ref tally, ref c);
+        if (refracts && weight * (1 - reflectance) >= MinBranchWeight)
+            radiance += (1 - reflectance) * Trace(Spawn(h.Position, -geometric), t, depth, weight * (1 - reflectance), ref tally, ref c);
         if (weight * reflectance >= MinBranchWeight)
-            radiance += reflectance * Trace(Spawn(h.Position, facing), Interface.Reflect(d, facing), depth, weight * reflectance, ref tally, ref c);
+            radiance += reflectance * Trace(Spawn(h.Position, geometric), r, depth, weight * reflectance, ref tally, ref c);
         return radiance;
     }
 

@@ -48,6 +48,8 @@ public sealed record RenderSettingsDesc
     /// deeper adds no light and counts as <see cref="Transport.TerminationCode.PathDepth"/>.
     /// </summary>
     public int MaxPathDepth { get; init; } = 8;
+    /// <summary>Largest <see cref="MaxPathDepth"/>: spawned rays recurse once per surface, and this keeps the stack small.</summary>
+    public const int MaxPathDepthLimit = 64;
     /// <summary>Trace a shadow ray towards the light from every diffuse hit (Tier-0 GRIN scenes; docs/GEOMETRY.md "Shadows").</summary>
     public bool Shadows { get; init; } = true;
     /// <summary>Rays farther than this from the origin, leaving, with no field ahead, escape.</summary>

@@ -197,8 +197,8 @@ public static class SnapshotBuilder
     /// </summary>
     private static void CheckMaterials(SceneDescription scene, string[] paths, int[] materialIndex, Aabb3[] bounds, FieldEntitySOA fields)
     {
-        if (scene.Render.MaxPathDepth < 1)
-            throw new SnapshotBuildException("render", $"maxPathDepth must be at least 1 (got {scene.Render.MaxPathDepth}).");
+        if (scene.Render.MaxPathDepth is < 1 or > RenderSettingsDesc.MaxPathDepthLimit)
+            throw new SnapshotBuildException("render", $"maxPathDepth must be from 1 to {RenderSettingsDesc.MaxPathDepthLimit} (got {scene.Render.MaxPathDepth}).");
         for (int i = 0; i < paths.Length; i++)
         {
             MaterialDesc m = scene.Materials[materialIndex[i]];

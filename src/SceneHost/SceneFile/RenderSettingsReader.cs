@@ -55,7 +55,7 @@ internal static class RenderSettingsReader
             LowCurvatureBoost = step?.Number("lowCurvatureBoost", NumberRule.AtLeastOne) ?? defaults.LowCurvatureBoost,
             CollisionEveryNSteps = r.Integer("collisionEveryNSteps", 1) ?? defaults.CollisionEveryNSteps,
             MaxSteps = r.Integer("maxSteps", 1) ?? defaults.MaxSteps,
-            MaxPathDepth = r.Integer("maxPathDepth", 1) ?? defaults.MaxPathDepth,
+            MaxPathDepth = r.Integer("maxPathDepth", 1, RenderSettingsDesc.MaxPathDepthLimit) ?? defaults.MaxPathDepth,
             Shadows = r.Bool("shadows") ?? defaults.Shadows,
             EscapeRadius = r.Number("escapeRadius", NumberRule.Positive) ?? defaults.EscapeRadius,
             Seed = r.UInt64("seed") ?? defaults.Seed,

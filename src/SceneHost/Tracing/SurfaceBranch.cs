@@ -25,20 +25,27 @@ internal static class SurfaceBranch
         if (kind is not (MaterialKind.Mirror or MaterialKind.Dielectric)) return false;
         Double3 d = arriving.Normalized();
         bool entering = Double3.Dot(d, hit.Normal) < 0;
-        Double3 facing = entering ? hit.Normal : -hit.Normal;
+        Double3 geometric = entering ? hit.Normal : -hit.Normal, facing = geometric;
+        if (hit.PrimitiveId >= 0)
+        {
+            // A mesh reflects and refracts in its interpolated normal, as the renderer does.
+            var mesh = snapshot.Meshes[snapshot.Instances.MeshId[hit.InstanceIndex]].Mesh;
+            facing = MeshSurface.At(mesh, snapshot.Instances.LocalFromWorld[hit.InstanceIndex], hit.PrimitiveId, hit.U, hit.V, geometric).Normal;
+        }
         double offset = SpawnedRays.Offset * (1 + hit.Position.MaxAbsComponent());
         if (kind == MaterialKind.Mirror)
         {
             Double3 tint = snapshot.Materials.BaseColor[material];
             double w = System.Math.Max(tint.X, System.Math.Max(tint.Y, tint.Z));
-            next = new RayState3(hit.Position + facing * offset, Interface.Reflect(d, facing), pathLength);
+            next = new RayState3(hit.Position + geometric * offset, Interface.Reflect(d, facing), pathLength);
             e = new TraceInterfaceEvent(InterfaceEvent.Reflect, segment, hit.Position, pathLength, w, 0);
             return true;
         }
         double ior = snapshot.Materials.Ior[material];
         double n1 = entering ? 1 : ior, n2 = entering ? ior : 1;
+        facing = DielectricSurface.Normal(d, facing, geometric, n1, n2);
         InterfaceEvent ev = Interface.FollowTransmitted(d, facing, n1, n2, out Double3 outgoing, out double weight, out double other);
-        Double3 side = ev == InterfaceEvent.Refract ? -facing : facing;
+        Double3 side = ev == InterfaceEvent.Refract ? -geometric : geometric;
         next = new RayState3(hit.Position + side * offset, outgoing, pathLength);
         e = new TraceInterfaceEvent(ev, segment, hit.Position, pathLength, weight, other);
         return true;

@@ -1,5 +1,6 @@
 using System;
 using System.Linq;
+using XPrimeRay.RendererCore.Accel.Mesh;
 using XPrimeRay.RendererCore.CameraModel;
 using XPrimeRay.RendererCore.Common;
 using XPrimeRay.RendererCore.Film;
@@ -104,5 +105,51 @@ public class SurfaceMaterialTests
         // a wrong Fresnel pair (R + T ≠ 1) or a lost branch shows as ≥ 4 % (R at normal incidence). Measured worst 2.1e-3
         // (sphere) and 1.5e-3 (box), means 3e-4: a few pruned branches per pixel.
         Assert.True(worst < 0.005, $"{shape}: glass pixel differs from the sky by {worst:P2}");
+    }
+
+    [Fact]
+    public void LosslessDielectricMeshIsInvisibleToo()
+    {
+        // Meshes tell inside from outside by the counter-clockwise face normal: the sphere's faces must face outwards.
+        // With vertex normals (here the exact sphere normals) refraction follows the smooth surface; a faceted sphere
+        // without them traps grazing rays by total internal reflection (a real polyhedron's whispering gallery).
+        TriangleMesh facets = ProceduralMeshes.UvSphere(32, 64, 0.8f);
+        float[] normals = new float[facets.Positions.Length];
+        for (int v = 0; v < facets.VertexCount; v++)
+        {
+            Double3 n = facets.GetVertex(v).Normalized();
+            normals[3 * v] = (float)n.X; normals[3 * v + 1] = (float)n.Y; normals[3 * v + 2] = (float)n.Z;
+        }
+        var mesh = new TriangleMesh(facets.Positions, facets.Indices, normals);
+        for (int t = 0; t < mesh.TriangleCount; t++)
+        {
+            var idx = mesh.Indices;
+            Double3 a = mesh.GetVertex(idx[3 * t]), b = mesh.GetVertex(idx[3 * t + 1]), c = mesh.GetVertex(idx[3 * t + 2]);
+            Double3 n = Double3.Cross(b - a, c - a);
+            if (n.Length() > 1e-12) Assert.True(Double3.Dot(n, a + b + c) > 0, $"triangle {t} faces inwards");
+        }
+        var scene = new SceneDescription
+        {
+            Camera = new CameraDesc { WorldFromCamera = Affine3.Translation(new Double3(0.1, 0.1, 4)), FovYDegrees = 30, Width = 32, Height = 24 },
+            Meshes = [new MeshDesc { Name = "ball", Mesh = mesh }],
+            MeshInstances = [new MeshInstanceDesc { Path = "objects/ball", MeshIndex = 0, MaterialIndex = 1 }],
+            Materials = [new MaterialDesc(), new MaterialDesc { Name = "glass", Kind = MaterialKind.Dielectric, Ior = 1.5 }],
+            Background = new BackgroundDesc { Kind = BackgroundKind.Solid, Color = new Double3(0.5, 0.5, 0.5) },
+            Render = new RenderSettingsDesc { MaxPathDepth = 32 },
+        };
+        var stats = new RenderStats();
+        FilmBuffer film = FrameRenderer.Render(SnapshotBuilder.Build(scene), new RenderOptions { Threads = 2 }, stats);
+        double worst = 0;
+        int hits = 0;
+        for (int i = 0; i < film.Width * film.Height; i++)
+        {
+            if (film.InstanceId[i] < 0) continue;
+            hits++;
+            worst = Math.Max(worst, Math.Abs(film.Radiance[3 * i] - 0.5) / 0.5);
+        }
+        _out.WriteLine($"mesh ball: {hits} glass pixels, worst relative deficit {worst:E2}, {stats.SecondaryRays} secondary rays, {stats.PathDepthLimited} depth-cut, {stats.MaxSegmentsPerRay} max segments");
+        Assert.True(hits > 100 && stats.SecondaryRays > 2L * hits);
+        // As for the analytic shapes: pruned branches only (each < 1e-3).
+        Assert.True(worst < 0.005, $"mesh glass pixel differs from the sky by {worst:P2}");
     }
 }

@@ -20,6 +20,7 @@ public class SceneFileValidationTests
     [InlineData("\"materials\": { \"m\": { \"type\": §\"glass\" } } }", "$.materials.m.type", "unknown material type 'glass'", "allowed values: diffuse, mirror, dielectric, emissive")]
     [InlineData("\"materials\": { \"m\": { \"type\": \"dielectric\", \"ior\": §0 } } }", "$.materials.m.ior", "ior must be greater than 0", "")]
     [InlineData("\"render\": { \"maxPathDepth\": §0 } }", "$.render.maxPathDepth", "maxPathDepth must be", "")]
+    [InlineData("\"render\": { \"maxPathDepth\": §65 } }", "$.render.maxPathDepth", "maxPathDepth must be", "")]
     // wrong types
     [InlineData("\"camera\": { \"fovY\": §\"60\" } }", "$.camera.fovY", "expected a number but found the string \"60\"", "remove the quotes")]
     [InlineData("\"name\": §3 }", "$.name", "expected a string but found the number 3", "double quotes")]

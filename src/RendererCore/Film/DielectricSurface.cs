@@ -1,0 +1,23 @@
+using XPrimeRay.RendererCore.Common;
+using XPrimeRay.RendererCore.Optics;
+
+namespace XPrimeRay.RendererCore.Film;
+
+/// <summary>Which normal a dielectric surface refracts and reflects in (shared by the renderer and <c>trace</c>).</summary>
+public static class DielectricSurface
+{
+    /// <summary>
+    /// The shading normal (a mesh's interpolated normal, so a smooth mesh refracts like the surface it approximates
+    /// rather than like its facets) turned to face the arriving ray <paramref name="d"/>, unless with it the refracted ray
+    /// would go back out, or the reflected ray in, through the geometric surface (<paramref name="geometric"/>, facing
+    /// the ray): then the geometric normal.
+    /// </summary>
+    public static Double3 Normal(Double3 d, Double3 shading, Double3 geometric, double n1, double n2)
+    {
+        Double3 m = Double3.Dot(shading, geometric) > 0 ? shading : geometric;
+        if (m == geometric) return m;
+        if (Double3.Dot(d, m) >= 0 || Double3.Dot(Interface.Reflect(d, m), geometric) <= 0) return geometric;
+        if (Interface.Refract(d, m, n1, n2, out Double3 t) && Double3.Dot(t, geometric) >= 0) return geometric;
+        return m;
+    }
+}
