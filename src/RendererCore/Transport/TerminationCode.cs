@@ -17,4 +17,6 @@ public enum TerminationCode : byte
     Stopped = 5,
     /// <summary>The camera has no ray for the film point (outside a fisheye's image circle): no light.</summary>
     NoRay = 6,
+    /// <summary>A branch of a path through mirrors and dielectrics reached the render's path depth limit (it adds no light).</summary>
+    PathDepth = 7,
 }

@@ -12,7 +12,7 @@ namespace XPrimeRay.RendererCore.Tests.Film;
 
 public class FrameRendererTests
 {
-    private static SceneSnapshot LensScene(int spp) => SnapshotBuilder.Build(new SceneDescription
+    private static SceneSnapshot LensScene(int spp, bool shadows = true) => SnapshotBuilder.Build(new SceneDescription
     {
         Camera = new CameraDesc { WorldFromCamera = Affine3.Translation(new Double3(0, 0.5, 4)), Width = 48, Height = 27, SamplesPerPixel = spp },
         Fields = [new FieldSourceDesc { Path = "fields/lens", Curve = FieldCurveType.Luneburg, ROuter = 0.8, WorldFromLocal = Affine3.Translation(new Double3(0, 0.5, 1)) }],
@@ -22,7 +22,7 @@ public class FrameRendererTests
             new PrimitiveDesc { Path = "objects/ball", Kind = PrimitiveKind.Sphere, WorldFromLocal = Affine3.FromTrs(new Double3(0.5, 0.4, -1), default, new Double3(0.4, 0.4, 0.4)) },
         ],
         Materials = [new MaterialDesc(), new MaterialDesc { Name = "checker", CheckerColor = new Double3(0.1, 0.1, 0.1), CheckerScale = 0.25 }],
-        Render = new RenderSettingsDesc { StepLength = 0.05, Seed = 7 },
+        Render = new RenderSettingsDesc { StepLength = 0.05, Seed = 7, Shadows = shadows },
     });
 
     [Fact]
@@ -45,7 +45,12 @@ public class FrameRendererTests
         var stats = new RenderStats();
         FilmBuffer f = FrameRenderer.Render(s, new RenderOptions { Threads = 2 }, stats);
         Assert.Equal(48 * 27, stats.Rays);
-        Assert.Equal(f.StepCount.Sum(), stats.Steps);
+        // Shadow rays' steps are in the total but in no pixel's step count.
+        Assert.Equal(f.StepCount.Sum(), stats.Steps - stats.SecondarySteps);
+        Assert.True(stats.SecondarySteps > 0, "diffuse hits trace shadow rays");
+        var unshadowed = new RenderStats();
+        FrameRenderer.Render(LensScene(spp: 1, shadows: false), new RenderOptions { Threads = 2 }, unshadowed);
+        Assert.Equal(0, unshadowed.SecondarySteps);
         int hits = f.Termination.Count(t => t == (byte)TerminationCode.Hit);
         Assert.Equal(hits, stats.Hits);
         for (int i = 0; i < f.Termination.Length; i++)
