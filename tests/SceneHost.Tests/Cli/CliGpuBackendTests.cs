@@ -23,7 +23,8 @@ public class CliGpuBackendTests
         var backend = (XPrimeRay.GpuBackend.GpuRenderBackend)XPrimeRay.RendererCore.RenderBackends.BackendSelector.Create(
             XPrimeRay.RendererCore.RenderBackends.BackendMode.Gpu);
         if (backend.Device.IsCuda) return; // on a card the films agree within the tolerance GpuBackend.Tests states, not byte for byte
-        Assert.Equal(File.ReadAllBytes(dir.File("core.png")), File.ReadAllBytes(dir.File("gpu.png")));
+        // Byte for byte, but for the command line each PNG records.
+        Assert.Equal(PngText.ChunksBesidesCommandLine(dir.File("core.png")), PngText.ChunksBesidesCommandLine(dir.File("gpu.png")));
     }
 
     [Fact]
