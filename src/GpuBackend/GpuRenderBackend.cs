@@ -78,6 +78,7 @@ public sealed class GpuRenderBackend(GpuDevice device) : IRenderBackend
             var shading = new EndShading(snapshot, film);
             var outcomes = new RayOutcome[batch];
             RowCounters counters = default;
+            long done = 0;
             using MemoryBuffer1D<GeodesicFrame<TMetric, TIntegrator>, Stride1D.Dense> frameBuffer = accelerator.Allocate1D(new[] { frame });
             using MemoryBuffer1D<RayOutcome, Stride1D.Dense> outcomeBuffer = accelerator.Allocate1D<RayOutcome>(batch);
             for (long first = 0; first < rays; first += batch)
@@ -96,10 +97,12 @@ public sealed class GpuRenderBackend(GpuDevice device) : IRenderBackend
                         long ray = first + i;
                         shading.Add((int)(ray / frame.Samples), frame.Sample0 + (int)(ray % frame.Samples), outcomes[i].ToTransportResult(), ref counters);
                     }
-                options.Progress?.Report(new RenderProgress((int)((first + n) / frame.Samples / film.Width), film.Height));
+                done = first + n;
+                options.Progress?.Report(new RenderProgress((int)(done / frame.Samples / film.Width), film.Height));
             }
             stats.Add(counters);
-            if (!options.Cancellation.IsCancellationRequested) shading.Resolve();
+            // Cancelled (Ctrl-C): the rows whose every sample was shaded, as the CPU backends keep the rows they finished.
+            shading.Resolve((int)(done / frame.Samples / film.Width));
         }
     }
 }

@@ -43,11 +43,11 @@ public sealed class EndShading
         if (sample == 0) WriteAovs(pixel, in r);
     }
 
-    /// <summary>Every row's mean from its sums, and the film marked complete.</summary>
-    public void Resolve()
+    /// <summary>The means of the first <paramref name="rows"/> rows (all their samples added), and the film marked done that far.</summary>
+    public void Resolve(int rows)
     {
-        for (int y = 0; y < _film.Height; y++) _film.ResolveRow(y);
-        _film.RowsDone = _film.Height;
+        for (int y = 0; y < rows; y++) _film.ResolveRow(y);
+        _film.RowsDone = rows;
     }
 
     private Double3 Radiance(in TransportResult r, ref RowCounters c)

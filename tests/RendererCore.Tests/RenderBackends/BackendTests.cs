@@ -25,6 +25,15 @@ public class BackendTests
     }
 
     [Fact]
+    public void TheGpuBackendIsAnErrorUntilAProgramRegistersIt()
+    {
+        // RendererCore has no GPU dependency: without a registration (this test assembly links none) Gpu says where it lives.
+        var e = Assert.Throws<NotSupportedException>(() => BackendSelector.Create(BackendMode.Gpu));
+        Assert.Contains("XPrimeRay.GpuBackend", e.Message);
+        Assert.Throws<ArgumentException>(() => BackendSelector.Register(BackendMode.Core, () => new CoreBackend()));
+    }
+
+    [Fact]
     public void CompareOfLegacyAndCoreIsExactAndTimesTheSameStages()
     {
         SceneDescription scene = OrchestrationScenes.Lens(spp: 2);

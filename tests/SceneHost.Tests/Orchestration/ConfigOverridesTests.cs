@@ -78,7 +78,7 @@ public class ConfigOverridesTests
 
     public static IEnumerable<object[]> BadValues() =>
     [
-        ["backend", "gpu"], ["threads", "0"], ["threads", "two"], ["integrator", "RK5"], ["integrator", "99"],
+        ["backend", "cuda"], ["threads", "0"], ["threads", "two"], ["integrator", "RK5"], ["integrator", "99"],
         ["transport", "1"], ["transport", "Teleport"], ["tolerance", "-1"], ["tolerance", "NaN"], ["stepLength", "0"],
         ["minStepLength", "x"], ["maxStepLength", "Infinity"], ["collisionEveryNSteps", "-2"], ["maxSteps", "1.5"],
         ["escapeRadius", ""], ["fieldGrid", "yes"], ["fieldGridResolution", "0"], ["spp", "0"], ["seed", "-1"],
