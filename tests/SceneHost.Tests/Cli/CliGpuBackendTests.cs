@@ -6,7 +6,7 @@ namespace XPrimeRay.SceneHost.Tests.Cli;
 
 /// <summary>
 /// <c>--backend gpu</c> through the real command tree: wired into render, refused where it does not apply. Without a CUDA
-/// device the kernels run on ILGPU's CPU accelerator, where the image must equal the core backend's byte for byte.
+/// device the kernels run on ILGPU's CPU accelerator, where the image must equal the core backend's (pixels and linear radiance, byte for byte).
 /// </summary>
 [Collection(ConsoleCollection.Name)]
 public class CliGpuBackendTests
@@ -16,14 +16,16 @@ public class CliGpuBackendTests
     {
         using var dir = new OutputFolder();
         string[] common = [BundledScenes.Scene("kerr-disk"), "--width", "24", "--height", "16"];
-        CliResult gpu = CliRunner.Run(["render", .. common, "-o", dir.File("gpu.png"), "--backend", "gpu"]);
+        CliResult gpu = CliRunner.Run(["render", .. common, "-o", dir.File("gpu.png"), "--linear", dir.File("gpu.pfm"), "--backend", "gpu"]);
         Assert.True(gpu.ExitCode == 0, gpu.ToString());
-        CliResult core = CliRunner.Run(["render", .. common, "-o", dir.File("core.png"), "--backend", "core"]);
+        CliResult core = CliRunner.Run(["render", .. common, "-o", dir.File("core.png"), "--linear", dir.File("core.pfm"), "--backend", "core"]);
         Assert.True(core.ExitCode == 0, core.ToString());
         var backend = (XPrimeRay.GpuBackend.GpuRenderBackend)XPrimeRay.RendererCore.RenderBackends.BackendSelector.Create(
             XPrimeRay.RendererCore.RenderBackends.BackendMode.Gpu);
         if (backend.Device.IsCuda) return; // on a card the films agree within the tolerance GpuBackend.Tests states, not byte for byte
-        Assert.Equal(File.ReadAllBytes(dir.File("core.png")), File.ReadAllBytes(dir.File("gpu.png")));
+        // The files differ only in their provenance (the command line); pixels and linear radiance must be equal.
+        Assert.Equal(PngImage.Load(dir.File("core.png")).Rgb, PngImage.Load(dir.File("gpu.png")).Rgb);
+        Assert.Equal(File.ReadAllBytes(dir.File("core.pfm")), File.ReadAllBytes(dir.File("gpu.pfm")));
     }
 
     [Fact]
