@@ -15,7 +15,7 @@ namespace XPrimeRay.GpuBackend.Tests.Rendering;
 /// Tolerances: on ILGPU's CPU accelerator the kernel's IL, once ILGPU's compiler has accepted it, runs through the .NET JIT
 /// (no fused multiply-add contraction, the same libm), and the kernel integrates <c>ScalarRayState4</c>, whose sums are the
 /// same IEEE operations as the CPU's 256-bit lanes: the films must be equal bit for bit (measured: max |Δ| = 0, 0 mask
-/// mismatches on all five supported bundled scenes and every variant). On a CUDA device, PTX contracts a·b + c into FMA and uses NVIDIA's
+/// mismatches on all six supported bundled scenes and every variant). On a CUDA device, PTX contracts a·b + c into FMA and uses NVIDIA's
 /// libdevice for sqrt/sin/pow (within 1–2 ulp), which perturbs step sizes by ~1e-16 relative; chaotic rays near the
 /// photon ring can then end differently, so there the bound is the issue's: ≥ 99.9 % of termination masks agree and a
 /// per-pixel radiance difference ≤ 1e-3 (absolute, linear radiance of order 1) outside the disagreeing pixels — a bound
@@ -24,7 +24,9 @@ namespace XPrimeRay.GpuBackend.Tests.Rendering;
 [Collection(DeviceCollection.Name)]
 public sealed class CpuAgreementTests(SharedDevice shared)
 {
-    public static TheoryData<string> Supported => new() { "kerr-disk", "gargantua-disk", "gargantua-orbit", "gargantua-zamo", "wormhole" };
+    private static readonly string[] SupportedNames = ["kerr-disk", "kerr-orbit-shot", "gargantua-disk", "gargantua-orbit", "gargantua-zamo", "wormhole"];
+
+    public static TheoryData<string> Supported => new(SupportedNames);
 
     [Theory]
     [MemberData(nameof(Supported))]
@@ -65,7 +67,7 @@ public sealed class CpuAgreementTests(SharedDevice shared)
     {
         foreach (string name in Scenes.Names())
         {
-            if (Array.IndexOf(["kerr-disk", "gargantua-disk", "gargantua-orbit", "gargantua-zamo", "wormhole"], name) >= 0) continue;
+            if (Array.IndexOf(SupportedNames, name) >= 0) continue;
             var e = Assert.Throws<ConfigRefusedException>(() => shared.Backend.RenderFrame(Scenes.Load(name, 8, 8), new RenderOptions(), new RenderStats()));
             Assert.StartsWith("gpu backend: ", e.Message);
             Assert.EndsWith("render it with --backend core.", e.Message);
