@@ -15,4 +15,6 @@ public enum TerminationCode : byte
     Horizon = 4,
     /// <summary>The segment consumer asked the transport to stop (e.g. a segment budget).</summary>
     Stopped = 5,
+    /// <summary>Passed more wormhole throats than the ray's crossing budget allows (a loop of mouths: a hall of mirrors).</summary>
+    CrossingBudget = 6,
 }

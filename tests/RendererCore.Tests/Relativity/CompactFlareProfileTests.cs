@@ -16,14 +16,14 @@ public class CompactFlareProfileTests
     private readonly ITestOutputHelper _out;
     public CompactFlareProfileTests(ITestOutputHelper output) { _out = output; }
 
-    private const double Rho = 1, HalfLength = 0.4, Width = 1.5;
+    internal const double Rho = 1, HalfLength = 0.4, Width = 1.5;
     private static readonly CompactFlareProfile Profile = new(Rho, HalfLength, Width);
     private static readonly MorrisThorneMetric<CompactFlareProfile> Wormhole = new(Profile);
 
     private static double Smoothstep(double t) => t <= 0 ? 0 : t >= 1 ? 1 : t * t * t * (10 - 15 * t + 6 * t * t);
 
     /// <summary>Oracle r(ℓ): ρ + ∫₀^{|ℓ|−a} s(ξ/w) dξ by adaptive Simpson (the integrand is a polynomial on the flare, 1 beyond).</summary>
-    private static double OracleRadius(double l)
+    internal static double OracleRadius(double l)
     {
         double u = Math.Abs(l) - HalfLength;
         if (u <= 0) return Rho;
@@ -104,6 +104,14 @@ public class CompactFlareProfileTests
         double r = OracleRadius(l);
         return b / (r * Math.Sqrt(r * r - b * b));
     }
+
+    /// <summary>
+    /// Azimuth swept from infinity on one side to infinity on the other by a ray with b &lt; ρ: 2 × (exterior asin(b/R_m),
+    /// flare by quadrature, cylinder a·b/(ρ√(ρ² − b²))).
+    /// </summary>
+    internal static double CrossingSweepToInfinity(double b) =>
+        2 * (Math.Asin(b / (Rho + Width / 2)) + GeodesicTestKit.Integrate(l => DphiDl(l, b), HalfLength, HalfLength + Width, 1e-14)
+            + HalfLength * b / (Rho * Math.Sqrt(Rho * Rho - b * b)));
 
     /// <summary>
     /// b &lt; ρ: the ray crosses the throat from r₀ on one side to r₀ on the other. Swept azimuth = 2 × (exterior, in closed

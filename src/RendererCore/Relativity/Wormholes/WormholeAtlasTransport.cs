@@ -1,0 +1,238 @@
+using System;
+using XPrimeRay.RendererCore.Common;
+using XPrimeRay.RendererCore.Integrators;
+using XPrimeRay.RendererCore.Relativity.Metrics;
+using XPrimeRay.RendererCore.Transport;
+
+namespace XPrimeRay.RendererCore.Relativity.Wormholes;
+
+/// <summary>
+/// Transport through a <see cref="WormholeSceneGraph{TProfile}"/>: in a universe a ray flies in exact straight segments
+/// (RadiusBound 0) to the first mouth ball ahead (one BVH query) or out to the escape sphere; inside a ball it is a null
+/// geodesic of the wormhole's chart (<see cref="GeodesicTransport{TMetric, TIntegrator}"/> with the ball as its escape
+/// sphere), whose segments are placed in the universe of the side they start on; leaving the ball it is mapped back to that
+/// side's universe (<see cref="WormholeChart{TProfile}"/>) and flies straight again. Every segment carries its universe.
+/// </summary>
+/// <remarks>
+/// Ends: <see cref="TerminationCode.Escaped"/> beyond the escape radius (about each universe's origin, world units) with
+/// no mouth ahead; <see cref="TerminationCode.CrossingBudget"/> when a ray would pass more throats than the budget;
+/// <see cref="TerminationCode.MaxSteps"/> after <see cref="MaxMouthVisits"/> balls, or when a ball's own step limit runs out;
+/// otherwise what the chart integration ended with. Observers are static and Φ ≡ 0 where universes meet, so escaped rays
+/// have g = 1. Segments are not re-traceable (<see cref="CanRetrace"/> false): curved-hit refinement does not apply.
+/// </remarks>
+public readonly struct WormholeAtlasTransport<TProfile, TIntegrator> : IRayTransport<RayState3>
+    where TProfile : struct, IWormholeProfile
+    where TIntegrator : struct, IIntegrator<RayState4>
+{
+    private readonly WormholeSceneGraph<TProfile> _graph;
+    private readonly GeodesicTransport<MorrisThorneMetric<TProfile>, TIntegrator>[] _charts;
+    private readonly int _timeDirection;
+
+    /// <param name="graph">The universes and mouths.</param>
+    /// <param name="settings">Integration inside the balls (its escape radius is replaced by each mouth's radius).</param>
+    /// <param name="startUniverse">Universe the camera rays start in.</param>
+    /// <param name="crossingBudget">Most throats a ray may pass (≥ 0).</param>
+    /// <param name="escapeRadius">World radius about each universe's origin beyond which a ray with no mouth ahead has escaped; every mouth must lie inside it.</param>
+    /// <exception cref="ArgumentException">Bad universe, budget or radius, or a mouth beyond the escape radius.</exception>
+    public WormholeAtlasTransport(WormholeSceneGraph<TProfile> graph, GeodesicSettings settings, int startUniverse, int crossingBudget, double escapeRadius)
+    {
+        ArgumentNullException.ThrowIfNull(graph);
+        if (startUniverse < 0 || startUniverse >= graph.UniverseCount)
+            throw new ArgumentException($"the camera's universe {startUniverse} does not exist (0 … {graph.UniverseCount - 1})", nameof(startUniverse));
+        if (crossingBudget < 0) throw new ArgumentException($"the crossing budget must be ≥ 0 (got {crossingBudget})", nameof(crossingBudget));
+        if (!(escapeRadius > 0)) throw new ArgumentException($"the escape radius must be > 0 (got {escapeRadius})", nameof(escapeRadius));
+        for (int u = 0; u < graph.UniverseCount; u++)
+            if (graph.Extent(u) >= escapeRadius)
+                throw new ArgumentException($"universe {u} has a mouth reaching {graph.Extent(u):R} from its origin, beyond the escape radius {escapeRadius:R}: rays would escape before meeting it; raise the escape radius", nameof(escapeRadius));
+        _graph = graph;
+        StartUniverse = startUniverse; CrossingBudget = crossingBudget; EscapeRadius = escapeRadius;
+        _timeDirection = settings.TimeDirection;
+        _charts = new GeodesicTransport<MorrisThorneMetric<TProfile>, TIntegrator>[graph.Wormholes.Length];
+        for (int w = 0; w < _charts.Length; w++)
+        {
+            ref readonly WormholeChart<TProfile> chart = ref graph.Wormhole(w);
+            var inBall = new GeodesicSettings(settings.Tolerance, settings.InitialStep, settings.MinStep, settings.MaxStep, settings.MaxStepFractionOfRadius,
+                settings.MaxSteps, chart.MouthRadius, settings.HorizonMargin, settings.ProjectEverySteps, settings.TimeDirection);
+            _charts[w] = new GeodesicTransport<MorrisThorneMetric<TProfile>, TIntegrator>(chart.Metric, inBall);
+        }
+    }
+
+    public WormholeSceneGraph<TProfile> Graph => _graph;
+    public int StartUniverse { get; }
+    public int CrossingBudget { get; }
+    public double EscapeRadius { get; }
+
+    /// <summary>A ray that has entered this many mouth balls ends as <see cref="TerminationCode.MaxSteps"/> (orbits between mouths).</summary>
+    public const int MaxMouthVisits = 256;
+
+    public bool CanRetrace => false;
+
+    public TransportResult Advance<TSink>(RayState3 start, ref TSink sink) where TSink : struct, ISegmentSink
+    {
+        NoCrossings none = default;
+        return Trace(start, StartUniverse, ref sink, ref none).Transport;
+    }
+
+    public TransportResult Advance<TSink, TStarts>(RayState3 start, ref TSink sink, ref TStarts starts)
+        where TSink : struct, ISegmentSink where TStarts : struct, ISegmentStartSink<RayState3>
+    {
+        NoCrossings none = default;
+        return Trace(start, StartUniverse, ref sink, ref none).Transport;
+    }
+
+    public TransportResult Retrace<TSink>(in RayState3 from, double arcLength, double maxPieceLength, ref TSink sink)
+        where TSink : struct, ISegmentSink, ISegmentStartSink<RayState3> =>
+        throw new NotSupportedException("wormhole-atlas segments cannot be re-traced (CanRetrace is false)");
+
+    /// <summary>
+    /// Traces a ray from <paramref name="start"/> in <paramref name="universe"/>, streaming world segments into
+    /// <paramref name="sink"/> and each throat passage into <paramref name="crossings"/>.
+    /// </summary>
+    public AtlasResult Trace<TSink, TCrossings>(RayState3 start, int universe, ref TSink sink, ref TCrossings crossings)
+        where TSink : struct, ISegmentSink where TCrossings : struct, ICrossingSink
+    {
+        var result = new AtlasResult();
+        ref TransportResult t = ref result.Transport;
+        Double3 p = start.Position, d = start.Direction;
+        double traveled = start.PathLength;
+        bool inside = _graph.Containing(universe, p, out int wormhole, out int side);
+        while (true)
+        {
+            if (!inside)
+            {
+                double escape = EscapeDistance(p, d, EscapeRadius);
+                bool enters = _graph.FirstEntry(universe, p, d, escape, out wormhole, out side, out double run);
+                if (!enters) run = escape;
+                if (run > 0)
+                {
+                    Double3 q = p + d * run;
+                    t.Steps++; t.Segments++;
+                    bool go = sink.Accept(new RaySeg(p, q, traveled + run, 0, universe));
+                    p = q; traveled += run;
+                    if (!go) return Finish(ref result, TerminationCode.Stopped, p, d, traveled, universe);
+                }
+                if (!enters) return Finish(ref result, TerminationCode.Escaped, p, d, traveled, universe);
+            }
+            inside = false;
+            if (++result.MouthVisits > MaxMouthVisits) return Finish(ref result, TerminationCode.MaxSteps, p, d, traveled, universe);
+
+            ref readonly WormholeChart<TProfile> chart = ref _graph.Wormhole(wormhole);
+            Vector4d x = chart.WorldToChart(p, side);
+            Vector4d k = chart.DirectionToChart(in x, d);
+            var launch = new RayState4(in x, new Vector4d(_timeDirection * k[0], k[1], k[2], k[3]));
+            var placed = new MouthSink<TSink, TCrossings>(sink, crossings, in chart, wormhole, side, traveled, CrossingBudget - result.Crossings);
+            GeodesicResult g = _charts[wormhole].Advance(in launch, ref placed, ref placed);
+            Double3 local = chart.Metric.ToScene(in g.Final.X, out int endSide);
+            // A last step that ran from one side across the throat and out of the ball reports its crossing only here.
+            if (!placed.OverBudget && endSide != placed.Side) placed.Record(endSide, placed.LastStart);
+            sink = placed.Inner;
+            crossings = placed.Crossings;
+            traveled = placed.Traveled;
+            result.Crossings += placed.Crossed;
+            t.Steps += g.Transport.Steps; t.Segments += g.Transport.Segments; t.RejectedSteps += g.Transport.RejectedSteps;
+            t.MaxConstraintDrift = Math.Max(t.MaxConstraintDrift, g.Transport.MaxConstraintDrift);
+            MouthPlacement mouth = chart.Mouth(placed.Side);
+            p = mouth.PointToWorld(local);
+            universe = mouth.Universe;
+            d = chart.DirectionToWorld(in g.Final.X, in g.Final.K, out _);
+            if (placed.OverBudget) return Finish(ref result, TerminationCode.CrossingBudget, p, d, traveled, universe);
+            if (g.Transport.Termination != TerminationCode.Escaped) return Finish(ref result, g.Transport.Termination, p, d, traveled, universe);
+            // Escaped from the chart means it left the ball: fly on straight in the universe of the side it left by.
+        }
+    }
+
+    private static AtlasResult Finish(ref AtlasResult result, TerminationCode code, Double3 p, Double3 d, double traveled, int universe)
+    {
+        result.Transport.Termination = code;
+        result.Transport.Final = new RayState3(p, d, traveled);
+        result.Transport.Universe = universe;
+        result.Transport.FrequencyRatio = code == TerminationCode.Escaped ? 1 : double.NaN;
+        return result;
+    }
+
+    /// <summary>Distance along unit d to the sphere |x| = R ahead (0 when already outside and leaving).</summary>
+    private static double EscapeDistance(Double3 p, Double3 d, double radius)
+    {
+        double b = Double3.Dot(p, d), c = p.LengthSquared() - radius * radius, disc = b * b - c;
+        if (!(disc > 0)) return 0;
+        return Math.Max(0, -b + Math.Sqrt(disc));
+    }
+
+    /// <summary>
+    /// Places a chart's segments in the world of the side each starts on (scaled lengths and bounds, that side's universe),
+    /// reports throat passages and enforces the crossing budget (declining the first segment beyond it).
+    /// </summary>
+    private struct MouthSink<TSink, TCrossings> : ISegmentSink, ISegmentStartSink<GeodesicSegmentStart>
+        where TSink : struct, ISegmentSink where TCrossings : struct, ICrossingSink
+    {
+        public TSink Inner;
+        public TCrossings Crossings;
+        private readonly WormholeChart<TProfile> _chart;
+        private readonly int _wormhole;
+        private double _chartTraveled;
+        private GeodesicSegmentStart _previousStart;
+        public GeodesicSegmentStart LastStart;
+        public int Side, Left, Crossed;
+        public double Traveled;
+        public bool OverBudget;
+
+        public MouthSink(TSink inner, TCrossings crossings, in WormholeChart<TProfile> chart, int wormhole, int side, double traveled, int left)
+        {
+            Inner = inner; Crossings = crossings; _chart = chart; _wormhole = wormhole; Side = side; Traveled = traveled; Left = left;
+            _chartTraveled = 0; Crossed = 0; OverBudget = false; _previousStart = LastStart = default;
+        }
+
+        public void SegmentStart(in GeodesicSegmentStart start, int steps)
+        {
+            _previousStart = LastStart;
+            LastStart = start;
+        }
+
+        public bool Accept(in RaySeg segment)
+        {
+            int side = segment.Universe == 0 ? 1 : -1;
+            // The segment before this one started on the old side and ran across the throat.
+            if (side != Side && !Record(side, _previousStart)) return false;
+            MouthPlacement mouth = _chart.Mouth(side);
+            Traveled += mouth.Scale * (segment.TraveledB - _chartTraveled);
+            _chartTraveled = segment.TraveledB;
+            return Inner.Accept(new RaySeg(mouth.PointToWorld(segment.A), mouth.PointToWorld(segment.B), Traveled, segment.RadiusBound * mouth.Scale, mouth.Universe));
+        }
+
+        /// <summary>
+        /// A passage to <paramref name="side"/> within the step from <paramref name="straddle"/>; false (and
+        /// <see cref="OverBudget"/>) when the budget is spent. The crossing point is where ℓ = 0 on that step, found by
+        /// bisection over its affine length with single steps of the integrator (each as accurate as the accepted step);
+        /// its path length is the start's plus the chord to it.
+        /// </summary>
+        public bool Record(int side, in GeodesicSegmentStart straddle)
+        {
+            if (Left <= 0) { OverBudget = true; return false; }
+            Left--; Crossed++;
+            Double3 throat = ThroatPoint(in straddle, out Double3 from0);
+            MouthPlacement from = _chart.Mouth(Side), to = _chart.Mouth(side);
+            double path = Traveled - from.Scale * (_chartTraveled - straddle.PathLength - (throat - from0).Length());
+            Crossings.Crossed(new ThroatCrossing(_wormhole, from.Universe, to.Universe, from.PointToWorld(throat), to.PointToWorld(throat), path));
+            Side = side;
+            return true;
+        }
+
+        private readonly Double3 ThroatPoint(in GeodesicSegmentStart straddle, out Double3 start)
+        {
+            var system = new GeodesicSystem<MorrisThorneMetric<TProfile>>(_chart.Metric);
+            TIntegrator integrator = default;
+            start = _chart.Metric.ToScene(in straddle.State.X, out _);
+            double lo = 0, hi = straddle.LambdaSpan, l0 = straddle.State.X[1];
+            RayState4 at = straddle.State;
+            for (int i = 0; i < 60 && hi - lo > 1e-15 * Math.Abs(straddle.LambdaSpan); i++)
+            {
+                double mid = 0.5 * (lo + hi);
+                at = integrator.Step(ref system, in straddle.State, mid, 1, 1, out _);
+                if ((at.X[1] < 0) == (l0 < 0)) lo = mid; else hi = mid;
+            }
+            // ℓ = 0 to the bisection's resolution: the point of the throat sphere, r = r(0), in the mouth frame.
+            var x = new Vector4d(0, 0, at.X[2], at.X[3]);
+            return _chart.Metric.ToScene(in x, out _);
+        }
+    }
+}
