@@ -37,6 +37,8 @@ public sealed class BandRenderer<TTransport, TStart, TGeometry> : IBandRenderer
     private readonly FilmBuffer _film;
     private readonly PinholeCamera _camera;
     private readonly Background _sky, _farSky;
+    /// <summary>Each universe's sky in a scene of several (null otherwise: the scene's sky and a wormhole metric's far sky).</summary>
+    private readonly Background[]? _skies;
     private readonly RelativisticShading _shading;
     private readonly Double3 _diskAxis;
     private readonly bool _deferPass2;
@@ -60,6 +62,11 @@ public sealed class BandRenderer<TTransport, TStart, TGeometry> : IBandRenderer
         _camera = new PinholeCamera(snapshot.Camera);
         _sky = new Background(snapshot.Background);
         _farSky = snapshot.Metric?.FarBackground is { } far ? new Background(far) : _sky;
+        if (snapshot.Atlas is { } atlas)
+        {
+            _skies = new Background[atlas.UniverseCount];
+            for (int u = 0; u < _skies.Length; u++) _skies[u] = u == 0 ? _sky : new Background(atlas.Universe(snapshot, u).Background);
+        }
         _shading = new RelativisticShading(snapshot.Metric?.Disk, snapshot.Metric?.Redshift ?? false);
         _diskAxis = snapshot.Metric is { } m ? m.Placement.TransformVector(Double3.UnitZ) : Double3.UnitZ;
         _maxSegmentsPerRay = maxSegmentsPerRay;
@@ -270,7 +277,7 @@ public sealed class BandRenderer<TTransport, TStart, TGeometry> : IBandRenderer
     {
         int pixel = py * _film.Width + px;
         Double3 normal = default;
-        Double3 radiance = search.Hit ? ShadeHit(ref search.HitInfo, search.HitDirection, out normal) : ShadeEnd(in result, ref c);
+        Double3 radiance = search.Hit ? ShadeHit(ref search.HitInfo, search.HitDirection, search.HitUniverse, out normal) : ShadeEnd(in result, ref c);
         if (search.Hit) c.Hits++;
         _film.AddSample(pixel, radiance);
         c.Rays++;
@@ -299,24 +306,26 @@ public sealed class BandRenderer<TTransport, TStart, TGeometry> : IBandRenderer
         {
             case TerminationCode.Escaped:
                 c.Escaped++;
-                return _shading.Sky((r.Universe == 0 ? _sky : _farSky).Radiance(r.Final.Direction), r.FrequencyRatio);
+                return _shading.Sky((_skies is not null ? _skies[r.Universe] : r.Universe == 0 ? _sky : _farSky).Radiance(r.Final.Direction), r.FrequencyRatio);
             case TerminationCode.MaxSteps: c.MaxSteps++; return default;
             case TerminationCode.NumericalFailure: c.Failures++; return default;
             default: return default; // a horizon, or a ray its sink stopped (segment cap): no light
         }
     }
 
-    private Double3 ShadeHit(ref GeometryHit h, Double3 direction, out Double3 facingNormal)
+    /// <summary>Shades a hit with the materials, meshes and light of the universe it lies in.</summary>
+    private Double3 ShadeHit(ref GeometryHit h, Double3 direction, int universe, out Double3 facingNormal)
     {
+        SceneSnapshot scene = _snapshot.Atlas is { } atlas ? atlas.Universe(_snapshot, universe) : _snapshot;
         facingNormal = Double3.Dot(h.Normal, direction) > 0 ? -h.Normal : h.Normal;
         int instance = h.InstanceIndex;
-        int material = _snapshot.Instances.MaterialIndex[instance];
+        int material = scene.Instances.MaterialIndex[instance];
         if (h.PrimitiveId < 0)
-            return SurfaceShading.Shade(_snapshot.Materials, material, _snapshot.Light, h.Position, facingNormal);
-        var mesh = _snapshot.Meshes[_snapshot.Instances.MeshId[instance]].Mesh;
-        MeshSurface surface = MeshSurface.At(mesh, _snapshot.Instances.LocalFromWorld[instance], h.PrimitiveId, h.U, h.V, facingNormal);
+            return SurfaceShading.Shade(scene.Materials, material, scene.Light, h.Position, facingNormal);
+        var mesh = scene.Meshes[scene.Instances.MeshId[instance]].Mesh;
+        MeshSurface surface = MeshSurface.At(mesh, scene.Instances.LocalFromWorld[instance], h.PrimitiveId, h.U, h.V, facingNormal);
         facingNormal = surface.Normal;
-        return SurfaceShading.Shade(_snapshot.Materials, material, _snapshot.Light, h.Position, surface.Normal, surface.HasUv, surface.Uv);
+        return SurfaceShading.Shade(scene.Materials, material, scene.Light, h.Position, surface.Normal, surface.HasUv, surface.Uv);
     }
 
     /// <summary>The disk plane's normal (the metric's placed spin axis) facing the arriving ray.</summary>
@@ -327,7 +336,7 @@ public sealed class BandRenderer<TTransport, TStart, TGeometry> : IBandRenderer
         bool hit = search.Hit || result.HitDisk;
         _film.Termination[pixel] = (byte)(hit ? TerminationCode.Hit : result.Termination);
         _film.StepCount[pixel] = result.Steps;
-        _film.Universe[pixel] = (byte)(search.Hit ? 0 : result.Universe);
+        _film.Universe[pixel] = (byte)(search.Hit ? search.HitUniverse : result.Universe);
         _film.FrequencyRatio[pixel] = search.Hit ? float.NaN
             : result.HitDisk || result.Termination == TerminationCode.Escaped ? (result.FrequencyRatio == 0 ? 1f : (float)result.FrequencyRatio)
             : float.NaN;

@@ -25,7 +25,8 @@ public static class BandRenderers
     /// <summary>The internal geometry of the snapshot (analytic primitives and meshes, two-level BVH).</summary>
     public static IBandRenderer Create(SceneSnapshot snapshot, FilmBuffer film, int maxSegmentsPerRay, DebugOverlayBus? overlay = null,
         bool deferPass2 = false) =>
-        Create(snapshot, new BVHGeometryQueryProvider(snapshot), film, maxSegmentsPerRay, overlay, deferPass2);
+        snapshot.Atlas is null ? Create(snapshot, new BVHGeometryQueryProvider(snapshot), film, maxSegmentsPerRay, overlay, deferPass2)
+            : Create(snapshot, new AtlasGeometryQueryProvider(snapshot), film, maxSegmentsPerRay, overlay, deferPass2);
 
     private sealed class Factory<TGeometry>(SceneSnapshot snapshot, TGeometry geometry, FilmBuffer film, int maxSegments,
         DebugOverlayBus? overlay, bool deferPass2) : ITransportConsumer where TGeometry : struct, IGeometryQueryProvider

@@ -19,6 +19,7 @@ public struct RayHitSearch<TTransport, TStart, TGeometry>
     private readonly TGeometry _geometry;
     private readonly double _tau;
     private readonly bool _refine, _anyGeometry;
+    private readonly int _geometryUniverses;
     private double _traveledA;
     private int _index;
 
@@ -31,11 +32,14 @@ public struct RayHitSearch<TTransport, TStart, TGeometry>
     public double PathToHit;
     /// <summary>Index of the hit segment in the chain, and the integration steps taken up to its end.</summary>
     public int HitSegment, HitSteps;
+    /// <summary>The universe of the hit segment (whose snapshot shades the hit).</summary>
+    public int HitUniverse;
     public long Candidates;
 
     public RayHitSearch(in TTransport transport, in TGeometry geometry, RefinePolicy policy, RefineTally tally)
     {
         _transport = transport; _geometry = geometry; _tau = policy.Tau; _refine = policy.Enabled; _anyGeometry = policy.AnyGeometry; Tally = tally;
+        _geometryUniverses = policy.GeometryUniverses; HitUniverse = 0;
         _traveledA = 0; _index = 0;
         Hit = false; HitInfo = default; HitDirection = default; PathToHit = -1; HitSegment = -1; HitSteps = 0; Candidates = 0;
     }
@@ -46,7 +50,7 @@ public struct RayHitSearch<TTransport, TStart, TGeometry>
         int index = _index++;
         double traveledA = _traveledA;
         _traveledA = seg.TraveledB;
-        if (!_anyGeometry || !seg.InSceneUniverse) return true;
+        if (!_anyGeometry || seg.Universe >= _geometryUniverses) return true;
         bool found;
         Common.Double3 direction = seg.B - seg.A;
         GeometryHit h;
@@ -68,7 +72,7 @@ public struct RayHitSearch<TTransport, TStart, TGeometry>
             if (found) pathToHit = traveledA + h.T * (seg.TraveledB - traveledA);
         }
         if (!found) return true;
-        Hit = true; HitInfo = h; PathToHit = pathToHit; HitSegment = index; HitSteps = steps;
+        Hit = true; HitInfo = h; PathToHit = pathToHit; HitSegment = index; HitSteps = steps; HitUniverse = seg.Universe;
         HitDirection = direction;
         return false;
     }

@@ -23,4 +23,6 @@ public sealed record SceneDescription
     public RenderSettingsDesc Render { get; init; } = new();
     /// <summary>The spacetime light follows (Tier 2); null: Euclidean space with GRIN fields (Tiers 0–1).</summary>
     public MetricDesc? Metric { get; init; }
+    /// <summary>Other universes and the wormholes joining them to this one (null: a single universe).</summary>
+    public AtlasDesc? Atlas { get; init; }
 }

@@ -34,6 +34,8 @@ public sealed class SceneSnapshot
     public RenderSettingsDesc Render { get; init; } = new();
     /// <summary>Tier-2 spacetime of the scene; null for Tier-0 (GRIN) scenes.</summary>
     public MetricDesc? Metric { get; init; }
+    /// <summary>The other universes and the wormholes (null: one universe).</summary>
+    public AtlasSnapshot? Atlas { get; init; }
     /// <summary>The authored fields (e.g. medium velocities for the Gordon transport), in authoring order.</summary>
     public System.Collections.Generic.IReadOnlyList<FieldSourceDesc> FieldSources { get; init; } = [];
     public string Name { get; init; } = "scene";

@@ -90,5 +90,6 @@ public sealed class SnapshotStages
         Render = _scene.Render,
         Metric = _scene.Metric,
         FieldSources = _scene.Fields,
+        Atlas = _scene.Atlas is { } atlas ? AtlasSnapshot.Build(atlas) : null,
     };
 }

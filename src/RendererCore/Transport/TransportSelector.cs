@@ -36,6 +36,13 @@ public static class TransportSelector
     /// </summary>
     public static void Run<TConsumer>(SceneSnapshot snapshot, MetricDesc? metric, TConsumer consumer) where TConsumer : ITransportConsumer
     {
+        if (snapshot.Atlas is not null)
+        {
+            // Several universes: straight flight between mouths, the wormholes' charts inside them.
+            if (metric is not null) throw new MetricSetupException("a scene with an atlas of universes cannot also have a metric: its light is curved only inside wormhole mouths; remove 'metric'");
+            Relativity.Wormholes.AtlasTransportSelector.Run(snapshot, consumer);
+            return;
+        }
         if (metric is null) Run(snapshot, TransportSettings.From(snapshot.Render), consumer);
         else RunGeodesic(metric, TetradLaunch.ForCamera(snapshot.Camera, metric.Observer, metric.OrbitRadius), new AsRayTransport<TConsumer>(consumer), snapshot);
     }

@@ -27,6 +27,23 @@ public readonly struct MouthPlacement
         _mouthFromWorld = worldFromMouth.Inverse();
     }
 
+    private MouthPlacement(int universe, double scale, in Affine3 worldFromMouth, in Affine3 mouthFromWorld)
+    {
+        Universe = universe; Scale = scale; _worldFromMouth = worldFromMouth; _mouthFromWorld = mouthFromWorld;
+    }
+
+    /// <summary>
+    /// The same mouth with its frame turned by the rotation <paramref name="mouthFromTurned"/> (columns: the turned axes in the
+    /// mouth's frame). A spherically symmetric wormhole looks the same in any frame, so turning both mouths alike changes nothing
+    /// physical; the atlas turns each visit's frame so the ray moves in its equator, far from the chart's poles.
+    /// </summary>
+    public MouthPlacement Turned(in Affine3 mouthFromTurned)
+    {
+        Affine3 turnedFromMouth = new(mouthFromTurned.M00, mouthFromTurned.M10, mouthFromTurned.M20, mouthFromTurned.M01, mouthFromTurned.M11,
+            mouthFromTurned.M21, mouthFromTurned.M02, mouthFromTurned.M12, mouthFromTurned.M22, default);
+        return new MouthPlacement(Universe, Scale, _worldFromMouth.Compose(in mouthFromTurned), turnedFromMouth.Compose(in _mouthFromWorld));
+    }
+
     /// <summary>A mouth at <paramref name="centre"/> with the universe's axes.</summary>
     public static MouthPlacement At(int universe, Double3 centre, double scale = 1) => new(universe, Affine3.Translation(centre), scale);
 

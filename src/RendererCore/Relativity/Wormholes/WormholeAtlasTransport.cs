@@ -116,7 +116,7 @@ public readonly struct WormholeAtlasTransport<TProfile, TIntegrator> : IRayTrans
             inside = false;
             if (++result.MouthVisits > MaxMouthVisits) return Finish(ref result, TerminationCode.MaxSteps, p, d, traveled, universe);
 
-            ref readonly WormholeChart<TProfile> chart = ref _graph.Wormhole(wormhole);
+            WormholeChart<TProfile> chart = _graph.Wormhole(wormhole).TurnedFor(p, d, side);
             Vector4d x = chart.WorldToChart(p, side);
             Vector4d k = chart.DirectionToChart(in x, d);
             var launch = new RayState4(in x, new Vector4d(_timeDirection * k[0], k[1], k[2], k[3]));

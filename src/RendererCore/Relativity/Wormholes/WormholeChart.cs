@@ -43,7 +43,30 @@ public readonly struct WormholeChart<TProfile> : IChartMap where TProfile : stru
         A = a; B = b;
     }
 
+    private WormholeChart(in WormholeChart<TProfile> chart, MouthPlacement a, MouthPlacement b)
+    {
+        Metric = chart.Metric; MouthRadius = chart.MouthRadius; MouthLength = chart.MouthLength; A = a; B = b;
+    }
+
     public MouthPlacement Mouth(int side) => side < 0 ? B : A;
+
+    /// <summary>
+    /// This wormhole with both mouth frames turned so that a ray at world point <paramref name="world"/> (near the mouth on
+    /// <paramref name="side"/>) moving along <paramref name="direction"/> lies in the chart's equator θ = π/2, at φ = 0: the
+    /// spherical chart's poles, where sin θ = 0, are then a quarter turn from the ray's plane. (A radial ray's plane is any
+    /// plane through it.)
+    /// </summary>
+    public WormholeChart<TProfile> TurnedFor(Double3 world, Double3 direction, int side)
+    {
+        MouthPlacement mouth = Mouth(side);
+        Double3 p = mouth.PointToLocal(world), d = mouth.DirectionToLocal(direction);
+        Double3 e1 = p.Normalized(), n = Double3.Cross(p, d);
+        if (!(n.Length() > 1e-12 * p.Length()))
+            n = Double3.Cross(e1, Math.Abs(e1.X) < 0.9 ? Double3.UnitX : Double3.UnitY);
+        Double3 e3 = n.Normalized(), e2 = Double3.Cross(e3, e1);
+        Affine3 turn = Affine3.FromColumns(e1, e2, e3, default);
+        return new WormholeChart<TProfile>(in this, A.Turned(in turn), B.Turned(in turn));
+    }
 
     /// <summary>World radius of the mouth's ball on <paramref name="side"/>.</summary>
     public double WorldRadius(int side) => MouthRadius * Mouth(side).Scale;

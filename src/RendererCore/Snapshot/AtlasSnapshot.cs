@@ -1,0 +1,32 @@
+using System;
+using System.Linq;
+using XPrimeRay.RendererCore.Scene;
+
+namespace XPrimeRay.RendererCore.Snapshot;
+
+/// <summary>A built <see cref="AtlasDesc"/>: one snapshot per universe (its own TLAS, BLAS, materials, light and sky).</summary>
+public sealed class AtlasSnapshot
+{
+    private readonly SceneSnapshot[] _children;
+
+    private AtlasSnapshot(AtlasDesc desc, SceneSnapshot[] children) { Desc = desc; _children = children; }
+
+    public AtlasDesc Desc { get; }
+    public int UniverseCount => _children.Length + 1;
+
+    /// <summary>Universe <paramref name="universe"/>'s snapshot: <paramref name="root"/> for 0, else the child scene's.</summary>
+    public SceneSnapshot Universe(SceneSnapshot root, int universe) => universe == 0 ? root : _children[universe - 1];
+
+    /// <exception cref="ArgumentException">A universe holds an atlas of its own or a metric (all universes are declared by the root, and are flat).</exception>
+    public static AtlasSnapshot Build(AtlasDesc desc)
+    {
+        for (int i = 0; i < desc.Universes.Count; i++)
+        {
+            if (desc.Universes[i].Atlas is not null)
+                throw new ArgumentException($"universe {i + 1} ('{desc.Universes[i].Name}') declares universes of its own: declare every universe in the root scene's atlas");
+            if (desc.Universes[i].Metric is not null)
+                throw new ArgumentException($"universe {i + 1} ('{desc.Universes[i].Name}') has a metric: universes of an atlas are flat; remove its 'metric'");
+        }
+        return new AtlasSnapshot(desc, desc.Universes.Select(u => SnapshotBuilder.Build(u)).ToArray());
+    }
+}
