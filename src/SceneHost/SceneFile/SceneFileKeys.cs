@@ -12,7 +12,8 @@ public static class SceneFileKeys
     /// <summary>Table name → allowed keys, in documentation order.</summary>
     public static IReadOnlyDictionary<string, IReadOnlyList<string>> Tables { get; } = new Dictionary<string, IReadOnlyList<string>>
     {
-        ["scene"] = ["$schema", "format", "name", "camera", "fields", "materials", "meshes", "objects", "light", "background", "render", "metric"],
+        ["scene"] = ["$schema", "format", "name", "camera", "fields", "materials", "meshes", "objects", "light", "background", "render", "metric",
+                      "atlas"],
         ["camera"] = ["position", "lookAt", "rotation", "up", "fovY", "resolution", "samplesPerPixel"],
         ["field"] = ["name", "model", "shape", "curve", "profile", "a", "b", "c", "rInner", "rOuter", "amplitude",
                      "profileRadius", "n", "flags", "transform", "velocity", "allowSubluminalIndex"],
@@ -37,6 +38,9 @@ public static class SceneFileKeys
         ["stepPolicy"] = ["stepLength", "minStepLength", "maxStepLength", "stepAdaptGain", "lowCurvatureBoost"],
         ["analyticBend"] = ["beta", "gamma", "bendScale"],
         ["fieldGrid"] = ["enabled", "resolution"],
+        ["atlas"] = ["universes", "wormholes", "cameraUniverse", "crossingBudget", "escapeRadius", "tolerance"],
+        ["wormhole"] = ["rho", "halfLength", "flareWidth", "a", "b"],
+        ["mouth"] = ["universe", "position", "rotation", "scale"],
         ["metric"] = MetricSceneKeys.Level(null),
         ["observer"] = MetricSceneKeys.Level(RendererCore.Scene.MetricParameters.ObserverParameters.Group),
         ["accretionDisk"] = MetricSceneKeys.Level(RendererCore.Scene.MetricParameters.DiskParameters.Group),

@@ -31,11 +31,12 @@ internal static class SceneReader
         BackgroundDesc background = BackgroundReader.Read(s.Get("background"), d, baseDirectory, options);
         RenderSettingsDesc render = RenderSettingsReader.Read(s.Object("render", "render", "the render settings"), metricScene: s.Has("metric"));
         MetricDesc? metric = MetricReader.Read(s.Object("metric", "metric", "the metric"), node => BackgroundReader.Read(node, d, baseDirectory, options));
+        AtlasDesc? atlas = AtlasReader.Read(s.Object(AtlasReader.Key, "atlas", "the atlas"), baseDirectory, options, s.Has("metric"), s.Has("fields"));
 
         return (new SceneDescription
         {
             Name = name, Camera = camera, Fields = fields, Primitives = primitives, Materials = materials.Materials,
-            Light = light, Background = background, Render = render, Metric = metric,
+            Light = light, Background = background, Render = render, Metric = metric, Atlas = atlas,
         }, meshInstances);
     }
 
