@@ -116,8 +116,31 @@ internal static class TraceCommand
         }
         else w.WriteNull("hit");
         if (r.Geodesic is { } g) WriteGeodesic(w, g);
+        if (r.Atlas is { } atlas) WriteAtlas(w, atlas);
         w.WriteEndObject();
     });
+
+    private static void WriteAtlas(Utf8JsonWriter w, XPrimeRay.SceneHost.Tracing.AtlasTraceInfo a)
+    {
+        w.WriteStartObject("atlas");
+        w.WriteNumber("start_universe", a.StartUniverse);
+        w.WriteNumber("final_universe", a.FinalUniverse);
+        w.WriteNumber("mouth_visits", a.MouthVisits);
+        w.WriteStartArray("crossings");
+        foreach (var c in a.Crossings)
+        {
+            w.WriteStartObject();
+            w.WriteNumber("wormhole", c.Wormhole);
+            w.WriteNumber("from_universe", c.FromUniverse);
+            w.WriteNumber("to_universe", c.ToUniverse);
+            w.Vector("from_point", c.FromPoint);
+            w.Vector("to_point", c.ToPoint);
+            w.FiniteOrNull("path_length", c.PathLength);
+            w.WriteEndObject();
+        }
+        w.WriteEndArray();
+        w.WriteEndObject();
+    }
 
     private static void WriteGeodesic(Utf8JsonWriter w, GeodesicTraceInfo g)
     {
@@ -215,6 +238,12 @@ internal static class TraceCommand
             Console.WriteLine(string.Create(inv, $"E, L_z, b, Q:    {g.Initial.Energy:G10}, {g.Initial.AngularMomentumZ:G10}, {g.Initial.ImpactParameter:G10}, {g.Initial.Carter:G10}"));
             Console.WriteLine(string.Create(inv, $"drift E, L_z, Q: {Math.Abs(g.Final.Energy - g.Initial.Energy):G3}, {Math.Abs(g.Final.AngularMomentumZ - g.Initial.AngularMomentumZ):G3}, {Math.Abs(g.Final.Carter - g.Initial.Carter):G3}; max |g(k,k)|/(k^t)² {g.MaxNullViolation:G3}"));
             if (g.HitDisk) Console.WriteLine(string.Create(inv, $"disk:            r = {g.DiskRadius:G6}, g = {g.DiskFrequencyRatio:G6}"));
+        }
+        if (r.Atlas is { } a)
+        {
+            Console.WriteLine(string.Create(inv, $"universes:       started in {a.StartUniverse}, ended in {a.FinalUniverse}; {a.MouthVisits} mouth(s) entered, {a.Crossings.Count} throat(s) passed"));
+            foreach (var c in a.Crossings)
+                Console.WriteLine(string.Create(inv, $"  wormhole {c.Wormhole}: universe {c.FromUniverse} at {c.FromPoint} → universe {c.ToUniverse} at {c.ToPoint}, path {c.PathLength:G10}"));
         }
     }
 }

@@ -38,6 +38,12 @@ public static class SingleRayTracer
             : throw new UsageException("trace needs a scene file, or --metric for an empty scene in a metric.");
         // A metric checks the shared settings by its own parameter rules (MetricOverrides); a GRIN trace here.
         if (MetricOverrides.Resolve(scene.Metric, request) is { } metric) return GeodesicTracer.Trace(scene, metric, request.From, direction);
+        if (scene.Atlas is not null)
+        {
+            if (request.EscapeRadius is not null || request.Integrator is not null || request.Tolerance is not null || request.StepLength is not null || request.MaxSteps is not null)
+                throw new UsageException("--escape-radius, --integrator, --tol, --step and --max-steps do not apply to a scene with an \"atlas\" (light is straight between the mouths and DOPRI5 inside them): set atlas.escapeRadius and atlas.tolerance in the scene file instead, and drop these options.");
+            return AtlasTracer.Trace(SnapshotBuilder.Build(scene), new RayState3(request.From, direction));
+        }
         if (request.EscapeRadius is { } er && !(er > 0)) throw new UsageException($"--escape-radius must be positive (got {er}).");
         if (request.Tolerance is { } tol && !(tol > 0)) throw new UsageException($"--tol must be positive (got {tol}).");
         if (request.Tolerance is { } tiny && tiny < RendererCore.Config.ConfigResolver.SmallestTolerance)

@@ -17,4 +17,7 @@ public sealed record TraceReport(
 {
     /// <summary>Curved-spacetime details when the ray followed a metric (null for Tiers 0–1).</summary>
     public GeodesicTraceInfo? Geodesic { get; init; }
+
+    /// <summary>Universes and throats when the scene has an atlas (null otherwise).</summary>
+    public AtlasTraceInfo? Atlas { get; init; }
 }
