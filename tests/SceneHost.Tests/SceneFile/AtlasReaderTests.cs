@@ -1,0 +1,95 @@
+using System.IO;
+using System.Linq;
+using XPrimeRay.SceneHost.SceneFile;
+using XPrimeRay.RendererCore.Scene;
+using XPrimeRay.SceneHost.Tests.Output;
+using XPrimeRay.SceneHost.Tests.TestSupport;
+using XPrimeRay.SceneHost.Tracing;
+using Xunit;
+using static XPrimeRay.SceneHost.Tests.SceneFile.SceneFileTestSupport;
+
+namespace XPrimeRay.SceneHost.Tests.SceneFile;
+
+/// <summary>The scene file's "atlas": universes as scene files, wormholes with a mouth in each of two, and its errors.</summary>
+public class AtlasReaderTests
+{
+    private const string Far = "{ \"format\": \"xprimeray-scene/1\", \"name\": \"far\", \"background\": { \"type\": \"solid\", \"color\": [0, 0, 1] } }";
+
+    private static string Root(string atlasBody) => Header + "\"atlas\": { " + atlasBody + " } }";
+
+    [Fact]
+    public void BundledSceneLoadsItsThreeUniversesAndTwoWormholes()
+    {
+        SceneDescription s = SceneLoading.Load(BundledScenes.Scene("wormhole-atlas"));
+        AtlasDesc atlas = Assert.IsType<AtlasDesc>(s.Atlas);
+        Assert.Equal(3, atlas.UniverseCount);
+        Assert.Equal(["atlas-dunes", "atlas-ice"], atlas.Universes.Select(u => u.Name));
+        Assert.Equal(2, atlas.Wormholes.Count);
+        Assert.Equal((1, 2), (atlas.Wormholes[1].A.Universe, atlas.Wormholes[1].B.Universe));
+        Assert.Equal(1.6, atlas.Wormholes[1].A.Scale);
+        Assert.Equal(8, atlas.CrossingBudget);
+    }
+
+    [Fact]
+    public void MissingUniverseFileIsAnErrorAtItsName()
+    {
+        using var dir = new TempDirectory();
+        ExpectSingleError(Header + "\"atlas\": { \"universes\": [§\"nowhere.json\"], \"wormholes\": [ { \"a\": {}, \"b\": {} } ] } }",
+            "$.atlas.universes[0]", "does not exist", baseDirectory: dir.Path);
+    }
+
+    [Fact]
+    public void MouthInAUniverseThatDoesNotExistIsAnError()
+    {
+        using var dir = new TempDirectory();
+        File.WriteAllText(dir.File("far.json"), Far);
+        ExpectSingleError(Root("\"universes\": [\"far.json\"], \"wormholes\": [ { \"a\": {}, \"b\": { \"universe\": §2 } } ]"),
+            "$.atlas.wormholes[0].b.universe", "universe 2 does not exist", baseDirectory: dir.Path);
+    }
+
+    [Fact]
+    public void AUniverseMayNotDeclareUniversesOfItsOwn()
+    {
+        // This also keeps files from including each other in a loop: a universe's own atlas is never followed.
+        using var dir = new TempDirectory();
+        File.WriteAllText(dir.File("loop.json"), Root("\"universes\": [\"loop.json\"], \"wormholes\": [ { \"a\": {}, \"b\": {} } ]"));
+        SceneFileException e = Fail(Root("\"universes\": [\"loop.json\"], \"wormholes\": [ { \"a\": {}, \"b\": {} } ]"), baseDirectory: dir.Path);
+        Assert.Contains("declares an atlas of its own", e.Message);
+    }
+
+    [Fact]
+    public void AnAtlasWithAMetricOrFieldsIsAnError()
+    {
+        using var dir = new TempDirectory();
+        File.WriteAllText(dir.File("far.json"), Far);
+        SceneFileException metric = Fail(Header + "\"metric\": { \"type\": \"Ellis\" }, \"atlas\": { \"universes\": [\"far.json\"], \"wormholes\": [ { \"a\": {}, \"b\": {} } ] } }", baseDirectory: dir.Path);
+        Assert.Contains("cannot also have a \"metric\"", metric.Message);
+        SceneFileException fields = Fail(Header + "\"fields\": [ { \"rOuter\": 1 } ], \"atlas\": { \"universes\": [\"far.json\"], \"wormholes\": [ { \"a\": {}, \"b\": {} } ] } }", baseDirectory: dir.Path);
+        Assert.Contains("cannot have \"fields\"", fields.Message);
+    }
+
+    [Fact]
+    public void AnAtlasNeedsAWormhole()
+    {
+        ExpectSingleError(Root("\"wormholes\": §[]"), "$.atlas.wormholes", "at least one wormhole");
+    }
+
+    [Fact]
+    public void TraceThroughTheBundledSceneReportsItsCrossing()
+    {
+        // Aimed at mouth A's centre from the camera: radial, so it passes the throat and leaves mouth B (turned half round
+        // about y in universe 1) along the mirrored direction; the throat points lie ρ = 1 from both centres.
+        TraceReport r = SingleRayTracer.Trace(new TraceRequest
+        {
+            ScenePath = BundledScenes.Scene("wormhole-atlas"),
+            From = new(0.4, 2.0, 3.9),
+            Direction = new(-0.4, -0.1, -3.9),
+        });
+        AtlasTraceInfo atlas = Assert.IsType<AtlasTraceInfo>(r.Atlas);
+        var c = Assert.Single(atlas.Crossings);
+        Assert.Equal((0, 0, 1), (atlas.StartUniverse, c.FromUniverse, c.ToUniverse));
+        Assert.Equal(1.0, (c.FromPoint - new RendererCore.Common.Double3(0, 1.9, 0)).Length(), 9);
+        Assert.Equal(1.0, (c.ToPoint - new RendererCore.Common.Double3(0, 1.9, 0)).Length(), 9);
+        Assert.Equal(1, atlas.FinalUniverse);
+    }
+}
