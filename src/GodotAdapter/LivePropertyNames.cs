@@ -23,6 +23,7 @@ public static class LivePropertyNames
         [AddonNames.FieldSource3D] = Constants(typeof(AddonNames.Field)),
         [AddonNames.FieldGrid3D] = Constants(typeof(AddonNames.Grid)),
         [AddonNames.MetricSource3D] = [.. AddonNames.Metric.All],
+        [GodotWormholeMapping.Kind] = [.. GodotWormholeMapping.All],
         [AddonNames.GrinFilmCamera] = [.. Constants(typeof(AddonNames.Camera)), "fov", "projection", "keep_aspect", "current"],
     };
 

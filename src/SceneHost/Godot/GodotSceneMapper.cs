@@ -58,6 +58,7 @@ public static class GodotSceneMapper
             case AddonNames.FieldSource3D: s.Fields.Add(GodotAddonMapping.Field(node, "fields/" + path, world, owner, s.Warn)); break;
             case AddonNames.FieldGrid3D: s.GridResolution ??= GodotAddonMapping.GridResolution(node, owner, s.Warn); break;
             case AddonNames.MetricSource3D: s.Metrics.Add((owner, node, world)); break;
+            case GodotWormholeMapping.Kind: s.Mouths.Add((owner, node, world)); break;
             case AddonNames.GrinFilmCamera: s.Cameras.Add((path, node, world, true)); break;
             case "Camera3D": s.Cameras.Add((path, node, world, false)); break;
             case "MeshInstance3D": Mesh(s, path, node, world, owner); break;
@@ -118,6 +119,7 @@ public static class GodotSceneMapper
         public readonly List<MaterialDesc> Materials = new() { new MaterialDesc() };
         public readonly List<(string Path, GodotNode Node, Affine3 World, bool Film)> Cameras = new();
         public readonly List<(string Owner, GodotNode Node, Affine3 World)> Metrics = new();
+        public readonly List<(string Owner, GodotNode Node, Affine3 World)> Mouths = new();
         public readonly List<GodotSceneError> Errors = new();
         public LightDesc? Light;
         public BackgroundDesc? Background;
@@ -138,6 +140,11 @@ public static class GodotSceneMapper
             var (camera, render) = GodotAddonMapping.CameraAndSettings(Cameras, Warn);
             if (GridResolution is { } res) render = render with { UseFieldGrid = true, FieldGridResolution = res };
             MetricDesc? metric = Metric();
+            AtlasDesc? atlas = GodotWormholeMapping.Atlas(Mouths, Warn, (owner, line, problem, fix) => Errors.Add(new GodotSceneError(owner, line, problem, fix)));
+            if (atlas is not null && metric is not null)
+                Errors.Add(new GodotSceneError(Mouths[0].Owner, Mouths[0].Node.Line, "a scene with WormholeMouth3D nodes cannot also have a MetricSource3D: its light is curved only inside the mouths", "remove the MetricSource3D (or the mouths)"));
+            if (atlas is not null && Fields.Count > 0)
+                Errors.Add(new GodotSceneError(Mouths[0].Owner, Mouths[0].Node.Line, "a scene with WormholeMouth3D nodes cannot have FieldSource3D nodes: light between the mouths travels in straight lines", "remove the FieldSource3D nodes (or the mouths)"));
             if (Errors.Count > 0) throw new GodotSceneException(Errors.ToArray());
             return new SceneDescription
             {
@@ -152,6 +159,7 @@ public static class GodotSceneMapper
                 Background = Background ?? new BackgroundDesc(),
                 Render = render,
                 Metric = metric,
+                Atlas = atlas,
             };
         }
 

@@ -11,13 +11,15 @@ namespace XPrimeRay.SceneHost.Tests.Godot;
 
 /// <summary>
 /// The Godot demo project's scenes rendered headlessly from their .tscn against committed golden images: main.tscn
-/// (issue 7: a GRIN lens, meshes) and blackhole.tscn (a MetricSource3D: Kerr with a disk, the node rolled 20°).
+/// (issue 7: a GRIN lens, meshes), blackhole.tscn (a MetricSource3D: Kerr with a disk, the node rolled 20°) and wormhole.tscn (a WormholeMouth3D whose
+/// far side is universes/far_world.tscn).
 /// </summary>
 public class GodotDemoGoldenTests
 {
     [Theory]
     [InlineData("main")]
     [InlineData("blackhole")]
+    [InlineData("wormhole")]
     public void DemoSceneRendersLikeItsGolden(string scene)
     {
         // Same metric and thresholds as the bundled-scene goldens (see GoldenImageTests for why they are tolerant).
