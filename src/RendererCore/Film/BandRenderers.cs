@@ -1,3 +1,4 @@
+using System;
 using XPrimeRay.RendererCore.Common;
 using XPrimeRay.RendererCore.Geometry;
 using XPrimeRay.RendererCore.Snapshot;
@@ -17,6 +18,9 @@ public static class BandRenderers
     public static IBandRenderer Create<TGeometry>(SceneSnapshot snapshot, TGeometry geometry, FilmBuffer film,
         int maxSegmentsPerRay, DebugOverlayBus? overlay = null, bool deferPass2 = false) where TGeometry : struct, IGeometryQueryProvider
     {
+        // Each universe of an atlas has geometry of its own, which only the internal per-universe BVHs know.
+        if (snapshot.Atlas is not null && typeof(TGeometry) != typeof(AtlasGeometryQueryProvider))
+            throw new ArgumentException($"a scene with wormhole universes is rendered with the internal geometry (the Core backend), not {typeof(TGeometry).Name}: choose the Core backend", nameof(geometry));
         var factory = new Factory<TGeometry>(snapshot, geometry, film, maxSegmentsPerRay, overlay, deferPass2);
         TransportSelector.Run(snapshot, factory);
         return factory.Created!;

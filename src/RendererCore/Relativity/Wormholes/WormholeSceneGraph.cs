@@ -97,16 +97,29 @@ public sealed class WormholeSceneGraph<TProfile> where TProfile : struct, IWormh
         return visitor.Best >= 0 && t <= maxDistance;
     }
 
-    /// <summary>The mouth ball of <paramref name="universe"/> that contains p (a camera inside a mouth), if any.</summary>
+    /// <summary>The mouth ball of <paramref name="universe"/> that contains p (a camera inside a mouth), if any: one point query of the mouth BVH.</summary>
     public bool Containing(int universe, Double3 p, out int wormhole, out int side)
     {
-        wormhole = -1; side = 1;
-        foreach (int id in _mouthIds[universe])
+        var visitor = new ContainingVisitor(this, universe, p);
+        _trees[universe].QueryPoint(p, ref visitor);
+        wormhole = visitor.Found / 2;
+        side = visitor.Found % 2 == 0 ? 1 : -1;
+        if (visitor.Found < 0) { wormhole = -1; side = 1; }
+        return visitor.Found >= 0;
+    }
+
+    private struct ContainingVisitor(WormholeSceneGraph<TProfile> graph, int universe, Double3 p) : IBvhVisitor
+    {
+        public int Found = -1;
+
+        public bool Visit(int itemIndex)
         {
-            MouthPlacement m = MouthOf(id, out double radius);
-            if ((p - m.Centre).LengthSquared() < radius * radius) { wormhole = id / 2; side = id % 2 == 0 ? 1 : -1; return true; }
+            int id = graph._mouthIds[universe][itemIndex];
+            MouthPlacement m = graph.MouthOf(id, out double radius);
+            if ((p - m.Centre).LengthSquared() >= radius * radius) return true;
+            Found = id;
+            return false;
         }
-        return false;
     }
 
     /// <summary>Universes a ray starting in <paramref name="universe"/> can reach through any number of throats (itself included), ascending.</summary>

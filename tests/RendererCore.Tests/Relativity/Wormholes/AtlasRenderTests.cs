@@ -90,4 +90,13 @@ public class AtlasRenderTests
         Assert.Equal(0, film.Universe[0]);
         Assert.Equal((float)NearSky.X, film.Radiance[0]);
     }
+
+    [Fact]
+    public void AnotherGeometryProviderIsRefusedForAnAtlas()
+    {
+        // A host's provider (Godot physics) knows only the main scene's objects, not the other universes'.
+        SceneSnapshot snapshot = SnapshotBuilder.Build(Scene(NearSky, FarSky));
+        var e = Assert.Throws<ArgumentException>(() => BandRenderers.Create(snapshot, new XPrimeRay.RendererCore.Geometry.BVHGeometryQueryProvider(snapshot), new FilmBuffer(41, 41), 1000));
+        Assert.Contains("Core backend", e.Message);
+    }
 }

@@ -39,6 +39,10 @@ public class WormholeSceneGraphTests
             var p = new Double3(rng.NextDouble() * 60 - 30, rng.NextDouble() * 60 - 30, rng.NextDouble() * 60 - 30);
             if (graph.Containing(universe, p, out _, out _)) continue;
             var d = new Double3(rng.NextDouble() - 0.5, rng.NextDouble() - 0.5, rng.NextDouble() - 0.5).Normalized();
+            // Half the rays aim near a mouth of their universe (random directions alone rarely meet a ball), so both hits
+            // and near misses are tested.
+            if (i % 2 == 0 && placed.Find(m => m.Universe == universe) is { Scale: > 0 } aim)
+                d = (aim.Centre + d * (4 * aim.Scale) - p).Normalized();
             // Brute force: the smallest positive entry root over every mouth of the universe.
             double best = double.PositiveInfinity;
             for (int w = 0; w < charts.Count; w++)
