@@ -10,7 +10,7 @@ namespace XPrimeRay.RendererCore.Scene;
 /// </summary>
 public sealed record AtlasDesc
 {
-    /// <summary>Universes 1 … N (universe 0 is the scene holding this atlas). Their cameras and render settings are not used.</summary>
+    /// <summary>Universes 1 … N (universe 0 is the scene holding this atlas); the root scene's camera and render settings apply.</summary>
     public IReadOnlyList<SceneDescription> Universes { get; init; } = [];
     public IReadOnlyList<WormholeDesc> Wormholes { get; init; } = [];
     /// <summary>The universe the camera stands in.</summary>

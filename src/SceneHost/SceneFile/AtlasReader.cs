@@ -81,7 +81,9 @@ internal static class AtlasReader
         try
         {
             (SceneDescription scene, IReadOnlyList<MeshInstanceRef> meshes) = SceneFileLoader.LoadWithMeshes(resolved, options);
-            string? problem = scene.Metric is not null ? "a \"metric\"" : scene.Fields.Count > 0 ? "\"fields\"" : null;
+            string? problem = scene.Metric is not null ? "a \"metric\"" : scene.Fields.Count > 0 ? "\"fields\""
+                : scene.Camera != new CameraDesc() ? "a \"camera\" (only the root scene's camera is used)"
+                : scene.Render != new RenderSettingsDesc() ? "\"render\" settings (only the root scene's apply)" : null;
             if (problem is not null)
             {
                 d.Error(node, $"universe {index}'s scene file '{node.Text}' has {problem}, but the universes of an atlas are flat",

@@ -19,10 +19,15 @@ internal static class RenderSettingsReader
     private static readonly string[] RayKeys = ["integrator", "transport", "transportModel", "tolerance", "stepPolicy", "collisionEveryNSteps",
         "maxSteps", "escapeRadius", "analyticBend"];
 
-    public static RenderSettingsDesc Read(ObjectReader? r, bool metricScene = false)
+    public static RenderSettingsDesc Read(ObjectReader? r, bool metricScene = false, bool atlasScene = false)
     {
         var defaults = new RenderSettingsDesc();
         if (r is null) return defaults;
+        if (atlasScene && !metricScene)
+            foreach (string key in RayKeys)
+                if (r.Has(key))
+                    r.ErrorAtKey(key, $"render.{key} does not apply to a scene with an \"atlas\": its light is straight between the mouths and a DOPRI5 geodesic inside them",
+                        "remove it; atlas.escapeRadius and atlas.tolerance set what applies");
         if (metricScene)
             foreach (string key in RayKeys)
                 if (r.Has(key))

@@ -29,7 +29,7 @@ internal static class SceneReader
             meshes, meshInstances, d);
         LightDesc light = LightReader.Read(s.Object("light", "light", "the light"));
         BackgroundDesc background = BackgroundReader.Read(s.Get("background"), d, baseDirectory, options);
-        RenderSettingsDesc render = RenderSettingsReader.Read(s.Object("render", "render", "the render settings"), metricScene: s.Has("metric"));
+        RenderSettingsDesc render = RenderSettingsReader.Read(s.Object("render", "render", "the render settings"), metricScene: s.Has("metric"), atlasScene: s.Has(AtlasReader.Key));
         MetricDesc? metric = MetricReader.Read(s.Object("metric", "metric", "the metric"), node => BackgroundReader.Read(node, d, baseDirectory, options));
         AtlasDesc? atlas = AtlasReader.Read(s.Object(AtlasReader.Key, "atlas", "the atlas"), baseDirectory, options, s.Has("metric"), s.Has("fields"));
 

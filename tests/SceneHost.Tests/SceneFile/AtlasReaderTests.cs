@@ -69,6 +69,18 @@ public class AtlasReaderTests
     }
 
     [Fact]
+    public void SettingsThatDoNotApplyToAnAtlasAreErrors()
+    {
+        using var dir = new TempDirectory();
+        File.WriteAllText(dir.File("far.json"), Far);
+        ExpectSingleError(Header + "\"render\": { §\"integrator\": \"RK4\" }, \"atlas\": { \"universes\": [\"far.json\"], \"wormholes\": [ { \"a\": {}, \"b\": {} } ] } }",
+            "$.render.integrator", "does not apply to a scene with an \"atlas\"", baseDirectory: dir.Path);
+        File.WriteAllText(dir.File("cam.json"), "{ \"format\": \"xprimeray-scene/1\", \"camera\": { \"fovY\": 30 } }");
+        SceneFileException e = Fail(Root("\"universes\": [\"cam.json\"], \"wormholes\": [ { \"a\": {}, \"b\": {} } ]"), baseDirectory: dir.Path);
+        Assert.Contains("has a \"camera\"", e.Message);
+    }
+
+    [Fact]
     public void AnAtlasNeedsAWormhole()
     {
         ExpectSingleError(Root("\"wormholes\": §[]"), "$.atlas.wormholes", "at least one wormhole");
