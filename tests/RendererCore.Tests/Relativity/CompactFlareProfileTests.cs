@@ -40,6 +40,7 @@ public class CompactFlareProfileTests
             // Simpson at 1e-15 on a degree-5 polynomial: exact to rounding; 1e-13 leaves room for the sum's rounding.
             Assert.True(Math.Abs(r - OracleRadius(l)) < 1e-13, $"ℓ = {l}: r {r:R} vs quadrature {OracleRadius(l):R}");
             Assert.Equal(Math.Sign(l) * Smoothstep((Math.Abs(l) - HalfLength) / Width), slope, 1e-15);
+            Assert.True(Math.Abs(ClosedRadius(l) - OracleRadius(l)) < 1e-13, $"ℓ = {l}: the tests' closed form");
         }
         // Beyond the support r = |ℓ| − (a + w/2 − ρ) and dr/dℓ = ±1 exactly: the spatial metric is dr² + r²dΩ².
         foreach (double l in new[] { Profile.SupportLength, 3.0, 100.0, -50.0 })
@@ -109,6 +110,21 @@ public class CompactFlareProfileTests
     /// Azimuth swept from infinity on one side to infinity on the other by a ray with b &lt; ρ: 2 × (exterior asin(b/R_m),
     /// flare by quadrature, cylinder a·b/(ρ√(ρ² − b²))).
     /// </summary>
+    /// <summary>The flare's r from integrating s in closed form, ρ + w(5t⁴/2 − 3t⁵ + t⁶): fast, and checked against <see cref="OracleRadius"/>.</summary>
+    internal static double ClosedRadius(double l)
+    {
+        double u = Math.Abs(l) - HalfLength;
+        if (u <= 0) return Rho;
+        if (u >= Width) return Rho + Width / 2 + u - Width;
+        double t = u / Width;
+        return Rho + Width * t * t * t * t * (2.5 - 3 * t + t * t);
+    }
+
+    /// <summary><see cref="CrossingSweepToInfinity"/> with <see cref="ClosedRadius"/> (for root finding, where it is evaluated many times).</summary>
+    internal static double FastCrossingSweepToInfinity(double b) =>
+        2 * (Math.Asin(b / (Rho + Width / 2)) + GeodesicTestKit.Integrate(l => b / (ClosedRadius(l) * Math.Sqrt(ClosedRadius(l) * ClosedRadius(l) - b * b)), HalfLength, HalfLength + Width, 1e-13)
+            + HalfLength * b / (Rho * Math.Sqrt(Rho * Rho - b * b)));
+
     internal static double CrossingSweepToInfinity(double b) =>
         2 * (Math.Asin(b / (Rho + Width / 2)) + GeodesicTestKit.Integrate(l => DphiDl(l, b), HalfLength, HalfLength + Width, 1e-14)
             + HalfLength * b / (Rho * Math.Sqrt(Rho * Rho - b * b)));

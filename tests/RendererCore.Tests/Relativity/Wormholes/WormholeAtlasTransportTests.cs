@@ -146,4 +146,45 @@ public class WormholeAtlasTransportTests
         // Radial: no angular momentum, so the direction is exact up to the integrator's k^θ, k^φ (0 here) and rounding.
         Assert.True((r.Transport.Final.Direction - A.DirectionToWorld(localDir)).Length() < 1e-12);
     }
+
+    /// <summary>
+    /// A point-like source far out in universe 1, at direction (cos ψ, sin ψ, 0) from mouth B (its frame). Its primary image
+    /// is the ray with Φ∞(b₁) = ψ, its secondary image the ray on the other side of the mouth, winding the other way, with
+    /// Φ∞(b₂) = 2π − ψ (Φ∞ from quadrature, the roots by the Illinois method on it). Both traced rays must leave B towards
+    /// the source.
+    /// </summary>
+    [Fact]
+    public void PrimaryAndSecondaryImagesOfAFarSourceMatchQuadrature()
+    {
+        const double psi = 1.0;
+        double b1 = Root(psi), b2 = Root(2 * Math.PI - psi);
+        var transport = AtlasTestKit.Transport(Graph);
+        Double3 source = B.DirectionToWorld(new Double3(Math.Cos(psi), Math.Sin(psi), 0));
+        foreach ((double b, string image) in new[] { (b1, "primary"), (-b2, "secondary") })
+        {
+            AtlasResult r = AtlasTestKit.Trace(in transport, A.PointToWorld(new Double3(40, b, 0)), A.DirectionToWorld(new Double3(-1, 0, 0)), out _, out _);
+            double angle = (r.Transport.Final.Direction - source).Length();
+            _out.WriteLine($"{image}: b = {b:R}, leaves {angle:E2} rad from the source direction");
+            Assert.Equal(1, r.Transport.Universe);
+            // As the exit-direction test (tol 1e-12, measured ≤ 3.4e-11 there), plus the root's 1e-13 in b times dΦ∞/db ~ 10.
+            Assert.True(angle < 1e-9, $"{image} image ray leaves {angle:E2} rad off the source");
+        }
+        Assert.True(b2 > b1, "the secondary image lies closer to the throat's edge");
+    }
+
+    /// <summary>b ∈ (0, ρ) with Φ∞(b) = <paramref name="target"/>: Illinois on the increasing quadrature Φ∞, to 1e-13 in b.</summary>
+    private static double Root(double target)
+    {
+        double lo = 0, hi = 0.95, fLo = -target, fHi = CompactFlareProfileTests.FastCrossingSweepToInfinity(hi) - target;
+        int kept = 0;
+        for (int i = 0; i < 80 && hi - lo > 1e-13; i++)
+        {
+            double mid = (lo * fHi - hi * fLo) / (fHi - fLo);
+            double f = CompactFlareProfileTests.FastCrossingSweepToInfinity(mid) - target;
+            if (f < 0) { lo = mid; fLo = f; if (kept == 1) fHi *= 0.5; kept = 1; }
+            else { hi = mid; fHi = f; if (kept == -1) fLo *= 0.5; kept = -1; }
+            if (f == 0) return mid;
+        }
+        return 0.5 * (lo + hi);
+    }
 }
