@@ -43,6 +43,8 @@ public sealed class BandRenderer<TTransport, TStart, TGeometry> : IBandRenderer
     private readonly FilterSampler _filter;
     private readonly AdaptiveSampling _adaptive;
     private readonly Background _sky, _farSky;
+    /// <summary>Each universe's sky in a scene of several (null otherwise: the scene's sky and a wormhole metric's far sky).</summary>
+    private readonly Background[]? _skies;
     private readonly RelativisticShading _shading;
     private readonly Double3 _diskAxis;
     private readonly bool _deferPass2;
@@ -78,6 +80,11 @@ public sealed class BandRenderer<TTransport, TStart, TGeometry> : IBandRenderer
         film.WeightMean = snapshot.Camera.SamplesPerPixel > 1 ? _filter.SignMean1D * _filter.SignMean1D : 1;
         _sky = new Background(snapshot.Background);
         _farSky = snapshot.Metric?.FarBackground is { } far ? new Background(far) : _sky;
+        if (snapshot.Atlas is { } atlas)
+        {
+            _skies = new Background[atlas.UniverseCount];
+            for (int u = 0; u < _skies.Length; u++) _skies[u] = u == 0 ? _sky : new Background(atlas.Universe(snapshot, u).Background);
+        }
         _shading = new RelativisticShading(snapshot.Metric?.Disk, snapshot.Metric?.Redshift ?? false);
         _diskAxis = snapshot.Metric is { } m ? m.Placement.TransformVector(Double3.UnitZ) : Double3.UnitZ;
         _maxSegmentsPerRay = maxSegmentsPerRay;
@@ -324,9 +331,12 @@ public sealed class BandRenderer<TTransport, TStart, TGeometry> : IBandRenderer
     {
         int pixel = py * _film.Width + px;
         Double3 normal = default;
-        // The followed branch carries the Fresnel transmittances of the index jumps it crossed.
+        // The followed branch carries the Fresnel transmittances of the index jumps it crossed. Atlas scenes (diffuse
+        // surfaces only: specular materials need the GRIN transport) shade a hit with the materials of its own universe.
         Double3 radiance = result.Throughput * (search.Hit
-            ? _paths.Shade(in search.HitInfo, search.HitDirection, 1, result.Throughput, ref search.Tally, ref c, out normal)
+            ? _snapshot.Atlas is null
+                ? _paths.Shade(in search.HitInfo, search.HitDirection, 1, result.Throughput, ref search.Tally, ref c, out normal)
+                : ShadeAtlasHit(ref search.HitInfo, search.HitDirection, search.HitUniverse, out normal)
             : ShadeEnd(in result, ref c));
         if (search.Hit) c.Hits++;
         _film.AddSample(pixel, radiance, weight);
@@ -356,11 +366,26 @@ public sealed class BandRenderer<TTransport, TStart, TGeometry> : IBandRenderer
         {
             case TerminationCode.Escaped:
                 c.Escaped++;
-                return _shading.Sky((r.Universe == 0 ? _sky : _farSky).Radiance(r.Final.Direction), r.FrequencyRatio);
+                return _shading.Sky((_skies is not null ? _skies[r.Universe] : r.Universe == 0 ? _sky : _farSky).Radiance(r.Final.Direction), r.FrequencyRatio);
             case TerminationCode.MaxSteps: c.MaxSteps++; return default;
             case TerminationCode.NumericalFailure: c.Failures++; return default;
             default: return default; // a horizon, or a ray its sink stopped (segment cap): no light
         }
+    }
+
+    /// <summary>Shades a hit with the materials, meshes and light of the universe it lies in.</summary>
+    private Double3 ShadeAtlasHit(ref GeometryHit h, Double3 direction, int universe, out Double3 facingNormal)
+    {
+        SceneSnapshot scene = _snapshot.Atlas is { } atlas ? atlas.Universe(_snapshot, universe) : _snapshot;
+        facingNormal = Double3.Dot(h.Normal, direction) > 0 ? -h.Normal : h.Normal;
+        int instance = h.InstanceIndex;
+        int material = scene.Instances.MaterialIndex[instance];
+        if (h.PrimitiveId < 0)
+            return SurfaceShading.Shade(scene.Materials, material, scene.Light, h.Position, facingNormal);
+        var mesh = scene.Meshes[scene.Instances.MeshId[instance]].Mesh;
+        MeshSurface surface = MeshSurface.At(mesh, scene.Instances.LocalFromWorld[instance], h.PrimitiveId, h.U, h.V, facingNormal);
+        facingNormal = surface.Normal;
+        return SurfaceShading.Shade(scene.Materials, material, scene.Light, h.Position, surface.Normal, surface.HasUv, surface.Uv);
     }
 
     /// <summary>The disk plane's normal (the metric's placed spin axis) facing the arriving ray.</summary>
@@ -371,7 +396,7 @@ public sealed class BandRenderer<TTransport, TStart, TGeometry> : IBandRenderer
         bool hit = search.Hit || result.HitDisk;
         _film.Termination[pixel] = (byte)(hit ? TerminationCode.Hit : result.Termination);
         _film.StepCount[pixel] = result.Steps;
-        _film.Universe[pixel] = (byte)(search.Hit ? 0 : result.Universe);
+        _film.Universe[pixel] = (byte)(search.Hit ? search.HitUniverse : result.Universe);
         _film.FrequencyRatio[pixel] = search.Hit ? float.NaN
             : result.HitDisk || result.Termination == TerminationCode.Escaped ? (result.FrequencyRatio == 0 ? 1f : (float)result.FrequencyRatio)
             : float.NaN;

@@ -19,4 +19,6 @@ public enum TerminationCode : byte
     NoRay = 6,
     /// <summary>A branch of a path through mirrors and dielectrics reached the render's path depth limit (it adds no light).</summary>
     PathDepth = 7,
+    /// <summary>Passed more wormhole throats than the ray's crossing budget allows (a loop of mouths: a hall of mirrors).</summary>
+    CrossingBudget = 8,
 }

@@ -12,7 +12,8 @@ public static class SceneFileKeys
     /// <summary>Table name → allowed keys, in documentation order.</summary>
     public static IReadOnlyDictionary<string, IReadOnlyList<string>> Tables { get; } = new Dictionary<string, IReadOnlyList<string>>
     {
-        ["scene"] = ["$schema", "format", "name", "camera", "fields", "materials", "meshes", "objects", "light", "background", "render", "metric", "animation"],
+        ["scene"] = ["$schema", "format", "name", "camera", "fields", "materials", "meshes", "objects", "light", "background", "render", "metric", "animation",
+                      "atlas"],
         ["animation"] = ["frames", "fps", "tracks"],
         ["track"] = ["target", "interpolation", "center", "keys"],
         ["keyframe"] = ["frame", "value"],
@@ -43,6 +44,9 @@ public static class SceneFileKeys
         ["stepPolicy"] = ["stepLength", "minStepLength", "maxStepLength", "stepAdaptGain", "lowCurvatureBoost"],
         ["analyticBend"] = ["beta", "gamma", "bendScale"],
         ["fieldGrid"] = ["enabled", "resolution"],
+        ["atlas"] = ["universes", "wormholes", "cameraUniverse", "crossingBudget", "escapeRadius", "tolerance"],
+        ["wormhole"] = ["rho", "halfLength", "flareWidth", "a", "b"],
+        ["mouth"] = ["universe", "position", "rotation", "scale"],
         ["metric"] = MetricSceneKeys.Level(null),
         ["observer"] = MetricSceneKeys.Level(RendererCore.Scene.MetricParameters.ObserverParameters.Group),
         ["accretionDisk"] = MetricSceneKeys.Level(RendererCore.Scene.MetricParameters.DiskParameters.Group),

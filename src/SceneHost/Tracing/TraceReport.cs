@@ -20,4 +20,6 @@ public sealed record TraceReport(
 
     /// <summary>Index jumps the ray refracted or reflected at, in path order (GRIN transport; empty elsewhere).</summary>
     public IReadOnlyList<TraceInterfaceEvent> Interfaces { get; init; } = [];
+    /// <summary>Universes and throats when the scene has an atlas (null otherwise).</summary>
+    public AtlasTraceInfo? Atlas { get; init; }
 }
