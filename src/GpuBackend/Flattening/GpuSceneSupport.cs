@@ -1,5 +1,7 @@
+using XPrimeRay.RendererCore.CameraModel;
 using XPrimeRay.RendererCore.Config;
 using XPrimeRay.RendererCore.Film;
+using XPrimeRay.RendererCore.Film.Sampling;
 using XPrimeRay.RendererCore.Integrators;
 using XPrimeRay.RendererCore.Scene;
 using XPrimeRay.RendererCore.Snapshot;
@@ -19,6 +21,14 @@ public static class GpuSceneSupport
     /// <exception cref="ConfigRefusedException">The scene or options use something the GPU kernels do not implement.</exception>
     public static void Check(SceneDescription scene, RenderOptions options)
     {
+        if (scene.Atlas is not null)
+            throw Refuse($"scene '{scene.Name}' is an atlas of universes joined by wormhole mouths, which the gpu backend does not trace");
+        if (scene.Camera.Model != CameraModelKind.Pinhole)
+            throw Refuse($"camera.model {scene.Camera.Model} has no GPU kernel (the gpu backend renders the pinhole camera)");
+        if (scene.Camera.SamplesPerPixel > 1 && scene.Camera.Filter != PixelFilter.Box)
+            throw Refuse($"camera.filter {scene.Camera.Filter.Kind} (radius {scene.Camera.Filter.Radius}) has no GPU kernel (the gpu backend samples through the box filter of radius 0.5)");
+        if (scene.Camera.Adaptive.Enabled)
+            throw Refuse("adaptive sampling (camera.adaptive, --quality final) stops pixels on the CPU's running variance, which the gpu backend does not keep");
         if (scene.Metric is not { } metric)
             throw Refuse($"scene '{scene.Name}' has no metric (a GRIN, Gordon-medium or analytic-bend scene): the gpu backend renders metric scenes " +
                 "(Kerr, Schwarzschild, KerrBL, Minkowski, Morris–Thorne wormholes) with their thin disk and sky");

@@ -1,7 +1,9 @@
 using XPrimeRay.GpuBackend.Tests.Support;
+using XPrimeRay.RendererCore.CameraModel;
 using XPrimeRay.RendererCore.Common;
 using XPrimeRay.RendererCore.Config;
 using XPrimeRay.RendererCore.Film;
+using XPrimeRay.RendererCore.Film.Sampling;
 using XPrimeRay.RendererCore.Integrators;
 using XPrimeRay.RendererCore.Scene;
 using XPrimeRay.RendererCore.Telemetry;
@@ -19,6 +21,18 @@ public sealed class RefusalTests(SharedDevice shared)
     [InlineData("kerr-lens", "GRIN media on its metric")]
     public void UnsupportedBundledScenesNameWhatIsMissing(string scene, string reason) =>
         Assert.Contains(reason, Refused(Scenes.Load(scene, 8, 8)));
+
+    [Fact]
+    public void CameraModelsFiltersAndAdaptiveSamplingOtherThanTheKernelsAreRefused()
+    {
+        SceneDescription s = Scenes.Load("kerr-disk", 8, 8);
+        Assert.Contains("camera.model Equirectangular has no GPU kernel",
+            Refused(s with { Camera = s.Camera with { Model = CameraModelKind.Equirectangular } }));
+        Assert.Contains("camera.filter Gaussian",
+            Refused(s with { Camera = s.Camera with { SamplesPerPixel = 4, Filter = new PixelFilter(FilterKind.Gaussian, 1.5) } }));
+        Assert.Contains("adaptive sampling",
+            Refused(s with { Camera = s.Camera with { SamplesPerPixel = 8, Adaptive = new AdaptiveSampling(4, 0.02) } }));
+    }
 
     [Fact]
     public void ExpressionMetricsAreRefusedWithTheReason()
