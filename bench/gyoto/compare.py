@@ -15,23 +15,34 @@ than quietly aligning the images. The intensity correlation is Pearson's r on pi
 models differ: a sanity check only)."""
 import math, struct, sys
 
+def read_fits_hdus(path):
+    """Every HDU of a FITS file as (header dict, axis lengths, big-endian doubles); only BITPIX -64 data is decoded."""
+    data, off, hdus = open(path, "rb").read(), 0, []
+    while off < len(data):
+        header, done = {}, False
+        while not done:
+            block = data[off:off + 2880]; off += 2880
+            for i in range(0, 2880, 80):
+                card = block[i:i + 80].decode("ascii")
+                if card.startswith("END"):
+                    done = True; break
+                if "=" in card[:10]:
+                    header[card[:8].strip()] = card[10:].split("/")[0].strip()
+        dims = [int(header["NAXIS%d" % (k + 1)]) for k in range(int(header["NAXIS"]))]
+        n = 1
+        for d in dims: n *= d
+        n = n if dims else 0
+        size = abs(int(header["BITPIX"])) // 8 * n
+        values = struct.unpack(">%dd" % n, data[off:off + size]) if n and header["BITPIX"] == "-64" else ()
+        hdus.append((header, dims, values))
+        off += (size + 2879) // 2880 * 2880
+    return hdus
+
 def read_fits(path):
     """Primary HDU of a 2-D BITPIX -64 image; rows in file order."""
-    data = open(path, "rb").read()
-    header, off = {}, 0
-    while True:
-        block = data[off:off + 2880]; off += 2880
-        done = False
-        for i in range(0, 2880, 80):
-            card = block[i:i + 80].decode("ascii")
-            if card.startswith("END"):
-                done = True; break
-            if "=" in card[:10]:
-                header[card[:8].strip()] = card[10:].split("/")[0].strip()
-        if done: break
-    w, h = int(header["NAXIS1"]), int(header["NAXIS2"])
-    assert header["BITPIX"] == "-64", "expected a double-precision FITS image"
-    vals = struct.unpack(">%dd" % (w * h), data[off:off + 8 * w * h])
+    header, dims, vals = read_fits_hdus(path)[0]
+    assert header["BITPIX"] == "-64" and len(dims) >= 2, "expected a double-precision FITS image"
+    w, h = dims[0], dims[1]
     return [list(vals[j * w:(j + 1) * w]) for j in range(h)]
 
 def read_pfm(path):

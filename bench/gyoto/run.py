@@ -93,24 +93,8 @@ xml = open(os.path.join(here, "kerr-disk-128.xml")).read().replace("<Quantities>
 open(os.path.join(work, "impact.xml"), "w").write(xml)
 run(["gyoto", "-T1", os.path.join(work, "impact.xml"), "!" + os.path.join(work, "impact.fits")])
 sys.path.insert(0, here)
-import struct
-data = open(os.path.join(work, "impact.fits"), "rb").read()
-hdus, off = [], 0
-while off < len(data):
-    hdr, done = {}, False
-    while not done:
-        block = data[off:off + 2880]; off += 2880
-        for i in range(0, 2880, 80):
-            c = block[i:i + 80].decode("ascii")
-            if c.startswith("END"): done = True; break
-            if "=" in c[:10]: hdr[c[:8].strip()] = c[10:].split("/")[0].strip()
-    dims = [int(hdr["NAXIS%d" % (k + 1)]) for k in range(int(hdr["NAXIS"]))]
-    n = 1
-    for d in dims: n *= d
-    n = n if dims else 0
-    hdus.append((dims, struct.unpack(">%dd" % n, data[off:off + 8 * n]) if n else ()))
-    off += ((8 * n + 2879) // 2880) * 2880
-dims, v = next(h for h in hdus if len(h[0]) == 3 and h[0][0] == 16)
+from compare import read_fits_hdus
+dims, v = next((d, v) for _, d, v in read_fits_hdus(os.path.join(work, "impact.fits")) if len(d) == 3 and d[0] == 16)
 radii = [v[p * 16 + 9] for p in range(dims[1] * dims[2]) if v[p * 16] > 1e300 and v[p * 16 + 8] < 1e300]
 print("stop condition: gyoto stopped %d escaping photons at r = %.3f..%.3f M; xprimeray's escapeRadius is 200 M" % (
     len(radii), min(radii), max(radii)))
