@@ -1,5 +1,6 @@
 using System;
 using System.Collections.Generic;
+using System.Linq;
 using System.Runtime.CompilerServices;
 using System.Runtime.InteropServices;
 using XPrimeRay.RendererCore.Film;
@@ -24,20 +25,23 @@ public static class FilmChannels
     /// <summary>One sample's radiance over the whole film: 3 doubles per pixel (samples split).</summary>
     public const string Sample = "sample";
 
-    /// <summary>The arrays written from sample 0 of each pixel (<see cref="FilmBuffer"/>'s AOVs).</summary>
+    /// <summary>The arrays written from sample 0 of each pixel: the AOVs that describe one sample (<see cref="FilmAovs"/>).</summary>
     public static IReadOnlyList<Channel> FirstSample { get; } =
-    [
-        Of("termination", 1, f => f.Termination), Of("path_length", 1, f => f.HitDistance), Of("normal", 3, f => f.Normal),
-        Of("instance_id", 1, f => f.InstanceId), Of("steps", 1, f => f.StepCount), Of("primitive_id", 1, f => f.PrimitiveId),
-        Of("barycentrics", 2, f => f.Barycentrics), Of("frequency_ratio", 1, f => f.FrequencyRatio), Of("universe", 1, f => f.Universe),
-    ];
+        FilmAovs.All.Where(a => !a.SummedOverSamples).Select(Of).ToArray();
 
-    /// <summary>The arrays summed over all samples.</summary>
+    /// <summary>The arrays summed over all samples: the summed AOVs and the sample counts.</summary>
     public static IReadOnlyList<Channel> AllSamples { get; } =
-        [Of(Refinements, 1, f => f.RefinedSegments), Of(SampleCount, 1, f => f.SampleCount)];
+        [.. FilmAovs.All.Where(a => a.SummedOverSamples).Select(Of), Of(SampleCount, 1, f => f.SampleCount)];
 
     /// <summary>The per-pixel mean radiance, 3 floats per pixel.</summary>
     public static Channel RadianceChannel { get; } = Of(Radiance, 3, f => f.Radiance);
+
+    private static Channel Of(FilmAov aov) => aov.Kind switch
+    {
+        AovKind.Code => Of(aov.Name, aov.Components, f => (byte[])aov.Data(f)),
+        AovKind.Count or AovKind.Id => Of(aov.Name, aov.Components, f => (int[])aov.Data(f)),
+        _ => Of(aov.Name, aov.Components, f => (float[])aov.Data(f)),
+    };
 
     private static Channel Of<T>(string name, int components, Func<FilmBuffer, T[]> array) where T : unmanaged =>
         new(name, components, Unsafe.SizeOf<T>(), f => MemoryMarshal.AsBytes(array(f).AsSpan()));

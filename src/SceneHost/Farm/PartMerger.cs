@@ -71,10 +71,10 @@ public static class PartMerger
         if (r.EmbeddedAovs.Count > 0 && (r.OutputLinear is not { } layered || !LayeredImage.IsSupported(layered)))
             throw new UsageException($"--aov {r.EmbeddedAovs[0]} without a file stores the AOV inside the linear image, which must then be an .exr or .fits (--linear FILE.exr); or give it a file.");
         foreach (string name in r.EmbeddedAovs)
-            if (!AovWriter.Names.ContainsKey(name)) throw new UsageException($"unknown AOV '{name}'; known AOVs: {string.Join(", ", AovWriter.Names.Keys)}.");
+            if (FilmAovs.Find(name) is null) throw new UsageException(FilmAovs.UnknownMessage(name));
         foreach (var (name, path) in r.Aovs)
         {
-            if (!AovWriter.Names.ContainsKey(name)) throw new UsageException($"unknown AOV '{name}'; known AOVs: {string.Join(", ", AovWriter.Names.Keys)}.");
+            if (FilmAovs.Find(name) is null) throw new UsageException(FilmAovs.UnknownMessage(name));
             if (!path.EndsWith(".npy", StringComparison.OrdinalIgnoreCase)) throw new UsageException($"--aov {name} '{path}' must end in .npy (AOVs are NumPy arrays).");
         }
     }

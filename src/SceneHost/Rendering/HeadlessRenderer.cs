@@ -125,15 +125,13 @@ public static class HeadlessRenderer
             throw new UsageException($"linear image '{linear}' must end in .pfm, .hdr, .exr or .fits.");
         foreach (string name in request.EmbeddedAovs)
         {
-            if (!AovWriter.Names.ContainsKey(name))
-                throw new UsageException($"unknown AOV '{name}'; known AOVs: {string.Join(", ", AovWriter.Names.Keys)}.");
+            if (FilmAovs.Find(name) is null) throw new UsageException(FilmAovs.UnknownMessage(name));
             if (request.OutputLinear is not { } layered || !LayeredImage.IsSupported(layered))
                 throw new UsageException($"--aov {name} without a file stores the AOV inside the linear image, which must then be an .exr or .fits (--linear FILE.exr); or give it a file: --aov {name}=FILE.npy.");
         }
         foreach (var (name, path) in request.Aovs)
         {
-            if (!AovWriter.Names.ContainsKey(name))
-                throw new UsageException($"unknown AOV '{name}'; known AOVs: {string.Join(", ", AovWriter.Names.Keys)}.");
+            if (FilmAovs.Find(name) is null) throw new UsageException(FilmAovs.UnknownMessage(name));
             RequireExtension($"--aov {name}", path, ".npy", "AOVs are NumPy arrays");
         }
         if (request.Polylines is { } poly && !poly.EndsWith(".json", StringComparison.OrdinalIgnoreCase) && !poly.EndsWith(".obj", StringComparison.OrdinalIgnoreCase))

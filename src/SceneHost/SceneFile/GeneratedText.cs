@@ -11,7 +11,7 @@ internal static class GeneratedText
     private static readonly JsonSerializerOptions Relaxed = new() { Encoder = JavaScriptEncoder.UnsafeRelaxedJsonEscaping };
 
     /// <summary>The command that rewrites every generated part; stale-file failures print it.</summary>
-    public const string RefreshCommand = "XPRIMERAY_UPDATE_GENERATED=1 dotnet test tests/SceneHost.Tests --filter FullyQualifiedName~MetricGeneratedFiles";
+    public const string RefreshCommand = "XPRIMERAY_UPDATE_GENERATED=1 dotnet test tests/SceneHost.Tests --filter FullyQualifiedName~GeneratedFiles";
 
     /// <summary>Shortest round-trip digits with a plain exponent: 1e-8, 0.5, 20000.</summary>
     public static string Number(double value)

@@ -3,6 +3,7 @@ using System.IO;
 using System.Linq;
 using System.Text;
 using System.Text.Json;
+using XPrimeRay.SceneHost.Rendering;
 using XPrimeRay.SceneHost.SceneFile;
 using Xunit;
 using static XPrimeRay.SceneHost.Tests.SceneFile.SceneFileTestSupport;
@@ -11,16 +12,20 @@ namespace XPrimeRay.SceneHost.Tests.SceneFile;
 
 /// <summary>
 /// The schema's metric definitions and the metric key tables of docs/SCENE_FORMAT.md are generated from the metric
-/// parameter declarations; the committed files must equal what the generators write now. With
+/// parameter declarations, docs/OUTPUTS.md's tables from the AOV and termination-code declarations; the committed files
+/// must equal what the generators write now. With
 /// XPRIMERAY_UPDATE_GENERATED=1 the test rewrites them instead (then review and commit the diff).
 /// </summary>
-public class MetricGeneratedFilesTests
+public class GeneratedFilesTests
 {
     [Fact]
     public void SchemaMetricDefinitionsAreCurrent() => CheckOrUpdate(MetricSchemaWriter.File, MetricSchemaWriter.Refresh);
 
     [Fact]
     public void SceneFormatMetricTablesAreCurrent() => CheckOrUpdate(MetricDocWriter.File, MetricDocWriter.Refresh);
+
+    [Fact]
+    public void OutputTablesAreCurrent() => CheckOrUpdate(OutputDocWriter.File, OutputDocWriter.Refresh);
 
     /// <summary>The generated schema part is JSON in its own right and keeps the rest of the schema as it was.</summary>
     [Fact]
@@ -55,7 +60,7 @@ public class MetricGeneratedFilesTests
             File.WriteAllText(path, generated);
             return;
         }
-        Assert.Fail($"{relative} is stale: its generated part differs from the metric parameter declarations.\n{Diff(committed, generated)}\n"
+        Assert.Fail($"{relative} is stale: its generated part differs from the declarations it is generated from.\n{Diff(committed, generated)}\n"
             + $"Refresh it from the repository root with:\n  {GeneratedText.RefreshCommand}");
     }
 
