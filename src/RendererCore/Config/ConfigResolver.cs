@@ -58,7 +58,6 @@ public static class ConfigResolver
         int rowsPerBand = DefaultRowsPerBand, maxSegments = DefaultMaxSegmentsPerRay;
         double? timeBudget = null;
         bool projection = false, strict = false, softGate = r.RefinePixelBudget > 0;
-        double probeChance = 0;
         int maxProbes = r.RefinePixelBudget;
         foreach (var o in layers)
         {
@@ -86,7 +85,6 @@ public static class ConfigResolver
             projection = o.RayMarch.ConstraintProjection ?? projection;
             maxSegments = o.Broadphase.MaxSegmentsPerRay ?? maxSegments;
             softGate = o.SoftGate.Enabled ?? softGate;
-            probeChance = o.SoftGate.RandomProbeChance ?? probeChance;
             maxProbes = o.SoftGate.MaxProbesPerPixel ?? maxProbes;
             rowsPerBand = o.Budget.RowsPerBand ?? rowsPerBand;
             timeBudget = o.Budget.TimeBudgetSeconds ?? timeBudget;
@@ -94,10 +92,8 @@ public static class ConfigResolver
         }
         // The Gordon bridge always integrates with DOPRI5 (GordonTransportSelector): say so rather than echo the Tier-0 choice.
         if (r.TransportModel == TransportModel.GordonGeodesic && metric is null) r = r with { Integrator = IntegratorKind.DOPRI5 };
-        // §14.4: no unseeded randomness in deterministic mode.
-        if (deterministic) probeChance = 0;
         CheckRayMarchApplies(scene, r, layers.Skip(research.Enabled ? 1 : 0).ToArray());
-        ValidateRanges(cam, r, rowsPerBand, maxSegments, timeBudget, probeChance);
+        ValidateRanges(cam, r, rowsPerBand, maxSegments, timeBudget);
         CheckCameraModel(cam);
         if (metric is null) CheckTier(tier, r, deterministic, projection, timeBudget);
         else
@@ -131,7 +127,7 @@ public static class ConfigResolver
             ["raymarch.fieldGrid"] = r.UseFieldGrid ? I(r.FieldGridResolution) : "off",
             ["raymarch.analyticBend"] = $"{D(r.BendBeta)},{D(r.BendGamma)},{D(r.BendScale)}",
             ["broadphase.maxSegmentsPerRay"] = I(maxSegments),
-            ["softgate.enabled"] = B(softGate), ["softgate.randomProbeChance"] = D(probeChance), ["softgate.maxProbesPerPixel"] = I(maxProbes),
+            ["softgate.enabled"] = B(softGate), ["softgate.maxProbesPerPixel"] = I(maxProbes),
             ["softgate.frameBudgetPerPixel"] = I(r.RefineFrameBudgetPerPixel), ["softgate.refineRelativeTolerance"] = D(r.RefineRelativeTolerance),
             ["budget.rowsPerBand"] = I(rowsPerBand), ["budget.timeBudgetSeconds"] = timeBudget is { } t ? D(t) : "none",
             ["debug.strictInvariants"] = B(strict),
@@ -157,7 +153,6 @@ public static class ConfigResolver
             MaxSegmentsPerRay = maxSegments,
             TimeBudgetSeconds = timeBudget,
             StrictInvariants = strict,
-            SoftGateRandomProbeChance = probeChance,
         };
     }
 
@@ -185,7 +180,7 @@ public static class ConfigResolver
         };
     }
 
-    private static void ValidateRanges(CameraDesc c, RenderSettingsDesc r, int rows, int maxSegments, double? budget, double chance)
+    private static void ValidateRanges(CameraDesc c, RenderSettingsDesc r, int rows, int maxSegments, double? budget)
     {
         if (c.Width is < 1 or > 16384 || c.Height is < 1 or > 16384) throw new ConfigRefusedException($"film size {c.Width}x{c.Height} is outside 1..16384.");
         if (c.SamplesPerPixel < 1) throw new ConfigRefusedException("film.spp must be at least 1.");
@@ -198,7 +193,6 @@ public static class ConfigResolver
         if (r.MaxSteps < 1 || r.CollisionEveryNSteps < 1) throw new ConfigRefusedException("maxStepsPerRay and collisionEveryNSteps must be at least 1.");
         if (rows < 1 || maxSegments < 1) throw new ConfigRefusedException("budget.rowsPerBand and broadphase.maxSegmentsPerRay must be at least 1.");
         if (budget is { } b && !(b > 0)) throw new ConfigRefusedException("budget.timeBudgetSeconds must be positive.");
-        if (!(chance >= 0 && chance <= 1)) throw new ConfigRefusedException("softgate.randomProbeChance must be in [0, 1].");
         if (r.FieldGridResolution is < 2 or > 512) throw new ConfigRefusedException($"raymarch.fieldGridResolution must be in 2..512 (got {r.FieldGridResolution}).");
     }
 

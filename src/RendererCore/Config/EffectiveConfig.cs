@@ -25,7 +25,6 @@ public sealed record EffectiveConfig
     public required int MaxSegmentsPerRay { get; init; }
     public double? TimeBudgetSeconds { get; init; }
     public required bool StrictInvariants { get; init; }
-    public required double SoftGateRandomProbeChance { get; init; }
 
     /// <summary>First 16 hex digits of the SHA-256 of the canonical lines.</summary>
     public string Hash => ComputeHash(Values);

@@ -53,14 +53,12 @@ public sealed record RayMarchOverrides
 /// <summary>
 /// SoftGate group (charter §3.3, §9.2): the budgeted curved-hit refinement of uncertain segments
 /// (docs/GEOMETRY.md). MaxProbesPerPixel is the per-pixel refinement budget; disabled means chord tests only.
-/// The refinement is deterministic; RandomProbeChance is carried for the charter's random probing and forced
-/// to 0 in DeterministicMode.
+/// The refinement is deterministic: the charter's random probing (RandomProbeChance) is not offered, so no setting
+/// can be accepted and then ignored.
 /// </summary>
 public sealed record SoftGateOverrides
 {
     public bool? Enabled { get; init; }
-    /// <summary>Chance of a random extra probe; forced to 0 in DeterministicMode.</summary>
-    public double? RandomProbeChance { get; init; }
     public int? MaxProbesPerPixel { get; init; }
 }
 

@@ -83,12 +83,13 @@ public class ConfigResolverTests
         Assert.Equal(0, Resolve(overrides: new ResearchModeOverrides { SoftGate = new SoftGateOverrides { Enabled = false } }).Scene.Render.RefinePixelBudget);
     }
 
+    /// <summary>The charter's random probe chance was parsed and hashed but read by nothing; it is not a key any more.</summary>
     [Fact]
-    public void DeterministicModeForcesSoftGateProbingOff()
+    public void NoSoftGateKeyIsEchoedThatNothingReads()
     {
-        var overrides = new ResearchModeOverrides { SoftGate = new SoftGateOverrides { RandomProbeChance = 0.3 } };
-        Assert.Equal(0.3, Resolve(overrides: overrides).SoftGateRandomProbeChance);
-        Assert.Equal(0, Resolve(new ResearchModeConfig { DeterministicMode = true }, overrides).SoftGateRandomProbeChance);
+        var values = Resolve().Values;
+        Assert.DoesNotContain("softgate.randomProbeChance", values.Keys);
+        Assert.Contains("softgate.maxProbesPerPixel", values.Keys);
     }
 
     [Fact]
