@@ -1,3 +1,4 @@
+#nullable enable
 using Godot;
 using XPrimeRay.GodotAdapter;
 using XPrimeRay.RendererCore.Fields;

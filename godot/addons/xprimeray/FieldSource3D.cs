@@ -1,3 +1,4 @@
+#nullable enable
 using Godot;
 using XPrimeRay.RendererCore.Fields;
 using XPrimeRay.RendererCore.Scene;

@@ -1,3 +1,4 @@
+#nullable enable
 using Godot;
 using XPrimeRay.RendererCore.Integrators;
 using XPrimeRay.RendererCore.Relativity;
