@@ -1,5 +1,6 @@
 #nullable enable
 using Godot;
+using XPrimeRay.RendererCore.Scene;
 
 namespace XPrimeRay.Addon;
 
@@ -10,6 +11,9 @@ namespace XPrimeRay.Addon;
 [GlobalClass]
 public partial class FieldGrid3D : Node
 {
-    /// <summary>Samples along each axis of the fields' bounding box.</summary>
-    [Export(PropertyHint.Range, "2,512,1")] public int Resolution { get; set; } = new XPrimeRay.RendererCore.Scene.RenderSettingsDesc().FieldGridResolution;
+    private static readonly RenderSettingsDesc D = new();
+
+    /// <summary>Samples along each axis of the fields' bounding box (the scene file's <c>fieldGrid.resolution</c>); below 2 is warned about and the default used.</summary>
+    /// <value>samples per axis</value>
+    [Export(PropertyHint.Range, "2,512,1")] public int Resolution { get; set; } = D.FieldGridResolution;
 }

@@ -12,15 +12,20 @@ namespace XPrimeRay.Addon;
 [GlobalClass]
 public partial class FieldProbe3D : Node3D
 {
-    /// <summary>GrinFilmCamera whose snapshot is probed; empty finds the first one.</summary>
+    /// <summary>GrinFilmCamera whose snapshot is probed; empty finds the first one in the scene tree.</summary>
     [Export] public NodePath CameraPath { get; set; } = new();
+    /// <summary>Show the readout on a billboard Label3D child (made on the first probe).</summary>
     [Export] public bool ShowLabel { get; set; } = true;
 
     private Label3D? _label;
 
+    /// <summary>Refractive index n at the node's position in the last probe (1 before the first).</summary>
     public double N { get; private set; } = 1;
+    /// <summary>∇n at the node's position, per scene unit.</summary>
     public Vector3 Gradient { get; private set; }
+    /// <summary>The ray equation's acceleration for a ray along the node's −Z (the bending per unit path length).</summary>
     public Vector3 Acceleration { get; private set; }
+    /// <summary>The whole last probe (null before the first).</summary>
     public FieldProbeResult? Last { get; private set; }
 
     public override void _Process(double delta)

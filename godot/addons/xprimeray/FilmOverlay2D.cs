@@ -14,12 +14,18 @@ namespace XPrimeRay.Addon;
 [GlobalClass]
 public partial class FilmOverlay2D : Control
 {
+    /// <summary>GrinFilmCamera whose overlay rays are drawn, and through which they are projected; empty finds the first one.</summary>
     [Export] public NodePath CameraPath { get; set; } = new();
+    /// <summary>Colour of the projected ray chains.</summary>
     [Export] public Color RayColor { get; set; } = new(1f, 0.8f, 0.2f, 0.8f);
+    /// <summary>Colour of the hit normals.</summary>
     [Export] public Color NormalColor { get; set; } = new(0.2f, 1f, 0.4f, 0.9f);
-    /// <summary>World length of a drawn hit normal.</summary>
+    /// <summary>Length of a drawn hit normal.</summary>
+    /// <value>scene length</value>
     [Export] public double NormalLength { get; set; } = 0.2;
+    /// <summary>Draw the rays' segment chains.</summary>
     [Export] public bool ShowRays { get; set; } = true;
+    /// <summary>Draw the normals where rays hit a surface.</summary>
     [Export] public bool ShowNormals { get; set; } = true;
 
     public override void _Ready() => SetAnchorsPreset(LayoutPreset.FullRect);

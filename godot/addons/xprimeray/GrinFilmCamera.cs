@@ -31,51 +31,101 @@ public partial class GrinFilmCamera : Camera3D
     private static readonly RenderSettingsDesc DR = new();
     private static readonly FrameBudgets DB = new();
 
+    /// <summary>Render a step every frame (_Process). Turned off by the camera itself when the scene cannot be rendered; set it again once fixed.</summary>
     [Export] public bool Rendering { get; set; } = true;
-    /// <summary>Legacy: Godot physics narrowphase, Pass-2 serial. Core: internal geometry, all parallel. Compare renders as Core.</summary>
+    /// <summary>Legacy: Godot physics narrowphase, Pass-2 serial on the main thread (meshes need colliders). Core: internal geometry, all parallel. Gpu and Compare are refused: the film camera renders through CPU bands.</summary>
     [Export] public BackendMode Backend { get; set; } = BackendMode.Legacy;
-    /// <summary>Start a new frame (new snapshot) when one completes, so the film follows the scene.</summary>
+    /// <summary>Start a new frame (new snapshot) when one completes, so the film follows the scene; off keeps the finished film.</summary>
     [Export] public bool Continuous { get; set; } = true;
-    /// <summary>TextureRect that shows the film; empty creates a full-screen overlay.</summary>
+    /// <summary>TextureRect that shows the film; empty creates a full-screen one on a CanvasLayer child.</summary>
     [Export] public NodePath FilmViewPath { get; set; } = new();
     /// <summary>Root of the scene to render; empty means the current scene.</summary>
     [Export] public NodePath SceneRootPath { get; set; } = new();
-    /// <summary>Worker threads for Pass-1 (0 = all cores).</summary>
+    /// <summary>Worker threads for Pass-1 (0 = one per logical core).</summary>
+    /// <value>threads</value>
     [Export(PropertyHint.Range, "0,256,1")] public int Threads { get; set; }
 
+    /// <summary>Film width (the scene file's <c>camera.resolution[0]</c>); the view's aspect follows the film.</summary>
+    /// <value>pixels</value>
     [ExportGroup("Film")]
     [Export(PropertyHint.Range, "1,8192,1")] public int FilmWidth { get; set; } = DC.Width;
+    /// <summary>Film height.</summary>
+    /// <value>pixels</value>
     [Export(PropertyHint.Range, "1,8192,1")] public int FilmHeight { get; set; } = DC.Height;
+    /// <summary>Rays per pixel; each frame renders them in passes, the film refining as they land.</summary>
+    /// <value>samples per pixel</value>
     [Export(PropertyHint.Range, "1,1024,1")] public int SamplesPerPixel { get; set; } = DC.SamplesPerPixel;
+    /// <summary>Multiplier on the film's linear radiance before it is shown.</summary>
+    /// <value>factor</value>
     [Export] public double Exposure { get; set; } = DR.Exposure;
 
+    /// <summary>Wall time a RenderStep aims to spend (soft: the band in progress always finishes).</summary>
+    /// <value>milliseconds</value>
     [ExportGroup("Budgets")]
     [Export] public double UpdateEveryFrameBudgetMs { get; set; } = DB.UpdateEveryFrameBudgetMs;
+    /// <summary>Rows a RenderStep may render at most.</summary>
+    /// <value>rows</value>
     [Export] public int UpdateEveryFrameMaxRowsPerStep { get; set; } = DB.UpdateEveryFrameMaxRowsPerStep;
+    /// <summary>A band slower than this is a budget overrun; the next band shrinks to one row.</summary>
+    /// <value>milliseconds</value>
     [Export] public double RenderStepMaxMs { get; set; } = DB.RenderStepMaxMs;
+    /// <summary>Pixel-samples a RenderStep may render at most.</summary>
+    /// <value>pixel-samples</value>
     [Export] public long RenderStepMaxPixelsPerFrame { get; set; } = DB.RenderStepMaxPixelsPerFrame;
+    /// <summary>Ray segments a RenderStep may produce at most.</summary>
+    /// <value>segments</value>
     [Export] public long RenderStepMaxSegmentsPerFrame { get; set; } = DB.RenderStepMaxSegmentsPerFrame;
+    /// <summary>Rows of the first band; with AdaptiveRows later bands follow the measured time per row.</summary>
+    /// <value>rows</value>
     [Export] public int RowsPerFrame { get; set; } = DB.RowsPerFrame;
+    /// <summary>Adapt the band height to the time budget.</summary>
     [Export] public bool AdaptiveRows { get; set; } = DB.AdaptiveRows;
 
+    /// <summary>IntegratedField integrates the ray equation through the fields; AnalyticBend is the preview deflection β·t^γ·bendScale without field evaluation. Under a MetricSource3D light follows the metric's geodesics with the metric node's own Geodesics settings.</summary>
     [ExportGroup("Transport")]
     [Export] public TransportMode Transport { get; set; } = DR.Transport;
+    /// <summary>Ray-equation integrator (RKF45 and DOPRI5 adaptive; Verlet and ImplicitMidpoint symplectic).</summary>
     [Export] public IntegratorKind Integrator { get; set; } = DR.Integrator;
+    /// <summary>Absolute and relative local-error tolerance of the adaptive integrators.</summary>
+    /// <value>dimensionless</value>
     [Export] public double Tolerance { get; set; } = DR.Tolerance;
+    /// <summary>Nominal step of the fixed-step integrators; steps shrink where the ray bends.</summary>
+    /// <value>scene length of arc</value>
     [Export] public double StepLength { get; set; } = DR.StepLength;
+    /// <summary>Smallest step; must not exceed MaxStepLength.</summary>
+    /// <value>scene length of arc</value>
     [Export] public double MinStepLength { get; set; } = DR.MinStepLength;
+    /// <summary>Largest step (taken outside all fields).</summary>
+    /// <value>scene length of arc</value>
     [Export] public double MaxStepLength { get; set; } = DR.MaxStepLength;
+    /// <summary>A segment for the collision tests is emitted every this many steps.</summary>
+    /// <value>steps</value>
     [Export] public int CollisionEveryNSteps { get; set; } = DR.CollisionEveryNSteps;
+    /// <summary>Steps after which a ray is abandoned.</summary>
+    /// <value>steps</value>
     [Export] public int MaxSteps { get; set; } = DR.MaxSteps;
+    /// <summary>Rays farther than this from the world origin, moving away with no field ahead, escape to the background.</summary>
+    /// <value>scene length</value>
     [Export] public double EscapeRadius { get; set; } = DR.EscapeRadius;
+    /// <summary>Seed of the renderer's random choices (sub-pixel sample rotation), for reproducible films.</summary>
+    /// <value>—</value>
     [Export] public int Seed { get; set; } = (int)DR.Seed;
+    /// <summary>AnalyticBend: β of the deflection angle β·t^γ·bendScale after path length t.</summary>
+    /// <value>radians per (scene length)^γ</value>
     [Export] public double BendBeta { get; set; } = DR.BendBeta;
+    /// <summary>AnalyticBend: the exponent γ.</summary>
+    /// <value>dimensionless</value>
     [Export] public double BendGamma { get; set; } = DR.BendGamma;
+    /// <summary>AnalyticBend: the overall factor bendScale.</summary>
+    /// <value>factor</value>
     [Export] public double BendScale { get; set; } = DR.BendScale;
 
-    /// <summary>Grid of pixels whose rays FilmOverlay2D and RayBundle3D draw (0 = none).</summary>
+    /// <summary>Columns of the grid of film pixels whose rays FilmOverlay2D and RayBundle3D draw (0 = none).</summary>
+    /// <value>pixels across</value>
     [ExportGroup("Debug")]
     [Export] public int OverlayColumns { get; set; }
+    /// <summary>Rows of that grid (0 = none).</summary>
+    /// <value>pixels down</value>
     [Export] public int OverlayRows { get; set; }
 
     private FrameOrchestrator? _orchestrator;
@@ -87,7 +137,9 @@ public partial class GrinFilmCamera : Camera3D
 
     /// <summary>Snapshot of the frame in progress.</summary>
     public SceneSnapshot? Snapshot { get; private set; }
+    /// <summary>The frame in progress: its film, telemetry and progress (null before the first frame or after an error).</summary>
     public FrameOrchestrator? Orchestrator => _orchestrator;
+    /// <summary>What the last RenderStep did: time, rows, segments.</summary>
     public StepReport LastStep { get; private set; }
     /// <summary>Rays of the overlay pixels in the frame in progress.</summary>
     public DebugOverlayBus? Overlay { get; private set; }

@@ -22,60 +22,82 @@ public partial class MetricSource3D : Node3D
     private static readonly MetricDesc D = new();
     private static readonly AccretionDiskDesc DD = new();
 
+    // A metric parameter's meaning and unit are declared once, in RendererCore's metric parameter table (docs/GODOT_NODES.md
+    // shows them from there); a summary here says only what is particular to the node. <value> is the unit.
+
+    /// <summary>The spacetime: Minkowski, Schwarzschild, Kerr and KerrBL black holes, the Ellis and Interstellar wormholes, or Expression (ten formulas).</summary>
     [Export] public MetricKind Type { get; set; } = D.Kind;
 
-    /// <summary>M (Schwarzschild, Kerr, KerrBL); with mass 1 every length is in units of M.</summary>
+    /// <value>scene length (G = c = 1)</value>
     [ExportGroup("Black hole")]
     [Export(PropertyHint.Range, "0.001,100,0.001,or_greater")] public double Mass { get; set; } = D.Mass;
-    /// <summary>a = J/M about the node's +Y (Kerr, KerrBL); |Spin| ≤ Mass.</summary>
+    /// <summary>The spin axis is the node's local +Y.</summary>
+    /// <value>scene length (G = c = 1)</value>
     [Export(PropertyHint.Range, "-1,1,0.0001,or_less,or_greater")] public double Spin { get; set; } = D.Spin;
 
-    /// <summary>Ellis throat radius.</summary>
+    /// <value>scene length</value>
     [ExportGroup("Wormhole")]
     [Export(PropertyHint.Range, "0.001,100,0.001,or_greater")] public double ThroatRadius { get; set; } = D.ThroatRadius;
-    /// <summary>Interstellar ρ, a and M.</summary>
+    /// <value>scene length</value>
     [Export(PropertyHint.Range, "0.001,100,0.001,or_greater")] public double Rho { get; set; } = D.Rho;
+    /// <value>scene length</value>
     [Export(PropertyHint.Range, "0,100,0.001,or_greater")] public double HalfLength { get; set; } = D.HalfLength;
+    /// <value>scene length (G = c = 1)</value>
     [Export(PropertyHint.Range, "0.001,100,0.001,or_greater")] public double LensingMass { get; set; } = D.LensingMass;
-    /// <summary>The panorama the far side shows (empty: the scene's background on both sides).</summary>
+    /// <summary>The panorama the far side of an Ellis or Interstellar wormhole shows, read like a PanoramaSkyMaterial's (empty: the scene's background on both sides).</summary>
     [Export] public Texture2D? FarBackground { get; set; }
+    /// <summary>Brightness of the far-side panorama, like PanoramaSkyMaterial.energy_multiplier.</summary>
+    /// <value>factor</value>
     [Export(PropertyHint.Range, "0,16,0.01,or_greater")] public double FarBackgroundEnergy { get; set; } = 1;
-    /// <summary>Like Environment.sky_rotation: radians, shown in degrees.</summary>
+    /// <summary>Orientation of the far-side panorama: Euler angles in Godot's YXZ order, like Environment.sky_rotation.</summary>
+    /// <value>radians (the inspector shows degrees)</value>
     [Export(PropertyHint.Range, "-360,360,0.1,or_less,or_greater,radians_as_degrees")] public Vector3 FarBackgroundRotation { get; set; }
 
-    /// <summary>Ten formulas g_tt; g_tx; g_ty; g_tz; g_xx; g_xy; g_xz; g_yy; g_yz; g_zz of t, x, y, z, separated by ';'.</summary>
+    /// <summary>Separated by ';'; x, y, z are the metric's axes (the node's X, −Z, Y).</summary>
     [ExportGroup("Expression")]
     [Export(PropertyHint.MultilineText)] public string Components { get; set; } = "";
+    /// <value>scene length</value>
     [Export(PropertyHint.Range, "0,100,0.001,or_greater")] public double HorizonRadius { get; set; } = D.HorizonRadius;
 
     [ExportGroup("Observer")]
     [Export] public ObserverKind Observer { get; set; } = D.Observer;
-    /// <summary>Circular observer's orbit radius (0: the camera's own).</summary>
+    /// <value>scene length</value>
     [Export(PropertyHint.Range, "0,1000,0.001,or_greater")] public double OrbitRadius { get; set; } = D.OrbitRadius;
-    /// <summary>Shift disk and sky colours by the frequency ratio g.</summary>
     [Export] public bool Redshift { get; set; } = D.Redshift;
 
+    /// <summary>Adds the thin accretion disk in the plane through the node's origin perpendicular to its +Y; the Disk… properties apply only while it is on.</summary>
     [ExportGroup("Accretion disk")]
     [Export] public bool Disk { get; set; }
+    /// <value>scene length (orbital radius)</value>
     [Export(PropertyHint.Range, "0,1000,0.001,or_greater")] public double DiskInnerRadius { get; set; } = DD.InnerRadius;
+    /// <value>scene length (orbital radius)</value>
     [Export(PropertyHint.Range, "0.001,1000,0.001,or_greater")] public double DiskOuterRadius { get; set; } = DD.OuterRadius;
     [Export] public DiskColoring DiskColoring { get; set; } = DD.Coloring;
-    /// <summary>Kelvin at the inner edge (Blackbody).</summary>
+    /// <value>kelvin</value>
     [Export(PropertyHint.Range, "100,100000,1,or_greater")] public double DiskTemperature { get; set; } = DD.Temperature;
-    /// <summary>Radius ramp colours, linear RGB like the scene file (not sRGB like a material's albedo).</summary>
+    /// <summary>Linear RGB like the scene file, not sRGB like a material's albedo.</summary>
     [Export(PropertyHint.ColorNoAlpha)] public Color DiskInnerColor { get; set; } = ToColor(DD.InnerColor);
+    /// <summary>Linear RGB.</summary>
     [Export(PropertyHint.ColorNoAlpha)] public Color DiskOuterColor { get; set; } = ToColor(DD.OuterColor);
+    /// <value>factor</value>
     [Export(PropertyHint.Range, "0,100,0.001,or_greater")] public double DiskIntensity { get; set; } = DD.Intensity;
 
     [ExportGroup("Geodesics")]
     [Export] public IntegratorKind Integrator { get; set; } = D.Integrator;
-    /// <summary>Steps small enough for tolerances down to 1e-14 (Godot would round to its default 0.001 step).</summary>
+    // The hint's step is small enough for tolerances down to 1e-14 (Godot would round to its default 0.001 step).
+    /// <value>dimensionless</value>
     [Export(PropertyHint.Range, "1e-14,0.01,1e-14,or_greater,exp")] public double Tolerance { get; set; } = D.Tolerance;
+    /// <value>affine parameter</value>
     [Export(PropertyHint.Range, "1e-6,10,1e-6,or_greater")] public double Step { get; set; } = D.Step;
+    /// <value>steps</value>
     [Export(PropertyHint.Range, "1,1000000,1,or_greater")] public int MaxSteps { get; set; } = D.MaxSteps;
+    /// <value>scene length (from the node's origin)</value>
     [Export(PropertyHint.Range, "0.001,100000,0.001,or_greater")] public double EscapeRadius { get; set; } = D.EscapeRadius;
+    /// <value>fraction of the horizon radius</value>
     [Export(PropertyHint.Range, "0,1,1e-6,or_greater")] public double HorizonMargin { get; set; } = D.HorizonMargin;
+    /// <value>fraction of the radius</value>
     [Export(PropertyHint.Range, "1e-6,1,1e-6,or_greater")] public double MaxStepFraction { get; set; } = D.MaxStepFraction;
+    /// <value>steps</value>
     [Export(PropertyHint.Range, "0,1000,1,or_greater")] public int ProjectEvery { get; set; } = D.ProjectEverySteps;
 
     private static Color ToColor(RendererCore.Common.Double3 c) => new((float)c.X, (float)c.Y, (float)c.Z);

@@ -8,7 +8,7 @@ namespace XPrimeRay.Addon;
 [GlobalClass]
 public partial class PerfReadout : Label
 {
-    /// <summary>GrinFilmCamera to watch; empty finds the first one.</summary>
+    /// <summary>GrinFilmCamera to watch; empty finds the first one in the scene tree.</summary>
     [Export] public NodePath CameraPath { get; set; } = new();
 
     public override void _Process(double delta)

@@ -13,8 +13,12 @@ namespace XPrimeRay.Addon;
 [GlobalClass]
 public partial class RayBundle3D : Node3D
 {
+    /// <summary>GrinFilmCamera whose overlay rays are drawn; empty finds the first one.</summary>
     [Export] public NodePath CameraPath { get; set; } = new();
+    /// <summary>Colour of the unshaded lines; read when the node enters the tree.</summary>
     [Export] public Color Color { get; set; } = new(1f, 0.6f, 0.1f);
+    /// <summary>Length of a drawn hit normal.</summary>
+    /// <value>scene length</value>
     [Export] public double NormalLength { get; set; } = 0.2;
 
     private ImmediateMesh? _mesh;

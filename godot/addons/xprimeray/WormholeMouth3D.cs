@@ -20,13 +20,17 @@ public partial class WormholeMouth3D : Node3D
     /// <summary>Mouth B in the far scene's coordinates (rotation, translation, uniform scale).</summary>
     [Export] public Transform3D FarTransform { get; set; } = Transform3D.Identity;
 
+    /// <summary>Throat radius ρ.</summary>
+    /// <value>node-local length (times the node's uniform scale)</value>
     [ExportGroup("Profile")]
-    /// <summary>Throat radius.</summary>
     [Export(PropertyHint.Range, "0.001,100,0.001,or_greater")] public double Rho { get; set; } = 1;
-    /// <summary>Half the length of the cylindrical throat.</summary>
+    /// <summary>Half the length of the cylindrical throat (0: none).</summary>
+    /// <value>node-local length</value>
     [Export(PropertyHint.Range, "0,100,0.001,or_greater")] public double HalfLength { get; set; }
-    /// <summary>Proper length over which the mouth opens to flat space.</summary>
+    /// <summary>Proper length over which the mouth opens to flat space: beyond Rho + FlareWidth/2 light flies straight.</summary>
+    /// <value>node-local length</value>
     [Export(PropertyHint.Range, "0.001,100,0.001,or_greater")] public double FlareWidth { get; set; } = 1;
     /// <summary>Most throats one ray may pass (the smallest over the scene's mouths is used).</summary>
+    /// <value>crossings</value>
     [Export(PropertyHint.Range, "0,1024,1")] public int CrossingBudget { get; set; } = 16;
 }
