@@ -45,7 +45,7 @@ public partial class GrinFilmCamera : Camera3D
     /// <value>threads</value>
     [Export(PropertyHint.Range, "0,256,1")] public int Threads { get; set; }
 
-    /// <summary>Film width (the scene file's <c>camera.resolution[0]</c>); the view's aspect follows the film.</summary>
+    /// <summary>Film width (the scene file's <c>camera.resolution[0]</c>). The Camera3D's fov spans the film's height under keep_aspect Keep Height, its width under Keep Width.</summary>
     /// <value>pixels</value>
     [ExportGroup("Film")]
     [Export(PropertyHint.Range, "1,8192,1")] public int FilmWidth { get; set; } = DC.Width;
@@ -107,7 +107,7 @@ public partial class GrinFilmCamera : Camera3D
     /// <summary>Rays farther than this from the world origin, moving away with no field ahead, escape to the background.</summary>
     /// <value>scene length</value>
     [Export] public double EscapeRadius { get; set; } = DR.EscapeRadius;
-    /// <summary>Seed of the renderer's random choices (sub-pixel sample rotation), for reproducible films.</summary>
+    /// <summary>Seed of the renderer's random choices (sub-pixel sample rotation), for reproducible films; a negative seed counts as 0.</summary>
     /// <value>—</value>
     [Export] public int Seed { get; set; } = (int)DR.Seed;
     /// <summary>AnalyticBend: β of the deflection angle β·t^γ·bendScale after path length t.</summary>
