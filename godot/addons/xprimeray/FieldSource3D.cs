@@ -15,13 +15,13 @@ public partial class FieldSource3D : Node3D
 {
     private static readonly FieldSourceDesc D = new();
 
-    /// <summary>Off keeps the field in the snapshot but contributing nothing (the scene file's <c>Disabled</c> flag).</summary>
+    /// <summary>Off keeps the field in the snapshot but contributing nothing.</summary>
     [Export] public bool Enabled { get; set; } = true;
     /// <summary>GRIN adds δn to the index; GordonMetric adds −δn (the gradient negated).</summary>
     [Export] public MetricModel Model { get; set; } = D.Model;
     /// <summary>Support and profile coordinate ρ: SphereRadial a ball (ρ = |q|), BoxVolume a box (ρ = max |q_i|), in the node's local frame q.</summary>
     [Export] public FieldShapeType Shape { get; set; } = D.Shape;
-    /// <summary>Profile law over u = (ρ − RInner)/(ROuter − RInner): Linear, Power, Polynomial, Exponential with A, B, C; the Luneburg, Maxwell fish-eye and Eaton lenses over ProfileRadius; or Expression.</summary>
+    /// <summary>Profile law, including the Luneburg, Maxwell fish-eye and Eaton lenses and Expression.</summary>
     [Export] public FieldCurveType Curve { get; set; } = D.Curve;
     /// <summary>Curve coefficient a (Linear: δn = Amplitude·(a + b·u)).</summary>
     /// <value>—</value>
@@ -43,12 +43,12 @@ public partial class FieldSource3D : Node3D
     /// <summary>Scale of δn for the curve laws; n₀ of the Maxwell fish-eye.</summary>
     /// <value>refractive index (dimensionless)</value>
     [Export] public double Amplitude { get; set; } = D.Amplitude;
-    /// <summary>Lens-profile radius R of Luneburg, Maxwell fish-eye and Eaton; 0 uses ROuter.</summary>
+    /// <summary>Lens-profile radius R; 0 uses ROuter.</summary>
     /// <value>node-local length</value>
     [Export(PropertyHint.Range, "0,100,0.001,or_greater")] public double ProfileRadius { get; set; } = D.ProfileRadius;
-    /// <summary>Formula for the absolute index n over local x, y, z and r = √(x²+y²+z²), e.g. <c>1 + 0.5/r</c>; used when Curve is Expression.</summary>
+    /// <summary>Formula for n over local x, y, z, r when Curve is Expression.</summary>
     [ExportGroup("Expression")]
     [Export(PropertyHint.MultilineText)] public string Expression { get; set; } = "";
-    /// <summary>BoxVolume only: profile over local y, u = (y + ROuter)/(2·ROuter) from the bottom face to the top (a gradient slab).</summary>
+    /// <summary>BoxVolume only: profile over local y (a gradient slab).</summary>
     [Export] public bool SlabY { get; set; }
 }
