@@ -90,7 +90,7 @@ internal static class AtlasReader
                     $"remove {problem} from '{node.Text}'");
                 return null;
             }
-            return SceneLoading.WithMeshes(scene, meshes);
+            return SceneMeshes.Merge(scene, meshes);
         }
         catch (SceneFileException e)
         {

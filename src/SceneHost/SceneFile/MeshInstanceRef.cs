@@ -6,7 +6,7 @@ namespace XPrimeRay.SceneHost.SceneFile;
 
 /// <summary>
 /// One <c>"type": "mesh"</c> object of a scene file: the imported file it places (shared by every instance of
-/// the same file) and where. The renderer does not consume these yet; <see cref="SceneFileLoader.LoadWithMeshes"/> returns them.
+/// the same file) and where; <see cref="SceneMeshes.Merge"/> turns them into the scene's meshes and instances.
 /// </summary>
 /// <param name="Path">Entity path <c>objects/&lt;name&gt;</c> (or <c>objects/&lt;index&gt;</c>), unique among all objects.</param>
 /// <param name="MeshName">The key under the scene's <c>"meshes"</c>.</param>

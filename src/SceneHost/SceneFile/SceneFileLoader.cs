@@ -19,16 +19,19 @@ public static class SceneFileLoader
     public const string SupportedFormat = "xprimeray-scene/1";
 
     /// <summary>
-    /// Loads <paramref name="path"/>; relative image and mesh paths resolve against its folder. Mesh files are
-    /// imported and checked, but <c>"mesh"</c> objects are not part of <see cref="SceneDescription"/> yet: use
-    /// <see cref="LoadWithMeshes"/> to get them.
+    /// Loads <paramref name="path"/>, its <c>"mesh"</c> objects included (their files imported once each); relative image
+    /// and mesh paths resolve against its folder. <see cref="SceneLoading.Load(string)"/> is this with the real expression
+    /// compiler and image decoder as options.
     /// </summary>
-    /// <exception cref="SceneFileException">The file is unreadable, malformed or invalid.</exception>
-    public static SceneDescription Load(string path, SceneLoadOptions? options = null) => LoadWithMeshes(path, options).Scene;
-
-    /// <summary>As <see cref="Load"/>, plus every <c>"type": "mesh"</c> object in file order, each with its imported file (imported once per file).</summary>
     /// <exception cref="SceneFileException">The file is unreadable, malformed or invalid, or a mesh file cannot be imported (reported at its <c>"file"</c> value).</exception>
-    public static (SceneDescription Scene, IReadOnlyList<MeshInstanceRef> MeshInstances) LoadWithMeshes(string path, SceneLoadOptions? options = null)
+    public static SceneDescription Load(string path, SceneLoadOptions? options = null)
+    {
+        (SceneDescription scene, IReadOnlyList<MeshInstanceRef> meshes) = LoadWithMeshes(path, options);
+        return SceneMeshes.Merge(scene, meshes);
+    }
+
+    /// <summary>As <see cref="Load"/>, with the mesh objects as references in file order, not yet merged into the scene.</summary>
+    internal static (SceneDescription Scene, IReadOnlyList<MeshInstanceRef> MeshInstances) LoadWithMeshes(string path, SceneLoadOptions? options = null)
     {
         byte[] bytes = ReadScene(path, "$");
         string baseDirectory = Path.GetDirectoryName(SafeFullPath(path)) ?? Directory.GetCurrentDirectory();
@@ -37,12 +40,15 @@ public static class SceneFileLoader
 
     /// <summary>Loads scene text as if read from <paramref name="virtualPath"/> (used in messages) in <paramref name="baseDirectory"/>.</summary>
     /// <exception cref="SceneFileException">The text is malformed or invalid.</exception>
-    public static SceneDescription LoadFromString(string json, string virtualPath, string baseDirectory, SceneLoadOptions? options = null) =>
-        LoadWithMeshesFromString(json, virtualPath, baseDirectory, options).Scene;
+    public static SceneDescription LoadFromString(string json, string virtualPath, string baseDirectory, SceneLoadOptions? options = null)
+    {
+        (SceneDescription scene, IReadOnlyList<MeshInstanceRef> meshes) = LoadWithMeshesFromString(json, virtualPath, baseDirectory, options);
+        return SceneMeshes.Merge(scene, meshes);
+    }
 
-    /// <summary>As <see cref="LoadFromString"/>, plus the mesh objects (see <see cref="LoadWithMeshes"/>).</summary>
+    /// <summary>As <see cref="LoadFromString"/>, with the mesh objects as references (see <see cref="LoadWithMeshes"/>).</summary>
     /// <exception cref="SceneFileException">The text is malformed or invalid.</exception>
-    public static (SceneDescription Scene, IReadOnlyList<MeshInstanceRef> MeshInstances) LoadWithMeshesFromString(string json,
+    internal static (SceneDescription Scene, IReadOnlyList<MeshInstanceRef> MeshInstances) LoadWithMeshesFromString(string json,
         string virtualPath, string baseDirectory, SceneLoadOptions? options = null) =>
         LoadUtf8(Encoding.UTF8.GetBytes(json), virtualPath, baseDirectory, options);
 

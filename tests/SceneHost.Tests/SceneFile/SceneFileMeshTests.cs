@@ -61,7 +61,11 @@ public class SceneFileMeshTests
             File.WriteAllText(scenePath, Header + "\"meshes\": { \"cube\": { \"file\": \"models/cube.obj\" } }, \"objects\": [ { \"type\": \"mesh\", \"mesh\": \"cube\" } ] }");
             (SceneDescription _, IReadOnlyList<MeshInstanceRef> meshes) = SceneFileLoader.LoadWithMeshes(scenePath);
             Assert.Equal(12, Assert.Single(meshes).Mesh.Meshes[0].TriangleCount);
-            Assert.Empty(SceneFileLoader.Load(scenePath).Primitives);   // plain Load accepts mesh scenes
+            // Load is the whole scene: its mesh objects are meshes and instances, not dropped.
+            SceneDescription scene = SceneFileLoader.Load(scenePath);
+            Assert.Empty(scene.Primitives);
+            Assert.Equal(12, Assert.Single(scene.Meshes).Mesh.TriangleCount);
+            Assert.Single(scene.MeshInstances);
         }
         finally { Directory.Delete(dir, true); }
     }
