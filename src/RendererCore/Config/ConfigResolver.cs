@@ -27,6 +27,12 @@ public static class ConfigResolver
     /// </summary>
     public const double SmallestTolerance = 1e-14;
 
+    /// <summary>The effective configuration of <paramref name="scene"/>: its settings merged with every layer, checked and hashed.</summary>
+    /// <param name="scene">The authored scene (its render settings are the base layer).</param>
+    /// <param name="sceneContentHash">Hash of the scene's content, part of the configuration hash.</param>
+    /// <param name="research">Research Mode: its preset and deterministic mode.</param>
+    /// <param name="overrides">The <c>--set GROUP.KEY=VALUE</c> layer, above the quality layer.</param>
+    /// <param name="cliFlags">Dedicated CLI flags (<c>--spp</c>, <c>--seed</c> …), the top layer.</param>
     /// <param name="quality">A quality preset's layer (<c>--quality</c>), between the Research Mode preset and <paramref name="overrides"/>.</param>
     public static EffectiveConfig Resolve(SceneDescription scene, string sceneContentHash, ResearchModeConfig research,
         ResearchModeOverrides? overrides = null, ResearchModeOverrides? cliFlags = null, ResearchModeOverrides? quality = null)

@@ -207,7 +207,7 @@ public static class SnapshotBuilder
             MaterialDesc m = scene.Materials[materialIndex[i]];
             if (m.Kind is not (MaterialKind.Mirror or MaterialKind.Dielectric)) continue;
             string kind = m.Kind == MaterialKind.Mirror ? "mirror" : "dielectric";
-            string why = scene.Metric is not null ? $"the scene has a {scene.Metric.Kind} metric, whose rays start only from the camera's observer"
+            string? why = scene.Metric is not null ? $"the scene has a {scene.Metric.Kind} metric, whose rays start only from the camera's observer"
                 : scene.Render.Transport == TransportMode.AnalyticBend ? "the analytic bend transport bends rays relative to the camera only"
                 : scene.Render.TransportModel == TransportModel.GordonGeodesic ? "the Gordon transport model launches rays from the camera only"
                 : null;

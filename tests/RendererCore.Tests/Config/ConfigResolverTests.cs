@@ -55,7 +55,7 @@ public class ConfigResolverTests
         Assert.NotEqual(baseline, ConfigResolver.Resolve(Scene, "otherscene", new ResearchModeConfig()).Hash);
         Assert.NotEqual(baseline, Resolve(new ResearchModeConfig { Enabled = true, Preset = ResearchPreset.Validate }).Hash);
         // Thread count is not an input of the resolver at all: results do not depend on it (tested on films elsewhere).
-        Assert.Empty(Resolve().Values.Keys.Where(k => k.Contains("thread")));
+        Assert.DoesNotContain(Resolve().Values.Keys, k => k.Contains("thread"));
     }
 
     [Fact]

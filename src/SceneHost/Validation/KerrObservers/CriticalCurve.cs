@@ -17,6 +17,8 @@ public sealed class CriticalCurve
     /// <summary>The mean of the polyline's vertices: a point inside the (convex) shadow.</summary>
     public (double X, double Y) Centre { get; }
 
+    /// <param name="camera">The observer and its camera, whose sky angles the curve is drawn in.</param>
+    /// <param name="film">The map from those angles to film pixels.</param>
     /// <param name="samples">Points per half (orbit radii r = r_a + (r_b − r_a)(1 − cos s)/2 for s uniform in [0, π], which spaces
     /// them evenly along the curve near its ends, where Θ = 0 and the curve's r-parametrisation has a square-root speed).</param>
     public CriticalCurve(ExpectedCamera camera, FilmMap film, int samples = 2000)

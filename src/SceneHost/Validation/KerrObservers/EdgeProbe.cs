@@ -10,7 +10,7 @@ namespace XPrimeRay.SceneHost.Validation.KerrObservers;
 /// <summary>
 /// Measures a camera's shadow edge with the renderer's own transport (built by TransportSelector from the scene's metric and
 /// camera, as `render` builds it) and film rays (PinholeCamera): along film lines from the predicted shadow's centre, the
-/// boundary between rays that end on the horizon and rays that escape is bisected to <see cref="Resolution"/> pixels.
+/// boundary between rays that end on the horizon and rays that escape is bisected to <c>resolution</c> pixels.
 /// </summary>
 /// <remarks>
 /// In vacuum Kerr seen from outside the photon region, the captured directions are exactly the inside of the critical curve,
