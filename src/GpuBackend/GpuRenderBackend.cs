@@ -5,6 +5,9 @@ using ILGPU;
 using ILGPU.Runtime;
 using XPrimeRay.GpuBackend.Devices;
 using XPrimeRay.GpuBackend.Flattening;
+using XPrimeRay.GpuBackend.Grin;
+using XPrimeRay.RendererCore.Config;
+using XPrimeRay.RendererCore.Fields;
 using XPrimeRay.GpuBackend.Kernels;
 using XPrimeRay.GpuBackend.Shading;
 using XPrimeRay.RendererCore.Film;
@@ -14,6 +17,8 @@ using XPrimeRay.RendererCore.RenderBackends;
 using XPrimeRay.RendererCore.Scene;
 using XPrimeRay.RendererCore.Snapshot;
 using XPrimeRay.RendererCore.Telemetry;
+using XPrimeRay.RendererCore.Transport;
+using XPrimeRay.RendererCore.Transport.Grin;
 
 namespace XPrimeRay.GpuBackend;
 
@@ -21,7 +26,8 @@ namespace XPrimeRay.GpuBackend;
 /// <see cref="BackendMode.Gpu"/>: the snapshot flattened into a <see cref="GeodesicFrame{TMetric, TIntegrator}"/>, every
 /// camera ray (pixel × sample) traced by <see cref="GeodesicKernel{TMetric, TIntegrator}"/> on the device in batches of
 /// <see cref="BatchRays"/>, and the outcomes shaded on the host in ray order (<see cref="EndShading"/>). Stages: "snapshot",
-/// "trace" (kernel, including upload and download) and "shade". Scenes outside <see cref="GpuSceneSupport"/> are refused.
+/// "trace" (kernel, including upload and download) and "shade". A GRIN (Tier-0) scene runs Pass-1 on the device and the CPU's
+/// own deferred Pass-2 on the host (<see cref="GrinRenderer{TIntegrator}"/>). Scenes outside <see cref="GpuSceneSupport"/> are refused.
 /// </summary>
 public sealed class GpuRenderBackend(GpuDevice device) : IRenderBackend
 {
@@ -37,11 +43,45 @@ public sealed class GpuRenderBackend(GpuDevice device) : IRenderBackend
         GpuSceneSupport.Check(scene, options);
         SceneSnapshot snapshot = SnapshotBuilder.Build(scene, stats);
         GpuSceneSupport.Check(snapshot);
+        if (snapshot.Metric is null) return RenderGrin(snapshot, options, stats);
         var film = new FilmBuffer(snapshot.Camera.Width, snapshot.Camera.Height);
         int spp = Math.Max(1, snapshot.Camera.SamplesPerPixel);
         var run = new Launch(this, snapshot, film, stats, options);
         GeodesicFrameBuilder.Build(snapshot, 0, spp, options.MaxSegmentsPerRay, run);
         return film;
+    }
+
+    /// <summary>Rays per GRIN Pass-1 launch (bounds the chain buffers: <see cref="GrinSlotsPerRay"/> segments of 140 bytes each). Results do not depend on it.</summary>
+    public int GrinBatchRays { get; init; } = 1 << 14;
+
+    /// <summary>Segment slots per ray in a GRIN launch; rays with more are traced again with room for all. Results do not depend on it.</summary>
+    public int GrinSlotsPerRay { get; init; } = 32;
+
+    private FilmBuffer RenderGrin(SceneSnapshot snapshot, RenderOptions options, RenderStats stats)
+    {
+        var pick = new GrinPick(this, snapshot, options, stats);
+        TransportSelector.Run(snapshot, pick);
+        return pick.Film ?? throw new ConfigRefusedException("gpu backend: the scene's transport is not the GRIN ray equation over analytic fields; render it with --backend core.");
+    }
+
+    /// <summary>Takes the CPU's own Tier-0 choice of transport and integrator and renders it through <see cref="GrinRenderer{TIntegrator}"/>.</summary>
+    private sealed class GrinPick(GpuRenderBackend backend, SceneSnapshot snapshot, RenderOptions options, RenderStats stats) : ITransportConsumer
+    {
+        private static readonly MethodInfo RenderMethod = typeof(GrinPick).GetMethod(nameof(Render), BindingFlags.NonPublic | BindingFlags.Instance)!;
+
+        public FilmBuffer? Film;
+
+        public void Run<TTransport, TStart>(TTransport transport) where TTransport : struct, IRayTransport<TStart> where TStart : struct
+        {
+            Type t = typeof(TTransport);
+            if (!t.IsGenericType || t.GetGenericTypeDefinition() != typeof(GrinRayTransport<,>) || t.GetGenericArguments()[0] != typeof(FieldSystem)) return;
+            // Device buffers need unmanaged integrators, which the selector's struct constraint cannot promise: one reflective call per frame.
+            try { Film = (FilmBuffer)RenderMethod.MakeGenericMethod(t.GetGenericArguments()[1]).Invoke(this, [transport])!; }
+            catch (TargetInvocationException e) when (e.InnerException is { } inner) { ExceptionDispatchInfo.Capture(inner).Throw(); }
+        }
+
+        private FilmBuffer Render<TIntegrator>(GrinRayTransport<FieldSystem, TIntegrator> transport) where TIntegrator : unmanaged, IIntegrator<GrinState> =>
+            new GrinRenderer<TIntegrator>(backend.Device, snapshot, transport, options, stats, backend.GrinBatchRays, backend.GrinSlotsPerRay).Render();
     }
 
     /// <summary>The compiled kernel of one metric × integrator (compiled once per device).</summary>

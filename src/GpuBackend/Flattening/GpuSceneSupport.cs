@@ -1,5 +1,6 @@
 using XPrimeRay.RendererCore.CameraModel;
 using XPrimeRay.RendererCore.Config;
+using XPrimeRay.RendererCore.Fields;
 using XPrimeRay.RendererCore.Film;
 using XPrimeRay.RendererCore.Film.Sampling;
 using XPrimeRay.RendererCore.Integrators;
@@ -11,7 +12,9 @@ namespace XPrimeRay.GpuBackend.Flattening;
 
 /// <summary>
 /// What the GPU backend renders, checked before any work: a scene it cannot render exactly as the CPU would is refused
-/// with what is unsupported and what to do instead (a setting that does not apply is an error, never ignored).
+/// with what is unsupported and what to do instead (a setting that does not apply is an error, never ignored). Metric scenes
+/// without geometry run whole on the device; GRIN (Tier-0) scenes with analytic fields run Pass-1 there and the CPU's own
+/// Pass-2 (geometry, every material) on the host.
 /// </summary>
 public static class GpuSceneSupport
 {
@@ -30,8 +33,12 @@ public static class GpuSceneSupport
         if (scene.Camera.Adaptive.Enabled)
             throw Refuse("adaptive sampling (camera.adaptive, --quality final) stops pixels on the CPU's running variance, which the gpu backend does not keep");
         if (scene.Metric is not { } metric)
-            throw Refuse($"scene '{scene.Name}' has no metric (a GRIN, Gordon-medium or analytic-bend scene): the gpu backend renders metric scenes " +
-                "(Kerr, Schwarzschild, KerrBL, Minkowski, Morris–Thorne wormholes) with their thin disk and sky");
+        {
+            CheckGrin(scene);
+            if (options.Overlay is not null)
+                throw Refuse("the debug overlay (--debug-pixel, --overlay) records segment chains on the CPU");
+            return;
+        }
         if (!IsSupported(metric.Kind))
             throw Refuse($"metric.type {metric.Kind} has no GPU kernel (supported: Kerr, Schwarzschild, KerrBL, Minkowski, Ellis, Interstellar)" +
                 (metric.Kind == MetricKind.Expression ? "; Expression metrics evaluate an interpreted expression tree (classes), which kernels cannot run" : ""));
@@ -39,15 +46,39 @@ public static class GpuSceneSupport
             throw Refuse($"metric.integrator {metric.Integrator} has no GPU kernel (use DOPRI5, RK4 or RKF45)");
         int geometry = scene.Primitives.Count + scene.MeshInstances.Count;
         if (geometry > 0)
-            throw Refuse($"the scene has {geometry} object(s) (meshes or primitives); the gpu backend traces metric scenes without geometry");
+            throw Refuse($"the scene has {geometry} object(s) (meshes or primitives) around its metric; the gpu backend traces geometry in GRIN (Tier-0) scenes only");
         if (options.Overlay is not null)
             throw Refuse("the debug overlay (--debug-pixel, --overlay) records segment chains on the CPU");
+    }
+
+    /// <summary>A scene without a metric: the Tier-0 GRIN transport through analytic fields (Pass-1 on the device).</summary>
+    private static void CheckGrin(SceneDescription scene)
+    {
+        RenderSettingsDesc r = scene.Render;
+        if (r.Transport == TransportMode.AnalyticBend)
+            throw Refuse("render.transport AnalyticBend (the parametric bend preview) has no GPU kernel (the gpu backend integrates the GRIN ray equation)");
+        if (r.TransportModel == TransportModel.GordonGeodesic)
+            throw Refuse("render.transportModel GordonGeodesic (light dragged by moving media) has no GPU kernel (the gpu backend integrates the GRIN ray equation)");
+        if (r.UseFieldGrid)
+            throw Refuse("render.useFieldGrid (the cached FieldGrid3D of n) has no GPU kernel (the gpu backend evaluates the analytic fields); remove useFieldGrid");
+        foreach (FieldSourceDesc f in scene.Fields)
+            if (f.Curve == FieldCurveType.Expression)
+                throw Refuse($"field '{f.Path}' has an Expression curve, an interpreted expression tree (classes) that GPU kernels cannot run; " +
+                    "use one of the analytic curves or lens profiles");
     }
 
     /// <summary>The checks that need the built snapshot.</summary>
     /// <exception cref="ConfigRefusedException">The snapshot uses something the GPU kernels do not implement.</exception>
     public static void Check(SceneSnapshot snapshot)
     {
+        if (snapshot.Metric is null)
+        {
+            for (int i = 0; i < snapshot.Fields.Count; i++)
+                if (snapshot.Fields.Curve[i] == FieldCurveType.Expression && (snapshot.Fields.Flags[i] & FieldFlags.Disabled) == 0)
+                    throw Refuse($"field '{snapshot.Fields.Paths[i]}' has an Expression curve, an interpreted expression tree (classes) that GPU kernels cannot run; " +
+                        "use one of the analytic curves or lens profiles");
+            return;
+        }
         if (TransportSelector.HasMedia(snapshot))
             throw Refuse("the scene places GRIN media on its metric (a curved Gordon medium), which the gpu backend does not trace");
         if (snapshot.Instances.Count > 0)

@@ -1,6 +1,5 @@
 using ILGPU;
 using XPrimeRay.RendererCore.Common;
-using XPrimeRay.RendererCore.Film.Sampling;
 using XPrimeRay.RendererCore.Integrators;
 using XPrimeRay.RendererCore.Relativity;
 using XPrimeRay.RendererCore.Transport;
@@ -29,16 +28,7 @@ public static class GeodesicKernel<TMetric, TIntegrator>
     /// <summary>One camera ray of pixel (<paramref name="px"/>, <paramref name="py"/>), sample <paramref name="sample"/>.</summary>
     public static GeodesicResult TraceRay(in GeodesicFrame<TMetric, TIntegrator> f, int px, int py, int sample)
     {
-        // The film point the CPU's BandRenderer uses: the pixel centre plus, with several samples, the low-discrepancy
-        // offset through the box filter of radius ½ (the only filter GpuSceneSupport lets through), in the same arithmetic.
-        double filmX = px + 0.5, filmY = py + 0.5;
-        if (f.SamplesPerPixel > 1)
-        {
-            (double u, double v, _, _) = SampleSequence.Sample(px, py, sample, f.Seed);
-            filmX += (u - 0.5) * 2 * 0.5;
-            filmY += (v - 0.5) * 2 * 0.5;
-        }
-        f.Camera.TryGenerateRay(filmX, filmY, 0.5, 0.5, out RayState3 start); // a pinhole always has a ray
+        RayState3 start = CameraRays.Of(in f.Camera, f.Seed, f.SamplesPerPixel, px, py, sample);
         RayState4 launch = f.Transport.LaunchFromCamera(start.Direction, out double observerFrequency);
         var sink = new SegmentCap(f.MaxSegmentsPerRay);
         return f.Transport.Advance(in launch, ref sink, start.PathLength, observerFrequency);

@@ -26,6 +26,10 @@ public static class ScalarMath
     [MethodImpl(MethodImplOptions.AggressiveInlining)]
     public static double Clamp(double value, double min, double max) => value < min ? min : value > max ? max : value;
 
+    /// <summary>As <see cref="Clamp(double, double, double)"/> for integers (<see cref="Math.Clamp(int, int, int)"/>'s results for ordered bounds).</summary>
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    public static int Clamp(int value, int min, int max) => value < min ? min : value > max ? max : value;
+
     /// <summary>
     /// The sign of <paramref name="value"/> as −1, 0 or +1, as <see cref="Math.Sign(double)"/> gives it, except that NaN gives 0
     /// where Math.Sign throws (kernels cannot throw; a NaN state ends its ray as a numerical failure anyway).

@@ -22,19 +22,23 @@ public sealed class CurvatureBoundGrid
 
     private readonly double[] _kmax;
 
-    public Aabb3 Bounds { get; }
-    public int NX { get; }
-    public int NY { get; }
-    public int NZ { get; }
-    public Double3 CellSize { get; }
+    /// <summary>The lattice (box, cell counts and size), blittable for GPU kernels.</summary>
+    public CurvatureGridShape Shape { get; }
+    public Aabb3 Bounds => Shape.Bounds;
+    public int NX => Shape.NX;
+    public int NY => Shape.NY;
+    public int NZ => Shape.NZ;
+    public Double3 CellSize => Shape.CellSize;
+
+    /// <summary>The cells' bounds, x fastest then y then z (what <see cref="CurvatureGridShape.MaxIn"/> indexes).</summary>
+    public ReadOnlySpan<double> Cells => _kmax;
 
     /// <summary>The largest cell bound (0 for a field-free scene).</summary>
     public double GlobalMax { get; }
 
     private CurvatureBoundGrid(Aabb3 bounds, int nx, int ny, int nz, double[] kmax)
     {
-        Bounds = bounds; NX = nx; NY = ny; NZ = nz; _kmax = kmax;
-        CellSize = bounds.IsEmpty ? default : new Double3(bounds.Extent.X / nx, bounds.Extent.Y / ny, bounds.Extent.Z / nz);
+        Shape = new CurvatureGridShape(bounds, nx, ny, nz); _kmax = kmax;
         double g = 0;
         foreach (double k in kmax) g = Math.Max(g, k);
         GlobalMax = g;
@@ -98,23 +102,8 @@ public sealed class CurvatureBoundGrid
     }
 
     /// <summary>Upper bound of ray curvature anywhere in <paramref name="region"/> (0 where the region misses the grid).</summary>
-    public double MaxCurvatureIn(in Aabb3 region)
-    {
-        if (_kmax.Length == 0 || !region.Overlaps(Bounds)) return 0;
-        int x0 = CellIndex(region.Min.X, Bounds.Min.X, CellSize.X, NX), x1 = CellIndex(region.Max.X, Bounds.Min.X, CellSize.X, NX);
-        int y0 = CellIndex(region.Min.Y, Bounds.Min.Y, CellSize.Y, NY), y1 = CellIndex(region.Max.Y, Bounds.Min.Y, CellSize.Y, NY);
-        int z0 = CellIndex(region.Min.Z, Bounds.Min.Z, CellSize.Z, NZ), z1 = CellIndex(region.Max.Z, Bounds.Min.Z, CellSize.Z, NZ);
-        double k = 0;
-        for (int iz = z0; iz <= z1; iz++)
-        for (int iy = y0; iy <= y1; iy++)
-        for (int ix = x0; ix <= x1; ix++)
-            k = Math.Max(k, _kmax[(iz * NY + iy) * NX + ix]);
-        return k;
-    }
+    public double MaxCurvatureIn(in Aabb3 region) => Shape.MaxIn(new ArrayValues<double>(_kmax), in region);
 
     /// <summary>Bound of the cell containing <paramref name="p"/> (0 outside the grid).</summary>
     public double MaxCurvatureAt(Double3 p) => Bounds.Contains(p) ? MaxCurvatureIn(new Aabb3(p, p)) : 0;
-
-    private static int CellIndex(double v, double min, double size, int n) =>
-        Math.Clamp((int)Math.Floor((v - min) / size), 0, n - 1);
 }

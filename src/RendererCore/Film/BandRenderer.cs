@@ -274,6 +274,34 @@ public sealed class BandRenderer<TTransport, TStart, TGeometry> : IBandRenderer
         }
     }
 
+    /// <summary>
+    /// Pass-1 of a band from chains traced elsewhere (a GPU kernel), into buffer slot <paramref name="slot"/>, for the deferred
+    /// <see cref="Pass2"/> to test and shade as it does its own (deferred renderers only). Rows are filled in order, pixels
+    /// and their samples in the order <see cref="Pass1"/> traces them.
+    /// </summary>
+    /// <exception cref="System.InvalidOperationException">The renderer streams Pass-2 inside Pass-1 (made without <c>deferPass2</c>).</exception>
+    public void Pass1From<TSource>(int slot, int y0, int rows, int sample0, int samples, ref TSource source) where TSource : IChainSource<TStart>
+    {
+        if (!_deferPass2) throw new InvalidOperationException("chains traced elsewhere need a deferred renderer (deferPass2: true), whose Pass-2 runs after Pass-1");
+        rows = Math.Min(rows, _film.Height - y0);
+        BandSlot b = Slot(slot, rows, _film.Width * samples);
+        b.Y0 = y0; b.Rows = rows; b.Sample0 = sample0; b.Samples = samples;
+        for (int r = 0; r < rows; r++)
+        {
+            SegmentChainBuffer<TStart> buffer = b.Buffers[r];
+            buffer.Clear();
+            for (int px = 0; px < _film.Width; px++)
+            for (int k = 0; k < samples; k++)
+            {
+                int start = buffer.Count;
+                bool traced = source.Append(px, y0 + r, sample0 + k, buffer, out TransportResult result, out double weight);
+                b.Records[r][px * samples + k] = traced
+                    ? new RayRecord { Start = start, Count = buffer.Count - start, Result = result, Weight = weight }
+                    : new RayRecord { Start = start, Count = 0, Result = new TransportResult { Termination = TerminationCode.NoRay } };
+            }
+        }
+    }
+
     /// <summary>Pass-2 of a deferred row over its buffered chains, in the same order and with the same search as <see cref="StreamRow"/>.</summary>
     private void ShadeBufferedRow(int py, int sample0, int samples, SegmentChainBuffer<TStart> buffer, RayRecord[] records, ref RowCounters counters)
     {

@@ -23,18 +23,28 @@ public static class EnvelopeBound
         Radius(a, b, arcLength, sampledCurvature, grid, out _);
 
     /// <summary>As <see cref="Radius(Double3, Double3, double, double, CurvatureBoundGrid)"/>; <paramref name="capped"/> says the capsule bound was infinite and the arc-length bound replaced it.</summary>
-    public static double Radius(Double3 a, Double3 b, double arcLength, double sampledCurvature, CurvatureBoundGrid grid, out bool capped)
+    public static double Radius(Double3 a, Double3 b, double arcLength, double sampledCurvature, CurvatureBoundGrid grid, out bool capped) =>
+        Radius(a, b, arcLength, sampledCurvature, new GridBound(grid), out capped);
+
+    /// <summary>As above, with the curvature bound of any <see cref="ICurvatureBound"/> (the form GPU kernels call).</summary>
+    public static double Radius<TBound>(Double3 a, Double3 b, double arcLength, double sampledCurvature, in TBound bound, out bool capped)
+        where TBound : struct, ICurvatureBound
     {
         capped = false;
         if (arcLength <= 0) return 0;
         Aabb3 region = Aabb3.FromPoints(a, b).Expanded(0.5 * arcLength);
-        double k = System.Math.Max(sampledCurvature, grid.MaxCurvatureIn(region));
+        double k = System.Math.Max(sampledCurvature, bound.MaxCurvatureIn(region));
         // Vacuum segments are exactly straight: keep their bound exactly 0.
         if (k == 0) return 0;
         double capsule = k * arcLength * arcLength / 8 * (1 + RelativeSlack) + AbsoluteSlack * (1 + arcLength);
         if (double.IsFinite(capsule)) return capsule;
         capped = true;
         return ArcLengthRadius(a, b, arcLength);
+    }
+
+    private readonly struct GridBound(CurvatureBoundGrid grid) : ICurvatureBound
+    {
+        public double MaxCurvatureIn(in Aabb3 region) => grid.MaxCurvatureIn(in region);
     }
 
     /// <summary>√(L² − |AB|²)/2 with slack: the bound of any path of length L from A to B, whatever its curvature.</summary>

@@ -1,4 +1,3 @@
-using System;
 using XPrimeRay.RendererCore.Common;
 using XPrimeRay.RendererCore.Fields;
 using XPrimeRay.RendererCore.Snapshot;
@@ -9,7 +8,7 @@ namespace XPrimeRay.RendererCore.Transport;
 /// Where rays can bend: the enabled fields' support boxes and the curvature bound inside them. Outside
 /// every box n ≡ 1, so transport flies straight to the next box or out of the scene in one exact segment.
 /// </summary>
-public readonly struct FieldVolumes
+public readonly struct FieldVolumes : IFieldVolumes
 {
     private readonly Aabb3[] _boxes;
     public readonly CurvatureBoundGrid Curvature;
@@ -27,31 +26,13 @@ public readonly struct FieldVolumes
         return new FieldVolumes(boxes, snapshot.CurvatureGrid);
     }
 
-    public bool Contains(Double3 p)
-    {
-        foreach (ref readonly Aabb3 b in _boxes.AsSpan()) if (b.Contains(p)) return true;
-        return false;
-    }
+    /// <summary>The enabled fields' boxes (what a GPU backend uploads).</summary>
+    public System.ReadOnlySpan<Aabb3> Boxes => _boxes;
+
+    public bool Contains(Double3 p) => FieldBoxQueries.Contains(new ArrayValues<Aabb3>(_boxes), p);
 
     /// <summary>Smallest t ≥ 0 at which x + t·d enters a box (+∞ if none lies ahead).</summary>
-    public double EntryDistance(Double3 x, Double3 d)
-    {
-        double best = double.PositiveInfinity;
-        foreach (ref readonly Aabb3 b in _boxes.AsSpan())
-        {
-            double t0 = 0, t1 = double.PositiveInfinity;
-            bool hit = true;
-            for (int axis = 0; axis < 3 && hit; axis++)
-            {
-                double o = x[axis], dir = d[axis], lo = b.Min[axis], hi = b.Max[axis];
-                if (Math.Abs(dir) < 1e-300) { hit = o >= lo && o <= hi; continue; }
-                double inv = 1 / dir, tn = (lo - o) * inv, tf = (hi - o) * inv;
-                if (tn > tf) (tn, tf) = (tf, tn);
-                t0 = Math.Max(t0, tn); t1 = Math.Min(t1, tf);
-                hit = t0 <= t1;
-            }
-            if (hit && t0 < best) best = t0;
-        }
-        return best;
-    }
+    public double EntryDistance(Double3 x, Double3 d) => FieldBoxQueries.EntryDistance(new ArrayValues<Aabb3>(_boxes), x, d);
+
+    public double MaxCurvatureIn(in Aabb3 region) => Curvature.MaxCurvatureIn(in region);
 }

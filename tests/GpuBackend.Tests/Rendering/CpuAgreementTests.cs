@@ -24,13 +24,30 @@ namespace XPrimeRay.GpuBackend.Tests.Rendering;
 [Collection(DeviceCollection.Name)]
 public sealed class CpuAgreementTests(SharedDevice shared)
 {
-    private static readonly string[] SupportedNames = ["kerr-disk", "kerr-orbit-shot", "gargantua-disk", "gargantua-orbit", "gargantua-zamo", "wormhole"];
+    private static readonly string[] MetricNames = ["kerr-disk", "kerr-orbit-shot", "gargantua-disk", "gargantua-orbit", "gargantua-zamo", "wormhole"];
 
-    public static TheoryData<string> Supported => new(SupportedNames);
+    /// <summary>GRIN (Tier-0) scenes with analytic fields: Pass-1 on the device, the CPU's deferred Pass-2 on the host.</summary>
+    private static readonly string[] GrinNames = ["box-linear", "box-slab", "default", "eaton", "luneburg", "luneburg-flythrough", "mesh-lens",
+        "optics", "sphere-exponential", "sphere-linear", "sphere-polynomial", "sphere-power"];
+
+    private static readonly string[] SupportedNames = [.. MetricNames, .. GrinNames];
+
+    public static TheoryData<string> Supported => new(MetricNames);
+
+    public static TheoryData<string> Grin => new(GrinNames);
 
     [Theory]
     [MemberData(nameof(Supported))]
     public void BundledMetricSceneMatchesTheCpuBackend(string name)
+    {
+        SceneDescription scene = Scenes.Load(name, 32, 24);
+        (FilmBuffer cpu, FilmBuffer gpu) = RenderBoth(scene);
+        AssertAgree(cpu, gpu, name);
+    }
+
+    [Theory]
+    [MemberData(nameof(Grin))]
+    public void BundledGrinSceneMatchesTheCpuBackend(string name)
     {
         SceneDescription scene = Scenes.Load(name, 32, 24);
         (FilmBuffer cpu, FilmBuffer gpu) = RenderBoth(scene);
@@ -98,6 +115,8 @@ public sealed class CpuAgreementTests(SharedDevice shared)
             Assert.Equal(cpu.Normal, gpu.Normal);
             Assert.Equal(cpu.Universe, gpu.Universe);
             Assert.Equal(cpu.InstanceId, gpu.InstanceId);
+            Assert.Equal(cpu.PrimitiveId, gpu.PrimitiveId);
+            Assert.Equal(cpu.Barycentrics, gpu.Barycentrics);
             return;
         }
         Assert.True(terminationMismatches <= pixels / 1000, $"{what}: {terminationMismatches} of {pixels} termination codes differ (> 0.1 %)");

@@ -16,8 +16,9 @@ namespace XPrimeRay.GpuBackend.Tests.Rendering;
 public sealed class RefusalTests(SharedDevice shared)
 {
     [Theory]
-    [InlineData("default", "has no metric")]
-    [InlineData("mesh-lens", "has no metric")]
+    [InlineData("sphere-expression", "has an Expression curve")]
+    [InlineData("analytic-bend", "render.transport AnalyticBend")]
+    [InlineData("gordon", "render.transportModel GordonGeodesic")]
     [InlineData("kerr-lens", "GRIN media on its metric")]
     public void UnsupportedBundledScenesNameWhatIsMissing(string scene, string reason) =>
         Assert.Contains(reason, Refused(Scenes.Load(scene, 8, 8)));
@@ -40,6 +41,21 @@ public sealed class RefusalTests(SharedDevice shared)
         SceneDescription s = Scenes.Load("kerr-disk", 8, 8);
         s = s with { Metric = s.Metric! with { Kind = MetricKind.Expression } };
         Assert.Contains("Expression metrics evaluate an interpreted expression tree", Refused(s));
+    }
+
+    [Fact]
+    public void TheCachedFieldGridIsRefused()
+    {
+        SceneDescription s = Scenes.Load("sphere-linear", 8, 8);
+        Assert.Contains("render.useFieldGrid", Refused(s with { Render = s.Render with { UseFieldGrid = true } }));
+    }
+
+    [Fact]
+    public void GeometryAroundAMetricIsRefused()
+    {
+        SceneDescription s = Scenes.Load("kerr-disk", 8, 8);
+        s = s with { Primitives = Scenes.Load("sphere-linear", 8, 8).Primitives, Materials = Scenes.Load("sphere-linear", 8, 8).Materials };
+        Assert.Contains("object(s) (meshes or primitives) around its metric", Refused(s));
     }
 
     [Fact]

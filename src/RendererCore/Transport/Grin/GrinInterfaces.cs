@@ -45,7 +45,7 @@ internal static class GrinInterfaces
     {
         double lo = 0, hi = 1;
         double fLo = field.JumpLevel(surface, y.X, out _), fHi = field.JumpLevel(surface, end.X, out _);
-        double theta = Math.Clamp(chordT, 1e-6, 1 - 1e-6);
+        double theta = ScalarMath.Clamp(chordT, 1e-6, 1 - 1e-6);
         GrinState best = end;
         int side = 0;
         for (int k = 0; k < MaxLocateIterations; k++)

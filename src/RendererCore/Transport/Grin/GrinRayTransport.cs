@@ -17,6 +17,11 @@ public readonly struct GrinRayTransport<TField, TIntegrator> : IRayTransport<Ray
         _field = field; _settings = settings; _volumes = volumes;
     }
 
+    /// <summary>The field, settings and volumes (for backends that flatten the transport, such as the GPU kernels).</summary>
+    public TField Field => _field;
+    public TransportSettings Settings => _settings;
+    public FieldVolumes Volumes => _volumes;
+
     public TransportResult Advance<TSink>(RayState3 start, ref TSink sink) where TSink : struct, ISegmentSink
     {
         TIntegrator integrator = default;

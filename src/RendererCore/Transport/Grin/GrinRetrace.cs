@@ -15,11 +15,12 @@ internal static class GrinRetrace
     /// <summary>Steps per piece at most; a piece needing more is emitted early (shorter, still bounded).</summary>
     private const int MaxStepsPerPiece = 64;
 
-    public static TransportResult Run<TField, TIntegrator, TSink>(in TField field, ref TIntegrator integrator, RayState3 from,
-        double arcLength, double maxPieceLength, in TransportSettings settings, in FieldVolumes volumes, ref TSink sink)
+    public static TransportResult Run<TField, TIntegrator, TSink, TVolumes>(in TField field, ref TIntegrator integrator, RayState3 from,
+        double arcLength, double maxPieceLength, in TransportSettings settings, in TVolumes volumes, ref TSink sink)
         where TField : struct, IRefractiveIndexField
         where TIntegrator : struct, IIntegrator<GrinState>
         where TSink : struct, ISegmentSink, ISegmentStartSink<RayState3>
+        where TVolumes : struct, IFieldVolumes
     {
         var result = new TransportResult();
         double n = field.IndexAt(from.Position, out Double3 g);
@@ -52,7 +53,7 @@ internal static class GrinRetrace
                 k = Math.Max(k, g.Length() / n);
             }
             sink.SegmentStart(in pieceStartState, result.Steps);
-            if (!GrinTransport.FlushSegment(ref sink, ref result, a, y, pieceStart, k, volumes))
+            if (!GrinTransport.FlushSegment(ref sink, ref result, a, y, pieceStart, k, in volumes))
                 return Finish(ref result, TerminationCode.Stopped, new RayState3 { Position = y.X, Direction = y.P.Normalized(), PathLength = y.S });
         }
         return Finish(ref result, TerminationCode.Escaped, new RayState3 { Position = y.X, Direction = y.P.Normalized(), PathLength = y.S });

@@ -37,5 +37,10 @@ public struct GrinState : IStateVector<GrinState>
 
     public readonly bool IsFinite() => X.IsFinite() && P.IsFinite() && double.IsFinite(S);
 
-    public readonly bool SameBits(in GrinState other) => StateComparison.SameBytes(in this, in other);
+    /// <summary>Bit-for-bit equality of all seven doubles, without spans so GPU kernels can run it.</summary>
+    public readonly bool SameBits(in GrinState other) =>
+        Same(X.X, other.X.X) && Same(X.Y, other.X.Y) && Same(X.Z, other.X.Z)
+        && Same(P.X, other.P.X) && Same(P.Y, other.P.Y) && Same(P.Z, other.P.Z) && Same(S, other.S);
+
+    private static bool Same(double a, double b) => BitConverter.DoubleToInt64Bits(a) == BitConverter.DoubleToInt64Bits(b);
 }

@@ -19,23 +19,29 @@ public static class GrinTransport
     /// <summary>How far past a field box's face a free-flying ray is placed so that it is inside.</summary>
     private const double EntryNudge = 1e-9;
 
-    public static TransportResult Advance<TField, TIntegrator, TSink>(in TField field, ref TIntegrator integrator,
-        RayState3 start, in TransportSettings settings, in FieldVolumes volumes, ref TSink sink)
+    public static TransportResult Advance<TField, TIntegrator, TSink, TVolumes>(in TField field, ref TIntegrator integrator,
+        RayState3 start, in TransportSettings settings, in TVolumes volumes, ref TSink sink)
         where TField : struct, IIndexJumpField
         where TIntegrator : struct, IIntegrator<GrinState>
         where TSink : struct, ISegmentSink
+        where TVolumes : struct, IFieldVolumes
     {
         NoSegmentStarts<RayState3> none = default;
         return Advance(in field, ref integrator, start, in settings, in volumes, ref sink, ref none);
     }
 
     /// <summary>As the plain overload, also reporting each segment's start state to <paramref name="starts"/> (curved-hit refinement).</summary>
-    public static TransportResult Advance<TField, TIntegrator, TSink, TStarts>(in TField field, ref TIntegrator integrator,
-        RayState3 start, in TransportSettings settings, in FieldVolumes volumes, ref TSink sink, ref TStarts starts)
+    /// <remarks>
+    /// Generic over where the fields and their volumes live (<typeparamref name="TField"/>, <typeparamref name="TVolumes"/>):
+    /// the snapshot's arrays on the CPU, device buffers in the GPU backend's kernel, which compiles this same method.
+    /// </remarks>
+    public static TransportResult Advance<TField, TIntegrator, TSink, TStarts, TVolumes>(in TField field, ref TIntegrator integrator,
+        RayState3 start, in TransportSettings settings, in TVolumes volumes, ref TSink sink, ref TStarts starts)
         where TField : struct, IIndexJumpField
         where TIntegrator : struct, IIntegrator<GrinState>
         where TSink : struct, ISegmentSink
         where TStarts : struct, ISegmentStartSink<RayState3>
+        where TVolumes : struct, IFieldVolumes
     {
         var result = new TransportResult();
         Double3 x = start.Position, d = start.Direction;
@@ -87,9 +93,10 @@ public static class GrinTransport
             double segS = s, segK = g.Length() / n;
             int stepsInSeg = 0;
             if (hSigmaNext <= 0) hSigmaNext = settings.StepLength / n;
-            // σ-step bounds from the index at entry: Δs = |p|·Δσ stays within [min, max]·(n_max/n_entry).
+            // σ-step bounds from the index at entry: Δs = |p|·Δσ stays within [min, max]·(n_max/n_entry). The settings were
+            // validated when the scene was read (0 < min ≤ max, tolerance > 0), so the controller skips its checks (and throws).
             var controller = adaptive
-                ? new AdaptiveStepController(settings.MinStepLength / n, settings.MaxStepLength / n, settings.Tolerance, settings.Tolerance)
+                ? AdaptiveStepController.Prevalidated(settings.MinStepLength / n, settings.MaxStepLength / n, settings.Tolerance, settings.Tolerance)
                 : default;
 
             while (true)
@@ -167,12 +174,13 @@ public static class GrinTransport
         }
     }
 
-    internal static bool FlushSegment<TSink>(ref TSink sink, ref TransportResult result, Double3 a, in GrinState y,
-        double segS, double segK, in FieldVolumes volumes, InterfaceEvent endEvent = InterfaceEvent.None) where TSink : struct, ISegmentSink
+    internal static bool FlushSegment<TSink, TVolumes>(ref TSink sink, ref TransportResult result, Double3 a, in GrinState y,
+        double segS, double segK, in TVolumes volumes, InterfaceEvent endEvent = InterfaceEvent.None)
+        where TSink : struct, ISegmentSink where TVolumes : struct, IFieldVolumes
     {
         double length = y.S - segS;
         if (length <= 0 && endEvent == InterfaceEvent.None) return true;
-        double radius = EnvelopeBound.Radius(a, y.X, Math.Max(0, length), segK, volumes.Curvature, out bool capped);
+        double radius = EnvelopeBound.Radius(a, y.X, Math.Max(0, length), segK, in volumes, out bool capped);
         if (capped) result.CappedRadiusBounds++;
         return Emit(ref sink, ref result, new RaySeg(a, y.X, y.S, radius) { EndEvent = endEvent });
     }
