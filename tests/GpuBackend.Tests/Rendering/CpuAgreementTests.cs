@@ -27,7 +27,7 @@ public sealed class CpuAgreementTests(SharedDevice shared)
     private static readonly string[] MetricNames = ["kerr-disk", "kerr-orbit-shot", "gargantua-disk", "gargantua-orbit", "gargantua-zamo", "wormhole"];
 
     /// <summary>GRIN (Tier-0) scenes with analytic fields: Pass-1 on the device, the CPU's deferred Pass-2 on the host.</summary>
-    private static readonly string[] GrinNames = ["box-linear", "box-slab", "default", "eaton", "luneburg", "luneburg-flythrough", "mesh-lens",
+    private static readonly string[] GrinNames = ["box-linear", "box-slab", "default", "eaton", "equirect", "fisheye", "gordon", "luneburg", "luneburg-flythrough", "mesh-lens",
         "optics", "sphere-exponential", "sphere-linear", "sphere-polynomial", "sphere-power"];
 
     private static readonly string[] SupportedNames = [.. MetricNames, .. GrinNames];
@@ -85,7 +85,8 @@ public sealed class CpuAgreementTests(SharedDevice shared)
         foreach (string name in Scenes.Names())
         {
             if (Array.IndexOf(SupportedNames, name) >= 0) continue;
-            var e = Assert.Throws<ConfigRefusedException>(() => shared.Backend.RenderFrame(Scenes.Load(name, 8, 8), new RenderOptions(), new RenderStats()));
+            var e = Record.Exception(() => shared.Backend.RenderFrame(Scenes.Load(name, 8, 8), new RenderOptions(), new RenderStats()));
+            Assert.True(e is ConfigRefusedException, $"{name}: not refused ({e?.GetType().Name})");
             Assert.StartsWith("gpu backend: ", e.Message);
             Assert.EndsWith("render it with --backend core.", e.Message);
         }

@@ -18,7 +18,7 @@ public sealed class RefusalTests(SharedDevice shared)
     [Theory]
     [InlineData("sphere-expression", "has an Expression curve")]
     [InlineData("analytic-bend", "render.transport AnalyticBend")]
-    [InlineData("gordon", "render.transportModel GordonGeodesic")]
+    [InlineData("gordon-flow", "render.transportModel GordonGeodesic")]
     [InlineData("kerr-lens", "GRIN media on its metric")]
     public void UnsupportedBundledScenesNameWhatIsMissing(string scene, string reason) =>
         Assert.Contains(reason, Refused(Scenes.Load(scene, 8, 8)));
