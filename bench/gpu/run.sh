@@ -2,7 +2,7 @@
 # CPU (Core backend, all threads) and GPU backend side by side: ms per frame, Mrays/s and ns per photon-step
 # (frame time over all integration steps of the frame) for the Kerr disk scene and the mesh scene, 1 spp.
 # Without a CUDA device the "gpu" rows run on ILGPU's CPU accelerator and the header says so: those are not GPU numbers.
-# The GPU backend refuses scenes with geometry, so the mesh scene prints its CPU row and the refusal.
+# The mesh scene (mesh-lens) runs Pass-1 as a kernel and Pass-2 on the host's CPU; pass a larger mesh scene (e.g. a 400k-triangle OBJ) to time that.
 # Usage: bench/gpu/run.sh [--width W] [--height H] [--repeats K] [--threads N] [SCENE.json…]   (default 1920x1080, best of 3)
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"

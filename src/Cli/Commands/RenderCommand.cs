@@ -34,7 +34,7 @@ internal static class RenderCommand
         var exrType = new Option<string?>("--exr-precision") { Description = "half (default) or float: the precision of an .exr --linear image's R, G, B channels." };
         var tone = new Option<ToneCurve>("--tonemap") { Description = "Tone curve for the PNG: Clamp, Reinhard or AcesFitted.", DefaultValueFactory = _ => ToneCurve.AcesFitted, CustomParser = ValueArguments.Choice<ToneCurve> };
         var quiet = new Option<bool>("--quiet", "-q") { Description = "No progress bar or summary." };
-        var backend = new Option<string>("--backend") { Description = "core (task graph, all parallel), legacy (Pass-2 on one thread, as a host physics engine needs) or gpu (ILGPU kernels: CUDA, else the CPU accelerator; metric scenes without geometry).", DefaultValueFactory = _ => "core" };
+        var backend = new Option<string>("--backend") { Description = "core (task graph, all parallel), legacy (Pass-2 on one thread, as a host physics engine needs) or gpu (ILGPU kernels: CUDA, else the CPU accelerator; metric scenes without geometry, and GRIN scenes with analytic fields, whose Pass-2 runs on the CPU).", DefaultValueFactory = _ => "core" };
         var budget = new Option<double?>("--time-budget") { Description = "Stop after SECONDS with a valid progressive image (the sample passes finished so far).", CustomParser = r => ValueArguments.FiniteNumber(r) };
         var debugPixel = new Option<Double2Arg[]>("--debug-pixel") { Description = "Record the ray of pixel x,y for --overlay/--polylines; repeatable.", CustomParser = ParsePixels };
         var overlay = new Option<string?>("--overlay") { Description = "PNG of the image with the debug rays (green), hits (yellow) and hit normals (magenta) drawn on it." };

@@ -11,11 +11,13 @@ namespace XPrimeRay.SceneHost.Tests.Cli;
 [Collection(ConsoleCollection.Name)]
 public class CliGpuBackendTests
 {
-    [Fact]
-    public void GpuRenderWritesTheCoreImage()
+    [Theory]
+    [InlineData("kerr-disk")]
+    [InlineData("luneburg")]
+    public void GpuRenderWritesTheCoreImage(string scene)
     {
         using var dir = new OutputFolder();
-        string[] common = [BundledScenes.Scene("kerr-disk"), "--width", "24", "--height", "16"];
+        string[] common = [BundledScenes.Scene(scene), "--width", "24", "--height", "16"];
         CliResult gpu = CliRunner.Run(["render", .. common, "-o", dir.File("gpu.png"), "--linear", dir.File("gpu.pfm"), "--backend", "gpu"]);
         Assert.True(gpu.ExitCode == 0, gpu.ToString());
         CliResult core = CliRunner.Run(["render", .. common, "-o", dir.File("core.png"), "--linear", dir.File("core.pfm"), "--backend", "core"]);
@@ -29,12 +31,13 @@ public class CliGpuBackendTests
     }
 
     [Fact]
-    public void AGrinSceneIsRefusedNamingTheAlternative()
+    public void AnExpressionFieldIsRefusedNamingTheAlternative()
     {
         using var dir = new OutputFolder();
-        CliResult r = CliRunner.Run("render", BundledScenes.Scene("luneburg"), "-o", dir.File("x.png"), "--width", "8", "--height", "8", "--backend", "gpu");
+        CliResult r = CliRunner.Run("render", BundledScenes.Scene("sphere-expression"), "-o", dir.File("x.png"), "--width", "8", "--height", "8", "--backend", "gpu");
         Assert.Equal(2, r.ExitCode);
-        Assert.Contains("error: gpu backend: scene 'luneburg' has no metric", r.StdErr);
+        Assert.Contains("error: gpu backend: field '", r.StdErr);
+        Assert.Contains("has an Expression curve", r.StdErr);
         Assert.Contains("render it with --backend core", r.StdErr);
     }
 
