@@ -3,6 +3,7 @@ using System.Reflection;
 using System.Runtime.ExceptionServices;
 using ILGPU;
 using ILGPU.Runtime;
+using XPrimeRay.GpuBackend.Chains;
 using XPrimeRay.GpuBackend.Devices;
 using XPrimeRay.GpuBackend.Flattening;
 using XPrimeRay.GpuBackend.Grin;
@@ -11,6 +12,7 @@ using XPrimeRay.RendererCore.Fields;
 using XPrimeRay.GpuBackend.Kernels;
 using XPrimeRay.GpuBackend.Shading;
 using XPrimeRay.RendererCore.Film;
+using XPrimeRay.RendererCore.Geometry;
 using XPrimeRay.RendererCore.Integrators;
 using XPrimeRay.RendererCore.Relativity;
 using XPrimeRay.RendererCore.RenderBackends;
@@ -51,10 +53,13 @@ public sealed class GpuRenderBackend(GpuDevice device) : IRenderBackend
         return film;
     }
 
-    /// <summary>Rays per GRIN Pass-1 launch (bounds the chain buffers: <see cref="GrinSlotsPerRay"/> segments of 140 bytes each). Results do not depend on it.</summary>
+    /// <summary>
+    /// Rays per launch of a kernel that records chains (GRIN scenes, metric scenes with geometry): bounds the chain buffers,
+    /// <see cref="GrinSlotsPerRay"/> segments of 140 bytes (GRIN) or about 200 bytes (geodesic) each. Results do not depend on it.
+    /// </summary>
     public int GrinBatchRays { get; init; } = 1 << 14;
 
-    /// <summary>Segment slots per ray in a GRIN launch; rays with more are traced again with room for all. Results do not depend on it.</summary>
+    /// <summary>Segment slots per ray in a chain-recording launch; rays with more are traced again with room for all. Results do not depend on it.</summary>
     public int GrinSlotsPerRay { get; init; } = 32;
 
     private FilmBuffer RenderGrin(SceneSnapshot snapshot, RenderOptions options, RenderStats stats)
@@ -112,6 +117,7 @@ public sealed class GpuRenderBackend(GpuDevice device) : IRenderBackend
             where TMetric : unmanaged, IMetricField where TIntegrator : unmanaged, IIntegrator<RayState4>
         {
             Accelerator accelerator = backend.Device.Accelerator;
+            if (snapshot.Instances.Count > 0) { WithGeometry(frame); return; }
             var kernel = backend.KernelOf<TMetric, TIntegrator>();
             long rays = (long)film.Width * film.Height * frame.Samples;
             int batch = (int)Math.Min(rays, Math.Max(1, backend.BatchRays));
@@ -143,6 +149,32 @@ public sealed class GpuRenderBackend(GpuDevice device) : IRenderBackend
             stats.Add(counters);
             // Cancelled (Ctrl-C): the rows whose every sample was shaded, as the CPU backends keep the rows they finished.
             shading.Resolve((int)(done / frame.Samples / film.Width));
+        }
+
+        /// <summary>
+        /// A metric scene with geometry: Pass-1 on the device recording each ray's chain, band by band, and the CPU's own
+        /// deferred band renderer over the same (scalar-state, bit-identical) transport for Pass-2 and shading on the host.
+        /// </summary>
+        private void WithGeometry<TMetric, TIntegrator>(GeodesicFrame<TMetric, TIntegrator> frame)
+            where TMetric : unmanaged, IMetricField where TIntegrator : unmanaged, IIntegrator<RayState4>
+        {
+            var bands = new BandRenderer<GeodesicTransport<TMetric, TIntegrator>, GeodesicSegmentStart, BVHGeometryQueryProvider>(
+                snapshot, frame.Transport, new BVHGeometryQueryProvider(snapshot), film, options.MaxSegmentsPerRay, deferPass2: true);
+            int raysPerRow = film.Width * frame.Samples;
+            int rowsPerBand = Math.Max(1, backend.GrinBatchRays / raysPerRow);
+            using var launcher = new GeodesicChainLauncher<TMetric, TIntegrator>(backend.Device, frame);
+            var chains = new DeviceChainSource<GeodesicSegmentStart, RayOutcome, GeodesicChainLauncher<TMetric, TIntegrator>>(launcher, film.Width,
+                frame.Samples, Math.Min(backend.GrinSlotsPerRay, options.MaxSegmentsPerRay), options.MaxSegmentsPerRay);
+            for (int y0 = 0; y0 < film.Height; y0 += rowsPerBand)
+            {
+                if (options.Cancellation.IsCancellationRequested) break;
+                int rows = Math.Min(rowsPerBand, film.Height - y0);
+                launcher.FirstRay = (long)y0 * raysPerRow;
+                using (new PerfScope(stats, "trace")) chains.Trace(y0, rows * raysPerRow);
+                bands.Pass1From(0, y0, rows, frame.Sample0, frame.Samples, ref chains);
+                bands.Pass2(0, options.Threads, false, stats);
+                options.Progress?.Report(new RenderProgress(film.RowsDone, film.Height));
+            }
         }
     }
 }

@@ -13,8 +13,8 @@ namespace XPrimeRay.GpuBackend.Flattening;
 /// <summary>
 /// What the GPU backend renders, checked before any work: a scene it cannot render exactly as the CPU would is refused
 /// with what is unsupported and what to do instead (a setting that does not apply is an error, never ignored). Metric scenes
-/// without geometry run whole on the device; GRIN (Tier-0) scenes with analytic fields run Pass-1 there and the CPU's own
-/// Pass-2 (geometry, every material) on the host.
+/// without geometry run whole on the device; metric scenes with geometry and GRIN (Tier-0) scenes with analytic fields run
+/// Pass-1 there and the CPU's own Pass-2 (geometry, every material) on the host.
 /// </summary>
 public static class GpuSceneSupport
 {
@@ -44,9 +44,6 @@ public static class GpuSceneSupport
                 (metric.Kind == MetricKind.Expression ? "; Expression metrics evaluate an interpreted expression tree (classes), which kernels cannot run" : ""));
         if (metric.Integrator is not (IntegratorKind.DOPRI5 or IntegratorKind.RK4 or IntegratorKind.RKF45))
             throw Refuse($"metric.integrator {metric.Integrator} has no GPU kernel (use DOPRI5, RK4 or RKF45)");
-        int geometry = scene.Primitives.Count + scene.MeshInstances.Count;
-        if (geometry > 0)
-            throw Refuse($"the scene has {geometry} object(s) (meshes or primitives) around its metric; the gpu backend traces geometry in GRIN (Tier-0) scenes only");
         if (options.Overlay is not null)
             throw Refuse("the debug overlay (--debug-pixel, --overlay) records segment chains on the CPU");
     }
@@ -81,8 +78,6 @@ public static class GpuSceneSupport
         }
         if (TransportSelector.HasMedia(snapshot))
             throw Refuse("the scene places GRIN media on its metric (a curved Gordon medium), which the gpu backend does not trace");
-        if (snapshot.Instances.Count > 0)
-            throw Refuse($"the scene has {snapshot.Instances.Count} geometry instance(s); the gpu backend traces metric scenes without geometry");
     }
 
     private static bool IsSupported(MetricKind kind) =>

@@ -1,4 +1,5 @@
 using ILGPU;
+using XPrimeRay.GpuBackend.Chains;
 using XPrimeRay.GpuBackend.Kernels;
 using XPrimeRay.RendererCore.Integrators;
 using XPrimeRay.RendererCore.Transport;
@@ -18,11 +19,11 @@ public static class GrinKernel<TIntegrator> where TIntegrator : unmanaged, IInte
     /// Thread <c>index</c> traces band ray <c>rays[index]</c> (pixel = ray / Samples within the band, sample = ray % Samples)
     /// into slots [index·slots, (index + 1)·slots) of <paramref name="chains"/> and its result into <paramref name="results"/>.
     /// </summary>
-    public static void Trace(Index1D index, GrinFrame frame, ArrayView<int> rays, GrinChains chains, int slots, ArrayView<GrinOutcome> results)
+    public static void Trace(Index1D index, GrinFrame frame, ArrayView<int> rays, DeviceChains<RayState3> chains, int slots, ArrayView<GrinOutcome> results)
     {
         int ray = rays[index];
         int pixel = ray / frame.Samples, sample = ray % frame.Samples;
-        var sink = new DeviceChainSink(in chains, (long)index.X * slots, slots, frame.MaxSegmentsPerRay);
+        var sink = new DeviceChainSink<RayState3>(in chains, (long)index.X * slots, slots, frame.MaxSegmentsPerRay);
         results[index] = GrinOutcome.Of(TraceRay(in frame, pixel % frame.Width, frame.Row0 + pixel / frame.Width, sample, ref sink));
     }
 

@@ -1,3 +1,4 @@
+using XPrimeRay.GpuBackend.Chains;
 using XPrimeRay.RendererCore.Transport;
 
 namespace XPrimeRay.GpuBackend.Grin;
@@ -7,12 +8,14 @@ namespace XPrimeRay.GpuBackend.Grin;
 /// transport sets; the emitter fields (disk, g, universe) stay at their defaults in Tier 0. Tests compare every field of the
 /// round-tripped result with the CPU's, so a field the transport starts setting cannot be dropped here unnoticed.
 /// </summary>
-public struct GrinOutcome
+public struct GrinOutcome : IChainOutcome
 {
     public RayState3 Final;
     public double MaxConstraintDrift, InterfaceLoss;
     public int Steps, Segments, RejectedSteps, CappedRadiusBounds, InterfaceEvents;
     public int Termination;
+
+    public readonly int SegmentCount => Segments;
 
     public static GrinOutcome Of(in TransportResult r) => new()
     {

@@ -1,6 +1,7 @@
 using System;
 using ILGPU;
 using ILGPU.Runtime;
+using XPrimeRay.GpuBackend.Chains;
 using XPrimeRay.GpuBackend.Devices;
 using XPrimeRay.GpuBackend.Kernels;
 using XPrimeRay.RendererCore.Fields;
@@ -23,10 +24,6 @@ internal sealed class GrinRenderer<TIntegrator>(GpuDevice device, SceneSnapshot 
     RenderOptions options, RenderStats stats, int batchRays, int slotsPerRay)
     where TIntegrator : unmanaged, IIntegrator<GrinState>
 {
-    private GpuDevice Device => device;
-
-    private delegate void TraceKernel(Index1D index, GrinFrame frame, ArrayView<int> rays, GrinChains chains, int slots, ArrayView<GrinOutcome> results);
-
     public FilmBuffer Render()
     {
         var film = new FilmBuffer(snapshot.Camera.Width, snapshot.Camera.Height);
@@ -36,14 +33,16 @@ internal sealed class GrinRenderer<TIntegrator>(GpuDevice device, SceneSnapshot 
         GrinFrame frame = GrinFrameBuilder.Build(device.Accelerator, snapshot, in transport, options.MaxSegmentsPerRay, owner);
         int spp = frame.SamplesPerPixel, raysPerRow = film.Width * spp;
         int rowsPerBand = Math.Max(1, batchRays / raysPerRow);
-        var chains = new BandChains(this, frame, Math.Min(slotsPerRay, options.MaxSegmentsPerRay));
         frame.Samples = spp;
+        var launcher = new Launcher(device, frame);
+        var chains = new DeviceChainSource<RayState3, GrinOutcome, Launcher>(launcher, film.Width, spp,
+            Math.Min(slotsPerRay, options.MaxSegmentsPerRay), options.MaxSegmentsPerRay);
         for (int y0 = 0; y0 < film.Height; y0 += rowsPerBand)
         {
             if (options.Cancellation.IsCancellationRequested) break;
             int rows = Math.Min(rowsPerBand, film.Height - y0);
-            frame.Row0 = y0;
-            using (new PerfScope(stats, "trace")) chains.Trace(frame, rows * raysPerRow);
+            launcher.Row0 = y0;
+            using (new PerfScope(stats, "trace")) chains.Trace(y0, rows * raysPerRow);
             bands.Pass1From(0, y0, rows, 0, spp, ref chains);
             bands.Pass2(0, options.Threads, false, stats);
             options.Progress?.Report(new RenderProgress(film.RowsDone, film.Height));
@@ -51,87 +50,25 @@ internal sealed class GrinRenderer<TIntegrator>(GpuDevice device, SceneSnapshot 
         return film;
     }
 
-    private TraceKernel Kernel() =>
-        (TraceKernel)device.Kernels.GetOrAdd(typeof(GrinKernel<TIntegrator>), _ =>
-        {
-            var k = device.Accelerator.LoadAutoGroupedStreamKernel<Index1D, GrinFrame, ArrayView<int>, GrinChains, int, ArrayView<GrinOutcome>>(
-                GrinKernel<TIntegrator>.Trace);
-            return new TraceKernel((i, f, r, c, s, o) => k(i, f, r, c, s, o));
-        });
+    private delegate void TraceKernel(Index1D index, GrinFrame frame, ArrayView<int> rays, DeviceChains<RayState3> chains, int slots, ArrayView<GrinOutcome> results);
 
-    /// <summary>
-    /// One band's chains on the host: every ray traced with <c>slots</c> segment slots, then the rays that needed more traced
-    /// again with as many as the longest of them (each ray's transport is deterministic, so the retrace is the same ray).
-    /// </summary>
-    private sealed class BandChains(GrinRenderer<TIntegrator> owner, GrinFrame frame, int slots) : IChainSource<RayState3>
+    /// <summary>The GRIN kernel of one integrator (compiled once per device) over the frame's current band.</summary>
+    private sealed class Launcher(GpuDevice device, GrinFrame frame) : IChainLauncher<RayState3, GrinOutcome>
     {
-        private Launch _main = new(), _overflow = new();
-        private int[] _overflowIndex = [];
-        private int _raysPerRow, _samples;
+        public int Row0 { set => frame.Row0 = value; }
 
-        public void Trace(GrinFrame f, int rays)
+        public Accelerator Accelerator => device.Accelerator;
+
+        public void Launch(ArrayView<int> rays, int slots, DeviceChains<RayState3> chains, ArrayView<GrinOutcome> outcomes)
         {
-            frame = f; _samples = f.Samples; _raysPerRow = f.Width * f.Samples;
-            int[] all = new int[rays];
-            for (int i = 0; i < rays; i++) all[i] = i;
-            _main.Run(owner, frame, all, slots);
-            if (_overflowIndex.Length < rays) _overflowIndex = new int[rays];
-            int longest = 0, n = 0;
-            for (int i = 0; i < rays; i++)
+            var kernel = (TraceKernel)device.Kernels.GetOrAdd(typeof(GrinKernel<TIntegrator>), _ =>
             {
-                int segments = _main.Results[i].Segments;
-                _overflowIndex[i] = segments > slots ? n++ : -1;
-                longest = Math.Max(longest, segments);
-            }
-            if (n == 0) return;
-            int[] again = new int[n];
-            for (int i = 0; i < rays; i++) if (_overflowIndex[i] >= 0) again[_overflowIndex[i]] = i;
-            _overflow.Run(owner, frame, again, Math.Min(longest, frame.MaxSegmentsPerRay));
-        }
-
-        public bool Append(int px, int py, int sample, SegmentChainBuffer<RayState3> buffer, out TransportResult result, out double weight)
-        {
-            int ray = (py - frame.Row0) * _raysPerRow + px * _samples + sample;
-            int again = _overflowIndex[ray];
-            Launch from = again >= 0 ? _overflow : _main;
-            int slot = again >= 0 ? again : ray;
-            result = from.Results[slot].ToTransportResult();
-            long first = (long)slot * from.Slots;
-            for (int j = 0; j < result.Segments; j++) buffer.Add(in from.Segments[first + j], in from.Starts[first + j], from.Steps[first + j]);
-            weight = 1; // the box filter's weight (the only filter the GPU backend accepts)
-            return true;
-        }
-    }
-
-    /// <summary>One kernel launch over a list of band rays and its results, downloaded.</summary>
-    private sealed class Launch
-    {
-        public GrinOutcome[] Results = [];
-        public RaySeg[] Segments = [];
-        public RayState3[] Starts = [];
-        public int[] Steps = [];
-        public int Slots;
-
-        public void Run(GrinRenderer<TIntegrator> owner, GrinFrame frame, int[] rays, int slots)
-        {
-            Accelerator a = owner.Device.Accelerator;
-            int n = rays.Length;
-            long entries = (long)n * slots;
-            Slots = slots;
-            if (Results.Length < n) Results = new GrinOutcome[n];
-            if (Segments.LongLength < entries) { Segments = new RaySeg[entries]; Starts = new RayState3[entries]; Steps = new int[entries]; }
-            using var rayBuffer = a.Allocate1D(rays);
-            using var results = a.Allocate1D<GrinOutcome>(n);
-            using var segments = a.Allocate1D<RaySeg>(entries);
-            using var starts = a.Allocate1D<RayState3>(entries);
-            using var steps = a.Allocate1D<int>(entries);
-            var chains = new GrinChains { Segments = segments.View, Starts = starts.View, Steps = steps.View };
-            owner.Kernel()(n, frame, rayBuffer.View, chains, slots, results.View);
-            a.Synchronize();
-            results.View.AsContiguous().CopyToCPU(Results.AsSpan(0, n));
-            segments.View.AsContiguous().CopyToCPU(Segments.AsSpan(0, (int)entries));
-            starts.View.AsContiguous().CopyToCPU(Starts.AsSpan(0, (int)entries));
-            steps.View.AsContiguous().CopyToCPU(Steps.AsSpan(0, (int)entries));
+                var k = device.Accelerator.LoadAutoGroupedStreamKernel<Index1D, GrinFrame, ArrayView<int>, DeviceChains<RayState3>, int, ArrayView<GrinOutcome>>(
+                    GrinKernel<TIntegrator>.Trace);
+                return new TraceKernel((i, f, r, c, s, o) => k(i, f, r, c, s, o));
+            });
+            kernel((int)rays.Length, frame, rays, chains, slots, outcomes);
+            device.Accelerator.Synchronize();
         }
     }
 }

@@ -1,3 +1,4 @@
+using XPrimeRay.GpuBackend.Chains;
 using XPrimeRay.RendererCore.Common;
 using XPrimeRay.RendererCore.Relativity;
 using XPrimeRay.RendererCore.Transport;
@@ -8,12 +9,14 @@ namespace XPrimeRay.GpuBackend.Kernels;
 /// What one camera ray ended in, as a kernel writes it (blittable: flags are bytes): the fields of
 /// <see cref="TransportResult"/> that shading, AOVs and statistics read.
 /// </summary>
-public struct RayOutcome
+public struct RayOutcome : IChainOutcome
 {
     public Double3 FinalPosition, FinalDirection;
     public double PathLength, DiskRadius, FrequencyRatio, MaxConstraintDrift;
     public int Steps, Segments, RejectedSteps, Universe;
     public byte Termination, HitDisk;
+
+    public readonly int SegmentCount => Segments;
 
     /// <summary>The outcome of a geodesic transport result.</summary>
     public static RayOutcome Of(in GeodesicResult g)

@@ -1,5 +1,6 @@
 using System;
 using XPrimeRay.GpuBackend.Tests.Support;
+using XPrimeRay.RendererCore.Common;
 using XPrimeRay.RendererCore.Config;
 using XPrimeRay.RendererCore.Film;
 using XPrimeRay.RendererCore.Integrators;
@@ -52,6 +53,32 @@ public sealed class CpuAgreementTests(SharedDevice shared)
         SceneDescription scene = Scenes.Load(name, 32, 24);
         (FilmBuffer cpu, FilmBuffer gpu) = RenderBoth(scene);
         AssertAgree(cpu, gpu, name);
+    }
+
+    /// <summary>
+    /// A metric scene with geometry (spheres beside and behind the Kerr hole, a box in front, seen through its lensing):
+    /// Pass-1 on the device records each geodesic chain, the CPU's deferred Pass-2 tests and shades them on the host.
+    /// </summary>
+    [Theory]
+    [InlineData(MetricKind.Kerr)]
+    [InlineData(MetricKind.Ellis)]
+    public void MetricSceneWithGeometryMatchesTheCpuBackend(MetricKind kind)
+    {
+        SceneDescription scene = Scenes.Load(kind == MetricKind.Ellis ? "wormhole" : "kerr-disk", 32, 24);
+        scene = scene with
+        {
+            Primitives =
+            [
+                new PrimitiveDesc { Path = "beside", Kind = PrimitiveKind.Sphere, WorldFromLocal = Affine3.FromTrs(new Double3(0, 12, 8), default, new Double3(3, 3, 3)) },
+                new PrimitiveDesc { Path = "behind", Kind = PrimitiveKind.Sphere, WorldFromLocal = Affine3.FromTrs(new Double3(-30, -6, 0), default, new Double3(6, 6, 6)) },
+                new PrimitiveDesc { Path = "front", Kind = PrimitiveKind.Box, WorldFromLocal = Affine3.FromTrs(new Double3(40, -9, -4), new Double3(20, 30, 0), new Double3(4, 4, 4)) },
+            ],
+        };
+        (FilmBuffer cpu, FilmBuffer gpu) = RenderBoth(scene);
+        AssertAgree(cpu, gpu, $"{kind} with primitives");
+        int hits = 0;
+        foreach (int id in cpu.InstanceId) if (id >= 0) hits++;
+        Assert.True(hits > 10, $"only {hits} pixels see a primitive");
     }
 
     /// <summary>The other metrics and integrators the backend accepts, each on a bundled scene it suits.</summary>

@@ -51,14 +51,6 @@ public sealed class RefusalTests(SharedDevice shared)
     }
 
     [Fact]
-    public void GeometryAroundAMetricIsRefused()
-    {
-        SceneDescription s = Scenes.Load("kerr-disk", 8, 8);
-        s = s with { Primitives = Scenes.Load("sphere-linear", 8, 8).Primitives, Materials = Scenes.Load("sphere-linear", 8, 8).Materials };
-        Assert.Contains("object(s) (meshes or primitives) around its metric", Refused(s));
-    }
-
-    [Fact]
     public void AnUnsupportedIntegratorIsRefused()
     {
         SceneDescription s = Scenes.Load("kerr-disk", 8, 8);
