@@ -1,5 +1,6 @@
 using System;
 using XPrimeRay.GpuBackend.Tests.Support;
+using XPrimeRay.RendererCore.Common;
 using XPrimeRay.RendererCore.Config;
 using XPrimeRay.RendererCore.Film;
 using XPrimeRay.RendererCore.Integrators;
@@ -24,9 +25,17 @@ namespace XPrimeRay.GpuBackend.Tests.Rendering;
 [Collection(DeviceCollection.Name)]
 public sealed class CpuAgreementTests(SharedDevice shared)
 {
-    private static readonly string[] SupportedNames = ["kerr-disk", "kerr-orbit-shot", "gargantua-disk", "gargantua-orbit", "gargantua-zamo", "wormhole"];
+    private static readonly string[] MetricNames = ["kerr-disk", "kerr-orbit-shot", "gargantua-disk", "gargantua-orbit", "gargantua-zamo", "wormhole"];
 
-    public static TheoryData<string> Supported => new(SupportedNames);
+    /// <summary>GRIN (Tier-0) scenes with analytic fields: Pass-1 on the device, the CPU's deferred Pass-2 on the host.</summary>
+    private static readonly string[] GrinNames = ["box-linear", "box-slab", "default", "eaton", "equirect", "fisheye", "gordon", "luneburg", "luneburg-flythrough", "mesh-lens",
+        "optics", "sphere-exponential", "sphere-linear", "sphere-polynomial", "sphere-power"];
+
+    private static readonly string[] SupportedNames = [.. MetricNames, .. GrinNames];
+
+    public static TheoryData<string> Supported => new(MetricNames);
+
+    public static TheoryData<string> Grin => new(GrinNames);
 
     [Theory]
     [MemberData(nameof(Supported))]
@@ -35,6 +44,41 @@ public sealed class CpuAgreementTests(SharedDevice shared)
         SceneDescription scene = Scenes.Load(name, 32, 24);
         (FilmBuffer cpu, FilmBuffer gpu) = RenderBoth(scene);
         AssertAgree(cpu, gpu, name);
+    }
+
+    [Theory]
+    [MemberData(nameof(Grin))]
+    public void BundledGrinSceneMatchesTheCpuBackend(string name)
+    {
+        SceneDescription scene = Scenes.Load(name, 32, 24);
+        (FilmBuffer cpu, FilmBuffer gpu) = RenderBoth(scene);
+        AssertAgree(cpu, gpu, name);
+    }
+
+    /// <summary>
+    /// A metric scene with geometry (spheres beside and behind the Kerr hole, a box in front, seen through its lensing):
+    /// Pass-1 on the device records each geodesic chain, the CPU's deferred Pass-2 tests and shades them on the host.
+    /// </summary>
+    [Theory]
+    [InlineData(MetricKind.Kerr)]
+    [InlineData(MetricKind.Ellis)]
+    public void MetricSceneWithGeometryMatchesTheCpuBackend(MetricKind kind)
+    {
+        SceneDescription scene = Scenes.Load(kind == MetricKind.Ellis ? "wormhole" : "kerr-disk", 32, 24);
+        scene = scene with
+        {
+            Primitives =
+            [
+                new PrimitiveDesc { Path = "beside", Kind = PrimitiveKind.Sphere, WorldFromLocal = Affine3.FromTrs(new Double3(0, 12, 8), default, new Double3(3, 3, 3)) },
+                new PrimitiveDesc { Path = "behind", Kind = PrimitiveKind.Sphere, WorldFromLocal = Affine3.FromTrs(new Double3(-30, -6, 0), default, new Double3(6, 6, 6)) },
+                new PrimitiveDesc { Path = "front", Kind = PrimitiveKind.Box, WorldFromLocal = Affine3.FromTrs(new Double3(40, -9, -4), new Double3(20, 30, 0), new Double3(4, 4, 4)) },
+            ],
+        };
+        (FilmBuffer cpu, FilmBuffer gpu) = RenderBoth(scene);
+        AssertAgree(cpu, gpu, $"{kind} with primitives");
+        int hits = 0;
+        foreach (int id in cpu.InstanceId) if (id >= 0) hits++;
+        Assert.True(hits > 10, $"only {hits} pixels see a primitive");
     }
 
     /// <summary>The other metrics and integrators the backend accepts, each on a bundled scene it suits.</summary>
@@ -68,9 +112,11 @@ public sealed class CpuAgreementTests(SharedDevice shared)
         foreach (string name in Scenes.Names())
         {
             if (Array.IndexOf(SupportedNames, name) >= 0) continue;
-            var e = Assert.Throws<ConfigRefusedException>(() => shared.Backend.RenderFrame(Scenes.Load(name, 8, 8), new RenderOptions(), new RenderStats()));
-            Assert.StartsWith("gpu backend: ", e.Message);
-            Assert.EndsWith("render it with --backend core.", e.Message);
+            var e = Record.Exception(() => shared.Backend.RenderFrame(Scenes.Load(name, 8, 8), new RenderOptions(), new RenderStats()));
+            Assert.True(e is ConfigRefusedException, $"{name}: not refused ({e?.GetType().Name})");
+            var refused = (ConfigRefusedException)e!;
+            Assert.StartsWith("gpu backend: ", refused.Message);
+            Assert.EndsWith("render it with --backend core.", refused.Message);
         }
     }
 
@@ -98,6 +144,8 @@ public sealed class CpuAgreementTests(SharedDevice shared)
             Assert.Equal(cpu.Normal, gpu.Normal);
             Assert.Equal(cpu.Universe, gpu.Universe);
             Assert.Equal(cpu.InstanceId, gpu.InstanceId);
+            Assert.Equal(cpu.PrimitiveId, gpu.PrimitiveId);
+            Assert.Equal(cpu.Barycentrics, gpu.Barycentrics);
             return;
         }
         Assert.True(terminationMismatches <= pixels / 1000, $"{what}: {terminationMismatches} of {pixels} termination codes differ (> 0.1 %)");

@@ -1,0 +1,74 @@
+using System;
+using ILGPU;
+using ILGPU.Runtime;
+using XPrimeRay.GpuBackend.Chains;
+using XPrimeRay.GpuBackend.Devices;
+using XPrimeRay.GpuBackend.Kernels;
+using XPrimeRay.RendererCore.Fields;
+using XPrimeRay.RendererCore.Film;
+using XPrimeRay.RendererCore.Geometry;
+using XPrimeRay.RendererCore.Integrators;
+using XPrimeRay.RendererCore.Snapshot;
+using XPrimeRay.RendererCore.Telemetry;
+using XPrimeRay.RendererCore.Transport;
+using XPrimeRay.RendererCore.Transport.Grin;
+
+namespace XPrimeRay.GpuBackend.Grin;
+
+/// <summary>
+/// A GRIN frame: Pass-1 of every camera ray on the device (<see cref="GrinKernel{TIntegrator}"/>), band by band, and the
+/// chains handed to the CPU's own deferred band renderer, whose Pass-2 (first hit along the chain with curved-hit
+/// refinement, surface shading, shadows and specular paths, AOVs) runs on the host exactly as in a deferred CPU render.
+/// </summary>
+internal sealed class GrinRenderer<TIntegrator>(GpuDevice device, SceneSnapshot snapshot, GrinRayTransport<FieldSystem, TIntegrator> transport,
+    RenderOptions options, RenderStats stats, int batchRays, int slotsPerRay)
+    where TIntegrator : unmanaged, IIntegrator<GrinState>
+{
+    public FilmBuffer Render()
+    {
+        var film = new FilmBuffer(snapshot.Camera.Width, snapshot.Camera.Height);
+        var bands = new BandRenderer<GrinRayTransport<FieldSystem, TIntegrator>, RayState3, BVHGeometryQueryProvider>(
+            snapshot, transport, new BVHGeometryQueryProvider(snapshot), film, options.MaxSegmentsPerRay, deferPass2: true);
+        using var owner = new DeviceBuffers();
+        GrinFrame frame = GrinFrameBuilder.Build(device.Accelerator, snapshot, in transport, options.MaxSegmentsPerRay, owner);
+        int spp = frame.SamplesPerPixel, raysPerRow = film.Width * spp;
+        int rowsPerBand = Math.Max(1, batchRays / raysPerRow);
+        frame.Samples = spp;
+        var launcher = new Launcher(device, frame);
+        var chains = new DeviceChainSource<RayState3, GrinOutcome, Launcher>(launcher, film.Width, spp,
+            Math.Min(slotsPerRay, options.MaxSegmentsPerRay), options.MaxSegmentsPerRay);
+        for (int y0 = 0; y0 < film.Height; y0 += rowsPerBand)
+        {
+            if (options.Cancellation.IsCancellationRequested) break;
+            int rows = Math.Min(rowsPerBand, film.Height - y0);
+            launcher.Row0 = y0;
+            using (new PerfScope(stats, "trace")) chains.Trace(y0, rows * raysPerRow);
+            bands.Pass1From(0, y0, rows, 0, spp, ref chains);
+            bands.Pass2(0, options.Threads, false, stats);
+            options.Progress?.Report(new RenderProgress(film.RowsDone, film.Height));
+        }
+        return film;
+    }
+
+    private delegate void TraceKernel(Index1D index, GrinFrame frame, ArrayView<int> rays, DeviceChains<RayState3> chains, int slots, ArrayView<GrinOutcome> results);
+
+    /// <summary>The GRIN kernel of one integrator (compiled once per device) over the frame's current band.</summary>
+    private sealed class Launcher(GpuDevice device, GrinFrame frame) : IChainLauncher<RayState3, GrinOutcome>
+    {
+        public int Row0 { set => frame.Row0 = value; }
+
+        public Accelerator Accelerator => device.Accelerator;
+
+        public void Launch(ArrayView<int> rays, int slots, DeviceChains<RayState3> chains, ArrayView<GrinOutcome> outcomes)
+        {
+            var kernel = (TraceKernel)device.Kernels.GetOrAdd(typeof(GrinKernel<TIntegrator>), _ =>
+            {
+                var k = device.Accelerator.LoadAutoGroupedStreamKernel<Index1D, GrinFrame, ArrayView<int>, DeviceChains<RayState3>, int, ArrayView<GrinOutcome>>(
+                    GrinKernel<TIntegrator>.Trace);
+                return new TraceKernel((i, f, r, c, s, o) => k(i, f, r, c, s, o));
+            });
+            kernel((int)rays.Length, frame, rays, chains, slots, outcomes);
+            device.Accelerator.Synchronize();
+        }
+    }
+}
