@@ -11,7 +11,7 @@ namespace XPrimeRay.GpuBackend.Kernels;
 public struct RayOutcome
 {
     public Double3 FinalPosition, FinalDirection;
-    public double PathLength, DiskRadius, FrequencyRatio, MaxConstraintDrift;
+    public double PathLength, DiskRadius, FrequencyRatio, MaxConstraintDrift, DiskTime, DiskAngularVelocity;
     public int Steps, Segments, RejectedSteps, Universe;
     public byte Termination, HitDisk;
 
@@ -23,6 +23,7 @@ public struct RayOutcome
         {
             FinalPosition = r.Final.Position, FinalDirection = r.Final.Direction, PathLength = r.Final.PathLength,
             DiskRadius = r.DiskRadius, FrequencyRatio = r.FrequencyRatio, MaxConstraintDrift = r.MaxConstraintDrift,
+            DiskTime = r.DiskTime, DiskAngularVelocity = r.DiskAngularVelocity,
             Steps = r.Steps, Segments = r.Segments, RejectedSteps = r.RejectedSteps, Universe = r.Universe,
             Termination = (byte)r.Termination, HitDisk = r.HitDisk ? (byte)1 : (byte)0,
         };
@@ -35,5 +36,6 @@ public struct RayOutcome
         Final = new RayState3 { Position = FinalPosition, Direction = FinalDirection, PathLength = PathLength }, // fields as computed: no re-normalisation
         Steps = Steps, Segments = Segments, RejectedSteps = RejectedSteps, MaxConstraintDrift = MaxConstraintDrift,
         Universe = Universe, HitDisk = HitDisk != 0, DiskRadius = DiskRadius, FrequencyRatio = FrequencyRatio,
+        DiskTime = DiskTime, DiskAngularVelocity = DiskAngularVelocity,
     };
 }

@@ -26,7 +26,7 @@ public sealed class EndShading
         _film = film;
         _sky = new Background(snapshot.Background);
         _farSky = snapshot.Metric?.FarBackground is { } far ? new Background(far) : _sky;
-        _shading = new RelativisticShading(snapshot.Metric?.Disk, snapshot.Metric?.Redshift ?? false);
+        _shading = new RelativisticShading(snapshot.Metric?.Disk, snapshot.Metric?.Redshift ?? false, snapshot.Metric?.Placement ?? Affine3.Identity);
         _diskAxis = snapshot.Metric is { } m ? m.Placement.TransformVector(Double3.UnitZ) : Double3.UnitZ;
     }
 
@@ -52,7 +52,7 @@ public sealed class EndShading
 
     private Double3 Radiance(in TransportResult r, ref RowCounters c)
     {
-        if (r.HitDisk) { c.Hits++; return _shading.Radiance(r.DiskRadius, r.FrequencyRatio); }
+        if (r.HitDisk) { c.Hits++; return _shading.DiskRadiance(in r); }
         switch (r.Termination)
         {
             case TerminationCode.Escaped:

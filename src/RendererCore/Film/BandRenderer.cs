@@ -85,7 +85,7 @@ public sealed class BandRenderer<TTransport, TStart, TGeometry> : IBandRenderer
             _skies = new Background[atlas.UniverseCount];
             for (int u = 0; u < _skies.Length; u++) _skies[u] = u == 0 ? _sky : new Background(atlas.Universe(snapshot, u).Background);
         }
-        _shading = new RelativisticShading(snapshot.Metric?.Disk, snapshot.Metric?.Redshift ?? false);
+        _shading = new RelativisticShading(snapshot.Metric?.Disk, snapshot.Metric?.Redshift ?? false, snapshot.Metric?.Placement ?? Affine3.Identity);
         _diskAxis = snapshot.Metric is { } m ? m.Placement.TransformVector(Double3.UnitZ) : Double3.UnitZ;
         _maxSegmentsPerRay = maxSegmentsPerRay;
         _refine = RefinePolicy.Of(snapshot, transport.CanRetrace);
@@ -361,7 +361,7 @@ public sealed class BandRenderer<TTransport, TStart, TGeometry> : IBandRenderer
     /// <summary>Radiance of a ray that hit no geometry: the disk, the sky of its universe (both shifted by g), or black.</summary>
     private Double3 ShadeEnd(in TransportResult r, ref RowCounters c)
     {
-        if (r.HitDisk) { c.Hits++; return _shading.Radiance(r.DiskRadius, r.FrequencyRatio); }
+        if (r.HitDisk) { c.Hits++; return _shading.DiskRadiance(in r); }
         switch (r.Termination)
         {
             case TerminationCode.Escaped:

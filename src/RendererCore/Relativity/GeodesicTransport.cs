@@ -225,6 +225,8 @@ public readonly struct GeodesicTransport<TMetric, TIntegrator> : IRayTransport<G
                     code = TerminationCode.Hit;
                     result.Transport.HitDisk = true;
                     result.Transport.DiskRadius = radius;
+                    result.Transport.DiskTime = at.X[0] - start.X[0];
+                    result.Transport.DiskAngularVelocity = _metric.KeplerianAngularVelocity(radius);
                     result.DiskFrequencyRatio = observerFrequency / EmitterFrequency(in at, radius);
                     break;
                 }

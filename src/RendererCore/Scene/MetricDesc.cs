@@ -34,6 +34,20 @@ public enum DiskColoring : byte
     Radius = 1,
 }
 
+/// <summary>
+/// Azimuthal structure of the thin disk's emission, fixed in the disk's corotating frame (so it turns with the matter:
+/// <see cref="Film.Relativistic.DiskPattern"/>).
+/// </summary>
+public enum DiskPatternKind : byte
+{
+    /// <summary>Axisymmetric emission: the disk looks the same at every time.</summary>
+    None = 0,
+    /// <summary>Logarithmic spiral arms: emissivity 1 + c·cos(m(ψ − cot(pitch)·ln(r/r_in))).</summary>
+    Spiral = 1,
+    /// <summary>Gaussian hot spots on the circle midway between the disk's edges: 1 + c·Σ exp(−d²/2w²).</summary>
+    Spots = 2,
+}
+
 /// <summary>A thin equatorial accretion disk (z = 0) of a metric scene.</summary>
 public sealed record AccretionDiskDesc
 {
@@ -48,6 +62,21 @@ public sealed record AccretionDiskDesc
     public Common.Double3 OuterColor { get; init; } = new(0.6, 0.15, 0.05);
     /// <summary>Emitted radiance scale (the Blackbody colour at T_in has luminance 1 × this).</summary>
     public double Intensity { get; init; } = 1;
+    /// <summary>Azimuthal emission pattern in the corotating frame (None: axisymmetric, the image of every time).</summary>
+    public DiskPatternKind Pattern { get; init; } = DiskPatternKind.None;
+    /// <summary>Number of arms or spots (m).</summary>
+    public int PatternCount { get; init; } = 2;
+    /// <summary>Spiral: the arms' relative amplitude c ∈ [0, 1]; Spots: a spot's peak emissivity above the disk's (c ≥ 0).</summary>
+    public double PatternContrast { get; init; } = 0.5;
+    /// <summary>Spiral: pitch angle of the logarithmic arms, degrees in (0, 90] (90: straight radial spokes).</summary>
+    public double PatternPitch { get; init; } = 20;
+    /// <summary>Spots: Gaussian radius w of a spot in the disk plane, in units of the metric's length.</summary>
+    public double PatternWidth { get; init; } = 1.5;
+    /// <summary>
+    /// Observer time t_obs: the chart's coordinate time at which the camera's rays set out, in units of the metric's
+    /// length (M, i.e. GM/c³). A ray that met the disk after a light travel time Δt saw it at t_emit = t_obs − Δt.
+    /// </summary>
+    public double Time { get; init; }
 }
 
 /// <summary>

@@ -27,6 +27,14 @@ public struct TransportResult
     public bool HitDisk;
     public double DiskRadius;
     /// <summary>
+    /// Where <see cref="HitDisk"/>: the chart's coordinate time at the crossing less the launch's, t_disk − t_launch (camera
+    /// rays are traced back in time, so this is minus the light travel time), and Ω = dφ/dt of the disk's Keplerian orbit
+    /// at <see cref="DiskRadius"/> (<see cref="Relativity.IMetricField.KeplerianAngularVelocity"/>). What a disk pattern
+    /// turns with (<see cref="Film.Relativistic.DiskPattern"/>); 0 elsewhere.
+    /// </summary>
+    public double DiskTime;
+    public double DiskAngularVelocity;
+    /// <summary>
     /// g = ν_obs/ν_emit of what the ray ended on: the disk's emitter when <see cref="HitDisk"/>, a static emitter at
     /// infinity (the sky) when it escaped. NaN where the emitter cannot exist (a disk orbit that is not timelike);
     /// 0 when the transport has no notion of frequency (Tiers 0–1): no shift.
