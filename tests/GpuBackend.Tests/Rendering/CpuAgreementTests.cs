@@ -24,7 +24,7 @@ namespace XPrimeRay.GpuBackend.Tests.Rendering;
 [Collection(DeviceCollection.Name)]
 public sealed class CpuAgreementTests(SharedDevice shared)
 {
-    private static readonly string[] SupportedNames = ["kerr-disk", "kerr-orbit-shot", "gargantua-disk", "gargantua-orbit", "gargantua-zamo", "wormhole"];
+    private static readonly string[] SupportedNames = ["kerr-disk", "kerr-orbit-shot", "kerr-spiral-shot", "gargantua-disk", "gargantua-orbit", "gargantua-zamo", "wormhole"];
 
     public static TheoryData<string> Supported => new(SupportedNames);
 
