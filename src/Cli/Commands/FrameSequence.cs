@@ -8,6 +8,7 @@ using System.Threading;
 using System.Threading.Tasks;
 using XPrimeRay.SceneHost;
 using XPrimeRay.SceneHost.Animation;
+using XPrimeRay.SceneHost.Farm;
 using XPrimeRay.SceneHost.Output;
 using XPrimeRay.SceneHost.Rendering;
 using XPrimeRay.SceneHost.SceneFile;
@@ -23,18 +24,7 @@ internal static class FrameSequence
 {
     public static int Execute(RenderRequest template, string framesText, string? movie, bool quiet)
     {
-        FrameRange range = FrameRange.Parse(framesText, out string? problem) ?? throw new UsageException(problem!);
-        if (template.OutputPng == RenderRequest.StandardOutput)
-            throw new UsageException("--frames writes one PNG per frame, not a stream: give -o a file name such as shot.png (frames shot.0001.png, …) or shot.###.png.");
-        if (template.ScenePath.EndsWith(".tscn", StringComparison.OrdinalIgnoreCase))
-            throw new UsageException($"--frames needs a scene file with an \"animation\"; '{template.ScenePath}' is a Godot scene, which has none.");
-        AnimationDesc animation = SceneFileLoader.ReadAnimation(template.ScenePath, SceneLoading.Options)
-            ?? throw new UsageException($"--frames needs an animated scene, but '{template.ScenePath}' has no \"animation\" (docs/SCENE_FORMAT.md, Animation); render it without --frames.");
-        if (range.First < animation.FirstFrame || range.Last > animation.LastFrame)
-            throw new UsageException($"--frames {range} reaches outside the scene's frames {animation.FirstFrame}..{animation.LastFrame}.");
-        foreach (string path in Outputs(template))
-            try { FramePattern.Apply(path, range.First); }
-            catch (ArgumentException e) { throw new UsageException(e.Message); }
+        (FrameRange range, AnimationDesc animation) = Sequence(template, framesText);
         string? ffmpeg = movie is null ? null : MovieTool(movie, template.OutputPng, range);
 
         using var cancel = new CancellationTokenSource();
@@ -72,6 +62,73 @@ internal static class FrameSequence
         finally { Console.CancelKeyPress -= onCancel; }
     }
 
+    /// <summary>
+    /// <c>render … --split frames --task-index I --task-count N [--frames A..B]</c>: renders part I's block of the frames
+    /// (<see cref="FramePartRenderer"/>) exactly as <see cref="Execute"/> renders each, and writes the part's manifest.
+    /// </summary>
+    public static int ExecutePart(RenderRequest template, string? framesText, TaskSlot slot, bool quiet)
+    {
+        (FrameRange sequence, AnimationDesc animation) = Sequence(template, framesText);
+        using var cancel = new CancellationTokenSource();
+        ConsoleCancelEventHandler onCancel = (_, e) => { e.Cancel = true; cancel.Cancel(); };
+        Console.CancelKeyPress += onCancel;
+        try
+        {
+            FrameRange mine = FramePartRenderer.FramesOf(slot.Index, slot.Count, sequence);
+            var clock = Stopwatch.StartNew();
+            int code = ExitCodes.Ok, done = 0;
+            RenderOutcome Render(RenderRequest request)
+            {
+                int f = request.Frame!.Value;
+                done++;
+                var progress = new ProgressReporter();
+                var task = Task.Run(() => HeadlessRenderer.Run(request with { Log = null }, progress, cancel.Token));
+                progress.Follow(task, $"part {slot.Index + 1}/{slot.Count}, frame {f} ({done}/{mine.Count})", quiet);
+                RenderOutcome outcome = task.GetAwaiter().GetResult();
+                if (outcome.Violations.Count > 0 && outcome.Config?.StrictInvariants == true) code = ExitCodes.InvariantFailed;
+                foreach (var v in outcome.Violations) Console.Error.WriteLine($"{(outcome.Config?.StrictInvariants == true ? "error" : "warning")}: frame {f}: invariant '{v.Check}' failed: {v.Detail}");
+                if (!quiet && !cancel.IsCancellationRequested)
+                    Console.Error.WriteLine(string.Create(CultureInfo.InvariantCulture,
+                        $"frame {f} ({done}/{mine.Count} of part {slot.Index + 1}/{slot.Count}): wrote {string.Join(", ", outcome.WrittenFiles)} — {clock.Elapsed.TotalSeconds:F1} s elapsed"));
+                return outcome;
+            }
+            FramePartOutcome part = FramePartRenderer.Run(template, sequence, animation.FramesPerSecond, slot, f => ForFrame(template, f), Render, cancel.Token);
+            if (part.Interrupted)
+            {
+                if (!quiet) Console.Error.WriteLine($"interrupted: part {slot.Index} (frames {part.Frames}) has no manifest yet; run the same command again to render it.");
+                return ExitCodes.Interrupted;
+            }
+            if (!quiet && !part.Skipped)
+                Console.Error.WriteLine(string.Create(CultureInfo.InvariantCulture,
+                    $"rendered part {slot.Index} of {slot.Count} (frames {part.Frames} of {sequence}) of {Path.GetFileName(template.ScenePath)} in {part.WallSeconds:F2} s\nwrote {part.Paths.Manifest}"));
+            return code;
+        }
+        finally { Console.CancelKeyPress -= onCancel; }
+    }
+
+    /// <summary>
+    /// The frames to render (<paramref name="framesText"/>, or the scene's whole shot when null) and the scene's animation,
+    /// with every output path checked for numbering.
+    /// </summary>
+    private static (FrameRange Range, AnimationDesc Animation) Sequence(RenderRequest template, string? framesText)
+    {
+        FrameRange? given = null;
+        if (framesText is not null) given = FrameRange.Parse(framesText, out string? problem) ?? throw new UsageException(problem!);
+        if (template.OutputPng == RenderRequest.StandardOutput)
+            throw new UsageException("--frames writes one PNG per frame, not a stream: give -o a file name such as shot.png (frames shot.0001.png, …) or shot.###.png.");
+        if (template.ScenePath.EndsWith(".tscn", StringComparison.OrdinalIgnoreCase))
+            throw new UsageException($"--frames needs a scene file with an \"animation\"; '{template.ScenePath}' is a Godot scene, which has none.");
+        AnimationDesc animation = SceneFileLoader.ReadAnimation(template.ScenePath, SceneLoading.Options)
+            ?? throw new UsageException($"--frames needs an animated scene, but '{template.ScenePath}' has no \"animation\" (docs/SCENE_FORMAT.md, Animation); render it without --frames.");
+        FrameRange range = given ?? new FrameRange(animation.FirstFrame, animation.LastFrame);
+        if (range.First < animation.FirstFrame || range.Last > animation.LastFrame)
+            throw new UsageException($"--frames {range} reaches outside the scene's frames {animation.FirstFrame}..{animation.LastFrame}.");
+        foreach (string path in Outputs(template))
+            try { FramePattern.Apply(path, range.First); }
+            catch (ArgumentException e) { throw new UsageException(e.Message); }
+        return (range, animation);
+    }
+
     /// <summary>The request of frame <paramref name="frame"/>: every output path numbered by <see cref="FramePattern"/>.</summary>
     internal static RenderRequest ForFrame(RenderRequest r, int frame)
     {
@@ -92,12 +149,25 @@ internal static class FrameSequence
         new[] { r.OutputPng, r.OutputLinear, r.OverlayPng, r.Polylines, r.StatsJson }.OfType<string>().Concat(r.Aovs.Values);
 
     /// <summary>ffmpeg's path, checked before any frame is rendered; a clear error when the movie cannot be made.</summary>
-    private static string MovieTool(string movie, string png, FrameRange range)
+    internal static string MovieTool(string movie, string png, FrameRange range)
+    {
+        string ffmpeg = MovieTool(movie);
+        CheckPadding(png, range);
+        return ffmpeg;
+    }
+
+    /// <summary>The frame numbers fit the PNG name's padding, as ffmpeg's sequence pattern needs.</summary>
+    internal static void CheckPadding(string png, FrameRange range)
+    {
+        if (!FramePattern.FitsPadding(png, range.Last))
+            throw new UsageException($"frame {range.Last} has more digits than the padding of '{png}', so ffmpeg cannot read the sequence; mark a wider place with #s (shot.#######.png).");
+    }
+
+    /// <summary>ffmpeg's path for a movie named <paramref name="movie"/> (its extension checked), or a clear error.</summary>
+    internal static string MovieTool(string movie)
     {
         if (!movie.EndsWith(".mp4", StringComparison.OrdinalIgnoreCase))
             throw new UsageException($"--movie '{movie}' must end in .mp4 (H.264, which every player reads).");
-        if (!FramePattern.FitsPadding(png, range.Last))
-            throw new UsageException($"frame {range.Last} has more digits than the padding of '{png}', so ffmpeg cannot read the sequence; mark a wider place with #s (shot.#######.png).");
         return Which("ffmpeg") ?? throw new UsageException(
             "--movie assembles the frames with ffmpeg, which is not installed (on Debian: apt-get install ffmpeg). " +
             "Install it, or render without --movie and assemble the numbered PNGs with any video tool.");
@@ -107,7 +177,7 @@ internal static class FrameSequence
         (Environment.GetEnvironmentVariable("PATH") ?? "").Split(Path.PathSeparator, StringSplitOptions.RemoveEmptyEntries)
             .Select(d => Path.Combine(d, name)).FirstOrDefault(File.Exists);
 
-    private static void Assemble(string ffmpeg, string movie, string png, FrameRange range, double fps, bool quiet)
+    internal static void Assemble(string ffmpeg, string movie, string png, FrameRange range, double fps, bool quiet)
     {
         // H.264 in yuv420p needs even sides: pad an odd film by one black row or column instead of scaling it.
         var psi = new ProcessStartInfo(ffmpeg) { RedirectStandardError = true, RedirectStandardOutput = true, UseShellExecute = false };

@@ -93,7 +93,7 @@ internal static class RenderCommand
                 Log = parse.GetValue(quiet) ? null : line => Console.Error.WriteLine(line),
             };
             if (split.Requested(parse)) return split.Execute(parse, request, parse.GetValue(quiet), parse.GetResult(tone) is { Implicit: false },
-                parse.GetValue(frames) is not null || parse.GetValue(movie) is not null);
+                parse.GetValue(frames), parse.GetValue(movie));
             if (parse.GetValue(frames) is { } frameRange) return FrameSequence.Execute(request, frameRange, parse.GetValue(movie), parse.GetValue(quiet));
             if (parse.GetValue(movie) is not null) throw new UsageException("--movie assembles the frames of --frames A..B; give the frames to render.");
             return Execute(request, parse.GetValue(quiet));

@@ -12,9 +12,9 @@ namespace XPrimeRay.Cli.Commands;
 /// <summary><c>render</c>'s work-splitting options (--task-index, --task-count, --split) and the part render they start.</summary>
 internal sealed class SplitOptions
 {
-    private readonly Option<int?> _index = new("--task-index") { Description = "Render only part I (0-based) of a split render; default: SLURM_ARRAY_TASK_ID or JOB_COMPLETION_INDEX. Writes OUT.partIIIIofNNNN.xpart and .json beside -o; `xprimeray merge` joins them.", CustomParser = r => ValueArguments.WholeNumber(r) };
+    private readonly Option<int?> _index = new("--task-index") { Description = "Render only part I (0-based) of a split render; default: SLURM_ARRAY_TASK_ID or JOB_COMPLETION_INDEX. Writes OUT.partIIIIofNNNN.xpart and .json beside -o (--split frames: the part's numbered frames and the .json); `xprimeray merge` joins them.", CustomParser = r => ValueArguments.WholeNumber(r) };
     private readonly Option<int?> _count = new("--task-count") { Description = "Number of parts of a split render; default: SLURM_ARRAY_TASK_COUNT or XPRIMERAY_TASK_COUNT.", CustomParser = r => ValueArguments.WholeNumber(r) };
-    private readonly Option<SplitMode?> _split = new("--split") { Description = "How a split render is cut: Tiles (bands of rows), Samples (ranges of samples per pixel) or Frames.", CustomParser = r => ValueArguments.Choice<SplitMode>(r) };
+    private readonly Option<SplitMode?> _split = new("--split") { Description = "How a split render is cut: Tiles (bands of rows), Samples (ranges of samples per pixel) or Frames (contiguous blocks of --frames A..B, default the scene's shot; each part writes its final numbered frames).", CustomParser = r => ValueArguments.Choice<SplitMode>(r) };
 
     public void AddTo(Command command)
     {
@@ -27,12 +27,21 @@ internal sealed class SplitOptions
     public bool Requested(ParseResult parse) =>
         parse.GetResult(_index) is not null || parse.GetResult(_count) is not null || parse.GetResult(_split) is not null;
 
-    /// <summary>Renders the part the options and environment name, with the render's other settings.</summary>
-    public int Execute(ParseResult parse, RenderRequest request, bool quiet, bool tonemapGiven, bool framesGiven)
+    /// <summary>
+    /// Renders the part the options and environment name, with the render's other settings; with <c>--split frames</c>,
+    /// the part's share of the frames <paramref name="frames"/> (default: the scene's whole shot).
+    /// </summary>
+    public int Execute(ParseResult parse, RenderRequest request, bool quiet, bool tonemapGiven, string? frames, string? movie)
     {
-        if (framesGiven) throw new SceneHost.UsageException("--frames and --movie render a sequence; a part renders one image of it. Give each task its own --frames A..B, or split a single frame (--task-index without --frames).");
+        SplitMode mode = parse.GetValue(_split) ?? SplitMode.Tiles;
+        if (mode == SplitMode.Frames)
+        {
+            if (movie is not null) throw new SceneHost.UsageException("--movie assembles the whole sequence, which no single part holds: give --movie OUT.mp4 to `xprimeray merge` once every part is done.");
+            return FrameSequence.ExecutePart(request, frames, TaskSlot.Resolve(parse.GetValue(_index), parse.GetValue(_count), mode, TaskSlot.ProcessEnvironment), quiet);
+        }
+        if (frames is not null || movie is not null) throw new SceneHost.UsageException($"--frames and --movie render a sequence, and --split {mode.ToString().ToLowerInvariant()} cuts one image. Give each task its share of the frames with --split frames, or split a single frame (--task-index without --frames).");
         if (tonemapGiven) throw new SceneHost.UsageException("--tonemap shapes the merged PNG: give it to `xprimeray merge`, not to a part.");
-        TaskSlot slot = TaskSlot.Resolve(parse.GetValue(_index), parse.GetValue(_count), parse.GetValue(_split) ?? SplitMode.Tiles, TaskSlot.ProcessEnvironment);
+        TaskSlot slot = TaskSlot.Resolve(parse.GetValue(_index), parse.GetValue(_count), mode, TaskSlot.ProcessEnvironment);
         using var cancel = new CancellationTokenSource();
         ConsoleCancelEventHandler onCancel = (_, e) => { e.Cancel = true; cancel.Cancel(); };
         Console.CancelKeyPress += onCancel;

@@ -21,4 +21,9 @@ public sealed record MergeRequest
     /// <summary>Seconds to wait for parts that are not on disk yet (a merge started beside its render tasks); 0: none.</summary>
     public double WaitSeconds { get; init; }
     public System.Action<string>? Log { get; init; }
+    /// <summary>
+    /// The options given explicitly that shape how the merge encodes the image (<c>--tonemap</c>, <c>--exr-precision</c>):
+    /// frames parts encode their frames themselves, so a frames merge refuses them.
+    /// </summary>
+    public IReadOnlyList<string> EncodingOptionsGiven { get; init; } = [];
 }

@@ -26,7 +26,7 @@ public sealed record PartManifest
     public required string Split { get; init; }
     public required int TaskIndex { get; init; }
     public required int TaskCount { get; init; }
-    /// <summary>The rows (tiles) or sample indices (samples) of this part, half-open.</summary>
+    /// <summary>The rows (tiles), sample indices (samples) or frame numbers (frames) of this part, half-open.</summary>
     public required int RangeStart { get; init; }
     public required int RangeEnd { get; init; }
     public required int Width { get; init; }
@@ -48,6 +48,12 @@ public sealed record PartManifest
     public required string PartFile { get; init; }
     public required long PartBytes { get; init; }
     public required string PartSha256 { get; init; }
+    /// <summary>Frames split: the whole sequence's first and last frame (both included) and the shot's frame rate.</summary>
+    public int? SequenceFirst { get; init; }
+    public int? SequenceLast { get; init; }
+    public double? FramesPerSecond { get; init; }
+    /// <summary>Frames split: the frames this part wrote, each with its output files (it has no part file).</summary>
+    public List<FrameOutputs>? Frames { get; init; }
 
     private static readonly JsonSerializerOptions Json = new()
     {
@@ -70,6 +76,7 @@ public sealed record PartManifest
         yield return ("samplesPerPixel", SamplesPerPixel.ToString(inv));
         yield return ("exposure", Exposure.ToString("R", inv));
         yield return ("pngText", string.Join("\n", PngText.ConvertAll(t => string.Join("=", t))));
+        yield return ("frames", SequenceFirst is { } first ? string.Create(inv, $"{first}..{SequenceLast} at {FramesPerSecond:R} fps") : "");
         foreach (var f in Runtime.Compared()) yield return f;
     }
 
@@ -99,7 +106,11 @@ public sealed record PartManifest
             throw new UsageException($"'{path}' is not a part manifest of format {FormatName} (its format is '{m?.Format}').");
         string? wrong = m.Width is < 1 or > 16384 || m.Height is < 1 or > 16384 ? "width and height must be in 1..16384"
             : m.SamplesPerPixel < 1 || m.TaskCount < 1 ? "samplesPerPixel and taskCount must be at least 1"
-            : m.Split is not ("tiles" or "samples") ? $"split '{m.Split}' is neither tiles nor samples"
+            : m.Split is not ("tiles" or "samples" or "frames") ? $"split '{m.Split}' is not tiles, samples or frames"
+            : m.Split == "frames" && (m.SequenceFirst is null || m.SequenceLast is null || m.FramesPerSecond is null || m.Frames is null)
+                ? "a frames part must give sequenceFirst, sequenceLast, framesPerSecond and frames"
+            : m.Split == "frames" && !(m.SequenceLast >= m.SequenceFirst && m.SequenceLast - m.SequenceFirst + 1 >= m.TaskCount)
+                ? "its sequence must hold at least one frame per task"
             : m.PngText.Exists(t => t is not { Length: 2 }) ? "every pngText entry must be a [key, value] pair"
             : null;
         if (wrong is not null) throw new UsageException($"part manifest '{path}' is damaged: {wrong}; render that part again.");

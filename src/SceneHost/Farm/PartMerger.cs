@@ -16,7 +16,8 @@ namespace XPrimeRay.SceneHost.Farm;
 /// their rows; sample ranges are added pixel by pixel in sample order from 0.0, the additions <see cref="FilmBuffer"/>
 /// makes, and divided by the count as it does. The parts are read one after another, each streamed section by section
 /// (a sample plane in 64 Ki-value chunks), so memory is one film (the arrays the encoders take) and time is linear in
-/// the pixels (times the samples, for a samples split).
+/// the pixels (times the samples, for a samples split). Frames parts hold finished frames: <see cref="FramePartMerger"/>
+/// checks and gathers them.
 /// </summary>
 public static class PartMerger
 {
@@ -38,6 +39,7 @@ public static class PartMerger
                 throw new UsageException($"part '{path}' does not belong to the render of '{refPath}': its {d.Field} is '{Shorten(d.Theirs)}', not '{Shorten(d.Mine)}'. Merge parts rendered from the same scene, settings and kind of machine.");
         CheckComplete(parts, refPath, reference);
         parts.Sort((a, b) => a.Manifest.TaskIndex.CompareTo(b.Manifest.TaskIndex));
+        if (reference.Split == "frames") return FramePartMerger.Run(parts, request);
 
         var film = new FilmBuffer(reference.Width, reference.Height);
         if (reference.Split == "tiles") foreach (var (path, m) in parts) ReadTiles(path, m, film);
@@ -102,14 +104,22 @@ public static class PartMerger
         {
             if (m.TaskIndex < 0 || m.TaskIndex >= n) throw new UsageException($"part '{path}' says it is part {m.TaskIndex} of {n}, which does not exist.");
             if (!seen.TryAdd(m.TaskIndex, path)) throw new UsageException($"part {m.TaskIndex} of {n} is given twice: '{seen[m.TaskIndex]}' and '{path}'.");
-            int total = m.Split == "tiles" ? m.Height : m.SamplesPerPixel;
-            if (PartRange.Of(m.TaskIndex, n, total) != new PartRange(m.RangeStart, m.RangeEnd))
+            if (Expected(m, m.TaskIndex) != new PartRange(m.RangeStart, m.RangeEnd))
                 throw new UsageException($"part '{path}' covers {m.Split} {m.RangeStart}..{m.RangeEnd}, not the range part {m.TaskIndex} of {n} renders; it was edited or written by another program.");
         }
         var missing = Enumerable.Range(0, n).Where(i => !seen.ContainsKey(i)).ToList();
         if (missing.Count == 0) return;
-        string names = string.Join(", ", missing.Take(8).Select(i => $"{i} ({PartPaths.Sibling(refPath, i, n)})")) + (missing.Count > 8 ? $" and {missing.Count - 8} more" : "");
+        string Holds(int i) => reference.Split == "frames" ? $"frames {Expected(reference, i).Start}..{Expected(reference, i).End - 1}, " : "";
+        string names = string.Join(", ", missing.Take(8).Select(i => $"{i} ({Holds(i)}{PartPaths.Sibling(refPath, i, n)})")) + (missing.Count > 8 ? $" and {missing.Count - 8} more" : "");
         throw new UsageException($"{Count(missing.Count, "part")} of {n} missing: {names}. Render {(missing.Count == 1 ? "it" : "them")} (render … --task-index I --task-count {n}) or pass {(missing.Count == 1 ? "its" : "their")} manifest{(missing.Count == 1 ? "" : "s")} too.");
+    }
+
+    /// <summary>The rows, sample indices or frame numbers part <paramref name="index"/> of the manifest's render must cover.</summary>
+    private static PartRange Expected(PartManifest m, int index)
+    {
+        if (m.Split != "frames") return PartRange.Of(index, m.TaskCount, m.Split == "tiles" ? m.Height : m.SamplesPerPixel);
+        var frames = FramePartRenderer.FramesOf(index, m.TaskCount, new Animation.FrameRange(m.SequenceFirst!.Value, m.SequenceLast!.Value));
+        return new PartRange(frames.First, frames.Last + 1);
     }
 
     private static void ReadTiles(string manifestPath, PartManifest m, FilmBuffer film)
