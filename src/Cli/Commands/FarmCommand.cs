@@ -4,6 +4,7 @@ using System.CommandLine;
 using System.IO;
 using System.Linq;
 using XPrimeRay.SceneHost;
+using XPrimeRay.SceneHost.Animation;
 using XPrimeRay.SceneHost.Farm;
 using XPrimeRay.SceneHost.Output;
 
@@ -33,7 +34,9 @@ internal static class FarmCommand
         public readonly Argument<string> Scene = new("scene") { Description = "Scene file; render options (--width, --spp, --set …) may follow it and are given to every task." };
         public readonly Option<string> Output = new("--output", "-o") { Description = "The merged PNG; the parts are written beside it.", Required = true };
         public readonly Option<int> Tasks = new("--tasks") { Description = "Number of parts (array tasks, or Job completions).", Required = true, CustomParser = ValueArguments.WholeNumber };
-        public readonly Option<SplitMode> Split = new("--split") { Description = "Tiles or Samples (see render --split).", DefaultValueFactory = _ => SplitMode.Tiles, CustomParser = ValueArguments.Choice<SplitMode> };
+        public readonly Option<SplitMode> Split = new("--split") { Description = "Tiles, Samples or Frames (see render --split).", DefaultValueFactory = _ => SplitMode.Tiles, CustomParser = ValueArguments.Choice<SplitMode> };
+        public readonly Option<string?> Frames = new("--frames") { Description = "With --split frames: the frames A..B to render (default: the scene's shot); -o then names the frames (shot.png → shot.0001.png …)." };
+        public readonly Option<string?> Movie = new("--movie") { Description = "With --split frames: the merge also assembles the frames into OUT.mp4 (ffmpeg where the merge runs)." };
         public readonly Option<int> Cpus = new("--cpus-per-task") { Description = "CPUs (and render threads) per task.", DefaultValueFactory = _ => 1, CustomParser = ValueArguments.WholeNumber };
         public readonly Option<string[]> Program = new("--program") { Description = "How the tasks start xprimeray, word by word (repeat for each word). Default: this program.", AllowMultipleArgumentsPerToken = false };
         public readonly Option<string?> Linear = new("--linear") { Description = "The merge also writes the linear image (.pfm or .hdr)." };
@@ -43,7 +46,7 @@ internal static class FarmCommand
         public void AddTo(Command c)
         {
             c.Arguments.Add(Scene);
-            foreach (Option o in new Option[] { Output, Tasks, Split, Cpus, Program, Linear, Aov, Tone }) c.Options.Add(o);
+            foreach (Option o in new Option[] { Output, Tasks, Split, Frames, Movie, Cpus, Program, Linear, Aov, Tone }) c.Options.Add(o);
             c.TreatUnmatchedTokensAsErrors = false;
         }
 
@@ -53,8 +56,11 @@ internal static class FarmCommand
             if (tasks < 1) throw new UsageException($"--tasks must be at least 1 (got {tasks}).");
             if (cpus < 1) throw new UsageException($"--cpus-per-task must be at least 1 (got {cpus}).");
             SplitMode split = parse.GetValue(Split);
-            if (split == SplitMode.Frames) throw new UsageException("--split frames gives each task whole frames of an animation, and this scene format holds one frame (no keyframes); use --split tiles or --split samples.");
             string scene = parse.GetValue(Scene)!, png = parse.GetValue(Output)!;
+            FrameRange? frames = split == SplitMode.Frames ? Sequence(scene, parse.GetValue(Frames)) : null;
+            foreach (Option o in new Option[] { Frames, Movie })
+                if (split != SplitMode.Frames && parse.GetResult(o) is { Implicit: false })
+                    throw new UsageException($"{o.Name} belongs to a --split frames job; this one is split by {split.ToString().ToLowerInvariant()}: drop {o.Name} or use --split frames.");
             if (!png.EndsWith(".png", StringComparison.OrdinalIgnoreCase)) throw new UsageException($"-o '{png}' must end in .png (the merged image).");
             string[] renderArgs = parse.UnmatchedTokens.ToArray();
             CheckRenderArguments(scene, renderArgs);
@@ -63,16 +69,35 @@ internal static class FarmCommand
             var files = RenderCommand.ParseAovs(parse.GetValue(Aov) ?? [], out var embedded);
             foreach (var (name, file) in files) merge.AddRange(["--aov", $"{name}={path(file)}"]);
             foreach (string name in embedded) merge.AddRange(["--aov", name]);
-            if (parse.GetValue(Tone) is { } tone) merge.AddRange(["--tonemap", tone.ToString()]);
+            if (parse.GetValue(Tone) is { } tone)
+            {
+                if (split == SplitMode.Frames) throw new UsageException("--tonemap shapes the PNGs, which frames parts write themselves: give --tonemap among the render options after the scene.");
+                merge.AddRange(["--tonemap", tone.ToString()]);
+            }
+            if (parse.GetValue(Movie) is { } movie) merge.AddRange(["--movie", path(movie)]);
             string[] program = parse.GetValue(Program) is { Length: > 0 } p ? p : [.. defaultProgram];
             var job = new FarmJob
             {
                 Program = program, ScenePath = path(scene), OutputPng = path(png), Tasks = tasks, Split = split,
-                RenderArguments = renderArgs, MergeArguments = merge, CpusPerTask = cpus,
+                RenderArguments = renderArgs, MergeArguments = merge, CpusPerTask = cpus, Frames = frames,
             };
             CheckConfiguration(scene, job);
             return job;
         }
+    }
+
+    /// <summary>
+    /// The frames of a frames job: <c>--frames A..B</c>, or the scene's whole shot read from the scene file (which must
+    /// then be readable here).
+    /// </summary>
+    private static FrameRange Sequence(string scene, string? text)
+    {
+        if (text is not null) return FrameRange.Parse(text, out string? problem) ?? throw new UsageException(problem!);
+        if (!File.Exists(scene))
+            throw new UsageException($"--split frames needs the frames to render: give --frames A..B (the scene '{scene}' is not readable here to take its shot's frames).");
+        AnimationDesc animation = SceneHost.SceneFile.SceneFileLoader.ReadAnimation(scene, SceneLoading.Options)
+            ?? throw new UsageException($"--split frames gives each task whole frames of an animation, but '{scene}' has no \"animation\"; use --split tiles or --split samples.");
+        return new FrameRange(animation.FirstFrame, animation.LastFrame);
     }
 
     /// <summary>The render options every task gets must parse as render's, and must not be ones the job sets itself.</summary>
@@ -109,7 +134,17 @@ internal static class FarmCommand
             },
             Overrides = SceneHost.Rendering.ResearchOverrideParser.Parse(r.GetValue<string[]>("--set") ?? []),
         };
-        var camera = SceneHost.Rendering.HeadlessRenderer.ResolveConfig(request).Scene.Camera;
+        if (job.Frames is { } frames)
+        {
+            AnimationDesc animation = SceneHost.SceneFile.SceneFileLoader.ReadAnimation(scene, SceneLoading.Options)
+                ?? throw new UsageException($"--split frames gives each task whole frames of an animation, but '{scene}' has no \"animation\"; use --split tiles or --split samples.");
+            if (frames.First < animation.FirstFrame || frames.Last > animation.LastFrame)
+                throw new UsageException($"--frames {frames} reaches outside the scene's frames {animation.FirstFrame}..{animation.LastFrame}.");
+            if (job.Tasks > frames.Count)
+                throw new UsageException($"--tasks {job.Tasks} is more than the {frames.Count} frames {frames}; at most {frames.Count} frame parts (or split each frame with --split tiles).");
+        }
+        var camera = SceneHost.Rendering.HeadlessRenderer.ResolveConfig(request with { Frame = job.Frames?.First }).Scene.Camera;
+        if (job.Split == SplitMode.Frames) return;
         int limit = job.Split == SplitMode.Tiles ? camera.Height : Math.Max(1, camera.SamplesPerPixel);
         if (job.Tasks > limit)
             throw new UsageException(job.Split == SplitMode.Tiles

@@ -24,6 +24,8 @@ public sealed record FarmJob
     public IReadOnlyList<string> MergeArguments { get; init; } = [];
     /// <summary>Worker threads per task (the scheduler's CPUs per task).</summary>
     public int CpusPerTask { get; init; } = 1;
+    /// <summary>Frames split: the frames of the whole render (each task renders its block, <see cref="FramePartRenderer"/>).</summary>
+    public Animation.FrameRange? Frames { get; init; }
 
     /// <summary>A name for jobs and logs: the PNG's stem as a DNS-1123 label (<see cref="FarmNames.Label"/>).</summary>
     public string Name => FarmNames.Label(System.IO.Path.GetFileNameWithoutExtension(OutputPng));
@@ -31,7 +33,8 @@ public sealed record FarmJob
     /// <summary>The render task's command line, without the task index (the scheduler's environment gives it).</summary>
     public IReadOnlyList<string> RenderCommand(string threads) =>
         [.. Program, "render", ScenePath, "-o", OutputPng, "--split", Split.ToString().ToLowerInvariant(),
-         "--task-count", Tasks.ToString(CultureInfo.InvariantCulture), "--threads", threads, .. RenderArguments];
+         "--task-count", Tasks.ToString(CultureInfo.InvariantCulture), "--threads", threads,
+         .. (Frames is { } frames ? new[] { "--frames", frames.ToString() } : Array.Empty<string>()), .. RenderArguments];
 
     /// <summary>The manifests the N tasks write, in task order.</summary>
     public IReadOnlyList<string> Manifests => Enumerable.Range(0, Tasks).Select(i => PartPaths.For(OutputPng, i, Tasks).Manifest).ToList();

@@ -34,16 +34,16 @@ internal static class FramePartMerger
                 foreach (FrameFile file in frame.Files)
                     if (!FramePartRenderer.Intact(file, folder))
                         throw new UsageException($"frame {frame.Frame}'s {file.Role} file '{Path.Combine(folder, file.Path)}' {(File.Exists(Path.Combine(folder, file.Path)) ? "has changed since" : "is missing, though")} part {m.TaskIndex} wrote it ('{path}'); render part {m.TaskIndex} again (a re-run sees its files no longer match and renders it).");
-                copies.Add((Source(frame, FrameFile.PngRole, folder, "PNG", path), Numbered(request.OutputPng, frame.Frame)));
+                copies.Add((Source(frame, FrameFile.PngRole, folder, "PNG", "", path), Numbered(request.OutputPng, frame.Frame)));
                 if (request.OutputLinear is { } linear)
                 {
-                    string from = Source(frame, FrameFile.LinearRole, folder, "linear image (render the parts with --linear)", path);
+                    string from = Source(frame, FrameFile.LinearRole, folder, "linear image", ": render the parts with --linear FILE, or drop --linear", path);
                     if (!string.Equals(Path.GetExtension(from), Path.GetExtension(linear), StringComparison.OrdinalIgnoreCase))
                         throw new UsageException($"--linear '{linear}' is a {Path.GetExtension(linear)} file, but the parts wrote {Path.GetExtension(from)} frames ('{from}'); a frames merge copies frames, so give --linear a {Path.GetExtension(from)} name.");
                     copies.Add((from, Numbered(linear, frame.Frame)));
                 }
                 foreach (var (name, aov) in request.Aovs.OrderBy(a => a.Key, StringComparer.Ordinal))
-                    copies.Add((Source(frame, FrameFile.AovRolePrefix + name, folder, $"{name} AOV (render the parts with --aov {name}=FILE.npy)", path), Numbered(aov, frame.Frame)));
+                    copies.Add((Source(frame, FrameFile.AovRolePrefix + name, folder, $"{name} AOV", $": render the parts with --aov {name}=FILE.npy, or drop it", path), Numbered(aov, frame.Frame)));
             }
         }
         var written = new List<string>();
@@ -56,9 +56,9 @@ internal static class FramePartMerger
         return written;
     }
 
-    private static string Source(FrameOutputs frame, string role, string folder, string what, string manifest) =>
+    private static string Source(FrameOutputs frame, string role, string folder, string what, string fix, string manifest) =>
         frame.Files.FirstOrDefault(f => f.Role == role) is { } file ? Path.Combine(folder, file.Path)
-            : throw new UsageException($"the parts wrote no {what} for frame {frame.Frame} ('{manifest}').");
+            : throw new UsageException($"the parts wrote no {what} for frame {frame.Frame} ('{manifest}'){fix}.");
 
     private static string Numbered(string path, int frame)
     {

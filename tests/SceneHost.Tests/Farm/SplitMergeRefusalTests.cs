@@ -118,7 +118,7 @@ public class SplitMergeRefusalTests
     }
 
     [Theory]
-    [InlineData(new[] { "--split", "frames", "--task-index", "0", "--task-count", "2" }, "--split frames is not a split of one image")]
+    [InlineData(new[] { "--split", "frames", "--task-index", "0", "--task-count", "2" }, "--frames needs an animated scene")]
     [InlineData(new[] { "--task-index", "0", "--task-count", "2", "--linear", "x.pfm" }, "give --linear to `xprimeray merge`")]
     [InlineData(new[] { "--task-index", "0", "--task-count", "2", "--frames", "1..2" }, "--frames and --movie render a sequence")]
     [InlineData(new[] { "--task-index", "0", "--task-count", "2", "--tonemap", "Clamp" }, "--tonemap shapes the merged PNG")]
