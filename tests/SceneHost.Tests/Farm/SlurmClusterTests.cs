@@ -8,7 +8,8 @@ namespace XPrimeRay.SceneHost.Tests.Farm;
 
 /// <summary>
 /// <c>farm slurm</c> end to end on a real Slurm: a single-node cluster started inside the test runs the generated script's
-/// 4-task array of a Kerr scene and its dependent merge; the merged PNG and PFM must equal a local render's bytes.
+/// 4-task array of a Kerr scene and its dependent merge; the merged PNG and PFM must equal a local render's bytes; a
+/// frames array of the turning-disk shot must give the local sequence's frames byte for byte.
 /// Skips, saying why, where Slurm is not installed or cannot start (not root, no munge).
 /// </summary>
 [Collection(ConsoleCollection.Name)]
@@ -49,6 +50,40 @@ public class SlurmClusterTests
         Assert.True(one.ExitCode == 0, one.ToString());
         Assert.Equal(expectedPng, File.ReadAllBytes(Path.Combine(dir.Path, "out", "film.png")));
         Assert.Equal(File.ReadAllBytes(dir.File("one.pfm")), File.ReadAllBytes(Path.Combine(dir.Path, "out", "film.pfm")));
+    }
+
+    [SkippableFact]
+    public void AFramesArrayAndItsMergeGiveTheLocalSequenceBytes()
+    {
+        using SingleNodeSlurm? cluster = SingleNodeSlurm.Start(out string whyNot);
+        Skip.If(cluster is null, "no Slurm cluster could be started here: " + whyNot);
+        using var dir = new OutputFolder();
+        string scene = BundledScenes.Scene("kerr-spiral-shot");
+        string dotnet = Environment.GetEnvironmentVariable("DOTNET_HOST_PATH") ?? "dotnet";
+        string dll = Path.Combine(AppContext.BaseDirectory, "xprimeray.dll");
+        string script = dir.File("submit.sh"), output = Path.Combine(dir.Path, "out", "film.png");
+        string[] film = ["--width", "16", "--height", "12"];
+        CliResult farm = CliRunner.Run(["farm", "slurm", scene, "--tasks", "3", "--split", "frames", "--frames", "1..5", "-o", output,
+            "--script", script, "--program", dotnet, "--program", dll, .. film]);
+        Assert.True(farm.ExitCode == 0, farm.ToString());
+
+        // The one-machine sequence of the command each task runs (SLURM_CPUS_PER_TASK = 1), less its split options.
+        string one = Directory.CreateDirectory(dir.File("one")).FullName;
+        Directory.CreateDirectory(Path.Combine(dir.Path, "out"));
+        CliResult single = CliRunner.Run(["render", scene, "-o", output, "--threads", "1", "--frames", "1..5", .. film, "-q"]);
+        Assert.True(single.ExitCode == 0, single.ToString());
+        foreach (string f in Directory.GetFiles(Path.Combine(dir.Path, "out"), "film.*.png")) File.Move(f, Path.Combine(one, Path.GetFileName(f)));
+
+        var (code, log) = cluster!.Run("/bin/bash", script);
+        Assert.True(code == 0, log);
+        string mergeId = log.Trim().Split(' ').Last();
+        string state = cluster.WaitForJob(mergeId, TimeSpan.FromMinutes(4));
+        Assert.True(state == "COMPLETED", $"merge job {mergeId}: {state}\n{log}{cluster.Tail("slurmd.log")}\n" +
+            string.Join("\n", Directory.GetFiles(Path.Combine(dir.Path, "out"), "*.log").Select(f => $"--- {f} ---\n{File.ReadAllText(f)}")));
+        Assert.Equal(3, Directory.GetFiles(Path.Combine(dir.Path, "out"), "film.part*of0003.json").Length);
+        Assert.Equal(5, Directory.GetFiles(one).Length);
+        foreach (string f in Directory.GetFiles(one))
+            Assert.Equal(File.ReadAllBytes(f), File.ReadAllBytes(Path.Combine(dir.Path, "out", Path.GetFileName(f))));
     }
 
     [SkippableFact]
