@@ -102,6 +102,26 @@ public class DiskPatternTests(ITestOutputHelper output)
     }
 
     [Fact]
+    public void ThePatternsAzimuthIsMeasuredInThePlacedMetricsOwnFrame()
+    {
+        var disk = new AccretionDiskDesc { InnerRadius = 6, OuterRadius = 20, Pattern = DiskPatternKind.Spiral, PatternCount = 2, PatternContrast = 0.9, PatternPitch = 40, Time = 30 };
+        Affine3 placement = Affine3.FromTrs(new Double3(40, -25, 12), new Double3(31, -47, 113), new Double3(1, 1, 1));
+        var placed = new RelativisticShading(disk, redshift: true, placement);
+        var atOrigin = new RelativisticShading(disk, redshift: true);
+        for (int k = 0; k < 12; k++)
+        {
+            // A crossing in the metric's own frame, and the same crossing moved into the scene by the placement.
+            double phi = 0.5 * k, r = 7 + k;
+            var local = new Double3(r * Math.Cos(phi), r * Math.Sin(phi), 0);
+            var own = new TransportResult { HitDisk = true, DiskRadius = r, FrequencyRatio = 0.9, DiskTime = -100, DiskAngularVelocity = 0.02, Final = new RayState3(local, Double3.UnitZ, 1) };
+            TransportResult scene = own with { Final = new RayState3(placement.TransformPoint(local), Double3.UnitZ, 1) };
+            Double3 expected = atOrigin.DiskRadiance(in own), got = placed.DiskRadiance(in scene);
+            // The placement's inverse round trip moves the point by ~10⁻¹⁴ M, changing the phase by as little.
+            Assert.True((got - expected).Length() < 1e-12 * expected.Length(), $"crossing {k}: {got} vs {expected}");
+        }
+    }
+
+    [Fact]
     public void NoPatternShadesTheDiskAsBefore()
     {
         var disk = new AccretionDiskDesc { InnerRadius = 6, OuterRadius = 20 };

@@ -40,6 +40,7 @@ public class MetricResearchModeTests(ITestOutputHelper output)
         ["step"] = "50", ["maxSteps"] = "60", ["escapeRadius"] = "150", ["horizonMargin"] = "0.3", ["maxStepFraction"] = "0.3",
         ["projectEvery"] = "3", ["observer.kind"] = "zamo", ["redshift"] = "false", ["disk.innerRadius"] = "8",
         ["disk.outerRadius"] = "15", ["disk.coloring"] = "Radius", ["disk.temperature"] = "4000", ["disk.intensity"] = "2",
+        ["disk.pattern"] = "Spiral",
     };
 
     /// <summary>Settings under which a key acts, set on both sides of its comparison.</summary>

@@ -40,6 +40,14 @@ public class MetricReaderApplicabilityTests
     [InlineData("{ \"type\": \"Kerr\", \"redshift\": §1 }", "$.metric.redshift", "expected true or false", "")]
     [InlineData("{ \"type\": \"Kerr\", \"disk\": { \"coloring\": \"Radius\", \"innerColor\": §[1, 0] } }", "$.metric.disk.innerColor",
         "innerColor needs exactly 3 numbers", "")]
+    [InlineData("{ \"type\": \"Kerr\", \"disk\": { §\"time\": 40 } }", "$.metric.disk.time",
+        "time applies only when pattern is Spiral or Spots, not None", "")]
+    [InlineData("{ \"type\": \"Kerr\", \"disk\": { \"pattern\": \"Spots\", §\"patternPitch\": 30 } }", "$.metric.disk.patternPitch",
+        "patternPitch applies only when pattern is Spiral, not Spots", "")]
+    [InlineData("{ \"type\": \"Kerr\", \"disk\": { \"pattern\": \"Spiral\", \"patternContrast\": §1.5 } }", "$.metric.disk.patternContrast",
+        "patternContrast (1.5) of spiral arms must be at most 1", "use a value in 0..1")]
+    [InlineData("{ \"type\": \"Kerr\", \"disk\": { \"pattern\": \"Spiral\", \"patternPitch\": §120 } }", "$.metric.disk.patternPitch",
+        "patternPitch (120) must be at most 90 degrees", "")]
     public void KeyThatDoesNotApplyIsOneErrorAtTheKey(string metric, string jsonPath, string problem, string fix)
     {
         SceneFileError error = ExpectSingleError(Header + "\"metric\": " + metric + " }", jsonPath, problem);

@@ -32,7 +32,8 @@ public class MetricParameterTableTests
         string[] keys = MetricSettings.KeysFor(kind).ToArray();
         string[] shared = ["integrator", "tolerance", "step", "maxSteps", "escapeRadius", "maxStepFraction", "projectEvery",
             "observer.kind", "observer.orbitRadius", "redshift", "disk.innerRadius", "disk.outerRadius", "disk.coloring",
-            "disk.temperature", "disk.innerColor", "disk.outerColor", "disk.intensity"];
+            "disk.temperature", "disk.innerColor", "disk.outerColor", "disk.intensity", "disk.pattern", "disk.patternCount",
+            "disk.patternContrast", "disk.patternPitch", "disk.patternWidth", "disk.time"];
         bool horizon = kind is MetricKind.Schwarzschild or MetricKind.Kerr or MetricKind.KerrBL or MetricKind.Expression;
         string[] expected = [.. own, .. shared, .. (horizon ? new[] { "horizonMargin" } : [])];
         Assert.Equal(expected.Order(), keys.Order());

@@ -105,7 +105,12 @@ public class MetricSettingsTests
         MetricDesc m = Kerr with { Observer = ObserverKind.Circular, Disk = new AccretionDiskDesc { Coloring = DiskColoring.Radius } };
         string[] keys = MetricSettings.EffectiveValues(m).Select(v => v.Key).ToArray();
         Assert.Contains("observer.orbitRadius", keys);
-        Assert.Equal(["disk.innerRadius", "disk.outerRadius", "disk.coloring", "disk.innerColor", "disk.outerColor", "disk.intensity"], keys.Where(k => k.StartsWith("disk.")));
+        Assert.Equal(["disk.innerRadius", "disk.outerRadius", "disk.coloring", "disk.innerColor", "disk.outerColor", "disk.intensity", "disk.pattern"], keys.Where(k => k.StartsWith("disk.")));
+        // A spiral adds its count, contrast, pitch and the observer time; spots their width instead of a pitch.
+        string[] Pattern(DiskPatternKind kind) => MetricSettings.EffectiveValues(m with { Disk = m.Disk! with { Pattern = kind } })
+            .Select(v => v.Key).Where(k => k.StartsWith("disk.pattern", StringComparison.Ordinal) || k == "disk.time").ToArray();
+        Assert.Equal(["disk.pattern", "disk.patternCount", "disk.patternContrast", "disk.patternPitch", "disk.time"], Pattern(DiskPatternKind.Spiral));
+        Assert.Equal(["disk.pattern", "disk.patternCount", "disk.patternContrast", "disk.patternWidth", "disk.time"], Pattern(DiskPatternKind.Spots));
     }
 
     public static IEnumerable<object[]> Unusual() =>
