@@ -69,6 +69,10 @@ internal static class FarmCommand
             var files = RenderCommand.ParseAovs(parse.GetValue(Aov) ?? [], out var embedded);
             foreach (var (name, file) in files) merge.AddRange(["--aov", $"{name}={path(file)}"]);
             foreach (string name in embedded) merge.AddRange(["--aov", name]);
+            // Frames tasks write every output of their frames; the merge, given the same paths, checks them in place.
+            string[] taskOutputs = split == SplitMode.Frames ? [.. merge] : [];
+            if (split == SplitMode.Frames && embedded.Count > 0)
+                throw new UsageException($"--aov {embedded[0]} without a file is a layer of the linear image, which frames tasks write themselves: give it among the render options after the scene, with --linear FILE.exr.");
             if (parse.GetValue(Tone) is { } tone)
             {
                 if (split == SplitMode.Frames) throw new UsageException("--tonemap shapes the PNGs, which frames parts write themselves: give --tonemap among the render options after the scene.");
@@ -79,7 +83,7 @@ internal static class FarmCommand
             var job = new FarmJob
             {
                 Program = program, ScenePath = path(scene), OutputPng = path(png), Tasks = tasks, Split = split,
-                RenderArguments = renderArgs, MergeArguments = merge, CpusPerTask = cpus, Frames = frames,
+                RenderArguments = [.. renderArgs, .. taskOutputs], MergeArguments = merge, CpusPerTask = cpus, Frames = frames,
             };
             CheckConfiguration(scene, job);
             return job;

@@ -185,7 +185,7 @@ public class FrameSplitTests
         File.Copy(BundledScenes.Scene(Scene), scene);
         string[] render = ["--width", "20", "--height", "12"];
         CliResult farm = CliRunner.Run(["farm", "k8s", scene, "--tasks", "3", "--split", "frames", "--frames", Frames, "-o", dir.File("film.png"),
-            "--image", "i", "--claim", "c", "--mount", dir.Path, .. render]);
+            "--linear", dir.File("film.pfm"), "--image", "i", "--claim", "c", "--mount", dir.Path, .. render]);
         Assert.True(farm.ExitCode == 0, farm.ToString());
         using var doc = JsonDocument.Parse(farm.StdOut);
         string[] Command(JsonElement job) => job.GetProperty("spec").GetProperty("template").GetProperty("spec").GetProperty("containers")[0]
@@ -200,7 +200,7 @@ public class FrameSplitTests
         foreach (string option in new[] { "--split", "--task-count" }) plain.RemoveRange(plain.IndexOf(option), 2);
         CliResult single = CliRunner.Run([.. plain]);
         Assert.True(single.ExitCode == 0, single.ToString());
-        foreach (string f in Directory.GetFiles(dir.Path, "film.*.png")) File.Move(f, Path.Combine(one, Path.GetFileName(f)));
+        foreach (string f in Directory.GetFiles(dir.Path, "film.0*")) File.Move(f, Path.Combine(one, Path.GetFileName(f)));
         for (int index = 0; index < 3; index++)
         {
             Environment.SetEnvironmentVariable("JOB_COMPLETION_INDEX", $"{index}");
@@ -216,7 +216,7 @@ public class FrameSplitTests
         Assert.True(m.ExitCode == 0, m.ToString());
         foreach (string f in Directory.GetFiles(one))
             Assert.Equal(File.ReadAllBytes(f), File.ReadAllBytes(dir.File(Path.GetFileName(f))));
-        Assert.Equal(7, Directory.GetFiles(one).Length);
+        Assert.Equal(14, Directory.GetFiles(one).Length); // 7 frames × (PNG, PFM): the tasks wrote the --linear frames, the merge checked them
     }
 
     [Fact]
