@@ -39,7 +39,7 @@ public static class FramePartRenderer
     /// <param name="slot">Which part this is.</param>
     /// <param name="requestOf">The request of one frame, its outputs numbered (what <c>render --frames</c> renders).</param>
     /// <param name="renderFrame">Renders one frame's request (the caller shows its progress) and returns what it wrote.</param>
-    /// <param name="cancellation">Ctrl-C: the frame in progress is dropped and no manifest is written.</param>
+    /// <param name="cancellation">Ctrl-C: no manifest is written (the frame in progress may be left partial), so a re-run renders the part again.</param>
     /// <exception cref="UsageException">More tasks than frames, or a setting a part cannot honour.</exception>
     public static FramePartOutcome Run(RenderRequest template, FrameRange sequence, double framesPerSecond, TaskSlot slot,
         Func<int, RenderRequest> requestOf, Func<RenderRequest, RenderOutcome> renderFrame, CancellationToken cancellation = default)
