@@ -25,7 +25,7 @@ namespace XPrimeRay.GpuBackend.Tests.Rendering;
 [Collection(DeviceCollection.Name)]
 public sealed class CpuAgreementTests(SharedDevice shared)
 {
-    private static readonly string[] MetricNames = ["kerr-disk", "kerr-orbit-shot", "gargantua-disk", "gargantua-orbit", "gargantua-zamo", "wormhole"];
+    private static readonly string[] MetricNames = ["kerr-disk", "kerr-orbit-shot", "kerr-spiral-shot", "gargantua-disk", "gargantua-orbit", "gargantua-zamo", "wormhole"];
 
     /// <summary>GRIN (Tier-0) scenes with analytic fields: Pass-1 on the device, the CPU's deferred Pass-2 on the host.</summary>
     private static readonly string[] GrinNames = ["box-linear", "box-slab", "default", "eaton", "equirect", "fisheye", "gordon", "luneburg", "luneburg-flythrough", "mesh-lens",
