@@ -36,6 +36,7 @@ public sealed class TriangleBvh
     private readonly float[] _corners;   // 9 floats per leaf slot: v0, v1, v2
     private readonly int[] _slotTriangle;
     private readonly double _scale;
+    private readonly WideBvh? _wide; // null only when the mesh is empty or has more than WideBvh.MaxSlots triangles
 
     private TriangleBvh(TriangleMesh mesh, BlasNode[] nodes, float[] corners, int[] slotTriangle, int depth,
         MeshValidationReport validation)
@@ -48,6 +49,8 @@ public sealed class TriangleBvh
         Validation = validation;
         Bounds = nodes.Length > 0 ? nodes[0].Bounds : Aabb3.Empty;
         _scale = nodes.Length > 0 ? Math.Max(Bounds.Min.MaxAbsComponent(), Bounds.Max.MaxAbsComponent()) : 0;
+        if (nodes.Length > 0 && slotTriangle.Length <= WideBvh.MaxSlots)
+            _wide = WideBvhCollapse.Build(nodes, corners, slotTriangle, _scale);
     }
 
     /// <summary>Builds the BLAS; the tree is identical for every <see cref="TriangleBvhBuildOptions"/>.</summary>
@@ -100,11 +103,25 @@ public sealed class TriangleBvh
     /// <summary>Mesh triangle index of every leaf slot.</summary>
     public ReadOnlySpan<int> TriangleOrder => _slotTriangle;
 
+    /// <summary>The eight-wide tree the straight-segment queries run on (null for an empty mesh).</summary>
+    internal WideBvh? Wide => _wide;
+
     /// <summary>
     /// The first hit on the segment a→b (smallest t ∈ [0, 1], ties to the lowest triangle index), both faces.
+    /// Runs on the eight-wide tree collapsed from <see cref="Nodes"/> (bit-identical to <see cref="ClosestHitBinary"/>).
     /// </summary>
-    [SkipLocalsInit]
     public bool ClosestHit(Double3 a, Double3 b, out MeshHit hit)
+    {
+        if (_wide is not null) return _wide.ClosestHit(a, b, out hit);
+        return ClosestHitBinary(a, b, out hit);
+    }
+
+    /// <summary>Whether the segment a→b hits any triangle (t ∈ [0, 1]); stops at the first one found.</summary>
+    public bool AnyHit(Double3 a, Double3 b) => _wide is not null ? _wide.AnyHit(a, b) : AnyHitBinary(a, b);
+
+    /// <summary><see cref="ClosestHit"/> by a walk of the binary <see cref="Nodes"/> (the reference the wide tree is tested against).</summary>
+    [SkipLocalsInit]
+    internal bool ClosestHitBinary(Double3 a, Double3 b, out MeshHit hit)
     {
         hit = default;
         if (_nodes.Length == 0) return false;
@@ -162,9 +179,9 @@ public sealed class TriangleBvh
         }
     }
 
-    /// <summary>Whether the segment a→b hits any triangle (t ∈ [0, 1]); stops at the first one found.</summary>
+    /// <summary><see cref="AnyHit"/> by a walk of the binary <see cref="Nodes"/>.</summary>
     [SkipLocalsInit]
-    public bool AnyHit(Double3 a, Double3 b)
+    internal bool AnyHitBinary(Double3 a, Double3 b)
     {
         if (_nodes.Length == 0) return false;
         var slab = new SlabTest(a, b, _scale);
