@@ -33,7 +33,7 @@ public sealed class TriangleBvh
     public const int MinLeafSize = 1;
 
     private readonly BlasNode[] _nodes;
-    private readonly float[] _corners;   // 9 floats per leaf slot: v0, v1, v2
+    private readonly float[] _corners;   // leaf-slot corners v0, v1, v2 in WatertightBatch groups of four slots
     private readonly int[] _slotTriangle;
     private readonly double _scale;
     private readonly WideBvh? _wide; // null only when the mesh is empty or has more than WideBvh.MaxSlots triangles
@@ -75,19 +75,22 @@ public sealed class TriangleBvh
 
         ReadOnlySpan<float> pos = mesh.Positions;
         ReadOnlySpan<int> idx = mesh.Indices;
-        float[] slotCorners = GC.AllocateUninitializedArray<float>(9 * n); // every element is written below
+        // Every element is written below (the spare lanes of the last group too).
+        float[] groups = GC.AllocateUninitializedArray<float>(WatertightBatch.FloatsFor(n));
         for (int s = 0; s < n; s++)
         {
             int t = slotTriangle[s];
             for (int c = 0; c < 3; c++)
             {
-                int v = 3 * idx[3 * t + c], o = 9 * s + 3 * c;
-                slotCorners[o] = pos[v];
-                slotCorners[o + 1] = pos[v + 1];
-                slotCorners[o + 2] = pos[v + 2];
+                int v = 3 * idx[3 * t + c];
+                groups[WatertightBatch.IndexOf(s, 3 * c)] = pos[v];
+                groups[WatertightBatch.IndexOf(s, 3 * c + 1)] = pos[v + 1];
+                groups[WatertightBatch.IndexOf(s, 3 * c + 2)] = pos[v + 2];
             }
         }
-        return new TriangleBvh(mesh, nodes, slotCorners, slotTriangle, depth, report);
+        for (int s = n; s < (n + 3) / 4 * 4; s++) // finite, though never tested: queries mask them off
+            for (int k = 0; k < 9; k++) groups[WatertightBatch.IndexOf(s, k)] = 0;
+        return new TriangleBvh(mesh, nodes, groups, slotTriangle, depth, report);
     }
 
     /// <summary>The mesh this BLAS indexes (triangle indices in hits refer to it).</summary>
@@ -144,7 +147,7 @@ public sealed class TriangleBvh
                 int end = node.LeftOrFirst + node.Count;
                 for (int s = node.LeftOrFirst; s < end; s++)
                 {
-                    if (!seg.Intersect(ref Unsafe.Add(ref corners, 9 * s), best, out double t, out double u, out double v)) continue;
+                    if (!seg.Intersect(ref Unsafe.Add(ref corners, WatertightBatch.IndexOf(s, 0)), 4, best, out double t, out double u, out double v)) continue;
                     int tri = _slotTriangle[s];
                     if (t < best || bestTri < 0 || tri < bestTri) { best = t; bu = u; bv = v; bestTri = tri; }
                 }
@@ -199,7 +202,7 @@ public sealed class TriangleBvh
             {
                 int end = node.LeftOrFirst + node.Count;
                 for (int s = node.LeftOrFirst; s < end; s++)
-                    if (seg.Intersect(ref Unsafe.Add(ref corners, 9 * s), 1.0, out _, out _, out _)) return true;
+                    if (seg.Intersect(ref Unsafe.Add(ref corners, WatertightBatch.IndexOf(s, 0)), 4, 1.0, out _, out _, out _)) return true;
             }
             else
             {
@@ -274,9 +277,10 @@ public sealed class TriangleBvh
     /// <summary>The exact float box of the triangle in leaf slot <paramref name="slot"/>.</summary>
     private Aabb3 SlotBox(int slot)
     {
-        ReadOnlySpan<float> c = _corners.AsSpan(9 * slot, 9);
+        // Coordinate k of the slot is 4·k floats after its first (the group's lane stride).
+        ReadOnlySpan<float> c = _corners.AsSpan(WatertightBatch.IndexOf(slot, 0), 33);
         return new Aabb3(
-            new Double3(MathF.Min(c[0], MathF.Min(c[3], c[6])), MathF.Min(c[1], MathF.Min(c[4], c[7])), MathF.Min(c[2], MathF.Min(c[5], c[8]))),
-            new Double3(MathF.Max(c[0], MathF.Max(c[3], c[6])), MathF.Max(c[1], MathF.Max(c[4], c[7])), MathF.Max(c[2], MathF.Max(c[5], c[8]))));
+            new Double3(MathF.Min(c[0], MathF.Min(c[12], c[24])), MathF.Min(c[4], MathF.Min(c[16], c[28])), MathF.Min(c[8], MathF.Min(c[20], c[32]))),
+            new Double3(MathF.Max(c[0], MathF.Max(c[12], c[24])), MathF.Max(c[4], MathF.Max(c[16], c[28])), MathF.Max(c[8], MathF.Max(c[20], c[32]))));
     }
 }

@@ -40,22 +40,23 @@ internal readonly struct WatertightSegment
     }
 
     /// <summary>
-    /// Tests the triangle (p[0..2], p[3..5], p[6..8]) for a hit with t ∈ [0, <paramref name="tMax"/>].
+    /// Tests the triangle whose nine coordinates (corner 0 x, y, z, corner 1 …, corner 2 …) are
+    /// p[0], p[stride], …, p[8·stride] for a hit with t ∈ [0, <paramref name="tMax"/>].
     /// </summary>
     /// <returns>True with t and the barycentric weights of corners 1 and 2.</returns>
     [MethodImpl(MethodImplOptions.AggressiveInlining)]
-    public bool Intersect(ref float p, double tMax, out double t, out double u, out double v)
+    public bool Intersect(ref float p, int stride, double tMax, out double t, out double u, out double v)
     {
-        int kx = Kx, ky = Ky, kz = Kz;
+        int kx = stride * Kx, ky = stride * Ky, kz = stride * Kz, c1 = 3 * stride, c2 = 6 * stride;
         double az = Unsafe.Add(ref p, kz) - Oz;
-        double bz = Unsafe.Add(ref p, 3 + kz) - Oz;
-        double cz = Unsafe.Add(ref p, 6 + kz) - Oz;
+        double bz = Unsafe.Add(ref p, c1 + kz) - Oz;
+        double cz = Unsafe.Add(ref p, c2 + kz) - Oz;
         double ax = (Unsafe.Add(ref p, kx) - Ox) - Sx * az;
         double ay = (Unsafe.Add(ref p, ky) - Oy) - Sy * az;
-        double bx = (Unsafe.Add(ref p, 3 + kx) - Ox) - Sx * bz;
-        double by = (Unsafe.Add(ref p, 3 + ky) - Oy) - Sy * bz;
-        double cx = (Unsafe.Add(ref p, 6 + kx) - Ox) - Sx * cz;
-        double cy = (Unsafe.Add(ref p, 6 + ky) - Oy) - Sy * cz;
+        double bx = (Unsafe.Add(ref p, c1 + kx) - Ox) - Sx * bz;
+        double by = (Unsafe.Add(ref p, c1 + ky) - Oy) - Sy * bz;
+        double cx = (Unsafe.Add(ref p, c2 + kx) - Ox) - Sx * cz;
+        double cy = (Unsafe.Add(ref p, c2 + ky) - Oy) - Sy * cz;
         return Finish(ax, ay, az, bx, by, bz, cx, cy, cz, tMax, out t, out u, out v);
     }
 

@@ -14,7 +14,7 @@ public static class WatertightTriangle
     {
         var seg = new WatertightSegment(a, b);
         var p = new Corners { X0 = v0x, Y0 = v0y, Z0 = v0z, X1 = v1x, Y1 = v1y, Z1 = v1z, X2 = v2x, Y2 = v2y, Z2 = v2z };
-        return seg.Intersect(ref p.X0, tMax, out t, out u, out v);
+        return seg.Intersect(ref p.X0, 1, tMax, out t, out u, out v);
     }
 
     /// <summary>Triangle <paramref name="triangle"/> of <paramref name="mesh"/>; false for invalid triangles.</summary>

@@ -1,6 +1,7 @@
 using System;
 using System.Runtime.CompilerServices;
 using System.Runtime.InteropServices;
+using System.Runtime.Intrinsics.X86;
 using XPrimeRay.RendererCore.Common;
 
 namespace XPrimeRay.RendererCore.Accel.Mesh;
@@ -15,7 +16,7 @@ namespace XPrimeRay.RendererCore.Accel.Mesh;
 /// one plane of all eight — then eight child references. A reference ≥ 0 is a node index; a leaf is
 /// ~(first slot · 8 + count − 1), so leaves (≤ <see cref="TriangleBvh.MaxLeafSize"/> triangles) cost no node of
 /// their own. The child boxes are exactly the binary nodes' float boxes; leaf slots and triangle corners are the
-/// binary tree's.</para>
+/// binary tree's, and the corners are the BLAS's own <see cref="WatertightBatch"/> groups.</para>
 /// <para><b>Exactness.</b> <see cref="WideSlabTest"/> passes a box iff the binary tree's <see cref="SlabTest"/>
 /// does; culling by the best t so far keeps boxes with entry t ≤ best; and the closest hit is the minimum of
 /// (t, triangle) over the triangles the watertight test accepts, whatever the visiting order. Results are
@@ -38,16 +39,16 @@ internal sealed class WideBvh
 
     private readonly float[] _nodes;   // pinned; node i starts at _base + NodeFloats · i
     private readonly int _base;
-    private readonly float[] _corners; // the TriangleBvh's, 9 floats per leaf slot
+    private readonly float[] _groups;  // the TriangleBvh's leaf-slot corners, WatertightBatch groups of four slots
     private readonly int[] _slotTriangle;
     private readonly double _scale;
 
-    public WideBvh(float[] nodes, int baseOffset, int nodeCount, float[] corners, int[] slotTriangle, double scale)
+    public WideBvh(float[] nodes, int baseOffset, int nodeCount, float[] groups, int[] slotTriangle, double scale)
     {
         _nodes = nodes;
         _base = baseOffset;
         NodeCount = nodeCount;
-        _corners = corners;
+        _groups = groups;
         _slotTriangle = slotTriangle;
         _scale = scale;
     }
@@ -70,6 +71,14 @@ internal sealed class WideBvh
         return double.IsFinite(a.X) && double.IsFinite(a.Y) && double.IsFinite(a.Z) && double.IsFinite(d.X) && double.IsFinite(d.Y) && double.IsFinite(d.Z);
     }
 
+    /// <summary>The lanes of group <paramref name="g"/> inside the slot range [first, end).</summary>
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    private static uint LanesOf(int g, int first, int end)
+    {
+        int lo = Math.Max(first - 4 * g, 0), hi = Math.Min(end - 4 * g, 4);
+        return (0xFu >> (4 - hi)) & (0xFu << lo);
+    }
+
     [MethodImpl(MethodImplOptions.AggressiveInlining)]
     internal static int LeafRef(int first, int count) => ~(first * 8 + count - 1);
 
@@ -82,7 +91,10 @@ internal sealed class WideBvh
         var slab = new WideSlabTest(a, b, _scale);
         var seg = new WatertightSegment(a, b);
         ref float nodes = ref Unsafe.Add(ref MemoryMarshal.GetArrayDataReference(_nodes), _base);
-        ref float corners = ref MemoryMarshal.GetArrayDataReference(_corners);
+        ref float groups = ref MemoryMarshal.GetArrayDataReference(_groups);
+        Span<double> tuv = stackalloc double[12];
+        ref double t4 = ref MemoryMarshal.GetReference(tuv);
+        ref double u4 = ref Unsafe.Add(ref t4, 4), v4 = ref Unsafe.Add(ref t4, 8);
         Span<int> stackRef = stackalloc int[StackSize];
         Span<double> stackT = stackalloc double[StackSize];
         Span<double> tNear = stackalloc double[Width];
@@ -131,11 +143,31 @@ internal sealed class WideBvh
             else
             {
                 int code = ~current, first = code >> 3, end = first + (code & 7) + 1;
-                for (int s = first; s < end; s++)
+                if (Avx.IsSupported)
                 {
-                    if (!seg.Intersect(ref Unsafe.Add(ref corners, 9 * s), best, out double t, out double u, out double v)) continue;
-                    int tri = _slotTriangle[s];
-                    if (t < best || bestTri < 0 || tri < bestTri) { best = t; bu = u; bv = v; bestTri = tri; }
+                    for (int g = first >> 2; 4 * g < end; g++)
+                    {
+                        uint accepted = WatertightBatch.Intersect4(seg, ref Unsafe.Add(ref groups, WatertightBatch.GroupFloats * g), LanesOf(g, first, end), best, ref t4, ref u4, ref v4);
+                        while (accepted != 0)
+                        {
+                            int lane = System.Numerics.BitOperations.TrailingZeroCount(accepted);
+                            accepted &= accepted - 1;
+                            // All lanes were tested against the best t before this group: re-check against the current one.
+                            double t = Unsafe.Add(ref t4, lane);
+                            if (t > best) continue;
+                            int tri = _slotTriangle[4 * g + lane];
+                            if (t < best || bestTri < 0 || tri < bestTri) { best = t; bu = Unsafe.Add(ref u4, lane); bv = Unsafe.Add(ref v4, lane); bestTri = tri; }
+                        }
+                    }
+                }
+                else
+                {
+                    for (int s = first; s < end; s++)
+                    {
+                        if (!seg.Intersect(ref Unsafe.Add(ref groups, WatertightBatch.IndexOf(s, 0)), 4, best, out double t, out double u, out double v)) continue;
+                        int tri = _slotTriangle[s];
+                        if (t < best || bestTri < 0 || tri < bestTri) { best = t; bu = u; bv = v; bestTri = tri; }
+                    }
                 }
             }
             while (true)
@@ -160,7 +192,10 @@ internal sealed class WideBvh
         var slab = new WideSlabTest(a, b, _scale);
         var seg = new WatertightSegment(a, b);
         ref float nodes = ref Unsafe.Add(ref MemoryMarshal.GetArrayDataReference(_nodes), _base);
-        ref float corners = ref MemoryMarshal.GetArrayDataReference(_corners);
+        ref float groups = ref MemoryMarshal.GetArrayDataReference(_groups);
+        Span<double> tuv = stackalloc double[12];
+        ref double t4 = ref MemoryMarshal.GetReference(tuv);
+        ref double u4 = ref Unsafe.Add(ref t4, 4), v4 = ref Unsafe.Add(ref t4, 8);
         Span<int> stack = stackalloc int[StackSize];
         Span<double> tNear = stackalloc double[Width];
         ref double tn = ref MemoryMarshal.GetReference(tNear);
@@ -181,8 +216,17 @@ internal sealed class WideBvh
             else
             {
                 int code = ~current, first = code >> 3, end = first + (code & 7) + 1;
-                for (int s = first; s < end; s++)
-                    if (seg.Intersect(ref Unsafe.Add(ref corners, 9 * s), 1.0, out _, out _, out _)) return true;
+                if (Avx.IsSupported)
+                {
+                    for (int g = first >> 2; 4 * g < end; g++)
+                        if (WatertightBatch.Intersect4(seg, ref Unsafe.Add(ref groups, WatertightBatch.GroupFloats * g), LanesOf(g, first, end), 1.0, ref t4, ref u4, ref v4) != 0)
+                            return true;
+                }
+                else
+                {
+                    for (int s = first; s < end; s++)
+                        if (seg.Intersect(ref Unsafe.Add(ref groups, WatertightBatch.IndexOf(s, 0)), 4, 1.0, out _, out _, out _)) return true;
+                }
             }
             if (sp == 0) return false;
             current = stack[--sp];

@@ -13,22 +13,26 @@ namespace XPrimeRay.RendererCore.Accel.Mesh;
 /// <remarks>Deterministic (ties go to the lower child position) and sequential: it costs a few percent of the binary build.</remarks>
 internal sealed class WideBvhCollapse
 {
-    private float[] _out = new float[WideBvh.NodeFloats * 64];
+    private readonly float[] _out; // pinned; node i at _base + NodeFloats · i
+    private readonly int _base;
     private int _count;
 
-    /// <summary>Builds the wide tree over <paramref name="binary"/> (non-empty), sharing the BLAS's corners and slots.</summary>
-    [MethodImpl(MethodImplOptions.AggressiveOptimization)] // called once per mesh
-    public static unsafe WideBvh Build(ReadOnlySpan<BlasNode> binary, float[] corners, int[] slotTriangle, double scale)
+    private unsafe WideBvhCollapse(int nodes)
     {
-        var c = new WideBvhCollapse();
+        // Node 0 on a 64-byte boundary, so every node covers four whole cache lines; the exact size is known
+        // from a first pass, so the nodes are written once, in place.
+        _out = GC.AllocateUninitializedArray<float>(WideBvh.NodeFloats * nodes + 16, pinned: true);
+        int misalign = (int)((nuint)Unsafe.AsPointer(ref MemoryMarshal.GetArrayDataReference(_out)) % 64);
+        _base = misalign == 0 ? 0 : (64 - misalign) / sizeof(float);
+    }
+
+    /// <summary>Builds the wide tree over <paramref name="binary"/> (non-empty), sharing the BLAS's corner groups and slots.</summary>
+    [MethodImpl(MethodImplOptions.AggressiveOptimization)] // called once per mesh
+    public static WideBvh Build(ReadOnlySpan<BlasNode> binary, float[] cornerGroups, int[] slotTriangle, double scale)
+    {
+        var c = new WideBvhCollapse(Count(binary, 0));
         c.Emit(binary, 0);
-        // Copy into a pinned array whose node 0 starts on a 64-byte boundary, so every node covers four whole lines.
-        int floats = WideBvh.NodeFloats * c._count;
-        float[] aligned = GC.AllocateUninitializedArray<float>(floats + 16, pinned: true);
-        int misalign = (int)((nuint)Unsafe.AsPointer(ref MemoryMarshal.GetArrayDataReference(aligned)) % 64);
-        int baseOffset = misalign == 0 ? 0 : (64 - misalign) / sizeof(float);
-        c._out.AsSpan(0, floats).CopyTo(aligned.AsSpan(baseOffset));
-        return new WideBvh(aligned, baseOffset, c._count, corners, slotTriangle, scale);
+        return new WideBvh(c._out, c._base, c._count, cornerGroups, slotTriangle, scale);
     }
 
     private static float HalfArea(in BlasNode n)
@@ -37,11 +41,9 @@ internal sealed class WideBvhCollapse
         return ex * ey + ey * ez + ez * ex;
     }
 
-    /// <summary>Emits the wide node for binary node <paramref name="b"/> and, depth first, its subtrees; returns its index.</summary>
-    [SkipLocalsInit]
-    private int Emit(ReadOnlySpan<BlasNode> binary, int b)
+    /// <summary>The binary nodes that become the children of the wide node for binary node <paramref name="b"/>; returns how many.</summary>
+    private static int Open(ReadOnlySpan<BlasNode> binary, int b, Span<int> kids)
     {
-        Span<int> kids = stackalloc int[WideBvh.Width];
         int k;
         if (binary[b].IsLeaf) { kids[0] = b; k = 1; } // a root leaf: one child
         else { kids[0] = binary[b].LeftOrFirst; kids[1] = kids[0] + 1; k = 2; }
@@ -61,32 +63,49 @@ internal sealed class WideBvhCollapse
             kids[open] = left;
             kids[k++] = left + 1;
         }
+        return k;
+    }
 
+    /// <summary>Wide nodes in the subtree of binary node <paramref name="b"/> (the same walk as <see cref="Emit"/>).</summary>
+    [SkipLocalsInit]
+    private static int Count(ReadOnlySpan<BlasNode> binary, int b)
+    {
+        Span<int> kids = stackalloc int[WideBvh.Width];
+        int k = Open(binary, b, kids), nodes = 1;
+        for (int i = 0; i < k; i++)
+            if (!binary[kids[i]].IsLeaf) nodes += Count(binary, kids[i]);
+        return nodes;
+    }
+
+    /// <summary>Emits the wide node for binary node <paramref name="b"/> and, depth first, its subtrees; returns its index.</summary>
+    [SkipLocalsInit]
+    private int Emit(ReadOnlySpan<BlasNode> binary, int b)
+    {
+        Span<int> kids = stackalloc int[WideBvh.Width];
+        int k = Open(binary, b, kids);
         int me = _count++;
-        if (_out.Length < WideBvh.NodeFloats * _count) Array.Resize(ref _out, 2 * _out.Length);
-        Span<float> node = _out.AsSpan(WideBvh.NodeFloats * me, WideBvh.NodeFloats);
         const int W = WideBvh.Width;
+        ref float node = ref _out[_base + WideBvh.NodeFloats * me];
         for (int i = 0; i < W; i++)
         {
             if (i < k)
             {
                 ref readonly BlasNode n = ref binary[kids[i]];
-                node[i] = n.MinX; node[W + i] = n.MinY; node[2 * W + i] = n.MinZ;
-                node[3 * W + i] = n.MaxX; node[4 * W + i] = n.MaxY; node[5 * W + i] = n.MaxZ;
+                Unsafe.Add(ref node, i) = n.MinX; Unsafe.Add(ref node, W + i) = n.MinY; Unsafe.Add(ref node, 2 * W + i) = n.MinZ;
+                Unsafe.Add(ref node, 3 * W + i) = n.MaxX; Unsafe.Add(ref node, 4 * W + i) = n.MaxY; Unsafe.Add(ref node, 5 * W + i) = n.MaxZ;
             }
             else
             {
-                node[i] = node[W + i] = node[2 * W + i] = float.PositiveInfinity;
-                node[3 * W + i] = node[4 * W + i] = node[5 * W + i] = float.NegativeInfinity;
+                Unsafe.Add(ref node, i) = Unsafe.Add(ref node, W + i) = Unsafe.Add(ref node, 2 * W + i) = float.PositiveInfinity;
+                Unsafe.Add(ref node, 3 * W + i) = Unsafe.Add(ref node, 4 * W + i) = Unsafe.Add(ref node, 5 * W + i) = float.NegativeInfinity;
             }
         }
-        node.Slice(WideBvh.ChildRow).Clear(); // empty lanes' references and the padding
+        ref int child = ref Unsafe.As<float, int>(ref Unsafe.Add(ref node, WideBvh.ChildRow)); // bits, not float values
+        for (int i = WideBvh.ChildRow; i < WideBvh.NodeFloats; i++) Unsafe.Add(ref node, i) = 0; // empty lanes' references and the padding
         for (int i = 0; i < k; i++)
         {
             ref readonly BlasNode n = ref binary[kids[i]];
-            int reference = n.IsLeaf ? WideBvh.LeafRef(n.LeftOrFirst, n.Count) : Emit(binary, kids[i]);
-            // _out may have grown during the recursion: index it afresh.
-            Unsafe.As<float, int>(ref _out[WideBvh.NodeFloats * me + WideBvh.ChildRow + i]) = reference; // bits, not a float value
+            Unsafe.Add(ref child, i) = n.IsLeaf ? WideBvh.LeafRef(n.LeftOrFirst, n.Count) : Emit(binary, kids[i]);
         }
         return me;
     }
