@@ -41,6 +41,32 @@ internal sealed class WideBvhCollapse
         return ex * ey + ey * ez + ez * ex;
     }
 
+    /// <summary>
+    /// Subtrees with at most this many triangles become one leaf: their slots are contiguous, and one four-lane
+    /// <see cref="WatertightBatch"/> (two where the range straddles a group) tests them all for less than the box
+    /// tests that would separate them.
+    /// </summary>
+    public const int MergedLeafSlots = 4;
+
+    /// <summary>The slot range [first, end) under binary node <paramref name="b"/> (its leftmost and rightmost leaves).</summary>
+    private static (int First, int End) SlotsOf(ReadOnlySpan<BlasNode> binary, int b)
+    {
+        int l = b, r = b;
+        while (!binary[l].IsLeaf) l = binary[l].LeftOrFirst;
+        while (!binary[r].IsLeaf) r = binary[r].LeftOrFirst + 1;
+        return (binary[l].LeftOrFirst, binary[r].LeftOrFirst + binary[r].Count);
+    }
+
+    /// <summary>Whether binary node <paramref name="b"/> is a leaf of the wide tree (a binary leaf or a merged subtree), with its reference.</summary>
+    private static bool AsLeaf(ReadOnlySpan<BlasNode> binary, int b, out int reference)
+    {
+        ref readonly BlasNode n = ref binary[b];
+        if (n.IsLeaf) { reference = WideBvh.LeafRef(n.LeftOrFirst, n.Count); return true; }
+        (int first, int end) = SlotsOf(binary, b);
+        reference = end - first <= MergedLeafSlots ? WideBvh.LeafRef(first, end - first) : 0;
+        return end - first <= MergedLeafSlots;
+    }
+
     /// <summary>The binary nodes that become the children of the wide node for binary node <paramref name="b"/>; returns how many.</summary>
     private static int Open(ReadOnlySpan<BlasNode> binary, int b, Span<int> kids)
     {
@@ -53,9 +79,8 @@ internal sealed class WideBvhCollapse
             float largest = float.NegativeInfinity;
             for (int i = 0; i < k; i++)
             {
-                ref readonly BlasNode n = ref binary[kids[i]];
-                if (n.IsLeaf) continue;
-                float area = HalfArea(n);
+                if (AsLeaf(binary, kids[i], out _)) continue;
+                float area = HalfArea(binary[kids[i]]);
                 if (area > largest) { largest = area; open = i; }
             }
             if (open < 0) break;
@@ -73,7 +98,7 @@ internal sealed class WideBvhCollapse
         Span<int> kids = stackalloc int[WideBvh.Width];
         int k = Open(binary, b, kids), nodes = 1;
         for (int i = 0; i < k; i++)
-            if (!binary[kids[i]].IsLeaf) nodes += Count(binary, kids[i]);
+            if (!AsLeaf(binary, kids[i], out _)) nodes += Count(binary, kids[i]);
         return nodes;
     }
 
@@ -103,10 +128,7 @@ internal sealed class WideBvhCollapse
         ref int child = ref Unsafe.As<float, int>(ref Unsafe.Add(ref node, WideBvh.ChildRow)); // bits, not float values
         for (int i = WideBvh.ChildRow; i < WideBvh.NodeFloats; i++) Unsafe.Add(ref node, i) = 0; // empty lanes' references and the padding
         for (int i = 0; i < k; i++)
-        {
-            ref readonly BlasNode n = ref binary[kids[i]];
-            Unsafe.Add(ref child, i) = n.IsLeaf ? WideBvh.LeafRef(n.LeftOrFirst, n.Count) : Emit(binary, kids[i]);
-        }
+            Unsafe.Add(ref child, i) = AsLeaf(binary, kids[i], out int leaf) ? leaf : Emit(binary, kids[i]);
         return me;
     }
 }
