@@ -41,12 +41,26 @@ internal static class Program
         {
             for (int i = 0; i < rays.Length; i++) mask[i] = bvh.ClosestHit(rays[i].A, rays[i].B, out _) ? (byte)1 : (byte)0;
         });
+        // The binary tree the wide one is collapsed from, on the same rays: its cost, and that every hit is the same.
+        var binaryHits = new MeshHit[rays.Length];
+        (_, double traceBinaryCpu) = Best(3, () =>
+        {
+            for (int i = 0; i < rays.Length; i++) bvh.ClosestHitBinary(rays[i].A, rays[i].B, out binaryHits[i]);
+        });
+        int sameAsBinary = 0;
+        for (int i = 0; i < rays.Length; i++)
+        {
+            bool found = bvh.ClosestHit(rays[i].A, rays[i].B, out MeshHit h);
+            MeshHit b = binaryHits[i];
+            if (found == (mask[i] == 1) && (!found || (h.Triangle == b.Triangle && h.T == b.T && h.U == b.U && h.V == b.V))) sameAsBinary++;
+        }
         File.WriteAllBytes(ourMask, mask);
         long hits = 0;
         foreach (byte m in mask) hits += m;
         Console.WriteLine($"ours    triangles={mesh.TriangleCount}  build_1thread_s={build1:F4}  build_cpu_s={build1Cpu:F4}  " +
                           $"build_{Environment.ProcessorCount}threads_s={buildN:F4}  build_allocated_mb={buildMb:F1}  " +
-                          $"trace_s={trace:F4}  trace_cpu_s={traceCpu:F4}  rays_per_s={rays.Length / trace:F0}  hits={hits}  depth={bvh.Depth}  nodes={bvh.Nodes.Length}");
+                          $"trace_s={trace:F4}  trace_cpu_s={traceCpu:F4}  rays_per_s={rays.Length / trace:F0}  trace_binary_cpu_s={traceBinaryCpu:F4}  " +
+                          $"same_hits_as_binary={sameAsBinary}  hits={hits}  depth={bvh.Depth}  nodes={bvh.Nodes.Length}  wide_nodes={bvh.Wide?.NodeCount ?? 0}");
         return 0;
     }
 

@@ -3,7 +3,7 @@
 # camera rays. Both run as separate processes pinned to ONE CPU (taskset -c $CPU), in interleaved rounds (the order
 # alternates), ours with tiered compilation off as the CLI ships. Each process times its build (best of 5) and its
 # closest-hit queries (best of 7) after one warm-up; the summary gives per-round ratios (median, min–max), the whole
-# process times, and hit-mask agreement. Installs Embree (Debian libembree-dev) when run as root with apt-get;
+# process times, hit-mask agreement, and our wide tree against the binary tree it is collapsed from (cost and hits). Installs Embree (Debian libembree-dev) when run as root with apt-get;
 # otherwise, where its header or library is missing, it says so and exits 0 (skip).
 # Usage: bench/embree/run.sh [workdir]      (env: CPU=core to pin to, default 0; ROUNDS, default 5)
 set -euo pipefail
@@ -57,4 +57,8 @@ print("cpu time: throughput", ratio(lambda o, e: e["trace_cpu_s"] / o["trace_cpu
 a, b = open(work + "/ours.mask", "rb").read(), open(work + "/embree.mask", "rb").read()
 same = sum(x == y for x, y in zip(a, b))
 print("hit masks: %.4f%% equal (%d of %d differ)" % (100.0 * same / len(a), len(a) - same, len(a)))
+o = rows["ours"]
+print("ours, wide vs binary tree (same process, CPU time): binary/wide %s; rays with the same hit (triangle, t, u, v) as the binary tree: %d of %d in every round: %s" % (
+    ratio(lambda o, e: o["trace_binary_cpu_s"] / o["trace_cpu_s"]), min(r["same_hits_as_binary"] for r in o), len(a),
+    all(r["same_hits_as_binary"] == len(a) for r in o)))
 PY
