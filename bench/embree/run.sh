@@ -36,6 +36,27 @@ for r in $(seq "$rounds"); do
   run_embree() { s=$EPOCHREALTIME; line=$(taskset -c "$cpu" "$work/embree_bench" "$work/scene.bin" "$work/embree.mask"); e=$EPOCHREALTIME; echo "$line  process_s=$(awk "BEGIN{print $e - $s}")" >> "$work/rounds.txt"; }
   if [ $((r % 2)) = 1 ]; then run_ours; run_embree; else run_embree; run_ours; fi
 done
+# The renderer's whole per-ray cost on the same mesh and camera: the CLI (as shipped, one thread, pinned) at 512² and
+# at 1 pixel, interleaved; the difference of their CPU times is what the 262,144 rays cost (camera, TLAS, BLAS, shadow
+# rays, shading, film, PNG encoding), beside the render's own "trace" stage (wall) from --stats.
+root="$(cd "$here/../.." && pwd)"
+"$root/xprimeray" --version >/dev/null
+python3 - "$work" "$cpu" "$rounds" "$root/xprimeray" <<'PY'
+import os, subprocess, sys, json
+work, cpu, rounds, cli = sys.argv[1], sys.argv[2], int(sys.argv[3]), sys.argv[4]
+with open(work + "/cli.txt", "w") as out:
+    for r in range(rounds):
+        for scene in (("straight", "straight-1px") if r % 2 == 0 else ("straight-1px", "straight")):
+            stats = "%s/stats-%s.json" % (work, scene)
+            p = subprocess.Popen(["taskset", "-c", cpu, cli, "render", "%s/%s.json" % (work, scene), "-o", work + "/cli.png",
+                                  "--threads", "1", "--stats", stats, "-q"])
+            _, status, ru = os.wait4(p.pid, 0)
+            if status != 0: sys.exit("the CLI failed on %s.json" % scene)
+            d = json.load(open(stats))
+            out.write("%s cpu_s=%.4f trace_ms=%.2f blas_ms=%.2f rays=%d secondary_rays=%d hits=%d\n" % (
+                scene, ru.ru_utime + ru.ru_stime, d["stage_ms"].get("trace", 0), d["stage_ms"].get("blas", 0),
+                d["counters"].get("rays", 0), d["counters"].get("secondary_steps", 0), d["counters"].get("hits", 0)))
+PY
 python3 - "$work" <<'PY'
 import statistics, sys
 work = sys.argv[1]
@@ -61,4 +82,17 @@ o = rows["ours"]
 print("ours, wide vs binary tree (same process, CPU time): binary/wide %s; rays with the same hit (triangle, t, u, v) as the binary tree: %d of %d in every round: %s" % (
     ratio(lambda o, e: o["trace_binary_cpu_s"] / o["trace_cpu_s"]), min(r["same_hits_as_binary"] for r in o), len(a),
     all(r["same_hits_as_binary"] == len(a) for r in o)))
+cli = {"straight": [], "straight-1px": []}
+for line in open(work + "/cli.txt"):
+    f = line.split()
+    cli[f[0]].append({k: float(v) for k, v in (x.split("=") for x in f[1:])})
+kernel_ns = statistics.median(r["trace_cpu_s"] for r in o) / len(a) * 1e9
+full, one = cli["straight"], cli["straight-1px"]
+per_ray = sorted((f["cpu_s"] - p["cpu_s"]) / f["rays"] * 1e9 for f, p in zip(full, one))
+trace_ns = sorted(f["trace_ms"] / f["rays"] * 1e6 for f in full)
+print("CLI, one thread, same mesh and camera (512², %d rays, %d hits, %d shadow rays): whole process %.2f s CPU at 512², %.2f s at 1 px" % (
+    full[0]["rays"], full[0]["hits"], full[0]["secondary_rays"], statistics.median(f["cpu_s"] for f in full), statistics.median(p["cpu_s"] for p in one)))
+print("  per ray: CPU(512²) − CPU(1 px) = %.0f ns (min %.0f, max %.0f); 'trace' stage (wall) %.0f ns (min %.0f, max %.0f); BLAS kernel alone (ClosestHit, CPU) %.0f ns" % (
+    statistics.median(per_ray), per_ray[0], per_ray[-1], statistics.median(trace_ns), trace_ns[0], trace_ns[-1], kernel_ns))
+print("  ratios to the kernel: whole per-ray CPU %.2f×, trace stage %.2f×" % (statistics.median(per_ray) / kernel_ns, statistics.median(trace_ns) / kernel_ns))
 PY

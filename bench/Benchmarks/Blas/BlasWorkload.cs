@@ -19,11 +19,13 @@ public static class BlasWorkload
 
     public static TriangleMesh Mesh() => ProceduralMeshes.Terrain(TerrainResolution);
 
+    /// <summary>Camera position and the point it looks at (y up).</summary>
+    public static readonly Double3 Eye = new(0.15, 0.45, -1.45), Target = new(0, -0.05, 0.2);
+
     /// <summary>Primary segments (A, B) in row-major pixel order, 60° vertical field of view.</summary>
     public static (Double3 A, Double3 B)[] PrimaryRays()
     {
-        var eye = new Double3(0.15, 0.45, -1.45);
-        var target = new Double3(0, -0.05, 0.2);
+        Double3 eye = Eye, target = Target;
         Double3 forward = (target - eye).Normalized();
         Double3 right = Double3.Cross(Double3.UnitY, forward).Normalized();
         Double3 up = Double3.Cross(forward, right);

@@ -26,7 +26,14 @@ internal static class LineFormat
     /// The file's text, checked as <see cref="ReadLines"/> checks it, with a leading byte-order mark dropped; read its
     /// lines with a <see cref="LineCursor"/>, which breaks them where <see cref="ReadLines"/> does.
     /// </summary>
-    public static string ReadText(string file, string what)
+    public static string ReadText(string file, string what) =>
+        System.Text.Encoding.UTF8.GetString(ReadCheckedBytes(file, what)).TrimStart('\uFEFF');
+
+    /// <summary>
+    /// The file's bytes, checked as <see cref="ReadLines"/> checks them (valid UTF-8, no NUL); read their lines with a
+    /// <see cref="Utf8LineCursor"/>, which breaks them where <see cref="ReadLines"/> does.
+    /// </summary>
+    public static byte[] ReadCheckedBytes(string file, string what)
     {
         byte[] bytes;
         try
@@ -49,7 +56,7 @@ internal static class LineFormat
         if (bad < 0) bad = Utf8Text.FirstInvalidByte(bytes);
         if (bad >= 0)
             throw new MeshImportException(file, LineOf(bytes, bad), $"byte {bad} is {(bytes[bad] == 0 ? "NUL" : "not UTF-8")}: this is not a text {what} (binary or damaged)");
-        return System.Text.Encoding.UTF8.GetString(bytes).TrimStart('\uFEFF');
+        return bytes;
     }
 
     private static int LineOf(byte[] bytes, long offset)

@@ -14,7 +14,7 @@ internal static class ObjImporter
 {
     public static ImportedScene Import(string path)
     {
-        string text = LineFormat.ReadText(path, "OBJ file");
+        byte[] text = LineFormat.ReadCheckedBytes(path, "OBJ file");
         string directory = Path.GetDirectoryName(Path.GetFullPath(path)) ?? ".";
         // Referenced files are named relative to the same folder as the caller's path, so messages read alike.
         string shownDirectory = Path.GetDirectoryName(path) ?? "";
@@ -32,8 +32,8 @@ internal static class ObjImporter
         ObjGroup? current = null;
         var corners = new List<(int V, int Vt, int Vn)>();
 
-        // Spans into the text, no allocation per line or token: a 15 MB mesh is mostly v and f lines.
-        var cursor = new LineCursor(text);
+        // Spans into a reused decoding buffer, no allocation per line or token: a 15 MB mesh is mostly v and f lines.
+        var cursor = new Utf8LineCursor(text);
         int line = 0;
         while (cursor.Next(out ReadOnlySpan<char> raw))
         {
