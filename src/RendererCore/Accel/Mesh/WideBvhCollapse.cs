@@ -57,36 +57,42 @@ internal sealed class WideBvhCollapse
         return (binary[l].LeftOrFirst, binary[r].LeftOrFirst + binary[r].Count);
     }
 
-    /// <summary>Whether binary node <paramref name="b"/> is a leaf of the wide tree (a binary leaf or a merged subtree), with its reference.</summary>
-    private static bool AsLeaf(ReadOnlySpan<BlasNode> binary, int b, out int reference)
+    /// <summary>The wide-tree leaf reference of binary node <paramref name="b"/> (a binary leaf or a merged subtree; &lt; 0), or 0 for an interior node.</summary>
+    private static int LeafOf(ReadOnlySpan<BlasNode> binary, int b)
     {
         ref readonly BlasNode n = ref binary[b];
-        if (n.IsLeaf) { reference = WideBvh.LeafRef(n.LeftOrFirst, n.Count); return true; }
+        if (n.IsLeaf) return WideBvh.LeafRef(n.LeftOrFirst, n.Count);
         (int first, int end) = SlotsOf(binary, b);
-        reference = end - first <= MergedLeafSlots ? WideBvh.LeafRef(first, end - first) : 0;
-        return end - first <= MergedLeafSlots;
+        return end - first <= MergedLeafSlots ? WideBvh.LeafRef(first, end - first) : 0;
     }
 
-    /// <summary>The binary nodes that become the children of the wide node for binary node <paramref name="b"/>; returns how many.</summary>
-    private static int Open(ReadOnlySpan<BlasNode> binary, int b, Span<int> kids)
+    /// <summary>
+    /// The binary nodes that become the children of the wide node for binary node <paramref name="b"/>, with their
+    /// <see cref="LeafOf"/> references (each computed once); returns how many.
+    /// </summary>
+    private static int Open(ReadOnlySpan<BlasNode> binary, int b, Span<int> kids, Span<int> leaf)
     {
         int k;
-        if (binary[b].IsLeaf) { kids[0] = b; k = 1; } // a root leaf: one child
-        else { kids[0] = binary[b].LeftOrFirst; kids[1] = kids[0] + 1; k = 2; }
+        if (binary[b].IsLeaf) { kids[0] = b; leaf[0] = LeafOf(binary, b); k = 1; } // a root leaf: one child
+        else
+        {
+            kids[0] = binary[b].LeftOrFirst; kids[1] = kids[0] + 1; k = 2;
+            leaf[0] = LeafOf(binary, kids[0]); leaf[1] = LeafOf(binary, kids[1]);
+        }
         while (k < WideBvh.Width)
         {
             int open = -1;
             float largest = float.NegativeInfinity;
             for (int i = 0; i < k; i++)
             {
-                if (AsLeaf(binary, kids[i], out _)) continue;
+                if (leaf[i] != 0) continue;
                 float area = HalfArea(binary[kids[i]]);
                 if (area > largest) { largest = area; open = i; }
             }
             if (open < 0) break;
             int left = binary[kids[open]].LeftOrFirst;
-            kids[open] = left;
-            kids[k++] = left + 1;
+            kids[open] = left; leaf[open] = LeafOf(binary, left);
+            kids[k] = left + 1; leaf[k++] = LeafOf(binary, left + 1);
         }
         return k;
     }
@@ -95,10 +101,10 @@ internal sealed class WideBvhCollapse
     [SkipLocalsInit]
     private static int Count(ReadOnlySpan<BlasNode> binary, int b)
     {
-        Span<int> kids = stackalloc int[WideBvh.Width];
-        int k = Open(binary, b, kids), nodes = 1;
+        Span<int> kids = stackalloc int[WideBvh.Width], leaf = stackalloc int[WideBvh.Width];
+        int k = Open(binary, b, kids, leaf), nodes = 1;
         for (int i = 0; i < k; i++)
-            if (!AsLeaf(binary, kids[i], out _)) nodes += Count(binary, kids[i]);
+            if (leaf[i] == 0) nodes += Count(binary, kids[i]);
         return nodes;
     }
 
@@ -106,8 +112,8 @@ internal sealed class WideBvhCollapse
     [SkipLocalsInit]
     private int Emit(ReadOnlySpan<BlasNode> binary, int b)
     {
-        Span<int> kids = stackalloc int[WideBvh.Width];
-        int k = Open(binary, b, kids);
+        Span<int> kids = stackalloc int[WideBvh.Width], leaf = stackalloc int[WideBvh.Width];
+        int k = Open(binary, b, kids, leaf);
         int me = _count++;
         const int W = WideBvh.Width;
         ref float node = ref _out[_base + WideBvh.NodeFloats * me];
@@ -128,7 +134,7 @@ internal sealed class WideBvhCollapse
         ref int child = ref Unsafe.As<float, int>(ref Unsafe.Add(ref node, WideBvh.ChildRow)); // bits, not float values
         for (int i = WideBvh.ChildRow; i < WideBvh.NodeFloats; i++) Unsafe.Add(ref node, i) = 0; // empty lanes' references and the padding
         for (int i = 0; i < k; i++)
-            Unsafe.Add(ref child, i) = AsLeaf(binary, kids[i], out int leaf) ? leaf : Emit(binary, kids[i]);
+            Unsafe.Add(ref child, i) = leaf[i] != 0 ? leaf[i] : Emit(binary, kids[i]);
         return me;
     }
 }
