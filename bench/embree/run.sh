@@ -5,6 +5,7 @@
 # closest-hit queries (best of 7) after one warm-up; the summary gives per-round ratios (median, min–max), the whole
 # process times, hit-mask agreement, and our wide tree against the binary tree it is collapsed from (cost and hits). Installs Embree (Debian libembree-dev) when run as root with apt-get;
 # otherwise, where its header or library is missing, it says so and exits 0 (skip).
+# Then the CLI's whole per-ray cost on the same mesh and camera, and mesh-import speed (OBJ and .glb of the mesh).
 # Usage: bench/embree/run.sh [workdir]      (env: CPU=core to pin to, default 0; ROUNDS, default 5)
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
@@ -30,11 +31,13 @@ ours="$here/bin/Release/net10.0/XPrimeRay.BlasCompare"
 "$ours" "$work" --write
 
 echo "machine: $(uname -m), $(grep -m1 'model name' /proc/cpuinfo 2>/dev/null | cut -d: -f2- | xargs), $(nproc) cores; $(date -u +%Y-%m-%dT%H:%MZ); load $(cut -d' ' -f1-3 /proc/loadavg); pinned to CPU $cpu; $rounds rounds"
-: > "$work/rounds.txt"
+: > "$work/rounds.txt"; : > "$work/import.txt"
 for r in $(seq "$rounds"); do
   run_ours() { s=$EPOCHREALTIME; line=$(taskset -c "$cpu" "$ours" "$work"); e=$EPOCHREALTIME; echo "$line  process_s=$(awk "BEGIN{print $e - $s}")" >> "$work/rounds.txt"; }
   run_embree() { s=$EPOCHREALTIME; line=$(taskset -c "$cpu" "$work/embree_bench" "$work/scene.bin" "$work/embree.mask"); e=$EPOCHREALTIME; echo "$line  process_s=$(awk "BEGIN{print $e - $s}")" >> "$work/rounds.txt"; }
   if [ $((r % 2)) = 1 ]; then run_ours; run_embree; else run_embree; run_ours; fi
+  # Mesh import, the same mesh as OBJ and as binary glTF, a fresh pinned process each (first import = what the CLI pays).
+  for f in obj glb; do taskset -c "$cpu" "$ours" "$work" --import "$work/terrain.$f" >> "$work/import.txt"; done
 done
 # The renderer's whole per-ray cost on the same mesh and camera: the CLI (as shipped, one thread, pinned) at 512² and
 # at 1 pixel, interleaved; the difference of their CPU times is what the 262,144 rays cost (camera, TLAS, BLAS, shadow
@@ -95,4 +98,12 @@ print("CLI, one thread, same mesh and camera (512², %d rays, %d hits, %d shadow
 print("  per ray: CPU(512²) − CPU(1 px) = %.0f ns (min %.0f, max %.0f); 'trace' stage (wall) %.0f ns (min %.0f, max %.0f); BLAS kernel alone (ClosestHit, CPU) %.0f ns" % (
     statistics.median(per_ray), per_ray[0], per_ray[-1], statistics.median(trace_ns), trace_ns[0], trace_ns[-1], kernel_ns))
 print("  ratios to the kernel: whole per-ray CPU %.2f×, trace stage %.2f×" % (statistics.median(per_ray) / kernel_ns, statistics.median(trace_ns) / kernel_ns))
+imports = {}
+for line in open(work + "/import.txt"):
+    f = dict(x.split("=") for x in line.split()[1:])
+    imports.setdefault(f["file"], []).append(f)
+for name, rs in imports.items():
+    first = sorted(float(r["first_mb_per_s"]) for r in rs); warm = sorted(float(r["warm_mb_per_s"]) for r in rs)
+    print("import %s (%.1f MB, %s triangles, CPU time): first import of a process %.1f MB/s (min %.1f, max %.1f), later imports %.1f MB/s (min %.1f, max %.1f)" % (
+        name, int(rs[0]["bytes"]) / 1e6, rs[0]["triangles"], statistics.median(first), first[0], first[-1], statistics.median(warm), warm[0], warm[-1]))
 PY
