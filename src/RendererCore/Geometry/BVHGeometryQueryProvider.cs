@@ -1,4 +1,5 @@
 using System;
+using System.Runtime.CompilerServices;
 using XPrimeRay.RendererCore.Accel.Mesh;
 using XPrimeRay.RendererCore.Scene;
 using XPrimeRay.RendererCore.Snapshot;
@@ -31,6 +32,8 @@ public readonly struct BVHGeometryQueryProvider : IGeometryQueryProvider
         _meshes = snapshot.Meshes;
     }
 
+    // SkipLocalsInit: the candidate buffer is read only where CollectSegment wrote it; zeroing its 512 bytes was per query.
+    [SkipLocalsInit]
     public bool ClosestHit(in RaySeg segment, out GeometryHit hit, out int candidates)
     {
         hit = default;
@@ -51,6 +54,7 @@ public readonly struct BVHGeometryQueryProvider : IGeometryQueryProvider
         return any;
     }
 
+    [SkipLocalsInit]
     public bool CapsuleTouchesSurface(in RaySeg segment)
     {
         if (_tlas is null) return false;

@@ -8,7 +8,8 @@ namespace XPrimeRay.RendererCore.Accel.Mesh;
 
 /// <summary>
 /// The bottom-level acceleration structure over one <see cref="TriangleMesh"/>: a binned-SAH binary BVH of
-/// 32-byte <see cref="BlasNode"/>s with triangle corners copied into leaf-slot order, and watertight,
+/// 32-byte <see cref="BlasNode"/>s with triangle corners copied into leaf-slot order (struct-of-arrays groups of four
+/// slots, <see cref="WatertightBatch"/>), the eight-wide tree collapsed from it (<see cref="WideBvh"/>), and watertight,
 /// allocation-free queries on bounded segments A→B (t ∈ [0, 1]).
 /// </summary>
 /// <remarks>
@@ -20,8 +21,10 @@ namespace XPrimeRay.RendererCore.Accel.Mesh;
 /// grown conservatively (<see cref="SlabTest"/>), so no accepted triangle is culled. <see cref="AnyHit"/> is
 /// true iff that loop finds any hit. <see cref="QueryCapsule{TVisitor}"/> reports exactly the triangles whose
 /// box passes <see cref="Aabb3.OverlapsSegment"/>.</para>
-/// <para><b>Traversal.</b> Near child first (smaller entry t), the other pushed on a fixed stack of
-/// <see cref="MaxDepth"/> entries with its entry t, and skipped on pop once a closer hit is known.</para>
+/// <para><b>Traversal.</b> <see cref="ClosestHit"/> and <see cref="AnyHit"/> walk the wide tree (eight boxes per SIMD
+/// test, four triangles per SIMD test; the same answers). The binary walks (<see cref="QueryCapsule{TVisitor}"/>, and
+/// the reference walks the wide tree is tested against) take the near child first (smaller entry t), push the other on
+/// a fixed stack of <see cref="MaxDepth"/> entries with its entry t, and skip it on pop once a closer hit is known.</para>
 /// </remarks>
 public sealed class TriangleBvh
 {
