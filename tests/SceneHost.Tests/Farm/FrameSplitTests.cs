@@ -33,7 +33,7 @@ public class FrameSplitTests
     {
         CliResult r = CliRunner.Run(["render", BundledScenes.Scene(Scene), .. Outputs(folder), .. Settings]);
         Assert.True(r.ExitCode == 0, r.ToString());
-        var files = Directory.GetFiles(folder).ToDictionary(Path.GetFileName, File.ReadAllBytes);
+        var files = Directory.GetFiles(folder).ToDictionary(f => Path.GetFileName(f), File.ReadAllBytes);
         foreach (string f in Directory.GetFiles(folder)) File.Delete(f);
         return files!;
     }
@@ -59,7 +59,7 @@ public class FrameSplitTests
             string merged = Directory.CreateDirectory(Path.Combine(dir.Path, $"merged{n}")).FullName;
             CliResult mr = CliRunner.Run(["merge", .. Directory.GetFiles(parts, "*.json"), .. Outputs(merged), "-q"]);
             Assert.True(mr.ExitCode == 0, mr.ToString());
-            var got = Directory.GetFiles(merged).ToDictionary(Path.GetFileName, File.ReadAllBytes);
+            var got = Directory.GetFiles(merged).ToDictionary(f => Path.GetFileName(f), File.ReadAllBytes);
             Assert.Equal(one.Keys.Order(), got.Keys.Order());
             foreach (var (name, bytes) in one) Assert.True(bytes.AsSpan().SequenceEqual(got[name]), $"{n} parts: {name} differs from the one-machine render");
         }

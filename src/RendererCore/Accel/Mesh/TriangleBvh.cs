@@ -8,7 +8,8 @@ namespace XPrimeRay.RendererCore.Accel.Mesh;
 
 /// <summary>
 /// The bottom-level acceleration structure over one <see cref="TriangleMesh"/>: a binned-SAH binary BVH of
-/// 32-byte <see cref="BlasNode"/>s with triangle corners copied into leaf-slot order, and watertight,
+/// 32-byte <see cref="BlasNode"/>s with triangle corners copied into leaf-slot order (struct-of-arrays groups of four
+/// slots, <see cref="WatertightBatch"/>), the eight-wide tree collapsed from it (<see cref="WideBvh"/>), and watertight,
 /// allocation-free queries on bounded segments A→B (t ∈ [0, 1]).
 /// </summary>
 /// <remarks>
@@ -20,8 +21,10 @@ namespace XPrimeRay.RendererCore.Accel.Mesh;
 /// grown conservatively (<see cref="SlabTest"/>), so no accepted triangle is culled. <see cref="AnyHit"/> is
 /// true iff that loop finds any hit. <see cref="QueryCapsule{TVisitor}"/> reports exactly the triangles whose
 /// box passes <see cref="Aabb3.OverlapsSegment"/>.</para>
-/// <para><b>Traversal.</b> Near child first (smaller entry t), the other pushed on a fixed stack of
-/// <see cref="MaxDepth"/> entries with its entry t, and skipped on pop once a closer hit is known.</para>
+/// <para><b>Traversal.</b> <see cref="ClosestHit"/> and <see cref="AnyHit"/> walk the wide tree (eight boxes per SIMD
+/// test, four triangles per SIMD test; the same answers). The binary walks (<see cref="QueryCapsule{TVisitor}"/>, and
+/// the reference walks the wide tree is tested against) take the near child first (smaller entry t), push the other on
+/// a fixed stack of <see cref="MaxDepth"/> entries with its entry t, and skip it on pop once a closer hit is known.</para>
 /// </remarks>
 public sealed class TriangleBvh
 {
@@ -33,9 +36,10 @@ public sealed class TriangleBvh
     public const int MinLeafSize = 1;
 
     private readonly BlasNode[] _nodes;
-    private readonly float[] _corners;   // 9 floats per leaf slot: v0, v1, v2
+    private readonly float[] _corners;   // leaf-slot corners v0, v1, v2 in WatertightBatch groups of four slots
     private readonly int[] _slotTriangle;
     private readonly double _scale;
+    private readonly WideBvh? _wide; // null only when the mesh is empty or has more than WideBvh.MaxSlots triangles
 
     private TriangleBvh(TriangleMesh mesh, BlasNode[] nodes, float[] corners, int[] slotTriangle, int depth,
         MeshValidationReport validation)
@@ -48,6 +52,8 @@ public sealed class TriangleBvh
         Validation = validation;
         Bounds = nodes.Length > 0 ? nodes[0].Bounds : Aabb3.Empty;
         _scale = nodes.Length > 0 ? Math.Max(Bounds.Min.MaxAbsComponent(), Bounds.Max.MaxAbsComponent()) : 0;
+        if (nodes.Length > 0 && slotTriangle.Length <= WideBvh.MaxSlots)
+            _wide = WideBvhCollapse.Build(nodes, corners, slotTriangle, _scale);
     }
 
     /// <summary>Builds the BLAS; the tree is identical for every <see cref="TriangleBvhBuildOptions"/>.</summary>
@@ -72,19 +78,22 @@ public sealed class TriangleBvh
 
         ReadOnlySpan<float> pos = mesh.Positions;
         ReadOnlySpan<int> idx = mesh.Indices;
-        float[] slotCorners = GC.AllocateUninitializedArray<float>(9 * n); // every element is written below
+        // Every element is written below (the spare lanes of the last group too).
+        float[] groups = GC.AllocateUninitializedArray<float>(WatertightBatch.FloatsFor(n));
         for (int s = 0; s < n; s++)
         {
             int t = slotTriangle[s];
             for (int c = 0; c < 3; c++)
             {
-                int v = 3 * idx[3 * t + c], o = 9 * s + 3 * c;
-                slotCorners[o] = pos[v];
-                slotCorners[o + 1] = pos[v + 1];
-                slotCorners[o + 2] = pos[v + 2];
+                int v = 3 * idx[3 * t + c];
+                groups[WatertightBatch.IndexOf(s, 3 * c)] = pos[v];
+                groups[WatertightBatch.IndexOf(s, 3 * c + 1)] = pos[v + 1];
+                groups[WatertightBatch.IndexOf(s, 3 * c + 2)] = pos[v + 2];
             }
         }
-        return new TriangleBvh(mesh, nodes, slotCorners, slotTriangle, depth, report);
+        for (int s = n; s < (n + 3) / 4 * 4; s++) // finite, though never tested: queries mask them off
+            for (int k = 0; k < 9; k++) groups[WatertightBatch.IndexOf(s, k)] = 0;
+        return new TriangleBvh(mesh, nodes, groups, slotTriangle, depth, report);
     }
 
     /// <summary>The mesh this BLAS indexes (triangle indices in hits refer to it).</summary>
@@ -100,11 +109,25 @@ public sealed class TriangleBvh
     /// <summary>Mesh triangle index of every leaf slot.</summary>
     public ReadOnlySpan<int> TriangleOrder => _slotTriangle;
 
+    /// <summary>The eight-wide tree the straight-segment queries run on (null for an empty mesh).</summary>
+    internal WideBvh? Wide => _wide;
+
     /// <summary>
     /// The first hit on the segment a→b (smallest t ∈ [0, 1], ties to the lowest triangle index), both faces.
+    /// Runs on the eight-wide tree collapsed from <see cref="Nodes"/> (bit-identical to <see cref="ClosestHitBinary"/>).
     /// </summary>
-    [SkipLocalsInit]
     public bool ClosestHit(Double3 a, Double3 b, out MeshHit hit)
+    {
+        if (_wide is not null) return _wide.ClosestHit(a, b, out hit);
+        return ClosestHitBinary(a, b, out hit);
+    }
+
+    /// <summary>Whether the segment a→b hits any triangle (t ∈ [0, 1]); stops at the first one found.</summary>
+    public bool AnyHit(Double3 a, Double3 b) => _wide is not null ? _wide.AnyHit(a, b) : AnyHitBinary(a, b);
+
+    /// <summary><see cref="ClosestHit"/> by a walk of the binary <see cref="Nodes"/> (the reference the wide tree is tested against).</summary>
+    [SkipLocalsInit]
+    internal bool ClosestHitBinary(Double3 a, Double3 b, out MeshHit hit)
     {
         hit = default;
         if (_nodes.Length == 0) return false;
@@ -127,7 +150,7 @@ public sealed class TriangleBvh
                 int end = node.LeftOrFirst + node.Count;
                 for (int s = node.LeftOrFirst; s < end; s++)
                 {
-                    if (!seg.Intersect(ref Unsafe.Add(ref corners, 9 * s), best, out double t, out double u, out double v)) continue;
+                    if (!seg.Intersect(ref Unsafe.Add(ref corners, WatertightBatch.IndexOf(s, 0)), 4, best, out double t, out double u, out double v)) continue;
                     int tri = _slotTriangle[s];
                     if (t < best || bestTri < 0 || tri < bestTri) { best = t; bu = u; bv = v; bestTri = tri; }
                 }
@@ -162,9 +185,9 @@ public sealed class TriangleBvh
         }
     }
 
-    /// <summary>Whether the segment a→b hits any triangle (t ∈ [0, 1]); stops at the first one found.</summary>
+    /// <summary><see cref="AnyHit"/> by a walk of the binary <see cref="Nodes"/>.</summary>
     [SkipLocalsInit]
-    public bool AnyHit(Double3 a, Double3 b)
+    internal bool AnyHitBinary(Double3 a, Double3 b)
     {
         if (_nodes.Length == 0) return false;
         var slab = new SlabTest(a, b, _scale);
@@ -182,7 +205,7 @@ public sealed class TriangleBvh
             {
                 int end = node.LeftOrFirst + node.Count;
                 for (int s = node.LeftOrFirst; s < end; s++)
-                    if (seg.Intersect(ref Unsafe.Add(ref corners, 9 * s), 1.0, out _, out _, out _)) return true;
+                    if (seg.Intersect(ref Unsafe.Add(ref corners, WatertightBatch.IndexOf(s, 0)), 4, 1.0, out _, out _, out _)) return true;
             }
             else
             {
@@ -257,9 +280,10 @@ public sealed class TriangleBvh
     /// <summary>The exact float box of the triangle in leaf slot <paramref name="slot"/>.</summary>
     private Aabb3 SlotBox(int slot)
     {
-        ReadOnlySpan<float> c = _corners.AsSpan(9 * slot, 9);
+        // Coordinate k of the slot is 4·k floats after its first (the group's lane stride).
+        ReadOnlySpan<float> c = _corners.AsSpan(WatertightBatch.IndexOf(slot, 0), 33);
         return new Aabb3(
-            new Double3(MathF.Min(c[0], MathF.Min(c[3], c[6])), MathF.Min(c[1], MathF.Min(c[4], c[7])), MathF.Min(c[2], MathF.Min(c[5], c[8]))),
-            new Double3(MathF.Max(c[0], MathF.Max(c[3], c[6])), MathF.Max(c[1], MathF.Max(c[4], c[7])), MathF.Max(c[2], MathF.Max(c[5], c[8]))));
+            new Double3(MathF.Min(c[0], MathF.Min(c[12], c[24])), MathF.Min(c[4], MathF.Min(c[16], c[28])), MathF.Min(c[8], MathF.Min(c[20], c[32]))),
+            new Double3(MathF.Max(c[0], MathF.Max(c[12], c[24])), MathF.Max(c[4], MathF.Max(c[16], c[28])), MathF.Max(c[8], MathF.Max(c[20], c[32]))));
     }
 }
