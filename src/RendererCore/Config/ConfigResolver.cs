@@ -55,6 +55,7 @@ public static class ConfigResolver
             CheckApplies(scene, layers[i]);
             if (metric is not null) metric = MetricLayer.Apply(metric, layers[i].Metric.Settings);
         }
+        AtlasDesc? atlas = scene.Atlas;
         int rowsPerBand = DefaultRowsPerBand, maxSegments = DefaultMaxSegmentsPerRay;
         double? timeBudget = null;
         bool projection = false, strict = false, softGate = r.RefinePixelBudget > 0;
@@ -91,6 +92,7 @@ public static class ConfigResolver
             rowsPerBand = o.Budget.RowsPerBand ?? rowsPerBand;
             timeBudget = o.Budget.TimeBudgetSeconds ?? timeBudget;
             strict = o.Debug.StrictInvariants ?? strict;
+            if (atlas is not null && o.Atlas.Compositing is { } compositing) atlas = atlas with { Compositing = compositing };
         }
         // The Gordon bridge always integrates with DOPRI5 (GordonTransportSelector): say so rather than echo the Tier-0 choice.
         if (r.TransportModel == TransportModel.GordonGeodesic && metric is null) r = r with { Integrator = IntegratorKind.DOPRI5 };
@@ -146,9 +148,11 @@ public static class ConfigResolver
             values["shading.maxPathDepth"] = I(r.MaxPathDepth);
         }
         if (metric is not null) MetricLayer.AddValues(values, metric, scene.Fields.Count(f => (f.Flags & Fields.FieldFlags.Disabled) == 0));
+        if (atlas is not null)
+            values["atlas.compositing"] = atlas.Compositing == AtlasCompositing.Film ? I(atlas.FilmWidth) + "x" + I(atlas.FilmHeight) + " film" : "perRay";
         return new EffectiveConfig
         {
-            Scene = scene with { Camera = cam, Render = r, Metric = metric },
+            Scene = scene with { Camera = cam, Render = r, Metric = metric, Atlas = atlas },
             Values = values,
             Tier = tier,
             DeterministicMode = deterministic,
@@ -238,6 +242,8 @@ public static class ConfigResolver
 
     private static void CheckApplies(SceneDescription scene, ResearchModeOverrides o)
     {
+        if (o.Atlas.Compositing is not null && scene.Atlas is null)
+            throw new ConfigRefusedException("atlas.compositing applies only to scenes with an \"atlas\" of universes joined by wormholes; this scene has none.");
         if (scene.Metric is { } m)
         {
             if (RayMarchKeys.SetIn(o.RayMarch).FirstOrDefault() is { } key)

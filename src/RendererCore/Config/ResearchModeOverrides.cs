@@ -88,6 +88,13 @@ public sealed record MetricSettingOverrides
     public IReadOnlyList<KeyValuePair<string, string>> Settings { get; init; } = [];
 }
 
+/// <summary>Atlas group: how a scene of several universes renders its wormholes (<c>--set atlas.compositing=film</c>).</summary>
+public sealed record AtlasOverrides
+{
+    /// <summary>Per-ray continuation through the throats, or the far mouths' films (a preview).</summary>
+    public Scene.AtlasCompositing? Compositing { get; init; }
+}
+
 /// <summary>Typed Research Mode overrides, one record per charter group (§14.2), plus the metric scenes' own group.</summary>
 public sealed record ResearchModeOverrides
 {
@@ -98,4 +105,5 @@ public sealed record ResearchModeOverrides
     public BudgetOverrides Budget { get; init; } = new();
     public DebugOverrides Debug { get; init; } = new();
     public MetricSettingOverrides Metric { get; init; } = new();
+    public AtlasOverrides Atlas { get; init; } = new();
 }

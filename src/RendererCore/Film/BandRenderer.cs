@@ -58,6 +58,9 @@ public sealed class BandRenderer<TTransport, TStart, TGeometry> : IBandRenderer
     /// <summary>Optional recorder of chosen pixels' chains and hits (charter §12 DebugOverlayBus).</summary>
     public DebugOverlayBus? Overlay { get; init; }
 
+    /// <summary>The far mouths' films that colour composited rays (<see cref="TerminationCode.Composited"/>); null: none are.</summary>
+    public ThroatComposite? Composite { get; init; }
+
     /// <summary>
     /// A renderer of <paramref name="film"/>'s bands. With <paramref name="deferPass2"/> each band's chains are buffered and
     /// Pass-2 runs in <see cref="Pass2"/> (a geometry provider that must be called from one thread); otherwise Pass-2 runs
@@ -367,6 +370,8 @@ public sealed class BandRenderer<TTransport, TStart, TGeometry> : IBandRenderer
             case TerminationCode.Escaped:
                 c.Escaped++;
                 return _shading.Sky((_skies is not null ? _skies[r.Universe] : r.Universe == 0 ? _sky : _farSky).Radiance(r.Final.Direction), r.FrequencyRatio);
+            case TerminationCode.Composited:
+                return Composite?.Radiance(r.Universe, r.Final.Position, r.Final.Direction) ?? default;
             case TerminationCode.MaxSteps: c.MaxSteps++; return default;
             case TerminationCode.NumericalFailure: c.Failures++; return default;
             default: return default; // a horizon, or a ray its sink stopped (segment cap): no light

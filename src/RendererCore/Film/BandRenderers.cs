@@ -21,7 +21,10 @@ public static class BandRenderers
         // Each universe of an atlas has geometry of its own, which only the internal per-universe BVHs know.
         if (snapshot.Atlas is not null && typeof(TGeometry) != typeof(AtlasGeometryQueryProvider))
             throw new ArgumentException($"a scene with wormhole universes is rendered with the internal geometry (the Core backend), not {typeof(TGeometry).Name}: choose the Core backend", nameof(geometry));
-        var factory = new Factory<TGeometry>(snapshot, geometry, film, maxSegmentsPerRay, overlay, deferPass2);
+        // Throat compositing renders the far mouths' films once, before the frame's own rays (they do not depend on threads).
+        ThroatComposite? composite = snapshot.Atlas?.Desc.Compositing == Scene.AtlasCompositing.Film
+            ? ThroatComposite.Render(snapshot, Environment.ProcessorCount, maxSegmentsPerRay) : null;
+        var factory = new Factory<TGeometry>(snapshot, geometry, film, maxSegmentsPerRay, overlay, deferPass2, composite);
         TransportSelector.Run(snapshot, factory);
         return factory.Created!;
     }
@@ -33,11 +36,11 @@ public static class BandRenderers
             : Create(snapshot, new AtlasGeometryQueryProvider(snapshot), film, maxSegmentsPerRay, overlay, deferPass2);
 
     private sealed class Factory<TGeometry>(SceneSnapshot snapshot, TGeometry geometry, FilmBuffer film, int maxSegments,
-        DebugOverlayBus? overlay, bool deferPass2) : ITransportConsumer where TGeometry : struct, IGeometryQueryProvider
+        DebugOverlayBus? overlay, bool deferPass2, ThroatComposite? composite) : ITransportConsumer where TGeometry : struct, IGeometryQueryProvider
     {
         public IBandRenderer? Created;
 
         public void Run<TTransport, TStart>(TTransport transport) where TTransport : struct, IRayTransport<TStart> where TStart : struct =>
-            Created = new BandRenderer<TTransport, TStart, TGeometry>(snapshot, transport, geometry, film, maxSegments, deferPass2) { Overlay = overlay };
+            Created = new BandRenderer<TTransport, TStart, TGeometry>(snapshot, transport, geometry, film, maxSegments, deferPass2) { Overlay = overlay, Composite = composite };
     }
 }

@@ -22,6 +22,12 @@ public sealed record AtlasDesc
     /// <summary>Integration inside the mouth balls: DOPRI5 at this tolerance.</summary>
     public double Tolerance { get; init; } = 1e-9;
 
+    /// <summary>How light that passes a throat is coloured: followed ray by ray (exact), or from a film of the far side (a preview).</summary>
+    public AtlasCompositing Compositing { get; init; } = AtlasCompositing.PerRay;
+    /// <summary>Width and height of each far-mouth film (equirectangular) when <see cref="Compositing"/> is <see cref="AtlasCompositing.Film"/>.</summary>
+    public int FilmWidth { get; init; } = 512;
+    public int FilmHeight { get; init; } = 256;
+
     /// <summary>Number of universes, the scene's own included.</summary>
     public int UniverseCount => Universes.Count + 1;
 }

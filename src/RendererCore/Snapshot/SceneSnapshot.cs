@@ -28,7 +28,8 @@ public sealed class SceneSnapshot
     /// <summary>Cached n/∇n grid when the render settings ask for one.</summary>
     public FieldGrid3D? FieldGrid { get; init; }
     public MaterialTable Materials { get; init; } = new();
-    public CameraDesc Camera { get; init; } = new();
+    public CameraDesc Camera { get => _camera; init => _camera = value; }
+    private CameraDesc _camera = new();
     public LightDesc Light { get; init; } = new();
     public BackgroundDesc Background { get; init; } = new();
     public RenderSettingsDesc Render { get; init; } = new();
@@ -39,6 +40,14 @@ public sealed class SceneSnapshot
     /// <summary>The authored fields (e.g. medium velocities for the Gordon transport), in authoring order.</summary>
     public System.Collections.Generic.IReadOnlyList<FieldSourceDesc> FieldSources { get; init; } = [];
     public string Name { get; init; } = "scene";
+
+    /// <summary>This snapshot seen by another camera (everything else shared): a wormhole mouth's compositing film.</summary>
+    public SceneSnapshot WithCamera(CameraDesc camera)
+    {
+        var copy = (SceneSnapshot)MemberwiseClone();
+        copy._camera = camera;
+        return copy;
+    }
 
     /// <summary>The refractive index of this snapshot's fields.</summary>
     public FieldSystem FieldSystem => new(Fields, FieldParams, FieldTLAS);

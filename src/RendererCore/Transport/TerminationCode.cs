@@ -21,4 +21,9 @@ public enum TerminationCode : byte
     PathDepth = 7,
     /// <summary>Passed more wormhole throats than the ray's crossing budget allows (a loop of mouths: a hall of mirrors).</summary>
     CrossingBudget = 8,
+    /// <summary>
+    /// Passed a wormhole throat and left the far mouth in a render with throat compositing (<c>atlas.compositing</c> "film"):
+    /// its colour is the far mouth's pre-rendered film in its exit direction, not a continued ray.
+    /// </summary>
+    Composited = 9,
 }

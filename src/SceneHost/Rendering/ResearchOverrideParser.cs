@@ -23,12 +23,19 @@ public static class ResearchOverrideParser
         ["softgate.enabled"] = "true | false", ["softgate.randomProbeChance"] = "number in [0, 1]", ["softgate.maxProbesPerPixel"] = "whole number ≥ 1",
         ["budget.rowsPerBand"] = "whole number ≥ 1", ["budget.timeBudgetSeconds"] = "positive number",
         ["debug.strictInvariants"] = "true | false",
+        ["atlas.compositing"] = "perRay | film",
         [MetricKeys] = "a metric scene's own settings, named as in its \"metric\" object (metric.tolerance, metric.spin, metric.observer.kind, metric.disk.innerRadius…; docs/SCENE_FORMAT.md)",
     };
 
     /// <summary>A camera model from its scene-file name (any letter case).</summary>
     public static RendererCore.CameraModel.CameraModelKind CameraModelName(string value) =>
         RendererCore.CameraModel.FilmCamera.Parse(value) ?? throw new FormatException($"'{value}' is not a camera model.");
+
+    /// <summary>An atlas compositing mode from its scene-file name (any letter case).</summary>
+    public static RendererCore.Scene.AtlasCompositing CompositingName(string value) =>
+        string.Equals(value, "perRay", StringComparison.OrdinalIgnoreCase) ? RendererCore.Scene.AtlasCompositing.PerRay
+        : string.Equals(value, "film", StringComparison.OrdinalIgnoreCase) ? RendererCore.Scene.AtlasCompositing.Film
+        : throw new FormatException($"'{value}' is not a compositing mode.");
 
     /// <summary>The key family of a metric scene's settings: <c>metric.</c> then the scene file's key.</summary>
     public const string MetricKeys = "metric.KEY";
@@ -74,6 +81,7 @@ public static class ResearchOverrideParser
                 "softgate.maxProbesPerPixel" => o with { SoftGate = o.SoftGate with { MaxProbesPerPixel = ValueParsing.Positive(key, value, expected) } },
                 "budget.rowsPerBand" => o with { Budget = o.Budget with { RowsPerBand = ValueParsing.Positive(key, value, expected) } },
                 "budget.timeBudgetSeconds" => o with { Budget = o.Budget with { TimeBudgetSeconds = ValueParsing.PositiveReal(key, value, expected) } },
+                "atlas.compositing" => o with { Atlas = o.Atlas with { Compositing = ValueParsing.Parse(key, value, expected, CompositingName) } },
                 "debug.strictInvariants" => o with { Debug = o.Debug with { StrictInvariants = ValueParsing.Parse(key, value, expected, bool.Parse) } },
                 _ => throw new UsageException($"--set: unknown key '{key}'."),
             };

@@ -44,6 +44,7 @@ internal static class AtlasReader
             a.Error("wormholes", "an atlas needs at least one wormhole", "add \"wormholes\": [ { \"a\": { \"universe\": 0 }, \"b\": { \"universe\": 1 } } ]");
         foreach (JsonNode w in list ?? [])
             if (Wormhole(ObjectReader.Open(w, "wormhole", "a wormhole", a.Diagnostics), count, w.Path) is { } desc) wormholes.Add(desc);
+        (AtlasCompositing compositing, int filmWidth, int filmHeight) = Compositing(a);
         int camera = a.Integer("cameraUniverse", 0) ?? 0;
         if (camera >= count) a.Error("cameraUniverse", $"the camera's universe {camera} does not exist: there are {count} (0 … {count - 1})", "use 0 (this scene) or the number of a listed universe");
         return new AtlasDesc
@@ -54,7 +55,31 @@ internal static class AtlasReader
             CrossingBudget = a.Integer("crossingBudget", 0, 1024) ?? 16,
             EscapeRadius = a.Number("escapeRadius", NumberRule.Positive) ?? 1e4,
             Tolerance = a.Number("tolerance", NumberRule.Positive) ?? 1e-9,
+            Compositing = compositing,
+            FilmWidth = filmWidth,
+            FilmHeight = filmHeight,
         };
+    }
+
+    /// <summary>Names of <see cref="AtlasCompositing"/> in the scene file, in its order.</summary>
+    public static readonly string[] CompositingNames = ["perRay", "film"];
+
+    private static (AtlasCompositing, int, int) Compositing(ObjectReader a)
+    {
+        var defaults = new AtlasDesc();
+        AtlasCompositing mode = a.Get("compositing") is { } n && JsonValueReader.Choice(n, a.Diagnostics, "compositing mode", CompositingNames) is { } name
+            ? (AtlasCompositing)Array.IndexOf(CompositingNames, name) : AtlasCompositing.PerRay;
+        if (a.Get("filmSize") is not { } size) return (mode, defaults.FilmWidth, defaults.FilmHeight);
+        if (mode != AtlasCompositing.Film)
+            a.Error("filmSize", "\"filmSize\" sizes the far mouths' films, which only \"compositing\": \"film\" renders", "remove \"filmSize\", or add \"compositing\": \"film\"");
+        if (size.Kind != JsonKind.Array || size.Items.Count != 2)
+        {
+            a.Error("filmSize", $"filmSize needs exactly 2 whole numbers [width, height] but is {size.Describe()}", "write e.g. [512, 256]");
+            return (mode, defaults.FilmWidth, defaults.FilmHeight);
+        }
+        int? w = JsonValueReader.Integer(size.Items[0], a.Diagnostics, "filmSize width", 2, 16384);
+        int? h = JsonValueReader.Integer(size.Items[1], a.Diagnostics, "filmSize height", 2, 16384);
+        return (mode, w ?? defaults.FilmWidth, h ?? defaults.FilmHeight);
     }
 
     private static SceneDescription? Universe(JsonNode node, int index, SceneDiagnostics d, string baseDirectory, SceneLoadOptions options)

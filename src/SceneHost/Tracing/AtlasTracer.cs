@@ -11,13 +11,13 @@ namespace XPrimeRay.SceneHost.Tracing;
 
 /// <summary>
 /// Traces one ray through a scene with an atlas of universes: geometry as the renderer tests it (each segment against
-/// its own universe's), and the sequence of throats it passed.
+/// its own universe's), and the sequence of throats it passed. Always per ray: throat compositing is a render preview.
 /// </summary>
 internal static class AtlasTracer
 {
     public static TraceReport Trace(SceneSnapshot snapshot, RayState3 start)
     {
-        WormholeAtlasTransport<CompactFlareProfile, DormandPrince5<RayState4>> transport = AtlasTransportSelector.Build(snapshot);
+        WormholeAtlasTransport<CompactFlareProfile, DormandPrince5<RayState4>> transport = AtlasTransportSelector.Build(snapshot, allowCompositing: false);
         var policy = RefinePolicy.Of(snapshot, transport.CanRetrace);
         var segments = new List<RaySeg>();
         var sink = new RefinedFirstHitSink<WormholeAtlasTransport<CompactFlareProfile, DormandPrince5<RayState4>>, RayState3, AtlasGeometryQueryProvider, SegmentListSink>(

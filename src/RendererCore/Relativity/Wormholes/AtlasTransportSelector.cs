@@ -30,9 +30,9 @@ public static class AtlasTransportSelector
         catch (ArgumentException e) { throw new MetricSetupException($"atlas: {e.Message}", e); }
     }
 
-    /// <summary>The transport for <paramref name="snapshot"/>'s camera.</summary>
+    /// <summary>The transport for <paramref name="snapshot"/>'s camera (with throat compositing where the atlas asks for it and <paramref name="allowCompositing"/>).</summary>
     /// <exception cref="MetricSetupException">As <see cref="Graph"/>, or the camera stands inside a throat (within ρ·scale of a mouth's centre).</exception>
-    public static WormholeAtlasTransport<CompactFlareProfile, DormandPrince5<RayState4>> Build(SceneSnapshot snapshot)
+    public static WormholeAtlasTransport<CompactFlareProfile, DormandPrince5<RayState4>> Build(SceneSnapshot snapshot, bool allowCompositing = true)
     {
         AtlasDesc atlas = snapshot.Atlas?.Desc ?? throw new ArgumentException("the snapshot has no atlas", nameof(snapshot));
         WormholeSceneGraph<CompactFlareProfile> graph = Graph(atlas);
@@ -44,10 +44,30 @@ public static class AtlasTransportSelector
                 if (m.Universe == atlas.CameraUniverse && Double3.Distance(camera, m.Centre) <= w.Metric.Profile.Rho * m.Scale)
                     throw new MetricSetupException($"the camera at {camera} is inside a wormhole's throat (within ρ·scale = {w.Metric.Profile.Rho * m.Scale:R} of the mouth at {m.Centre}), where no space exists; move it out");
             }
-        var settings = new GeodesicSettings(atlas.Tolerance, initialStep: 1e-3, minStep: 1e-10, maxStep: 1e3, maxStepFractionOfRadius: 0.1, maxSteps: 100_000);
-        try { return new WormholeAtlasTransport<CompactFlareProfile, DormandPrince5<RayState4>>(graph, settings, atlas.CameraUniverse, atlas.CrossingBudget, atlas.EscapeRadius); }
+        try
+        {
+            return new WormholeAtlasTransport<CompactFlareProfile, DormandPrince5<RayState4>>(graph, Settings(atlas), atlas.CameraUniverse, atlas.CrossingBudget,
+                atlas.EscapeRadius, composite: allowCompositing && atlas.Compositing == AtlasCompositing.Film);
+        }
         catch (ArgumentException e) { throw new MetricSetupException($"atlas: {e.Message}", e); }
     }
+
+    /// <summary>
+    /// The per-ray transport of the compositing film of <paramref name="graph"/>'s mouth on <paramref name="side"/> of
+    /// wormhole <paramref name="wormhole"/>: rays from that mouth's centre, started outside its ball, with the crossing budget
+    /// less the throat the composited ray already passed.
+    /// </summary>
+    public static MouthFilmTransport<CompactFlareProfile, DormandPrince5<RayState4>> ForMouthFilm(AtlasDesc atlas, WormholeSceneGraph<CompactFlareProfile> graph,
+        int wormhole, int side)
+    {
+        ref readonly WormholeChart<CompactFlareProfile> w = ref graph.Wormhole(wormhole);
+        var inner = new WormholeAtlasTransport<CompactFlareProfile, DormandPrince5<RayState4>>(graph, Settings(atlas), w.Mouth(side).Universe,
+            Math.Max(0, atlas.CrossingBudget - 1), atlas.EscapeRadius);
+        return new MouthFilmTransport<CompactFlareProfile, DormandPrince5<RayState4>>(inner, w.WorldRadius(side));
+    }
+
+    private static GeodesicSettings Settings(AtlasDesc atlas) =>
+        new(atlas.Tolerance, initialStep: 1e-3, minStep: 1e-10, maxStep: 1e3, maxStepFractionOfRadius: 0.1, maxSteps: 100_000);
 
     /// <summary>Hands the scene's atlas transport to <paramref name="consumer"/>.</summary>
     public static void Run<TConsumer>(SceneSnapshot snapshot, TConsumer consumer) where TConsumer : ITransportConsumer =>

@@ -17,6 +17,7 @@ namespace XPrimeRay.RendererCore.Relativity.Wormholes;
 /// Ends: <see cref="TerminationCode.Escaped"/> beyond the escape radius (about each universe's origin, world units) with
 /// no mouth ahead; <see cref="TerminationCode.CrossingBudget"/> when a ray would pass more throats than the budget;
 /// <see cref="TerminationCode.MaxSteps"/> after <see cref="MaxMouthVisits"/> balls, or when a ball's own step limit runs out;
+/// <see cref="TerminationCode.Composited"/> (with compositing on) when it leaves a far mouth after passing its throat;
 /// otherwise what the chart integration ended with. Observers are static and Φ ≡ 0 where universes meet, so escaped rays
 /// have g = 1. Segments are not re-traceable (<see cref="CanRetrace"/> false): curved-hit refinement does not apply.
 /// </remarks>
@@ -27,14 +28,22 @@ public readonly struct WormholeAtlasTransport<TProfile, TIntegrator> : IRayTrans
     private readonly WormholeSceneGraph<TProfile> _graph;
     private readonly GeodesicTransport<MorrisThorneMetric<TProfile>, TIntegrator>[] _charts;
     private readonly int _timeDirection;
+    private readonly bool _composite;
+    /// <summary>Per wormhole, its passage by impact parameter (compositing only: a ball visit costs a table look-up).</summary>
+    private readonly ThroatDeflection[]? _deflections;
 
     /// <param name="graph">The universes and mouths.</param>
     /// <param name="settings">Integration inside the balls (its escape radius is replaced by each mouth's radius).</param>
     /// <param name="startUniverse">Universe the camera rays start in.</param>
     /// <param name="crossingBudget">Most throats a ray may pass (≥ 0).</param>
     /// <param name="escapeRadius">World radius about each universe's origin beyond which a ray with no mouth ahead has escaped; every mouth must lie inside it.</param>
+    /// <param name="composite">Throat compositing: a ray entering a ball from outside passes it by its wormhole's
+    /// <see cref="ThroatDeflection"/> table instead of being integrated, and ends as <see cref="TerminationCode.Composited"/>
+    /// where it leaves the far mouth of the first throat it passes (its exit point and direction in
+    /// <see cref="TransportResult.Final"/>); one that turns back flies on as one chord segment across the ball.</param>
     /// <exception cref="ArgumentException">Bad universe, budget or radius, or a mouth beyond the escape radius.</exception>
-    public WormholeAtlasTransport(WormholeSceneGraph<TProfile> graph, GeodesicSettings settings, int startUniverse, int crossingBudget, double escapeRadius)
+    public WormholeAtlasTransport(WormholeSceneGraph<TProfile> graph, GeodesicSettings settings, int startUniverse, int crossingBudget, double escapeRadius,
+        bool composite = false)
     {
         ArgumentNullException.ThrowIfNull(graph);
         if (startUniverse < 0 || startUniverse >= graph.UniverseCount)
@@ -46,6 +55,7 @@ public readonly struct WormholeAtlasTransport<TProfile, TIntegrator> : IRayTrans
                 throw new ArgumentException($"universe {u} has a mouth reaching {graph.Extent(u):R} from its origin, beyond the escape radius {escapeRadius:R}: rays would escape before meeting it; raise the escape radius", nameof(escapeRadius));
         _graph = graph;
         StartUniverse = startUniverse; CrossingBudget = crossingBudget; EscapeRadius = escapeRadius;
+        _composite = composite;
         _timeDirection = settings.TimeDirection;
         _charts = new GeodesicTransport<MorrisThorneMetric<TProfile>, TIntegrator>[graph.Wormholes.Length];
         for (int w = 0; w < _charts.Length; w++)
@@ -55,12 +65,19 @@ public readonly struct WormholeAtlasTransport<TProfile, TIntegrator> : IRayTrans
                 settings.MaxSteps, chart.MouthRadius, settings.HorizonMargin, settings.ProjectEverySteps, settings.TimeDirection);
             _charts[w] = new GeodesicTransport<MorrisThorneMetric<TProfile>, TIntegrator>(chart.Metric, inBall);
         }
+        if (composite)
+        {
+            _deflections = new ThroatDeflection[_charts.Length];
+            for (int w = 0; w < _charts.Length; w++) _deflections[w] = ThroatDeflection.Build<TProfile, TIntegrator>(in graph.Wormhole(w), settings);
+        }
     }
 
     public WormholeSceneGraph<TProfile> Graph => _graph;
     public int StartUniverse { get; }
     public int CrossingBudget { get; }
     public double EscapeRadius { get; }
+    /// <summary>Whether rays end as <see cref="TerminationCode.Composited"/> after their first throat (throat compositing).</summary>
+    public bool Composites => _composite;
 
     /// <summary>A ray that has entered this many mouth balls ends as <see cref="TerminationCode.MaxSteps"/> (orbits between mouths).</summary>
     public const int MaxMouthVisits = 256;
@@ -113,8 +130,14 @@ public readonly struct WormholeAtlasTransport<TProfile, TIntegrator> : IRayTrans
                 }
                 if (!enters) return Finish(ref result, TerminationCode.Escaped, p, d, traveled, universe);
             }
+            bool entered = !inside;
             inside = false;
             if (++result.MouthVisits > MaxMouthVisits) return Finish(ref result, TerminationCode.MaxSteps, p, d, traveled, universe);
+            if (_deflections is not null && entered)
+            {
+                if (TabledPassage(ref result, ref sink, ref p, ref d, ref traveled, ref universe, wormhole, side) is { } end) return end;
+                continue;
+            }
 
             WormholeChart<TProfile> chart = _graph.Wormhole(wormhole).TurnedFor(p, d, side);
             Vector4d x = chart.WorldToChart(p, side);
@@ -137,8 +160,51 @@ public readonly struct WormholeAtlasTransport<TProfile, TIntegrator> : IRayTrans
             d = chart.DirectionToWorld(in g.Final.X, in g.Final.K, out _);
             if (placed.OverBudget) return Finish(ref result, TerminationCode.CrossingBudget, p, d, traveled, universe);
             if (g.Transport.Termination != TerminationCode.Escaped) return Finish(ref result, g.Transport.Termination, p, d, traveled, universe);
+            // Compositing (a camera that started inside a ball): what lies beyond the far mouth is read from its film.
+            if (_composite && placed.Crossed > 0) return Finish(ref result, TerminationCode.Composited, p, d, traveled, universe);
             // Escaped from the chart means it left the ball: fly on straight in the universe of the side it left by.
         }
+    }
+
+    /// <summary>
+    /// A ball visit from its table: the exit point on the ball (the entry point turned by the tabled sweep in the ray's
+    /// plane) and the exit direction (outward, at the same impact parameter). A ray that passes the throat ends there as
+    /// composited; one that turns back is handed on as one chord whose bound, the ball's diameter, holds whatever the path.
+    /// Null when the ray flies on.
+    /// </summary>
+    private AtlasResult? TabledPassage<TSink>(ref AtlasResult result, ref TSink sink, ref Double3 p, ref Double3 d, ref double traveled, ref int universe,
+        int wormhole, int side) where TSink : struct, ISegmentSink
+    {
+        ref readonly WormholeChart<TProfile> w = ref _graph.Wormhole(wormhole);
+        MouthPlacement entry = w.Mouth(side);
+        Double3 local = entry.PointToLocal(p), momentum = Double3.Cross(local, entry.DirectionToLocal(d));
+        double b = momentum.Length();
+        bool crosses = _deflections![wormhole].Passage(b, out double sweep, out double length);
+        if (crosses && result.Crossings >= CrossingBudget) return Finish(ref result, TerminationCode.CrossingBudget, p, d, traveled, universe);
+        Double3 e1 = local.Normalized();
+        // A radial ray's plane is any plane through it; it sweeps nothing.
+        Double3 axis = b > 1e-12 * local.Length() ? momentum / b : Double3.Cross(e1, Math.Abs(e1.X) < 0.9 ? Double3.UnitX : Double3.UnitY).Normalized();
+        (double sin, double cos) = Math.SinCos(sweep);
+        Double3 outward = e1 * cos + Double3.Cross(axis, e1) * sin;
+        double sinExit = Math.Min(1, b / w.MouthRadius);
+        Double3 exitDirection = outward * Math.Sqrt(1 - sinExit * sinExit) + Double3.Cross(axis, outward) * sinExit;
+        MouthPlacement exit = w.Mouth(crosses ? -side : side);
+        Double3 q = exit.PointToWorld(outward * w.MouthRadius);
+        d = exit.DirectionToWorld(exitDirection);
+        result.Transport.Steps++;
+        if (crosses)
+        {
+            result.Crossings++;
+            // Half the path in each mouth's units (the throat is the middle of a symmetric passage).
+            traveled += 0.5 * length * (entry.Scale + exit.Scale);
+            universe = exit.Universe;
+            return Finish(ref result, TerminationCode.Composited, q, d, traveled, universe);
+        }
+        traveled += length * entry.Scale;
+        result.Transport.Segments++;
+        bool go = sink.Accept(new RaySeg(p, q, traveled, 2 * w.WorldRadius(side), universe));
+        p = q;
+        return go ? null : Finish(ref result, TerminationCode.Stopped, p, d, traveled, universe);
     }
 
     private static AtlasResult Finish(ref AtlasResult result, TerminationCode code, Double3 p, Double3 d, double traveled, int universe)

@@ -1,0 +1,14 @@
+namespace XPrimeRay.RendererCore.Scene;
+
+/// <summary>How a scene of several universes colours the rays that pass a wormhole throat (charter §15.4).</summary>
+public enum AtlasCompositing
+{
+    /// <summary>Every ray is followed through the throat and on in the far universe, as far as it goes (exact).</summary>
+    PerRay,
+    /// <summary>
+    /// Each far mouth's universe is rendered once into an all-sky film seen from the mouth's centre; a ray that passes a
+    /// throat takes its colour from that film in the direction it leaves the far mouth (a preview: the far side's
+    /// parallax across the mouth's width is lost).
+    /// </summary>
+    Film,
+}

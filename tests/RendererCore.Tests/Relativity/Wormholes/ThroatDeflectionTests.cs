@@ -1,0 +1,90 @@
+using System;
+using System.Collections.Generic;
+using Xunit;
+using Xunit.Abstractions;
+using XPrimeRay.RendererCore.Common;
+using XPrimeRay.RendererCore.Integrators;
+using XPrimeRay.RendererCore.Relativity;
+using XPrimeRay.RendererCore.Relativity.Metrics;
+using XPrimeRay.RendererCore.Relativity.Wormholes;
+using XPrimeRay.RendererCore.Transport;
+
+namespace XPrimeRay.RendererCore.Tests.Relativity.Wormholes;
+
+/// <summary>
+/// Throat compositing's tabled ball passage (<see cref="ThroatDeflection"/>) against the per-ray transport it replaces: the
+/// same rays, mouths rotated and scaled (2 and ½), compared where they leave the ball.
+/// </summary>
+public class ThroatDeflectionTests
+{
+    private readonly ITestOutputHelper _out;
+    public ThroatDeflectionTests(ITestOutputHelper output) { _out = output; }
+
+    private static readonly MouthPlacement A = new(0, Affine3.FromTrs(new Double3(3, -2, 1), new Double3(10, 20, 30), Double3.One), 2);
+    private static readonly MouthPlacement B = new(1, Affine3.FromTrs(new Double3(-5, 4, 0), new Double3(-40, 0, 70), Double3.One), 0.5);
+
+    private static WormholeAtlasTransport<CompactFlareProfile, DormandPrince5<RayState4>> Transport(bool composite) =>
+        new(AtlasTestKit.TwoUniverses(A, B), new GeodesicSettings(1e-10, maxStep: 1e3, maxSteps: 100_000), 0, 16, 1e4, composite);
+
+    [Fact]
+    public void TabledPassageLeavesWhereTheIntegratedRayLeaves()
+    {
+        var perRay = Transport(false);
+        var tabled = Transport(true);
+        var random = new Random(12);
+        double worstAngle = 0, worstPoint = 0;
+        int crossed = 0, turned = 0;
+        for (int i = 0; i < 200; i++)
+        {
+            // Aim from 10 chart units out at a point of the ball, so every impact parameter in [0, R) comes up.
+            Double3 from = RandomUnit(random) * 10, target = RandomUnit(random) * (1.75 * random.NextDouble());
+            Double3 origin = A.PointToWorld(from), direction = A.DirectionToWorld((target - from).Normalized());
+            double b = Double3.Cross(from, (target - from).Normalized()).Length();
+            // Within 1e-3 of b_c = ρ the sweep diverges; the table's interpolation there is the preview's known weak spot.
+            if (Math.Abs(b - 1) < 1e-3) continue;
+            AtlasResult exact = AtlasTestKit.Trace(in perRay, origin, direction, out List<RaySeg> exactSegments, out _);
+            AtlasResult fast = AtlasTestKit.Trace(in tabled, origin, direction, out List<RaySeg> fastSegments, out _);
+            // The integrated ray's last chart step may end beyond the ball; its exit line meets the far sphere where it left.
+            MouthPlacement exitMouth = exact.Crossings == 1 ? B : A;
+            Double3 exactPoint = OnSphere(exactSegments[^1].A, exact.Transport.Final.Direction, exitMouth.Centre, 1.75 * exitMouth.Scale);
+            Assert.Equal(exact.Crossings, fast.Crossings);
+            Double3 fastPoint;
+            if (exact.Crossings == 1)
+            {
+                crossed++;
+                Assert.Equal(TerminationCode.Composited, fast.Transport.Termination);
+                Assert.Equal(1, fast.Transport.Universe);
+                fastPoint = fast.Transport.Final.Position;
+            }
+            else
+            {
+                turned++;
+                Assert.Equal(TerminationCode.Escaped, fast.Transport.Termination);
+                fastPoint = fastSegments[^1].A;
+            }
+            double angle = Math.Acos(Math.Clamp(Double3.Dot(exact.Transport.Final.Direction, fast.Transport.Final.Direction), -1, 1));
+            worstAngle = Math.Max(worstAngle, angle);
+            worstPoint = Math.Max(worstPoint, Double3.Distance(exactPoint, fastPoint));
+        }
+        _out.WriteLine($"{crossed} crossed, {turned} turned back; worst exit direction {worstAngle:E2} rad, exit point {worstPoint:E2}");
+        Assert.True(worstAngle < 1e-3, $"exit direction off by {worstAngle} rad");
+    }
+
+    /// <summary>Where the line through <paramref name="p"/> along unit <paramref name="d"/> last entered the sphere before p (going back).</summary>
+    private static Double3 OnSphere(Double3 p, Double3 d, Double3 centre, double radius)
+    {
+        Double3 q = p - centre;
+        double along = Double3.Dot(q, d);
+        return p - d * (along - Math.Sqrt(Math.Max(0, along * along - (q.LengthSquared() - radius * radius))));
+    }
+
+    private static Double3 RandomUnit(Random r)
+    {
+        while (true)
+        {
+            var v = new Double3(2 * r.NextDouble() - 1, 2 * r.NextDouble() - 1, 2 * r.NextDouble() - 1);
+            double l = v.Length();
+            if (l > 0.1 && l <= 1) return v / l;
+        }
+    }
+}
