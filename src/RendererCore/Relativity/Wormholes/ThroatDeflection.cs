@@ -16,9 +16,9 @@ namespace XPrimeRay.RendererCore.Relativity.Wormholes;
 /// per-ray transport, and interpolated: throat compositing's O(1) passage in place of a ray's integration.
 /// </summary>
 /// <remarks>
-/// Grid per branch (b &lt; b_c crossing, b_c &lt; b ≤ R turning back): 512 points uniform in b, and 16 per decade in
-/// |b − b_c| from a tenth of the branch down to 1e-10 of it, where Δψ diverges like a power of |b − b_c| (the cylinder's
-/// and flare's near-circular orbits). Interpolation is linear in b, and linear in log–log within that tenth (exact for
+/// Grid per branch (b &lt; b_c crossing, b_c &lt; b ≤ R turning back): 256 points uniform in b, and 16 per decade in
+/// |b − b_c| from half the branch down to 1e-6 of it, where Δψ diverges like a power of |b − b_c| (the cylinder's
+/// and flare's near-circular orbits). Interpolation is linear in b, and linear in log–log within that half (exact for
 /// a pure power law). b = R is the grazing ray (Δψ = 0).
 /// </remarks>
 public sealed class ThroatDeflection
@@ -37,10 +37,13 @@ public sealed class ThroatDeflection
     }
 
     /// <summary>Points per branch, uniform in b.</summary>
-    public const int UniformPoints = 512;
-    /// <summary>Points per decade of |b − b_c| near the critical impact parameter, over nine decades below a tenth of the branch.</summary>
-    public const int PointsPerDecade = 16, Decades = 9;
-    private const double ClusterFraction = 0.1;
+    public const int UniformPoints = 256;
+    /// <summary>
+    /// Points per decade of |b − b_c| near the critical impact parameter, from half the branch (10^(−5/16)) to 1e-6 of it,
+    /// where a ray already winds ~30 times round the throat; closer ones follow the power law of the last two.
+    /// </summary>
+    public const int PointsPerDecade = 16, Decades = 6;
+    private const double ClusterFraction = 0.5;
 
     /// <summary>Tables <paramref name="chart"/>'s wormhole by tracing each grid ray with DOPRI5 at <paramref name="settings"/>.</summary>
     public static ThroatDeflection Build<TProfile, TIntegrator>(in WormholeChart<TProfile> chart, GeodesicSettings settings)
@@ -69,6 +72,15 @@ public sealed class ThroatDeflection
         int i = Array.BinarySearch(bs, b);
         if (i >= 0) { sweep = sw[i]; length = len[i]; return crosses; }
         int hi = ~i;
+        // Closer to b_c than the grid: the power law of its two closest points (crossing: index 0 is the far end).
+        if (crosses ? hi == bs.Length : hi == 0)
+        {
+            int near = crosses ? bs.Length - 1 : 0, next = crosses ? near - 1 : 1;
+            double u = Math.Log(Math.Abs(b - Critical) / Math.Abs(bs[near] - Critical)) / Math.Log(Math.Abs(bs[next] - Critical) / Math.Abs(bs[near] - Critical));
+            sweep = sw[near] * Math.Pow(sw[next] / sw[near], u);
+            length = len[near] * Math.Pow(len[next] / len[near], u);
+            return crosses;
+        }
         if (hi == 0) { sweep = sw[0]; length = len[0]; return crosses; }
         if (hi == bs.Length) { sweep = sw[^1]; length = len[^1]; return crosses; }
         double g0 = Math.Abs(bs[hi - 1] - Critical), g1 = Math.Abs(bs[hi] - Critical), range = crosses ? Critical : MouthRadius - Critical;
@@ -94,7 +106,7 @@ public sealed class ThroatDeflection
     {
         var set = new SortedSet<double>();
         for (int j = 1; j <= UniformPoints; j++) set.Add(critical + (far - critical) * j / UniformPoints);
-        for (int k = PointsPerDecade; k <= PointsPerDecade * (Decades + 1); k++) set.Add(critical + (far - critical) * Math.Pow(10, -(double)k / PointsPerDecade));
+        for (int k = 5; k <= PointsPerDecade * Decades; k++) set.Add(critical + (far - critical) * Math.Pow(10, -(double)k / PointsPerDecade));
         return [.. set];
     }
 

@@ -67,7 +67,12 @@ public class ThroatDeflectionTests
             worstPoint = Math.Max(worstPoint, Double3.Distance(exactPoint, fastPoint));
         }
         _out.WriteLine($"{crossed} crossed, {turned} turned back; worst exit direction {worstAngle:E2} rad, exit point {worstPoint:E2}");
+        // The table's interpolation error (256 uniform points per branch, 16 per decade of |b − b_c| in log–log): measured
+        // 2.8e-4 rad in direction and 1e-3 in exit point (mouth A's world units, scale 2), on rays up to 1e-3 from b_c.
+        // Bounds 1e-3 rad (two thirds of a pixel of the bundled 640-pixel, 55° view) and 3e-3; a wrong sweep sense, plane or
+        // side would be off by radians.
         Assert.True(worstAngle < 1e-3, $"exit direction off by {worstAngle} rad");
+        Assert.True(worstPoint < 3e-3, $"exit point off by {worstPoint}");
     }
 
     /// <summary>Where the line through <paramref name="p"/> along unit <paramref name="d"/> last entered the sphere before p (going back).</summary>
