@@ -93,6 +93,7 @@ public static class ConfigResolver
             timeBudget = o.Budget.TimeBudgetSeconds ?? timeBudget;
             strict = o.Debug.StrictInvariants ?? strict;
             if (atlas is not null && o.Atlas.Compositing is { } compositing) atlas = atlas with { Compositing = compositing };
+            if (atlas is not null && o.Atlas.Passage is { } passage) atlas = atlas with { Passage = passage };
         }
         // The Gordon bridge always integrates with DOPRI5 (GordonTransportSelector): say so rather than echo the Tier-0 choice.
         if (r.TransportModel == TransportModel.GordonGeodesic && metric is null) r = r with { Integrator = IntegratorKind.DOPRI5 };
@@ -149,7 +150,10 @@ public static class ConfigResolver
         }
         if (metric is not null) MetricLayer.AddValues(values, metric, scene.Fields.Count(f => (f.Flags & Fields.FieldFlags.Disabled) == 0));
         if (atlas is not null)
+        {
             values["atlas.compositing"] = atlas.Compositing == AtlasCompositing.Film ? I(atlas.FilmWidth) + "x" + I(atlas.FilmHeight) + " film" : "perRay";
+            values["atlas.passage"] = atlas.EffectivePassage == AtlasPassage.Tabled ? "tabled" : "integrated";
+        }
         return new EffectiveConfig
         {
             Scene = scene with { Camera = cam, Render = r, Metric = metric, Atlas = atlas },
@@ -242,8 +246,8 @@ public static class ConfigResolver
 
     private static void CheckApplies(SceneDescription scene, ResearchModeOverrides o)
     {
-        if (o.Atlas.Compositing is not null && scene.Atlas is null)
-            throw new ConfigRefusedException("atlas.compositing applies only to scenes with an \"atlas\" of universes joined by wormholes; this scene has none.");
+        if ((o.Atlas.Compositing ?? (object?)o.Atlas.Passage) is not null && scene.Atlas is null)
+            throw new ConfigRefusedException($"{(o.Atlas.Compositing is not null ? "atlas.compositing" : "atlas.passage")} applies only to scenes with an \"atlas\" of universes joined by wormholes; this scene has none.");
         if (scene.Metric is { } m)
         {
             if (RayMarchKeys.SetIn(o.RayMarch).FirstOrDefault() is { } key)

@@ -88,11 +88,13 @@ public sealed record MetricSettingOverrides
     public IReadOnlyList<KeyValuePair<string, string>> Settings { get; init; } = [];
 }
 
-/// <summary>Atlas group: how a scene of several universes renders its wormholes (<c>--set atlas.compositing=film</c>).</summary>
+/// <summary>Atlas group: how a scene of several universes renders its wormholes (<c>--set atlas.compositing=film</c>, <c>atlas.passage=tabled</c>).</summary>
 public sealed record AtlasOverrides
 {
     /// <summary>Per-ray continuation through the throats, or the far mouths' films (a preview).</summary>
     public Scene.AtlasCompositing? Compositing { get; init; }
+    /// <summary>Integrated or tabled ball passages.</summary>
+    public Scene.AtlasPassage? Passage { get; init; }
 }
 
 /// <summary>Typed Research Mode overrides, one record per charter group (§14.2), plus the metric scenes' own group.</summary>

@@ -12,3 +12,15 @@ public enum AtlasCompositing
     /// </summary>
     Film,
 }
+
+/// <summary>How a ray crosses a wormhole mouth's ball.</summary>
+public enum AtlasPassage
+{
+    /// <summary>A null geodesic of the wormhole's chart, integrated (DOPRI5 at the atlas tolerance), segment by segment.</summary>
+    Integrated,
+    /// <summary>
+    /// From a table of the passage by impact parameter, built once per wormhole by integrating a few hundred rays (the
+    /// wormhole is spherically symmetric): O(1) per visit, exit directions within ~3e-4 rad; no geometry is tested inside the ball.
+    /// </summary>
+    Tabled,
+}

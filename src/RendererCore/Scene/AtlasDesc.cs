@@ -24,6 +24,10 @@ public sealed record AtlasDesc
 
     /// <summary>How light that passes a throat is coloured: followed ray by ray (exact), or from a film of the far side (a preview).</summary>
     public AtlasCompositing Compositing { get; init; } = AtlasCompositing.PerRay;
+    /// <summary>How a ray crosses a mouth's ball; null: tabled under film compositing, integrated otherwise (<see cref="EffectivePassage"/>).</summary>
+    public AtlasPassage? Passage { get; init; }
+    /// <summary>The passage that runs: <see cref="Passage"/>, else the compositing mode's default.</summary>
+    public AtlasPassage EffectivePassage => Passage ?? (Compositing == AtlasCompositing.Film ? AtlasPassage.Tabled : AtlasPassage.Integrated);
     /// <summary>Width and height of each far-mouth film (equirectangular) when <see cref="Compositing"/> is <see cref="AtlasCompositing.Film"/>.</summary>
     public int FilmWidth { get; init; } = 512;
     public int FilmHeight { get; init; } = 256;

@@ -23,7 +23,7 @@ public static class ResearchOverrideParser
         ["softgate.enabled"] = "true | false", ["softgate.randomProbeChance"] = "number in [0, 1]", ["softgate.maxProbesPerPixel"] = "whole number ≥ 1",
         ["budget.rowsPerBand"] = "whole number ≥ 1", ["budget.timeBudgetSeconds"] = "positive number",
         ["debug.strictInvariants"] = "true | false",
-        ["atlas.compositing"] = "perRay | film",
+        ["atlas.compositing"] = "perRay | film", ["atlas.passage"] = "integrated | tabled",
         [MetricKeys] = "a metric scene's own settings, named as in its \"metric\" object (metric.tolerance, metric.spin, metric.observer.kind, metric.disk.innerRadius…; docs/SCENE_FORMAT.md)",
     };
 
@@ -36,6 +36,12 @@ public static class ResearchOverrideParser
         string.Equals(value, "perRay", StringComparison.OrdinalIgnoreCase) ? RendererCore.Scene.AtlasCompositing.PerRay
         : string.Equals(value, "film", StringComparison.OrdinalIgnoreCase) ? RendererCore.Scene.AtlasCompositing.Film
         : throw new FormatException($"'{value}' is not a compositing mode.");
+
+    /// <summary>An atlas ball passage from its scene-file name (any letter case).</summary>
+    public static RendererCore.Scene.AtlasPassage PassageName(string value) =>
+        string.Equals(value, "integrated", StringComparison.OrdinalIgnoreCase) ? RendererCore.Scene.AtlasPassage.Integrated
+        : string.Equals(value, "tabled", StringComparison.OrdinalIgnoreCase) ? RendererCore.Scene.AtlasPassage.Tabled
+        : throw new FormatException($"'{value}' is not a ball passage.");
 
     /// <summary>The key family of a metric scene's settings: <c>metric.</c> then the scene file's key.</summary>
     public const string MetricKeys = "metric.KEY";
@@ -81,6 +87,7 @@ public static class ResearchOverrideParser
                 "softgate.maxProbesPerPixel" => o with { SoftGate = o.SoftGate with { MaxProbesPerPixel = ValueParsing.Positive(key, value, expected) } },
                 "budget.rowsPerBand" => o with { Budget = o.Budget with { RowsPerBand = ValueParsing.Positive(key, value, expected) } },
                 "budget.timeBudgetSeconds" => o with { Budget = o.Budget with { TimeBudgetSeconds = ValueParsing.PositiveReal(key, value, expected) } },
+                "atlas.passage" => o with { Atlas = o.Atlas with { Passage = ValueParsing.Parse(key, value, expected, PassageName) } },
                 "atlas.compositing" => o with { Atlas = o.Atlas with { Compositing = ValueParsing.Parse(key, value, expected, CompositingName) } },
                 "debug.strictInvariants" => o with { Debug = o.Debug with { StrictInvariants = ValueParsing.Parse(key, value, expected, bool.Parse) } },
                 _ => throw new UsageException($"--set: unknown key '{key}'."),

@@ -56,10 +56,15 @@ internal static class AtlasReader
             EscapeRadius = a.Number("escapeRadius", NumberRule.Positive) ?? 1e4,
             Tolerance = a.Number("tolerance", NumberRule.Positive) ?? 1e-9,
             Compositing = compositing,
+            Passage = a.Get("passage") is { } passage && JsonValueReader.Choice(passage, a.Diagnostics, "passage", PassageNames) is { } p
+                ? (AtlasPassage)Array.IndexOf(PassageNames, p) : null,
             FilmWidth = filmWidth,
             FilmHeight = filmHeight,
         };
     }
+
+    /// <summary>Names of <see cref="AtlasPassage"/> in the scene file, in its order.</summary>
+    public static readonly string[] PassageNames = ["integrated", "tabled"];
 
     /// <summary>Names of <see cref="AtlasCompositing"/> in the scene file, in its order.</summary>
     public static readonly string[] CompositingNames = ["perRay", "film"];

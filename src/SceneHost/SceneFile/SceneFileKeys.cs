@@ -44,7 +44,7 @@ public static class SceneFileKeys
         ["stepPolicy"] = ["stepLength", "minStepLength", "maxStepLength", "stepAdaptGain", "lowCurvatureBoost"],
         ["analyticBend"] = ["beta", "gamma", "bendScale"],
         ["fieldGrid"] = ["enabled", "resolution"],
-        ["atlas"] = ["universes", "wormholes", "cameraUniverse", "crossingBudget", "escapeRadius", "tolerance", "compositing", "filmSize"],
+        ["atlas"] = ["universes", "wormholes", "cameraUniverse", "crossingBudget", "escapeRadius", "tolerance", "compositing", "filmSize", "passage"],
         ["wormhole"] = ["rho", "halfLength", "flareWidth", "a", "b"],
         ["mouth"] = ["universe", "position", "rotation", "scale"],
         ["metric"] = MetricSceneKeys.Level(null),

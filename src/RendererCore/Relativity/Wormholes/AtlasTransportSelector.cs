@@ -30,7 +30,10 @@ public static class AtlasTransportSelector
         catch (ArgumentException e) { throw new MetricSetupException($"atlas: {e.Message}", e); }
     }
 
-    /// <summary>The transport for <paramref name="snapshot"/>'s camera (with throat compositing where the atlas asks for it and <paramref name="allowCompositing"/>).</summary>
+    /// <summary>
+    /// The transport for <paramref name="snapshot"/>'s camera: with the atlas's compositing and passage, or, without
+    /// <paramref name="allowCompositing"/> (single-ray traces), per ray and integrated.
+    /// </summary>
     /// <exception cref="MetricSetupException">As <see cref="Graph"/>, or the camera stands inside a throat (within ρ·scale of a mouth's centre).</exception>
     public static WormholeAtlasTransport<CompactFlareProfile, DormandPrince5<RayState4>> Build(SceneSnapshot snapshot, bool allowCompositing = true)
     {
@@ -47,7 +50,8 @@ public static class AtlasTransportSelector
         try
         {
             return new WormholeAtlasTransport<CompactFlareProfile, DormandPrince5<RayState4>>(graph, Settings(atlas), atlas.CameraUniverse, atlas.CrossingBudget,
-                atlas.EscapeRadius, composite: allowCompositing && atlas.Compositing == AtlasCompositing.Film);
+                atlas.EscapeRadius, composite: allowCompositing && atlas.Compositing == AtlasCompositing.Film,
+                tabled: allowCompositing && atlas.EffectivePassage == AtlasPassage.Tabled);
         }
         catch (ArgumentException e) { throw new MetricSetupException($"atlas: {e.Message}", e); }
     }
@@ -62,7 +66,7 @@ public static class AtlasTransportSelector
     {
         ref readonly WormholeChart<CompactFlareProfile> w = ref graph.Wormhole(wormhole);
         var inner = new WormholeAtlasTransport<CompactFlareProfile, DormandPrince5<RayState4>>(graph, Settings(atlas), w.Mouth(side).Universe,
-            Math.Max(0, atlas.CrossingBudget - 1), atlas.EscapeRadius);
+            Math.Max(0, atlas.CrossingBudget - 1), atlas.EscapeRadius, tabled: atlas.EffectivePassage == AtlasPassage.Tabled);
         return new MouthFilmTransport<CompactFlareProfile, DormandPrince5<RayState4>>(inner, w.WorldRadius(side));
     }
 

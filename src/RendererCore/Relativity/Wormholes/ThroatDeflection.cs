@@ -45,7 +45,26 @@ public sealed class ThroatDeflection
     public const int PointsPerDecade = 16, Decades = 6;
     private const double ClusterFraction = 0.5;
 
-    /// <summary>Tables <paramref name="chart"/>'s wormhole by tracing each grid ray with DOPRI5 at <paramref name="settings"/>.</summary>
+    /// <summary>
+    /// The table of <paramref name="chart"/>'s wormhole, tracing each grid ray with the integrator at
+    /// <paramref name="settings"/>; tables are kept per profile, mouth radius and settings, so a frame's films and a frame
+    /// sequence build each once.
+    /// </summary>
+    public static ThroatDeflection Of<TProfile, TIntegrator>(in WormholeChart<TProfile> chart, GeodesicSettings settings)
+        where TProfile : struct, IWormholeProfile where TIntegrator : struct, IIntegrator<RayState4>
+    {
+        var key = (chart.Metric.Profile, chart.MouthRadius, typeof(TIntegrator), settings);
+        if (Cache.TryGetValue(key, out ThroatDeflection? table)) return table;
+        table = Build<TProfile, TIntegrator>(in chart, settings);
+        if (Cache.Count >= CacheSize) Cache.Clear();
+        Cache[key] = table;
+        return table;
+    }
+
+    private const int CacheSize = 32;
+    private static readonly System.Collections.Concurrent.ConcurrentDictionary<object, ThroatDeflection> Cache = new();
+
+    /// <summary>Tables <paramref name="chart"/>'s wormhole by tracing each grid ray with the integrator at <paramref name="settings"/>.</summary>
     public static ThroatDeflection Build<TProfile, TIntegrator>(in WormholeChart<TProfile> chart, GeodesicSettings settings)
         where TProfile : struct, IWormholeProfile where TIntegrator : struct, IIntegrator<RayState4>
     {

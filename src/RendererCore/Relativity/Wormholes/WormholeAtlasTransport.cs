@@ -37,13 +37,14 @@ public readonly struct WormholeAtlasTransport<TProfile, TIntegrator> : IRayTrans
     /// <param name="startUniverse">Universe the camera rays start in.</param>
     /// <param name="crossingBudget">Most throats a ray may pass (≥ 0).</param>
     /// <param name="escapeRadius">World radius about each universe's origin beyond which a ray with no mouth ahead has escaped; every mouth must lie inside it.</param>
-    /// <param name="composite">Throat compositing: a ray entering a ball from outside passes it by its wormhole's
-    /// <see cref="ThroatDeflection"/> table instead of being integrated, and ends as <see cref="TerminationCode.Composited"/>
-    /// where it leaves the far mouth of the first throat it passes (its exit point and direction in
-    /// <see cref="TransportResult.Final"/>); one that turns back flies on as one chord segment across the ball.</param>
+    /// <param name="composite">Throat compositing: end a ray as <see cref="TerminationCode.Composited"/> where it leaves the
+    /// far mouth of the first throat it passes (its exit point and direction in <see cref="TransportResult.Final"/>).</param>
+    /// <param name="tabled">A ray entering a ball from outside passes it by its wormhole's <see cref="ThroatDeflection"/>
+    /// table instead of being integrated: through the throat with no segment inside the ball, or turned back as one chord
+    /// whose bound, the ball's diameter, holds whatever the path.</param>
     /// <exception cref="ArgumentException">Bad universe, budget or radius, or a mouth beyond the escape radius.</exception>
     public WormholeAtlasTransport(WormholeSceneGraph<TProfile> graph, GeodesicSettings settings, int startUniverse, int crossingBudget, double escapeRadius,
-        bool composite = false)
+        bool composite = false, bool tabled = false)
     {
         ArgumentNullException.ThrowIfNull(graph);
         if (startUniverse < 0 || startUniverse >= graph.UniverseCount)
@@ -65,10 +66,10 @@ public readonly struct WormholeAtlasTransport<TProfile, TIntegrator> : IRayTrans
                 settings.MaxSteps, chart.MouthRadius, settings.HorizonMargin, settings.ProjectEverySteps, settings.TimeDirection);
             _charts[w] = new GeodesicTransport<MorrisThorneMetric<TProfile>, TIntegrator>(chart.Metric, inBall);
         }
-        if (composite)
+        if (tabled)
         {
             _deflections = new ThroatDeflection[_charts.Length];
-            for (int w = 0; w < _charts.Length; w++) _deflections[w] = ThroatDeflection.Build<TProfile, TIntegrator>(in graph.Wormhole(w), settings);
+            for (int w = 0; w < _charts.Length; w++) _deflections[w] = ThroatDeflection.Of<TProfile, TIntegrator>(in graph.Wormhole(w), settings);
         }
     }
 
@@ -78,6 +79,8 @@ public readonly struct WormholeAtlasTransport<TProfile, TIntegrator> : IRayTrans
     public double EscapeRadius { get; }
     /// <summary>Whether rays end as <see cref="TerminationCode.Composited"/> after their first throat (throat compositing).</summary>
     public bool Composites => _composite;
+    /// <summary>Whether ball passages come from impact-parameter tables (<see cref="ThroatDeflection"/>) rather than integration.</summary>
+    public bool Tabled => _deflections is not null;
 
     /// <summary>A ray that has entered this many mouth balls ends as <see cref="TerminationCode.MaxSteps"/> (orbits between mouths).</summary>
     public const int MaxMouthVisits = 256;
@@ -160,7 +163,7 @@ public readonly struct WormholeAtlasTransport<TProfile, TIntegrator> : IRayTrans
             d = chart.DirectionToWorld(in g.Final.X, in g.Final.K, out _);
             if (placed.OverBudget) return Finish(ref result, TerminationCode.CrossingBudget, p, d, traveled, universe);
             if (g.Transport.Termination != TerminationCode.Escaped) return Finish(ref result, g.Transport.Termination, p, d, traveled, universe);
-            // Compositing (a camera that started inside a ball): what lies beyond the far mouth is read from its film.
+            // Compositing: what lies beyond the far mouth is read from its film by this exit direction.
             if (_composite && placed.Crossed > 0) return Finish(ref result, TerminationCode.Composited, p, d, traveled, universe);
             // Escaped from the chart means it left the ball: fly on straight in the universe of the side it left by.
         }
@@ -168,9 +171,9 @@ public readonly struct WormholeAtlasTransport<TProfile, TIntegrator> : IRayTrans
 
     /// <summary>
     /// A ball visit from its table: the exit point on the ball (the entry point turned by the tabled sweep in the ray's
-    /// plane) and the exit direction (outward, at the same impact parameter). A ray that passes the throat ends there as
-    /// composited; one that turns back is handed on as one chord whose bound, the ball's diameter, holds whatever the path.
-    /// Null when the ray flies on.
+    /// plane) and the exit direction (outward, at the same impact parameter). A ray that passes the throat flies on in the
+    /// far universe (or ends there as composited) with no segment in the ball; one that turns back is handed on as one
+    /// chord whose bound, the ball's diameter, holds whatever the path. Null when the ray flies on.
     /// </summary>
     private AtlasResult? TabledPassage<TSink>(ref AtlasResult result, ref TSink sink, ref Double3 p, ref Double3 d, ref double traveled, ref int universe,
         int wormhole, int side) where TSink : struct, ISegmentSink
@@ -198,7 +201,8 @@ public readonly struct WormholeAtlasTransport<TProfile, TIntegrator> : IRayTrans
             // Half the path in each mouth's units (the throat is the middle of a symmetric passage).
             traveled += 0.5 * length * (entry.Scale + exit.Scale);
             universe = exit.Universe;
-            return Finish(ref result, TerminationCode.Composited, q, d, traveled, universe);
+            p = q;
+            return _composite ? Finish(ref result, TerminationCode.Composited, q, d, traveled, universe) : null;
         }
         traveled += length * entry.Scale;
         result.Transport.Segments++;

@@ -24,7 +24,7 @@ public class ThroatDeflectionTests
     private static readonly MouthPlacement B = new(1, Affine3.FromTrs(new Double3(-5, 4, 0), new Double3(-40, 0, 70), Double3.One), 0.5);
 
     private static WormholeAtlasTransport<CompactFlareProfile, DormandPrince5<RayState4>> Transport(bool composite) =>
-        new(AtlasTestKit.TwoUniverses(A, B), new GeodesicSettings(1e-10, maxStep: 1e3, maxSteps: 100_000), 0, 16, 1e4, composite);
+        new(AtlasTestKit.TwoUniverses(A, B), new GeodesicSettings(1e-10, maxStep: 1e3, maxSteps: 100_000), 0, 16, 1e4, composite, tabled: composite);
 
     [Fact]
     public void TabledPassageLeavesWhereTheIntegratedRayLeaves()
