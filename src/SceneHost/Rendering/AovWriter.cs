@@ -12,7 +12,7 @@ public static class AovWriter
     /// <summary>AOV names accepted by <c>--aov NAME=FILE.npy</c>, with what each holds.</summary>
     public static IReadOnlyDictionary<string, string> Names { get; } = new Dictionary<string, string>(StringComparer.Ordinal)
     {
-        ["termination"] = "uint8 (H, W): 0 escaped, 1 hit, 2 max steps, 3 numerical failure, 4 horizon, 5 stopped",
+        ["termination"] = "uint8 (H, W): 0 escaped, 1 hit, 2 max steps, 3 numerical failure, 4 horizon, 5 stopped, 6 no ray, 7 path depth, 8 crossing budget, 9 composited through a wormhole throat",
         ["path_length"] = "float32 (H, W): path length from the camera to the hit (geometry, or a metric scene's disk), −1 where nothing was hit",
         ["normal"] = "float32 (H, W, 3): world normal at the hit facing the ray (the disk's: its spin axis), 0 where nothing was hit",
         ["instance_id"] = "int32 (H, W): index of the hit instance in the --stats JSON's \"instances\" list, −1 where nothing was hit",
