@@ -31,6 +31,32 @@ public class AtlasReaderTests
     }
 
     [Fact]
+    public void CompositingPassageAndFilmSizeAreRead()
+    {
+        using var dir = new TempDirectory();
+        File.WriteAllText(dir.File("far.json"), Far);
+        AtlasDesc atlas = Load(Root("\"universes\": [\"far.json\"], \"wormholes\": [ { \"a\": {}, \"b\": {} } ], \"compositing\": \"film\", \"filmSize\": [64, 32]"),
+            baseDirectory: dir.Path).Atlas!;
+        Assert.Equal((AtlasCompositing.Film, 64, 32), (atlas.Compositing, atlas.FilmWidth, atlas.FilmHeight));
+        // Film compositing tables its passages unless told otherwise; per-ray continuation integrates them.
+        Assert.Equal(AtlasPassage.Tabled, atlas.EffectivePassage);
+        AtlasDesc perRay = Load(Root("\"universes\": [\"far.json\"], \"wormholes\": [ { \"a\": {}, \"b\": {} } ], \"passage\": \"tabled\""), baseDirectory: dir.Path).Atlas!;
+        Assert.Equal((AtlasCompositing.PerRay, AtlasPassage.Tabled), (perRay.Compositing, perRay.EffectivePassage));
+        Assert.Equal(AtlasPassage.Integrated, Load(Root("\"universes\": [\"far.json\"], \"wormholes\": [ { \"a\": {}, \"b\": {} } ]"), baseDirectory: dir.Path).Atlas!.EffectivePassage);
+    }
+
+    [Fact]
+    public void FilmSizeWithoutFilmCompositingIsAnError()
+    {
+        using var dir = new TempDirectory();
+        File.WriteAllText(dir.File("far.json"), Far);
+        ExpectSingleError(Root("\"universes\": [\"far.json\"], \"wormholes\": [ { \"a\": {}, \"b\": {} } ], \"filmSize\": §[64, 32]"),
+            "$.atlas.filmSize", "only \"compositing\": \"film\" renders", baseDirectory: dir.Path);
+        ExpectSingleError(Root("\"universes\": [\"far.json\"], \"wormholes\": [ { \"a\": {}, \"b\": {} } ], \"compositing\": §\"flim\""),
+            "$.atlas.compositing", "unknown compositing mode 'flim'", baseDirectory: dir.Path);
+    }
+
+    [Fact]
     public void MissingUniverseFileIsAnErrorAtItsName()
     {
         using var dir = new TempDirectory();
