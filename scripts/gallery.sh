@@ -29,6 +29,8 @@ render kerr-disk      kerr-disk          1024 1024 --spp 4
 render gargantua-360  gargantua-zamo     1024  512 --camera equirectangular --spp 2
 # The Ellis wormhole: the far universe's sky seen through the throat.
 render wormhole       wormhole            640  360 --spp 4
+# Three universes joined by two compact-flare wormholes (scenes/wormhole-atlas.json): the second mouth seen through the first.
+render wormhole-atlas wormhole-atlas      640  360 --spp 4
 # Each lens: GRIN media in a checkered room.
 render luneburg       luneburg            640  360 --quality final
 render maxwell-fisheye fisheye            640  360 --quality final

@@ -86,6 +86,19 @@ public class WormholeAtlasTransportTests
         }
         Assert.Equal(1, switches);
         Assert.Equal(0, segments[0].Universe);
+        // Outside the support space is flat: the runs to and from the balls are exact straight segments (bound 0) along
+        // the ray's own line, and no segment with both ends outside the balls is curved.
+        RaySeg first = segments[0], last = segments[^1];
+        Assert.Equal((0.0, 0.0), (first.RadiusBound, last.RadiusBound));
+        Assert.Equal(origin, first.A);
+        Assert.True(Double3.Cross(first.B - first.A, direction).Length() < 1e-15 * (first.B - first.A).Length(), "the approach is the camera ray's line");
+        Assert.True(Double3.Cross(last.B - last.A, d).Length() < 1e-15 * (last.B - last.A).Length(), "the exit run is the final direction's line");
+        foreach (RaySeg s in segments)
+        {
+            MouthPlacement m = s.Universe == 0 ? A : B;
+            double radius = 1.75 * m.Scale * (1 + 1e-12);
+            if ((s.A - m.Centre).Length() > radius && (s.B - m.Centre).Length() > radius) Assert.Equal(0, s.RadiusBound);
+        }
     }
 
     [Fact]
