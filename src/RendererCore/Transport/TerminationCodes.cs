@@ -24,6 +24,7 @@ public static class TerminationCodes
         new(TerminationCode.NoRay, "no ray", "the camera has no ray for the film point (outside a fisheye's image circle): no light."),
         new(TerminationCode.PathDepth, "path depth", "a mirror or glass branch reached `render.maxPathDepth` surfaces: it adds no light."),
         new(TerminationCode.CrossingBudget, "crossing budget", "would pass more wormhole throats than `atlas.crossingBudget` allows (a loop of mouths)."),
+        new(TerminationCode.Composited, "composited", "passed a wormhole throat under `atlas.compositing: \"film\"` and took its colour from the far mouth's film."),
     ];
 
     /// <summary>The entry of <paramref name="code"/>.</summary>
