@@ -70,6 +70,29 @@ public readonly partial struct FieldSystem
         return rho - JumpRadius(surface);
     }
 
+    /// <summary>
+    /// The largest |δn| of field <paramref name="i"/> just inside its support's edge, sampled at the 26 directions of
+    /// the cube's faces, edges and corners (exact for the radial curves, whose value is the same all along the edge; a
+    /// sample for Expression fields and y-slabs); 0 where n reaches the edge continuously.
+    /// </summary>
+    public double EdgeJump(int i)
+    {
+        double radius = JumpRadius(i);
+        if (double.IsNaN(radius)) return 0;
+        bool sphere = _fields.Shape[i] == FieldShapeType.SphereRadial;
+        double worst = 0;
+        for (int x = -1; x <= 1; x++)
+            for (int y = -1; y <= 1; y++)
+                for (int z = -1; z <= 1; z++)
+                {
+                    if (x == 0 && y == 0 && z == 0) continue;
+                    var u = new Double3(x, y, z);
+                    Double3 q = (sphere ? u.Normalized() : u) * (radius * (1 - 1e-9));
+                    worst = Math.Max(worst, Math.Abs(Contribution(i, _fields.WorldFromLocal[i].TransformPoint(q), out _)));
+                }
+        return worst;
+    }
+
     /// <summary>The support radius at which field <paramref name="i"/> may jump, or NaN where its n reaches the edge continuously.</summary>
     private double JumpRadius(int i)
     {

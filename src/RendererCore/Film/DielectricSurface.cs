@@ -12,6 +12,18 @@ public static class DielectricSurface
     /// would go back out, or the reflected ray in, through the geometric surface (<paramref name="geometric"/>, facing
     /// the ray): then the geometric normal.
     /// </summary>
+    /// <summary>
+    /// The index just inside a dielectric at hit <paramref name="position"/>: the material's ior, or for glass filled by a
+    /// field that field's n read <see cref="SpawnedRays.Offset"/> (relative to 1 + |x|∞) along <paramref name="inward"/>,
+    /// where the spawned ray inside starts, so the jump is the one that ray sees.
+    /// </summary>
+    public static double InteriorIndex(Snapshot.SceneSnapshot snapshot, int material, Double3 position, Double3 inward)
+    {
+        if (snapshot.InteriorOf(material) is not { } medium) return snapshot.Materials.Ior[material];
+        double offset = SpawnedRays.Offset * (1 + position.MaxAbsComponent());
+        return medium.FieldSystem.IndexAt(position + inward.Normalized() * offset, out _);
+    }
+
     public static Double3 Normal(Double3 d, Double3 shading, Double3 geometric, double n1, double n2)
     {
         Double3 m = Double3.Dot(shading, geometric) > 0 ? shading : geometric;

@@ -10,7 +10,7 @@ using XPrimeRay.RendererCore.Transport;
 namespace XPrimeRay.RendererCore.Film;
 
 /// <summary>
-/// The light leaving a surface hit towards the ray that found it, by the hit's material: diffuse (Lambert with the
+/// The light leaving a surface hit towards the ray that found it, by the hit's material: diffuse (Lambert with each
 /// light's shadow ray), emissive, mirror (one reflected ray) or dielectric (both the Fresnel-reflected and the
 /// refracted ray). Spawned rays go through the same transport and Pass-2 search as camera rays, so they bend in GRIN
 /// fields and refract at index jumps too. The split rule is deterministic: every branch is followed to the path depth
@@ -33,6 +33,10 @@ public sealed class SurfacePaths<TTransport, TStart, TGeometry>
     private readonly int _maxSegmentsPerRay, _maxDepth;
     private readonly bool _shadows;
     private readonly Double3 _toLight;
+    private readonly LightDesc _light;
+    private readonly PointLightDesc[] _points;
+    /// <summary>Per material: the transport inside a dielectric filled by a field, or null.</summary>
+    private readonly InteriorTracer<TGeometry>?[] _interiors;
 
     public SurfacePaths(SceneSnapshot snapshot, TTransport transport, TGeometry geometry, Background sky, RefinePolicy refine, int maxSegmentsPerRay)
     {
@@ -41,6 +45,11 @@ public sealed class SurfacePaths<TTransport, TStart, TGeometry>
         _maxDepth = snapshot.Render.MaxPathDepth;
         _shadows = CastsShadows(snapshot);
         _toLight = -snapshot.Light.Direction.Normalized();
+        _light = snapshot.Light;
+        _points = [.. snapshot.Light.Points];
+        _interiors = new InteriorTracer<TGeometry>?[snapshot.Materials.Count];
+        for (int m = 0; m < _interiors.Length; m++)
+            if (snapshot.InteriorOf(m) is { } medium) _interiors[m] = InteriorTracer<TGeometry>.For(medium, geometry);
     }
 
     /// <summary>
@@ -84,55 +93,91 @@ public sealed class SurfacePaths<TTransport, TStart, TGeometry>
                 double w = weight * Math.Max(tint.X, Math.Max(tint.Y, tint.Z));
                 if (w < MinBranchWeight) return default;
                 Double3 r = Interface.Reflect(d, facingNormal);
-                return Double3.Mul(tint, Trace(Spawn(h.Position, geometric), r, depth, w, ref tally, ref c));
+                return Double3.Mul(tint, Trace(Spawn(h.Position, geometric), r, depth, w, null, ref tally, ref c));
             }
             case MaterialKind.Dielectric:
-                return Dielectric(in h, d, facingNormal, m.Ior[material], depth, weight, ref tally, ref c);
+                return Dielectric(in h, d, facingNormal, material, depth, weight, ref tally, ref c);
             default:
-            {
-                double visibility = 1;
-                if (_shadows && SurfaceShading.LightCosine(_snapshot.Light, facingNormal) > 0)
-                    visibility = Lit(Spawn(h.Position, geometric), ref tally, ref c) ? 1 : 0;
-                return SurfaceShading.Shade(m, material, _snapshot.Light, h.Position, facingNormal, hasUv, uv, visibility);
-            }
+                return SurfaceShading.Shade(m, material, h.Position, hasUv, uv, Direct(h.Position, facingNormal, geometric, ref tally, ref c), _light.Ambient);
         }
     }
 
     /// <summary>
-    /// Both branches at a dielectric: outside is vacuum (n = 1, no field reaches a dielectric), inside the material's
-    /// index; the side is told by the geometric normal (outward for primitives, counter-clockwise for meshes); directions
-    /// and weights use <see cref="DielectricSurface.Normal"/>.
+    /// Direct irradiance at a diffuse hit from every light, each times its visibility: the directional light's shadow ray
+    /// leaves along the light's direction; a point light's is launched along the chord towards it and counts the
+    /// surfaces met before its closest approach to the light (docs/GEOMETRY.md "Shadows").
     /// </summary>
-    private Double3 Dielectric(in GeometryHit h, Double3 d, Double3 shading, double ior, int depth, double weight, ref RefineTally tally, ref RowCounters c)
+    private Double3 Direct(Double3 position, Double3 normal, Double3 geometric, ref RefineTally tally, ref RowCounters c)
+    {
+        double cos = SurfaceShading.LightCosine(_light, normal);
+        double visibility = 1;
+        if (_shadows && cos > 0 && _light.Intensity > 0) visibility = Lit(Spawn(position, geometric), ref tally, ref c) ? 1 : 0;
+        Double3 direct = _light.Color * (_light.Intensity * cos * visibility);
+        foreach (PointLightDesc p in _points)
+        {
+            Double3 e = SurfaceShading.PointIrradiance(p, position, normal);
+            if (e == default) continue;
+            if (_shadows && !PointLit(Spawn(position, geometric), p.Position, ref tally, ref c)) continue;
+            direct += e;
+        }
+        return direct;
+    }
+
+    /// <summary>
+    /// Both branches at a dielectric: outside is vacuum (n = 1, no scene field reaches a dielectric), inside the material's
+    /// index, or the field bound to its interior (its n just inside the hit sets the jump, and the rays inside are carried
+    /// by that field's transport); the side is told by the geometric normal (outward for primitives, counter-clockwise for
+    /// meshes); directions and weights use <see cref="DielectricSurface.Normal"/>.
+    /// </summary>
+    private Double3 Dielectric(in GeometryHit h, Double3 d, Double3 shading, int material, int depth, double weight, ref RefineTally tally, ref RowCounters c)
     {
         if (depth >= _maxDepth) { c.PathDepthLimited++; return default; }
         bool entering = Double3.Dot(d, h.Normal) < 0;
-        double n1 = entering ? 1 : ior, n2 = entering ? ior : 1;
         Double3 geometric = entering ? h.Normal : -h.Normal;
+        InteriorTracer<TGeometry>? inside = _interiors[material];
+        double ior = DielectricSurface.InteriorIndex(_snapshot, material, h.Position, -h.Normal);
+        double n1 = entering ? 1 : ior, n2 = entering ? ior : 1;
         Double3 facing = DielectricSurface.Normal(d, shading, geometric, n1, n2);
         bool refracts = Interface.Refract(d, facing, n1, n2, out Double3 t);
         Double3 r = Interface.Reflect(d, facing);
         double reflectance = Fresnel.Reflectance(n1, n2, -Double3.Dot(d, facing));
         Double3 radiance = default;
+        // The refracted ray goes in when entering, the reflected one stays in when leaving.
         if (refracts && weight * (1 - reflectance) >= MinBranchWeight)
-            radiance += (1 - reflectance) * Trace(Spawn(h.Position, -geometric), t, depth, weight * (1 - reflectance), ref tally, ref c);
+            radiance += (1 - reflectance) * Trace(Spawn(h.Position, -geometric), t, depth, weight * (1 - reflectance), entering ? inside : null, ref tally, ref c);
         if (weight * reflectance >= MinBranchWeight)
-            radiance += reflectance * Trace(Spawn(h.Position, geometric), r, depth, weight * reflectance, ref tally, ref c);
+            radiance += reflectance * Trace(Spawn(h.Position, geometric), r, depth, weight * reflectance, entering ? null : inside, ref tally, ref c);
         return radiance;
     }
 
-    /// <summary>Radiance arriving at <paramref name="from"/> against <paramref name="direction"/>: a spawned ray through the transport and Pass-2.</summary>
-    private Double3 Trace(Double3 from, Double3 direction, int depth, double weight, ref RefineTally tally, ref RowCounters c)
+    /// <summary>
+    /// Radiance arriving at <paramref name="from"/> against <paramref name="direction"/>: a spawned ray through the transport
+    /// (or, inside a dielectric filled by a field, <paramref name="inside"/>'s) and Pass-2.
+    /// </summary>
+    private Double3 Trace(Double3 from, Double3 direction, int depth, double weight, InteriorTracer<TGeometry>? inside, ref RefineTally tally, ref RowCounters c)
     {
+        if (inside is not null)
+        {
+            TransportResult ri = inside.Advance(new RayState3(from, direction), _maxSegmentsPerRay, ref tally, out bool hit, out GeometryHit info,
+                out Double3 hitDirection, out long candidates);
+            return Arrived(in ri, hit, in info, hitDirection, candidates, depth, weight, ref tally, ref c);
+        }
         var sink = new RefinedFirstHitSink<TTransport, TStart, TGeometry, SegmentCap>(
             new RayHitSearch<TTransport, TStart, TGeometry>(_transport, _geometry, _refine, tally), new SegmentCap(_maxSegmentsPerRay));
         TransportResult r = _transport.Advance(new RayState3(from, direction), ref sink, ref sink);
         tally = sink.Search.Tally;
+        return Arrived(in r, sink.Search.Hit, in sink.Search.HitInfo, sink.Search.HitDirection, sink.Search.Candidates, depth, weight, ref tally, ref c);
+    }
+
+    /// <summary>What a spawned ray brings back: the shaded surface it hit, the sky it escaped to, or nothing.</summary>
+    private Double3 Arrived(in TransportResult r, bool hit, in GeometryHit info, Double3 hitDirection, long candidates, int depth, double weight,
+        ref RefineTally tally, ref RowCounters c)
+    {
         c.SecondaryRays++;
-        c.Steps += r.Steps; c.SecondarySteps += r.Steps; c.Segments += r.Segments; c.Candidates += sink.Search.Candidates;
+        c.Steps += r.Steps; c.SecondarySteps += r.Steps; c.Segments += r.Segments; c.Candidates += candidates;
         double throughput = r.Throughput;
-        if (sink.Search.Hit)
-            return throughput * Shade(in sink.Search.HitInfo, sink.Search.HitDirection, depth + 1, weight * throughput, ref tally, ref c, out _);
+        if (hit)
+            return throughput * Shade(in info, hitDirection, depth + 1, weight * throughput, ref tally, ref c, out _);
         return r.Termination == TerminationCode.Escaped && r.Universe == 0 ? throughput * _sky.Radiance(r.Final.Direction) : default;
     }
 
@@ -147,6 +192,25 @@ public sealed class SurfacePaths<TTransport, TStart, TGeometry>
         return !sink.Search.Hit && r.Termination == TerminationCode.Escaped;
     }
 
+    /// <summary>
+    /// A point light's shadow ray from <paramref name="from"/>: launched along the chord towards <paramref name="light"/>
+    /// through the transport; true when it meets no surface before its closest approach to the light. Where no field is
+    /// crossed the ray is the chord and the test is exact; in a field it tests the ray launched at the light, which passes
+    /// the light at a miss distance set by its bending (the exact two-point path is not solved).
+    /// </summary>
+    private bool PointLit(Double3 from, Double3 light, ref RefineTally tally, ref RowCounters c)
+    {
+        Double3 toLight = light - from;
+        double distance = toLight.Length();
+        if (!(distance > 0)) return true;
+        var sink = new RefinedFirstHitSink<TTransport, TStart, TGeometry, TowardLight>(
+            new RayHitSearch<TTransport, TStart, TGeometry>(_transport, _geometry, _refine, tally), new TowardLight(light, _maxSegmentsPerRay));
+        TransportResult r = _transport.Advance(new RayState3(from, toLight / distance), ref sink, ref sink);
+        tally = sink.Search.Tally;
+        c.Steps += r.Steps; c.SecondarySteps += r.Steps; c.Segments += r.Segments; c.Candidates += sink.Search.Candidates;
+        return !sink.Search.Hit || (sink.Inner.Reached && sink.Search.PathToHit > sink.Inner.PathAtLight);
+    }
+
     private Double3 Spawn(Double3 p, Double3 side)
     {
         double offset = SpawnedRays.Offset * (1 + p.MaxAbsComponent());
@@ -154,10 +218,31 @@ public sealed class SurfacePaths<TTransport, TStart, TGeometry>
         return p + side * offset;
     }
 
-    /// <summary>Caps a spawned ray's segments like a camera ray's; keeps nothing.</summary>
-    private struct SegmentCap(int cap) : ISegmentSink
+    /// <summary>
+    /// Stops a point light's shadow ray at the segment where it passes closest to the light, recording the arc length
+    /// there (on the segment's chord); caps its segments like a camera ray's.
+    /// </summary>
+    private struct TowardLight(Double3 light, int cap) : ISegmentSink
     {
         private int _count;
-        public bool Accept(in RaySeg segment) => ++_count < cap;
+        private double _traveledA;
+        public bool Reached;
+        public double PathAtLight;
+
+        public bool Accept(in RaySeg segment)
+        {
+            Double3 chord = segment.B - segment.A;
+            double length2 = chord.LengthSquared();
+            double t = length2 > 0 ? Math.Clamp(Double3.Dot(light - segment.A, chord) / length2, 0, 1) : 1;
+            double traveledA = _traveledA;
+            _traveledA = segment.TraveledB;
+            if (t < 1)
+            {
+                Reached = true;
+                PathAtLight = traveledA + t * (segment.TraveledB - traveledA);
+                return false;
+            }
+            return ++_count < cap;
+        }
     }
 }

@@ -6,8 +6,8 @@ using XPrimeRay.RendererCore.Snapshot;
 namespace XPrimeRay.RendererCore.Film;
 
 /// <summary>
-/// Lambert under one directional light plus ambient, plus emission; the direct term is scaled by the light's visibility
-/// from the point (its shadow ray's verdict, 1 where shadows are not traced).
+/// Lambert under the lights plus ambient, plus emission; each light's direct term is scaled by its visibility from the
+/// point (its shadow ray's verdict, 1 where shadows are not traced), a point light's also by 1/r².
 /// </summary>
 public static class SurfaceShading
 {
@@ -22,6 +22,17 @@ public static class SurfaceShading
     public static Double3 Shade(MaterialTable materials, int material, LightDesc light, Double3 position, Double3 normal,
         bool hasUv, (double U, double V) uv, double visibility = 1)
     {
+        double diffuse = Math.Max(0, -Double3.Dot(normal, light.Direction.Normalized()));
+        return Shade(materials, material, position, hasUv, uv, light.Color * (light.Intensity * diffuse * visibility), light.Ambient);
+    }
+
+    /// <summary>
+    /// Outgoing radiance at a hit under the direct irradiance <paramref name="direct"/> (every light's, with its cosine,
+    /// falloff and visibility) plus <paramref name="ambient"/>: albedo × (direct + ambient) + emission.
+    /// </summary>
+    public static Double3 Shade(MaterialTable materials, int material, Double3 position, bool hasUv, (double U, double V) uv,
+        Double3 direct, double ambient)
+    {
         Double3 albedo = materials.BaseColor[material];
         Double3 emission = materials.Emission[material];
         TextureDesc? baseTexture = hasUv && materials.BaseColorTexture.Length > material ? materials.BaseColorTexture[material] : null;
@@ -35,9 +46,21 @@ public static class SurfaceShading
             long parity = (long)Math.Floor(position.X / s + 1e-7) + (long)Math.Floor(position.Y / s + 1e-7) + (long)Math.Floor(position.Z / s + 1e-7);
             if ((parity & 1) != 0) albedo = materials.CheckerColor[material];
         }
-        double diffuse = Math.Max(0, -Double3.Dot(normal, light.Direction.Normalized()));
-        Double3 lit = light.Color * (light.Intensity * diffuse * visibility) + new Double3(light.Ambient, light.Ambient, light.Ambient);
+        Double3 lit = direct + new Double3(ambient, ambient, ambient);
         return Double3.Mul(albedo, lit) + emission;
+    }
+
+    /// <summary>
+    /// Irradiance from point light <paramref name="light"/> on a surface at <paramref name="position"/> with unit facing
+    /// <paramref name="normal"/>: Color·Intensity·cos θ / r² (0 when the light is behind the surface), unshadowed.
+    /// </summary>
+    public static Double3 PointIrradiance(PointLightDesc light, Double3 position, Double3 normal)
+    {
+        Double3 toLight = light.Position - position;
+        double r2 = toLight.LengthSquared();
+        if (!(r2 > 0)) return default;
+        double cos = Double3.Dot(normal, toLight) / Math.Sqrt(r2);
+        return cos > 0 ? light.Color * (light.Intensity * cos / r2) : default;
     }
 
     /// <summary>Cosine of the light's incidence on a surface with unit facing <paramref name="normal"/> (0 when the light is behind it).</summary>

@@ -2,7 +2,7 @@ using XPrimeRay.RendererCore.Common;
 
 namespace XPrimeRay.RendererCore.Scene;
 
-/// <summary>One directional light plus a constant ambient term.</summary>
+/// <summary>One directional light, any number of point lights, and a constant ambient term.</summary>
 public sealed record LightDesc
 {
     /// <summary>Direction the light travels (from the light towards the scene).</summary>
@@ -10,4 +10,6 @@ public sealed record LightDesc
     public Double3 Color { get; init; } = new(1, 1, 1);
     public double Intensity { get; init; } = 1;
     public double Ambient { get; init; } = 0.15;
+    /// <summary>Point lights besides the directional one, each casting its own shadows.</summary>
+    public System.Collections.Generic.IReadOnlyList<PointLightDesc> Points { get; init; } = [];
 }

@@ -12,6 +12,12 @@ public sealed record MaterialDesc
     public MaterialKind Kind { get; init; } = MaterialKind.Diffuse;
     /// <summary>Index of refraction inside a dielectric (the outside is vacuum, n = 1); used by dielectrics only.</summary>
     public double Ior { get; init; } = DefaultIor;
+    /// <summary>
+    /// Path of a field bound to a dielectric's interior ("fields/&lt;name&gt;"), or null for homogeneous glass of index
+    /// <see cref="Ior"/>. The field then acts only inside the object: its n there sets the Snell jump at the surface,
+    /// and rays inside curve through it (docs/GEOMETRY.md "Dielectrics with a field inside").
+    /// </summary>
+    public string? InteriorField { get; init; }
     public Double3 BaseColor { get; init; } = new(0.8, 0.8, 0.8);
     public Double3 Emission { get; init; }
     /// <summary>Second colour of the checker; null means no checker.</summary>

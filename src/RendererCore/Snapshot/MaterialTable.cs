@@ -12,6 +12,8 @@ public sealed class MaterialTable
     public MaterialKind[] Kind { get; init; } = [];
     /// <summary>Interior index of each dielectric (1 for other kinds).</summary>
     public double[] Ior { get; init; } = [];
+    /// <summary>Path of the field bound to each dielectric's interior, or null (homogeneous, <see cref="Ior"/>; other kinds).</summary>
+    public string?[] InteriorField { get; init; } = [];
     public Double3[] Emission { get; init; } = [];
     public bool[] HasChecker { get; init; } = [];
     public Double3[] CheckerColor { get; init; } = [];

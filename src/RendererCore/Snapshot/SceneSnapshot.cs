@@ -40,6 +40,15 @@ public sealed class SceneSnapshot
     public System.Collections.Generic.IReadOnlyList<FieldSourceDesc> FieldSources { get; init; } = [];
     public string Name { get; init; } = "scene";
 
+    /// <summary>
+    /// Per material: for a dielectric with a field inside, this snapshot with that field as its only field (same
+    /// geometry, materials and settings), whose transport carries the rays inside the object; null otherwise.
+    /// </summary>
+    public SceneSnapshot?[] InteriorMedia { get; init; } = [];
+
+    /// <summary>The medium inside material <paramref name="material"/>'s objects, or null for homogeneous glass and other kinds.</summary>
+    public SceneSnapshot? InteriorOf(int material) => material < InteriorMedia.Length ? InteriorMedia[material] : null;
+
     /// <summary>The refractive index of this snapshot's fields.</summary>
     public FieldSystem FieldSystem => new(Fields, FieldParams, FieldTLAS);
 

@@ -43,7 +43,8 @@ public static class SnapshotBuilder
     public static SnapshotStages Entities(SceneDescription scene, int maxThreads = -1)
     {
         if (maxThreads == 0 || maxThreads < -1) throw new ArgumentOutOfRangeException(nameof(maxThreads), maxThreads, "a thread count is −1 (every core) or at least 1");
-        var fieldOrder = scene.Fields.OrderBy(f => f.Path, StringComparer.Ordinal).ToArray();
+        HashSet<string> interiorPaths = InteriorFieldPaths(scene);
+        var fieldOrder = scene.Fields.Where(f => !interiorPaths.Contains(f.Path)).OrderBy(f => f.Path, StringComparer.Ordinal).ToArray();
         Aabb3[] meshBounds = scene.Meshes.Select(m => MeshLocalBounds(m.Mesh)).ToArray();
         var shapes = scene.Primitives.Select(p => new PlacedShape(p.Path, p.Kind, -1, p.WorldFromLocal, p.MaterialIndex, p.InnerRadius))
             .Concat(scene.MeshInstances.Select(m => new PlacedShape(m.Path, PrimitiveKind.Mesh, m.MeshIndex, m.WorldFromLocal, m.MaterialIndex, 0)))
@@ -57,11 +58,42 @@ public static class SnapshotBuilder
             InstanceIndex = Enumerable.Range(0, instances.Count).ToArray(),
         };
         CheckMaterials(scene, shapes.Select(p => p.Path).ToArray(), instances.MaterialIndex, geometry.WorldBounds, fields);
+        CheckPointLights(scene);
         Aabb3 region = Aabb3.Empty;
         for (int i = 0; i < fields.Count; i++)
             if ((fields.Flags[i] & FieldFlags.Disabled) == 0) region = Aabb3.Union(region, fields.WorldBounds[i]);
         double scale = SceneScale(geometry.WorldBounds, region, scene.Camera.WorldFromCamera.T);
-        return new SnapshotStages(scene, fields, parameters, instances, geometry, BuildMaterials(scene.Materials), region, scale, maxThreads);
+        var interiors = scene.Fields.Where(f => interiorPaths.Contains(f.Path)).OrderBy(f => f.Path, StringComparer.Ordinal)
+            .Select(f => BuildFields([f]) is var (soa, p) ? new InteriorFieldSet(f.Path, soa, p) : null!).ToArray();
+        return new SnapshotStages(scene, fields, parameters, instances, geometry, BuildMaterials(scene.Materials), region, scale, maxThreads)
+        {
+            Interiors = interiors,
+        };
+    }
+
+    /// <summary>
+    /// The fields bound to dielectrics' interiors, checked: each names a field of the scene, a GRIN one (an interior
+    /// medium is at rest in the object; the Gordon model's moving media are not).
+    /// </summary>
+    private static HashSet<string> InteriorFieldPaths(SceneDescription scene)
+    {
+        var paths = new HashSet<string>(StringComparer.Ordinal);
+        foreach (MaterialDesc m in scene.Materials)
+        {
+            if (m.InteriorField is not { } path) continue;
+            if (m.Kind != MaterialKind.Dielectric)
+                throw new SnapshotBuildException(path, $"material '{m.Name}' binds a field to its interior but is a {m.Kind.ToString().ToLowerInvariant()}; "
+                    + "only a dielectric has an interior that light enters: make it a dielectric or drop the interior field.");
+            FieldSourceDesc? f = scene.Fields.FirstOrDefault(f => f.Path == path);
+            if (f is null)
+                throw new SnapshotBuildException(path, $"material '{m.Name}' binds field '{path}' to its interior, but the scene has no such field; "
+                    + $"fields: {(scene.Fields.Count == 0 ? "none" : string.Join(", ", scene.Fields.Select(x => x.Path)))}.");
+            if (f.Model != MetricModel.GRIN)
+                throw new SnapshotBuildException(path, $"field '{path}' fills dielectric material '{m.Name}' but has model {f.Model}; an interior field is a "
+                    + "GRIN medium at rest in the object: give it \"model\": \"GRIN\".");
+            paths.Add(path);
+        }
+        return paths;
     }
 
     /// <summary>A primitive or a mesh instance, before both go into the instance arrays in path order.</summary>
@@ -196,7 +228,7 @@ public static class SnapshotBuilder
     /// <summary>
     /// Mirrors and dielectrics spawn rays from their surfaces, which only the Tier-0 GRIN transport starts anywhere (a
     /// metric's rays start from the camera's observer, the analytic bend and the Gordon bridge bend relative to the
-    /// camera ray); a dielectric's interior is homogeneous, so it may not overlap a field.
+    /// camera ray); no scene field may reach into a dielectric (its interior is homogeneous, or its own bound field).
     /// </summary>
     private static void CheckMaterials(SceneDescription scene, string[] paths, int[] materialIndex, Aabb3[] bounds, FieldEntitySOA fields)
     {
@@ -220,8 +252,33 @@ public static class SnapshotBuilder
             for (int f = 0; f < fields.Count; f++)
                 if ((fields.Flags[f] & FieldFlags.Disabled) == 0 && fields.WorldBounds[f].Overlaps(bounds[i]))
                     throw new SnapshotBuildException(paths[i], $"dielectric material '{m.Name}' overlaps field '{fields.Paths[f]}': a dielectric's "
-                        + "interior is homogeneous (index ior), so no field may reach into it; move the object or the field apart, or model the glass as a field.");
+                        + "interior is its own medium (index ior, or the field its \"interior\" names), so no scene field may reach into it; move the object "
+                        + "or the field apart, or bind the field to the glass with the material's \"interior\".");
         }
+    }
+
+    /// <summary>
+    /// Point lights are finite and cast shadows, whose rays only the Tier-0 GRIN transport starts at surfaces: in a metric,
+    /// analytic-bend, Gordon or atlas scene they are refused rather than shining through every occluder.
+    /// </summary>
+    private static void CheckPointLights(SceneDescription scene)
+    {
+        var points = scene.Light.Points;
+        for (int i = 0; i < points.Count; i++)
+        {
+            PointLightDesc p = points[i];
+            if (!p.Position.IsFinite() || !(p.Intensity >= 0) || !double.IsFinite(p.Intensity) || !p.Color.IsFinite())
+                throw new SnapshotBuildException($"light/points/{i}", "a point light needs a finite position, a finite colour and an intensity ≥ 0.");
+        }
+        if (points.Count == 0) return;
+        string? why = scene.Metric is not null ? $"the scene has a {scene.Metric.Kind} metric, whose rays start only from the camera's observer"
+            : scene.Atlas is not null ? "the scene has an atlas, whose rays start only from the camera"
+            : scene.Render.Transport == TransportMode.AnalyticBend ? "the analytic bend transport bends rays relative to the camera only"
+            : scene.Render.TransportModel == TransportModel.GordonGeodesic ? "the Gordon transport model launches rays from the camera only"
+            : null;
+        if (why is not null)
+            throw new SnapshotBuildException("light/points", $"the scene has {points.Count} point light(s), whose shadow rays start at surfaces, but {why}; "
+                + "light it with the directional light (light.direction) instead, or render with the GRIN transport.");
     }
 
     private static MaterialTable BuildMaterials(IReadOnlyList<MaterialDesc> src) => new()
@@ -230,6 +287,7 @@ public static class SnapshotBuilder
         BaseColor = src.Select(m => m.BaseColor).ToArray(),
         Kind = src.Select(m => m.Kind).ToArray(),
         Ior = src.Select(m => m.Kind == MaterialKind.Dielectric ? m.Ior : 1).ToArray(),
+        InteriorField = src.Select(m => m.Kind == MaterialKind.Dielectric ? m.InteriorField : null).ToArray(),
         Emission = src.Select(m => m.Emission).ToArray(),
         HasChecker = src.Select(m => m.CheckerColor.HasValue).ToArray(),
         CheckerColor = src.Select(m => m.CheckerColor ?? m.BaseColor).ToArray(),

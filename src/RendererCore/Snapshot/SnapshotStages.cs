@@ -46,6 +46,9 @@ public sealed class SnapshotStages
         _blas = new TriangleBvh?[scene.Meshes.Count];
     }
 
+    /// <summary>Fields bound to dielectrics' interiors, each assembled into its own medium snapshot.</summary>
+    internal InteriorFieldSet[] Interiors { get; init; } = [];
+
     /// <summary>Number of BLAS stages (<see cref="BuildBlas"/>), one per mesh.</summary>
     public int MeshCount => _blas.Length;
 
@@ -80,20 +83,39 @@ public sealed class SnapshotStages
         return AssembleBuilt();
     }
 
-    private SceneSnapshot AssembleBuilt() => new()
+    private SceneSnapshot AssembleBuilt()
+    {
+        var media = new SceneSnapshot?[_materials.Count];
+        TriangleBvh[] meshes = System.Array.ConvertAll(_blas, b => b!);
+        foreach (InteriorFieldSet set in Interiors)
+        {
+            FieldTLAS tlas = new(set.Fields.WorldBounds);
+            Aabb3 region = (set.Fields.Flags[0] & FieldFlags.Disabled) == 0 ? set.Fields.WorldBounds[0] : Aabb3.Empty;
+            Aabb3 grid = region.IsEmpty ? region : region.Expanded(1e-9 * (1 + region.Extent.MaxComponent()));
+            var field = new FieldSystem(set.Fields, set.Parameters, tlas);
+            SceneSnapshot medium = Snapshot(set.Fields, set.Parameters, tlas, region, CurvatureBoundGrid.Build(field, grid, CurvatureGridCells), null, meshes, media, primary: false);
+            for (int m = 0; m < _materials.Count; m++)
+                if (_materials.InteriorField[m] == set.Path) media[m] = medium;
+        }
+        return Snapshot(_fields, _parameters, _fieldTlas, _region, _curvature, _fieldGrid, meshes, media, primary: true);
+    }
+
+    private SceneSnapshot Snapshot(FieldEntitySOA fields, PackedParamBuffer parameters, FieldTLAS? tlas, Aabb3 region, CurvatureBoundGrid curvature,
+        FieldGrid3D? fieldGrid, TriangleBvh[] meshes, SceneSnapshot?[] media, bool primary) => new()
     {
         Name = _scene.Name,
-        Fields = _fields,
-        FieldParams = _parameters,
-        FieldTLAS = _fieldTlas,
-        FieldRegion = _region,
+        Fields = fields,
+        FieldParams = parameters,
+        FieldTLAS = tlas,
+        FieldRegion = region,
+        InteriorMedia = media,
         Instances = _instances,
         Geometry = _geometry,
         GeometryTLAS = _geometryTlas,
-        Meshes = System.Array.ConvertAll(_blas, b => b!),
+        Meshes = meshes,
         SceneScale = _sceneScale,
-        CurvatureGrid = _curvature,
-        FieldGrid = _fieldGrid,
+        CurvatureGrid = curvature,
+        FieldGrid = fieldGrid,
         Materials = _materials,
         Camera = _scene.Camera,
         Light = _scene.Light,
@@ -101,6 +123,7 @@ public sealed class SnapshotStages
         Render = _scene.Render,
         Metric = _scene.Metric,
         FieldSources = _scene.Fields,
-        Atlas = _scene.Atlas is { } atlas ? AtlasSnapshot.Build(atlas) : null,
+        // A medium snapshot only carries rays inside a glass object of this universe.
+        Atlas = primary && _scene.Atlas is { } atlas ? AtlasSnapshot.Build(atlas) : null,
     };
 }

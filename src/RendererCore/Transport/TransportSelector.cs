@@ -125,6 +125,7 @@ public static class TransportSelector
         where TMetric : struct, IMetricField where TConsumer : IGeodesicTransportConsumer
     {
         if (p.Media is not { } media) { WithGeodesicIntegrator(metric, m, s, p, c); return; }
+        GordonMedium.RefuseIndexJumps(media.Fields, media.FieldSystem, s.Tolerance);
         MediumVelocityField velocity = GordonMedium.From(media.FieldSources, media.FieldSystem).Velocity;
         CurvedGordonValidation.Validate(in metric, media, velocity, p.Placement.SceneFromMetric);
         CurvedGordonMedia.Run(metric, media, velocity, p.Placement.SceneFromMetric, new OnMedia<TConsumer>(m, s, p, c));
@@ -210,6 +211,7 @@ public static class TransportSelector
         if (r.TransportModel == TransportModel.GordonGeodesic)
         {
             // The medium's velocities come from the authored fields (validated: |v| < 1, n ≥ 1 unless opted out).
+            GordonMedium.RefuseIndexJumps(snapshot.Fields, snapshot.FieldSystem, r.Tolerance);
             GordonTransportSelector.Run(snapshot, GordonMedium.From(snapshot.FieldSources, snapshot.FieldSystem), consumer);
             return;
         }

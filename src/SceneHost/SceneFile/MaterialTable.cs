@@ -21,6 +21,10 @@ internal sealed class MaterialTable
 
     public IReadOnlyList<MaterialDesc> Materials => _materials;
 
+    /// <summary>Each material's "interior" value, so the scene reader can check that the named field exists.</summary>
+    public IReadOnlyList<(int Material, JsonNode Node)> InteriorReferences => _interiors;
+    private readonly List<(int, JsonNode)> _interiors = [];
+
     public static MaterialTable Read(JsonNode? map, SceneDiagnostics d)
     {
         var table = new MaterialTable(d);
@@ -43,9 +47,11 @@ internal sealed class MaterialTable
                 d.Error(m.Line, m.Column, m.Path, badName, NameCheck.Fix);
                 continue;
             }
-            MaterialDesc material = ReadMaterial(ObjectReader.Open(m.Value, "material", $"material '{m.Key}'", d), m.Key);
+            MaterialDesc material = ReadMaterial(ObjectReader.Open(m.Value, "material", $"material '{m.Key}'", d), m.Key, out JsonNode? interior);
+            int index = m.Key == DefaultName ? 0 : table._materials.Count;
             if (m.Key == DefaultName) table._materials[0] = material;
-            else { table._byName[m.Key] = table._materials.Count; table._materials.Add(material); }
+            else { table._byName[m.Key] = index; table._materials.Add(material); }
+            if (interior is not null) table._interiors.Add((index, interior));
         }
         return table;
     }
@@ -65,7 +71,8 @@ internal sealed class MaterialTable
         }
         if (reference.Kind == JsonKind.Object)
         {
-            _materials.Add(ReadMaterial(ObjectReader.Open(reference, "material", "an inline material", _d), ownerPath + "/material"));
+            _materials.Add(ReadMaterial(ObjectReader.Open(reference, "material", "an inline material", _d), ownerPath + "/material", out JsonNode? interior));
+            if (interior is not null) _interiors.Add((_materials.Count - 1, interior));
             return _materials.Count - 1;
         }
         JsonValueReader.TypeError<int>(reference, _d, "a material name or a material object",
@@ -79,21 +86,30 @@ internal sealed class MaterialTable
     private static string[] KeysOf(MaterialKind kind) => kind switch
     {
         MaterialKind.Mirror => ["baseColor"],
-        MaterialKind.Dielectric => ["ior"],
+        MaterialKind.Dielectric => ["ior", "interior"],
         MaterialKind.Emissive => ["emission"],
         _ => ["baseColor", "emission", "checker"],
     };
 
-    private static MaterialDesc ReadMaterial(ObjectReader? m, string name)
+    private static MaterialDesc ReadMaterial(ObjectReader? m, string name, out JsonNode? interiorNode)
     {
         var defaults = new MaterialDesc();
+        interiorNode = null;
         if (m is null) return new MaterialDesc { Name = name };
         MaterialKind kind = m.Enum("type", "material type", Kinds, lowerCase: true) ?? MaterialKind.Diffuse;
         string[] applies = KeysOf(kind);
-        foreach (string key in new[] { "baseColor", "emission", "checker", "ior" })
+        foreach (string key in new[] { "baseColor", "emission", "checker", "ior", "interior" })
             if (m.Has(key) && Array.IndexOf(applies, key) < 0)
                 m.ErrorAtKey(key, $"\"{key}\" does not apply to a {kind.ToString().ToLowerInvariant()} material",
                     $"remove it (a {kind.ToString().ToLowerInvariant()} material reads {string.Join(", ", applies.Select(k => "\"" + k + "\""))})");
+        string? interior = kind == MaterialKind.Dielectric ? m.String("interior") : null;
+        if (interior is not null)
+        {
+            interiorNode = m.Get("interior");
+            if (m.Has("ior"))
+                m.ErrorAtKey("ior", "\"ior\" and \"interior\" both give the glass's index",
+                    "remove \"ior\": with a field inside, the index at each point is the field's n");
+        }
         ObjectReader? checker = m.Object("checker", "checker", "the checker pattern");
         Double3? checkerColor = checker is null ? null : checker.Color("color") ?? new Double3(0.1, 0.1, 0.1);
         return new MaterialDesc
@@ -101,6 +117,7 @@ internal sealed class MaterialTable
             Name = name,
             Kind = kind,
             Ior = m.Number("ior", NumberRule.Positive) ?? MaterialDesc.DefaultIor,
+            InteriorField = interior is null ? null : "fields/" + interior,
             BaseColor = m.Color("baseColor") ?? defaults.BaseColor,
             Emission = m.Color("emission") ?? defaults.Emission,
             CheckerColor = checkerColor,

@@ -23,6 +23,7 @@ internal static class SceneReader
         CameraDesc camera = CameraReader.Read(s.Object("camera", "camera", "the camera"));
         IReadOnlyList<FieldSourceDesc> fields = FieldReader.ReadAll(s.Array("fields", "[ { \"rOuter\": 1 } ]"), d, options);
         MaterialTable materials = MaterialTable.Read(s.Get("materials"), d);
+        CheckInteriorFields(materials, fields, d);
         MeshLibrary meshes = MeshLibrary.Read(s.Get("meshes"), d, baseDirectory, options);
         var meshInstances = new List<MeshInstanceRef>();
         IReadOnlyList<PrimitiveDesc> primitives = PrimitiveReader.ReadAll(s.Array("objects", "[ { \"type\": \"sphere\" } ]"), materials,
@@ -38,6 +39,24 @@ internal static class SceneReader
             Name = name, Camera = camera, Fields = fields, Primitives = primitives, Materials = materials.Materials,
             Light = light, Background = background, Render = render, Metric = metric, Atlas = atlas,
         }, meshInstances);
+    }
+
+    /// <summary>A dielectric's "interior" must name a field of the scene.</summary>
+    private static void CheckInteriorFields(MaterialTable materials, IReadOnlyList<FieldSourceDesc> fields, SceneDiagnostics d)
+    {
+        foreach ((int material, JsonNode node) in materials.InteriorReferences)
+        {
+            string path = materials.Materials[material].InteriorField!;
+            bool found = false;
+            foreach (FieldSourceDesc f in fields) found |= f.Path == path;
+            if (found) continue;
+            var names = new List<string>();
+            foreach (FieldSourceDesc f in fields) names.Add(f.Path["fields/".Length..]);
+            string? close = KeySuggester.Closest(node.Text, names);
+            d.Error(node, $"no field is named '{node.Text}'",
+                (close is null ? "" : $"did you mean '{close}'? ") + (names.Count == 0 ? "add the field under \"fields\" with \"name\": \"" + node.Text + "\""
+                    : $"fields: {string.Join(", ", names)}"));
+        }
     }
 
     /// <summary>False for another version of the format: its keys would mean other things, so nothing else is checked.</summary>

@@ -70,14 +70,16 @@ public static class SingleRayTracer
         TerminationCode? cut = null;
         // Through mirrors and dielectrics the ray goes on along the branch the renderer's first split would follow:
         // the refracted ray where there is one, the reflected ray under total internal reflection and at mirrors.
-        while (runner.Hit is { } hit && SurfaceBranch.Follow(snapshot, hit, runner.HitDirection, out RayState3 next, out TraceInterfaceEvent e, segments.Count - 1, runner.PathToHit))
+        while (runner.Hit is { } hit && SurfaceBranch.Follow(snapshot, hit, runner.HitDirection, out RayState3 next, out TraceInterfaceEvent e, segments.Count - 1, runner.PathToHit,
+            out SceneSnapshot medium))
         {
             if (depth >= r.MaxPathDepth) { cut = TerminationCode.PathDepth; break; }
             interfaces.Add(e);
             weight *= e.FollowedWeight;
             int offset = segments.Count;
-            runner = new OneRay(snapshot, next);
-            TransportSelector.Run(snapshot, runner);
+            // Inside a dielectric filled by a field, the field's own transport (the medium snapshot) carries the ray.
+            runner = new OneRay(medium, next);
+            TransportSelector.Run(medium, runner);
             segments.AddRange(runner.Segments);
             foreach (var later in runner.Interfaces) interfaces.Add(later with { Segment = later.Segment + offset });
             weight *= runner.Result.Throughput;

@@ -16,10 +16,12 @@ internal static class SurfaceBranch
     /// dielectric the refracted ray with weight T (the reflected one under total internal reflection), at a mirror the
     /// reflection with its largest channel reflectance as weight.
     /// </summary>
+    /// <remarks><paramref name="medium"/>: the snapshot whose transport carries the spawned ray — <paramref name="snapshot"/>,
+    /// or the medium of a dielectric filled by a field when the ray goes (or stays) inside it.</remarks>
     public static bool Follow(SceneSnapshot snapshot, in GeometryHit hit, Double3 arriving, out RayState3 next, out TraceInterfaceEvent e,
-        int segment, double pathLength)
+        int segment, double pathLength, out SceneSnapshot medium)
     {
-        next = default; e = null!;
+        next = default; e = null!; medium = snapshot;
         int material = snapshot.Instances.MaterialIndex[hit.InstanceIndex];
         MaterialKind kind = snapshot.Materials.Kind[material];
         if (kind is not (MaterialKind.Mirror or MaterialKind.Dielectric)) return false;
@@ -41,13 +43,15 @@ internal static class SurfaceBranch
             e = new TraceInterfaceEvent(InterfaceEvent.Reflect, segment, hit.Position, pathLength, w, 0);
             return true;
         }
-        double ior = snapshot.Materials.Ior[material];
+        double ior = DielectricSurface.InteriorIndex(snapshot, material, hit.Position, -hit.Normal);
         double n1 = entering ? 1 : ior, n2 = entering ? ior : 1;
         facing = DielectricSurface.Normal(d, facing, geometric, n1, n2);
         InterfaceEvent ev = Interface.FollowTransmitted(d, facing, n1, n2, out Double3 outgoing, out double weight, out double other);
         Double3 side = ev == InterfaceEvent.Refract ? -geometric : geometric;
         next = new RayState3(hit.Position + side * offset, outgoing, pathLength);
         e = new TraceInterfaceEvent(ev, segment, hit.Position, pathLength, weight, other);
+        // In through the surface, or reflected back inside it: the interior's own transport.
+        if (entering == (ev == InterfaceEvent.Refract) && snapshot.InteriorOf(material) is { } inside) medium = inside;
         return true;
     }
 }

@@ -42,6 +42,27 @@ public sealed class GordonMedium
         return new GordonMedium(MediumVelocityField.FromFields(ordered));
     }
 
+    /// <summary>
+    /// The Gordon tier integrates the fields' optical metric as a smooth metric: it has no interfaces, so where n jumps
+    /// (a field whose δn is not 0 at its support's edge) it would cross without refracting. A jump larger than
+    /// <paramref name="tolerance"/> (the run's local error tolerance: a jump of δ turns a ray by about δ·tan θ, below
+    /// what one step may err by) is refused, naming the field; the GRIN transport refracts there (docs/GEOMETRY.md "Index jumps").
+    /// </summary>
+    /// <exception cref="SnapshotBuildException">An enabled field jumps by more than the tolerance at its edge.</exception>
+    public static void RefuseIndexJumps(FieldEntitySOA fields, FieldSystem index, double tolerance)
+    {
+        for (int i = 0; i < fields.Count; i++)
+        {
+            if ((fields.Flags[i] & FieldFlags.Disabled) != 0) continue;
+            double jump = index.EdgeJump(i);
+            if (!(jump > tolerance)) continue;
+            throw new SnapshotBuildException(fields.Paths[i], $"n jumps by {F(jump)} across this field's boundary (its δn at rOuter), more than the "
+                + $"tolerance {F(tolerance)}, and the Gordon transport model integrates the optical metric with no interfaces, so it cannot refract there; "
+                + "give the field a profile that reaches 0 at its edge (e.g. a Power curve, or a Luneburg lens with profileRadius = rOuter), "
+                + "or render with transportModel \"Grin\", which refracts at the jump.");
+        }
+    }
+
     /// <summary>Media at rest (the snapshot carries no velocities): only n is checked, and n &lt; 1 is refused.</summary>
     public static GordonMedium AtRest(SceneSnapshot snapshot)
     {
