@@ -24,6 +24,24 @@ public static class DielectricSurface
         return medium.FieldSystem.IndexAt(position + inward.Normalized() * offset, out _);
     }
 
+    /// <summary>
+    /// The tangent of a curved path in <paramref name="field"/> where it meets a surface at <paramref name="hit"/>, from
+    /// the transport's state at the start of the chord the hit was found on (<paramref name="start"/>, its tangent exact):
+    /// the tangent turns by the ray equation's acceleration a along the way, so over the chord's part of length s,
+    /// t(hit) ≈ t₀ + (a(x₀) + a(hit))·s/2 (trapezoid rule, error O(s³·|a''|)). Refraction out of a field-filled glass needs
+    /// the tangent, not the chord, which is off by ~|a|·L/2 (1e-3 rad for a Luneburg ball's τ-bounded pieces).
+    /// </summary>
+    public static Double3 ArrivingTangent(in Fields.FieldSystem field, in Transport.RayState3 start, Double3 hit)
+    {
+        Double3 t0 = start.Direction.Normalized();
+        double s = (hit - start.Position).Length();
+        Double3 a0 = field.AccelAt(start.Position, t0);
+        // Predictor, then the trapezoid corrector with the acceleration at the hit along the predicted tangent.
+        Double3 predicted = (t0 + a0 * s).Normalized();
+        Double3 t = t0 + (a0 + field.AccelAt(hit, predicted)) * (0.5 * s);
+        return t.IsFinite() && t.Length() > 0 ? t.Normalized() : t0;
+    }
+
     public static Double3 Normal(Double3 d, Double3 shading, Double3 geometric, double n1, double n2)
     {
         Double3 m = Double3.Dot(shading, geometric) > 0 ? shading : geometric;

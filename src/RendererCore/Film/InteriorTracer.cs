@@ -1,3 +1,4 @@
+using System.Runtime.CompilerServices;
 using XPrimeRay.RendererCore.Geometry;
 using XPrimeRay.RendererCore.Snapshot;
 using XPrimeRay.RendererCore.Transport;
@@ -11,7 +12,10 @@ namespace XPrimeRay.RendererCore.Film;
 /// </summary>
 internal abstract class InteriorTracer<TGeometry> where TGeometry : struct, IGeometryQueryProvider
 {
-    /// <summary>Advances <paramref name="start"/> to its first surface hit (or its end), as a spawned ray of the surface paths.</summary>
+    /// <summary>
+    /// Advances <paramref name="start"/> to its first surface hit (or its end), as a spawned ray of the surface paths;
+    /// <paramref name="hitDirection"/> is the path's tangent at the hit (<see cref="DielectricSurface.ArrivingTangent"/>).
+    /// </summary>
     public abstract TransportResult Advance(RayState3 start, int maxSegments, ref RefineTally tally, out bool hit, out GeometryHit info,
         out Common.Double3 hitDirection, out long candidates);
 
@@ -27,10 +31,10 @@ internal abstract class InteriorTracer<TGeometry> where TGeometry : struct, IGeo
     {
         public InteriorTracer<TGeometry>? Created;
         public void Run<TTransport, TStart>(TTransport transport) where TTransport : struct, IRayTransport<TStart> where TStart : struct =>
-            Created = new Of<TTransport, TStart>(transport, geometry, RefinePolicy.Of(medium, transport.CanRetrace));
+            Created = new Of<TTransport, TStart>(transport, geometry, RefinePolicy.Of(medium, transport.CanRetrace), medium.FieldSystem);
     }
 
-    private sealed class Of<TTransport, TStart>(TTransport transport, TGeometry geometry, RefinePolicy refine) : InteriorTracer<TGeometry>
+    private sealed class Of<TTransport, TStart>(TTransport transport, TGeometry geometry, RefinePolicy refine, Fields.FieldSystem field) : InteriorTracer<TGeometry>
         where TTransport : struct, IRayTransport<TStart> where TStart : struct
     {
         public override TransportResult Advance(RayState3 start, int maxSegments, ref RefineTally tally, out bool hit, out GeometryHit info,
@@ -40,7 +44,11 @@ internal abstract class InteriorTracer<TGeometry> where TGeometry : struct, IGeo
                 new RayHitSearch<TTransport, TStart, TGeometry>(transport, geometry, refine, tally), new SegmentCap(maxSegments));
             TransportResult r = transport.Advance(start, ref sink, ref sink);
             tally = sink.Search.Tally;
-            hit = sink.Search.Hit; info = sink.Search.HitInfo; hitDirection = sink.Search.HitDirection; candidates = sink.Search.Candidates;
+            hit = sink.Search.Hit; info = sink.Search.HitInfo; candidates = sink.Search.Candidates;
+            // The surface refracts the path's tangent where it arrives, not the chord it was found on.
+            hitDirection = !hit ? default
+                : typeof(TStart) == typeof(RayState3) ? DielectricSurface.ArrivingTangent(in field, Unsafe.As<TStart, RayState3>(ref sink.Search.HitPieceState), info.Position)
+                : sink.Search.HitDirection;
             return r;
         }
     }

@@ -37,12 +37,14 @@ public struct CurvedHitRefiner<TTransport, TStart, TGeometry> : ISegmentSink, IS
     public double PathToHit;
     /// <summary>The sub-chord the hit was found on.</summary>
     public RaySeg HitPiece;
+    /// <summary>The re-integrated state at the start of <see cref="HitPiece"/> (its exact position and tangent).</summary>
+    public TStart HitPieceState;
     public long SubChords, Unresolved, Steps;
 
     public CurvedHitRefiner(TTransport transport, TGeometry geometry, double tau, int depth, double traveledA)
     {
         _transport = transport; _geometry = geometry; _tau = tau; _depth = depth; _traveledA = traveledA;
-        _pending = default; Hit = false; HitInfo = default; PathToHit = -1; HitPiece = default;
+        _pending = default; Hit = false; HitInfo = default; PathToHit = -1; HitPiece = default; HitPieceState = default;
         SubChords = Unresolved = Steps = 0;
     }
 
@@ -81,7 +83,7 @@ public struct CurvedHitRefiner<TTransport, TStart, TGeometry> : ISegmentSink, IS
                 SubChords += child.SubChords; Unresolved += child.Unresolved; Steps += child.Steps + r.Steps;
                 if (child.Hit)
                 {
-                    Hit = true; HitInfo = child.HitInfo; PathToHit = child.PathToHit; HitPiece = child.HitPiece;
+                    Hit = true; HitInfo = child.HitInfo; PathToHit = child.PathToHit; HitPiece = child.HitPiece; HitPieceState = child.HitPieceState;
                     return false;
                 }
                 _traveledA = piece.TraveledB;
@@ -98,7 +100,7 @@ public struct CurvedHitRefiner<TTransport, TStart, TGeometry> : ISegmentSink, IS
         SubChords++;
         if (_geometry.ClosestHit(piece, out GeometryHit h, out _))
         {
-            Hit = true; HitInfo = h; HitPiece = piece;
+            Hit = true; HitInfo = h; HitPiece = piece; HitPieceState = _pending;
             PathToHit = _traveledA + h.T * length;
             return false;
         }

@@ -29,6 +29,10 @@ public struct RayHitSearch<TTransport, TStart, TGeometry>
     public GeometryHit HitInfo;
     /// <summary>Direction of the chord or sub-chord the hit was found on (orients the shading normal).</summary>
     public Common.Double3 HitDirection;
+    /// <summary>Start of that chord or sub-chord (its end is the start plus <see cref="HitDirection"/>).</summary>
+    public Common.Double3 HitPieceStart;
+    /// <summary>The transport's state at <see cref="HitPieceStart"/> (the segment's start state, or the refined sub-chord's).</summary>
+    public TStart HitPieceState;
     public double PathToHit;
     /// <summary>Index of the hit segment in the chain, and the integration steps taken up to its end.</summary>
     public int HitSegment, HitSteps;
@@ -41,7 +45,7 @@ public struct RayHitSearch<TTransport, TStart, TGeometry>
         _transport = transport; _geometry = geometry; _tau = policy.Tau; _refine = policy.Enabled; _anyGeometry = policy.AnyGeometry; Tally = tally;
         _geometryUniverses = policy.GeometryUniverses; HitUniverse = 0;
         _traveledA = 0; _index = 0;
-        Hit = false; HitInfo = default; HitDirection = default; PathToHit = -1; HitSegment = -1; HitSteps = 0; Candidates = 0;
+        Hit = false; HitInfo = default; HitDirection = default; HitPieceStart = default; HitPieceState = default; PathToHit = -1; HitSegment = -1; HitSteps = 0; Candidates = 0;
     }
 
     /// <summary>Tests the next segment (start state <paramref name="start"/>, <paramref name="steps"/> taken to its end); false once it hit.</summary>
@@ -52,7 +56,8 @@ public struct RayHitSearch<TTransport, TStart, TGeometry>
         _traveledA = seg.TraveledB;
         if (!_anyGeometry || seg.Universe >= _geometryUniverses) return true;
         bool found;
-        Common.Double3 direction = seg.B - seg.A;
+        Common.Double3 direction = seg.B - seg.A, pieceStart = seg.A;
+        TStart pieceState = start;
         GeometryHit h;
         double pathToHit = -1;
         bool curved = _refine && seg.RadiusBound > _tau && _geometry.CapsuleTouchesSurface(seg);
@@ -62,7 +67,7 @@ public struct RayHitSearch<TTransport, TStart, TGeometry>
             found = CurvedHitRefiner<TTransport, TStart, TGeometry>.Refine(_transport, _geometry, _tau, start, seg, traveledA, out var r);
             Tally.SubChords += r.SubChords; Tally.Unresolved += r.Unresolved; Tally.Steps += r.Steps;
             h = r.HitInfo;
-            if (found) { pathToHit = r.PathToHit; direction = r.HitPiece.B - r.HitPiece.A; }
+            if (found) { pathToHit = r.PathToHit; direction = r.HitPiece.B - r.HitPiece.A; pieceStart = r.HitPiece.A; pieceState = r.HitPieceState; }
         }
         else
         {
@@ -73,7 +78,7 @@ public struct RayHitSearch<TTransport, TStart, TGeometry>
         }
         if (!found) return true;
         Hit = true; HitInfo = h; PathToHit = pathToHit; HitSegment = index; HitSteps = steps; HitUniverse = seg.Universe;
-        HitDirection = direction;
+        HitDirection = direction; HitPieceStart = pieceStart; HitPieceState = pieceState;
         return false;
     }
 }

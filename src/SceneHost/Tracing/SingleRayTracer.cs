@@ -77,9 +77,13 @@ public static class SingleRayTracer
             interfaces.Add(e);
             weight *= e.FollowedWeight;
             int offset = segments.Count;
-            // Inside a dielectric filled by a field, the field's own transport (the medium snapshot) carries the ray.
-            runner = new OneRay(medium, next);
+            // Inside a dielectric filled by a field, the field's own transport (the medium snapshot) carries the ray. The
+            // spawned ray starts its chain at path length 0, as the renderer's do (Pass-2 measures a segment's arc length
+            // from the chain's start), and its path lengths are shifted onto the whole path's afterwards.
+            double before = next.PathLength;
+            runner = new OneRay(medium, new RayState3(next.Position, next.Direction), interior: !ReferenceEquals(medium, snapshot));
             TransportSelector.Run(medium, runner);
+            runner.ShiftPathLength(before);
             segments.AddRange(runner.Segments);
             foreach (var later in runner.Interfaces) interfaces.Add(later with { Segment = later.Segment + offset });
             weight *= runner.Result.Throughput;
@@ -111,7 +115,18 @@ public static class SingleRayTracer
         public Double3 HitDirection;
         public IReadOnlyList<TraceInterfaceEvent> Interfaces = [];
 
-        public OneRay(SceneSnapshot snapshot, RayState3 start) { _snapshot = snapshot; _start = start; }
+        private readonly bool _interior;
+
+        public OneRay(SceneSnapshot snapshot, RayState3 start, bool interior = false) { _snapshot = snapshot; _start = start; _interior = interior; }
+
+        /// <summary>Adds <paramref name="s"/> to every path length this ray reported (it started at 0 instead of <paramref name="s"/>).</summary>
+        public void ShiftPathLength(double s)
+        {
+            for (int i = 0; i < Segments.Count; i++) { RaySeg g = Segments[i]; g.TraveledB += s; Segments[i] = g; }
+            Interfaces = [.. System.Linq.Enumerable.Select(Interfaces, e => e with { PathLength = e.PathLength + s })];
+            PathToHit += s;
+            Result.Final.PathLength += s;
+        }
 
         public void Run<TTransport, TStart>(TTransport transport) where TTransport : struct, IRayTransport<TStart> where TStart : struct
         {
@@ -120,7 +135,13 @@ public static class SingleRayTracer
             var sink = new InterfaceEventSink<TStart, RefinedFirstHitSink<TTransport, TStart, BVHGeometryQueryProvider, SegmentListSink>>(new(
                 new(transport, new BVHGeometryQueryProvider(_snapshot), policy, policy.SingleRay), new SegmentListSink(Segments)));
             Result = transport.Advance(_start, ref sink, ref sink);
-            if (sink.Inner.Search.Hit) { Hit = sink.Inner.Search.HitInfo; PathToHit = sink.Inner.Search.PathToHit; HitDirection = sink.Inner.Search.HitDirection; }
+            if (sink.Inner.Search.Hit)
+            {
+                Hit = sink.Inner.Search.HitInfo; PathToHit = sink.Inner.Search.PathToHit; HitDirection = sink.Inner.Search.HitDirection;
+                // Inside a field-filled glass the surface refracts the path's tangent, as the renderer's interior tracer does.
+                if (_interior && sink.Inner.Search.HitPieceState is RayState3 pieceStart)
+                    HitDirection = RendererCore.Film.DielectricSurface.ArrivingTangent(_snapshot.FieldSystem, pieceStart, Hit.Value.Position);
+            }
             Interfaces = sink.Events(Segments, Result.InterfaceLoss);
         }
     }
