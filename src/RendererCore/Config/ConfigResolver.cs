@@ -55,6 +55,7 @@ public static class ConfigResolver
             CheckApplies(scene, layers[i]);
             if (metric is not null) metric = MetricLayer.Apply(metric, layers[i].Metric.Settings);
         }
+        LightDesc light = scene.Light;
         int rowsPerBand = DefaultRowsPerBand, maxSegments = DefaultMaxSegmentsPerRay;
         double? timeBudget = null;
         bool projection = false, strict = false, softGate = r.RefinePixelBudget > 0;
@@ -91,12 +92,19 @@ public static class ConfigResolver
             rowsPerBand = o.Budget.RowsPerBand ?? rowsPerBand;
             timeBudget = o.Budget.TimeBudgetSeconds ?? timeBudget;
             strict = o.Debug.StrictInvariants ?? strict;
+            r = r with { Shadows = o.Shading.Shadows ?? r.Shadows, MaxPathDepth = o.Shading.MaxPathDepth ?? r.MaxPathDepth };
+            light = light with
+            {
+                Intensity = o.Shading.LightIntensity ?? light.Intensity, Ambient = o.Shading.Ambient ?? light.Ambient,
+                Points = o.Shading.PointLightScale is { } k ? [.. light.Points.Select(p => p with { Intensity = p.Intensity * k })] : light.Points,
+            };
         }
         // The Gordon bridge always integrates with DOPRI5 (GordonTransportSelector): say so rather than echo the Tier-0 choice.
         if (r.TransportModel == TransportModel.GordonGeodesic && metric is null) r = r with { Integrator = IntegratorKind.DOPRI5 };
         // §14.4: no unseeded randomness in deterministic mode.
         if (deterministic) probeChance = 0;
         CheckRayMarchApplies(scene, r, layers.Skip(research.Enabled ? 1 : 0).ToArray());
+        CheckShadingApplies(scene, r, metric, layers.Skip(research.Enabled ? 1 : 0).ToArray());
         ValidateRanges(cam, r, rowsPerBand, maxSegments, timeBudget, probeChance);
         CheckCameraModel(cam);
         if (metric is null) CheckTier(tier, r, deterministic, projection, timeBudget);
@@ -140,15 +148,21 @@ public static class ConfigResolver
         foreach (string key in values.Keys.Where(k => k.StartsWith("raymarch.", StringComparison.Ordinal) && !rayMarch.Contains(k)).ToArray())
             values.Remove(key);
         // Shadow and spawned rays start at surfaces, which only the Tier-0 GRIN transport does (docs/GEOMETRY.md).
-        if (metric is null && r.Transport == TransportMode.IntegratedField && r.TransportModel == TransportModel.Grin)
+        if (SpawnsAtSurfaces(metric, r))
         {
             values["shading.shadows"] = B(r.Shadows);
             values["shading.maxPathDepth"] = I(r.MaxPathDepth);
         }
+        if (HasSurfaces(scene))
+        {
+            values["shading.lightIntensity"] = D(light.Intensity);
+            values["shading.ambient"] = D(light.Ambient);
+            if (light.Points.Count > 0) values["shading.pointLights"] = string.Join("; ", light.Points.Select(p => D(p.Intensity)));
+        }
         if (metric is not null) MetricLayer.AddValues(values, metric, scene.Fields.Count(f => (f.Flags & Fields.FieldFlags.Disabled) == 0));
         return new EffectiveConfig
         {
-            Scene = scene with { Camera = cam, Render = r, Metric = metric },
+            Scene = scene with { Camera = cam, Render = r, Metric = metric, Light = light },
             Values = values,
             Tier = tier,
             DeterministicMode = deterministic,
@@ -271,6 +285,33 @@ public static class ConfigResolver
                 if (gordon && key == RayMarchKeys.Integrator && o.RayMarch.Integrator != IntegratorKind.DOPRI5)
                     throw new ConfigRefusedException($"{key}={o.RayMarch.Integrator} does not apply to {what}: it integrates with DOPRI5 only.");
             }
+    }
+
+    /// <summary>Shadow and spawned rays start at surfaces, which only the Tier-0 GRIN transport does (docs/GEOMETRY.md).</summary>
+    private static bool SpawnsAtSurfaces(MetricDesc? metric, RenderSettingsDesc r) =>
+        metric is null && r.Transport == TransportMode.IntegratedField && r.TransportModel == TransportModel.Grin;
+
+    private static bool HasSurfaces(SceneDescription scene) => scene.Primitives.Count + scene.MeshInstances.Count > 0;
+
+    /// <summary>A shading key the user set must be one the scene reads: shadows and path depth where rays start at surfaces, the lights where there are surfaces.</summary>
+    private static void CheckShadingApplies(SceneDescription scene, RenderSettingsDesc r, MetricDesc? metric, IReadOnlyList<ResearchModeOverrides> userLayers)
+    {
+        foreach (ResearchModeOverrides o in userLayers)
+        {
+            ShadingOverrides s = o.Shading;
+            string? spawnKey = s.Shadows is not null ? "shading.shadows" : s.MaxPathDepth is not null ? "shading.maxPathDepth" : null;
+            if (spawnKey is not null && !SpawnsAtSurfaces(metric, r))
+                throw new ConfigRefusedException($"{spawnKey} does not apply to this scene: shadow and spawned rays start at surfaces, which only the "
+                    + "Tier-0 GRIN transport does (this scene's light " + (metric is not null ? $"follows the {metric.Kind} metric" : r.Transport == TransportMode.AnalyticBend
+                        ? "takes the analytic bend" : "takes the Gordon bridge") + "); drop it.");
+            string? lightKey = s.LightIntensity is not null ? "shading.lightIntensity" : s.Ambient is not null ? "shading.ambient" : s.PointLightScale is not null ? "shading.pointLightScale" : null;
+            if (lightKey is not null && !HasSurfaces(scene))
+                throw new ConfigRefusedException($"{lightKey} does not apply to this scene: it has no objects for the light to shade; drop it.");
+            if (s.PointLightScale is not null && scene.Light.Points.Count == 0)
+                throw new ConfigRefusedException("shading.pointLightScale does not apply to this scene: it has no point lights (light.points); drop it, or set shading.lightIntensity for the directional light.");
+            if (s.MaxPathDepth is { } depth && depth > RenderSettingsDesc.MaxPathDepthLimit)
+                throw new ConfigRefusedException($"shading.maxPathDepth must be from 1 to {RenderSettingsDesc.MaxPathDepthLimit} (got {depth}).");
+        }
     }
 
     private static void CheckTier(IntegratorTier tier, RenderSettingsDesc r, bool deterministic, bool projection, double? budget)

@@ -88,6 +88,24 @@ public sealed record MetricSettingOverrides
     public IReadOnlyList<KeyValuePair<string, string>> Settings { get; init; } = [];
 }
 
+/// <summary>
+/// Shading group: how surfaces are lit (<c>--set shading.KEY=VALUE</c>). Shadows and the path depth apply where rays
+/// start at surfaces (Tier-0 GRIN scenes); the light keys wherever the scene has surfaces to light.
+/// </summary>
+public sealed record ShadingOverrides
+{
+    /// <summary>Trace shadow rays (the scene's <c>render.shadows</c>).</summary>
+    public bool? Shadows { get; init; }
+    /// <summary>Surfaces a path may meet at mirrors and dielectrics (the scene's <c>render.maxPathDepth</c>).</summary>
+    public int? MaxPathDepth { get; init; }
+    /// <summary>The directional light's intensity (the scene's <c>light.intensity</c>).</summary>
+    public double? LightIntensity { get; init; }
+    /// <summary>The ambient term (the scene's <c>light.ambient</c>).</summary>
+    public double? Ambient { get; init; }
+    /// <summary>Multiplies every point light's intensity.</summary>
+    public double? PointLightScale { get; init; }
+}
+
 /// <summary>Typed Research Mode overrides, one record per charter group (§14.2), plus the metric scenes' own group.</summary>
 public sealed record ResearchModeOverrides
 {
@@ -98,4 +116,5 @@ public sealed record ResearchModeOverrides
     public BudgetOverrides Budget { get; init; } = new();
     public DebugOverrides Debug { get; init; } = new();
     public MetricSettingOverrides Metric { get; init; } = new();
+    public ShadingOverrides Shading { get; init; } = new();
 }

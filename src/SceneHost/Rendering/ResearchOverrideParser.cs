@@ -23,8 +23,17 @@ public static class ResearchOverrideParser
         ["softgate.enabled"] = "true | false", ["softgate.randomProbeChance"] = "number in [0, 1]", ["softgate.maxProbesPerPixel"] = "whole number ≥ 1",
         ["budget.rowsPerBand"] = "whole number ≥ 1", ["budget.timeBudgetSeconds"] = "positive number",
         ["debug.strictInvariants"] = "true | false",
+        ["shading.shadows"] = "true | false", ["shading.maxPathDepth"] = "whole number in 1..64",
+        ["shading.lightIntensity"] = "number ≥ 0", ["shading.ambient"] = "number ≥ 0", ["shading.pointLightScale"] = "number ≥ 0",
         [MetricKeys] = "a metric scene's own settings, named as in its \"metric\" object (metric.tolerance, metric.spin, metric.observer.kind, metric.disk.innerRadius…; docs/SCENE_FORMAT.md)",
     };
+
+    private static double NonNegative(string key, string value, string expected)
+    {
+        double v = ValueParsing.Real(key, value, expected);
+        if (!(v >= 0) || !double.IsFinite(v)) throw new UsageException($"{key} must be a number ≥ 0 (got {value})."); 
+        return v;
+    }
 
     /// <summary>A camera model from its scene-file name (any letter case).</summary>
     public static RendererCore.CameraModel.CameraModelKind CameraModelName(string value) =>
@@ -75,6 +84,11 @@ public static class ResearchOverrideParser
                 "budget.rowsPerBand" => o with { Budget = o.Budget with { RowsPerBand = ValueParsing.Positive(key, value, expected) } },
                 "budget.timeBudgetSeconds" => o with { Budget = o.Budget with { TimeBudgetSeconds = ValueParsing.PositiveReal(key, value, expected) } },
                 "debug.strictInvariants" => o with { Debug = o.Debug with { StrictInvariants = ValueParsing.Parse(key, value, expected, bool.Parse) } },
+                "shading.shadows" => o with { Shading = o.Shading with { Shadows = ValueParsing.Parse(key, value, expected, bool.Parse) } },
+                "shading.maxPathDepth" => o with { Shading = o.Shading with { MaxPathDepth = ValueParsing.Positive(key, value, expected) } },
+                "shading.lightIntensity" => o with { Shading = o.Shading with { LightIntensity = NonNegative(key, value, expected) } },
+                "shading.ambient" => o with { Shading = o.Shading with { Ambient = NonNegative(key, value, expected) } },
+                "shading.pointLightScale" => o with { Shading = o.Shading with { PointLightScale = NonNegative(key, value, expected) } },
                 _ => throw new UsageException($"--set: unknown key '{key}'."),
             };
         }
