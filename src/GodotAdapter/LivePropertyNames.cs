@@ -33,8 +33,8 @@ public static class LivePropertyNames
         ["BoxMesh"] = ["size", "material"],
         ["PlaneMesh"] = ["size", "orientation", "center_offset", "material"],
         // ArrayMesh surfaces are read through Mesh.SurfaceGetArrays, not as properties (LiveSceneReader).
-        ["StandardMaterial3D"] = ["albedo_color", "albedo_texture", "emission_enabled", "emission", "emission_energy_multiplier"],
-        ["ORMMaterial3D"] = ["albedo_color", "albedo_texture", "emission_enabled", "emission", "emission_energy_multiplier"],
+        ["StandardMaterial3D"] = ["albedo_color", "albedo_texture", "emission_enabled", "emission", "emission_energy_multiplier", .. GodotMaterialKinds.Properties],
+        ["ORMMaterial3D"] = ["albedo_color", "albedo_texture", "emission_enabled", "emission", "emission_energy_multiplier", .. GodotMaterialKinds.Properties],
         ["Environment"] = ["background_mode", "background_color", "background_energy_multiplier", "sky", "sky_rotation"],
         ["Sky"] = ["sky_material"],
         ["PanoramaSkyMaterial"] = ["panorama", "energy_multiplier"],

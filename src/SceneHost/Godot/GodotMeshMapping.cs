@@ -76,11 +76,14 @@ internal static class GodotMeshMapping
         var p = material.Properties;
         Double3 albedo = GodotColorSpace.ToLinear(GodotValues.Color(p, "albedo_color", new GodotColor(1, 1, 1), who, warn));
         Double3 emission = default;
-        if (GodotValues.Flag(p, "emission_enabled", false, who, warn))
+        bool emissive = GodotValues.Flag(p, "emission_enabled", false, who, warn);
+        if (emissive)
             emission = GodotColorSpace.ToLinear(GodotValues.Color(p, "emission", new GodotColor(0, 0, 0), who, warn))
                        * GodotValues.Number(p, "emission_energy_multiplier", 1, who, warn);
         if (p.ContainsKey("albedo_texture")) warn($"{who}: albedo_texture is not supported; using albedo_color");
-        return new MaterialDesc { Name = material.Id ?? material.Path ?? owner, BaseColor = albedo, Emission = emission };
+        // The kind: explicit metadata, else read off metallic/roughness/emission (GodotMaterialKinds).
+        return GodotMaterialKinds.Apply(new MaterialDesc { Name = material.Id ?? material.Path ?? owner, BaseColor = albedo, Emission = emission },
+            p, emissive, who, warn);
     }
 
     private static Affine3 Scale(double x, double y, double z) => new(x, 0, 0, 0, y, 0, 0, 0, z, default);
