@@ -23,4 +23,11 @@ public readonly partial struct FieldSystem
 
     /// <inheritdoc />
     public double JumpLevel(int surface, Double3 p, out Double3 gradient) => FieldJumpEvaluation.JumpLevel(Table, surface, p, out gradient);
+
+    /// <summary>
+    /// The largest |δn| of field <paramref name="i"/> just inside its support's edge, sampled at the 26 directions of
+    /// the cube's faces, edges and corners (exact for the radial curves, whose value is the same all along the edge; a
+    /// sample for Expression fields and y-slabs); 0 where n reaches the edge continuously.
+    /// </summary>
+    public double EdgeJump(int i) => FieldJumpEvaluation.EdgeJump(Table, i);
 }

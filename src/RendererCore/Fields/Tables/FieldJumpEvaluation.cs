@@ -66,6 +66,26 @@ public static class FieldJumpEvaluation
         return rho - JumpRadius(in table, surface);
     }
 
+    /// <inheritdoc cref="FieldSystem.EdgeJump"/>
+    public static double EdgeJump<TTable>(in TTable table, int i) where TTable : struct, IFieldTable
+    {
+        double radius = JumpRadius(in table, i);
+        if (double.IsNaN(radius)) return 0;
+        bool sphere = table.Shape(i) == FieldShapeType.SphereRadial;
+        Affine3 worldFromLocal = table.WorldFromLocal(i);
+        double worst = 0;
+        for (int x = -1; x <= 1; x++)
+            for (int y = -1; y <= 1; y++)
+                for (int z = -1; z <= 1; z++)
+                {
+                    if (x == 0 && y == 0 && z == 0) continue;
+                    var u = new Double3(x, y, z);
+                    Double3 q = (sphere ? u.Normalized() : u) * (radius * (1 - 1e-9));
+                    worst = Math.Max(worst, Math.Abs(FieldEvaluation.Contribution(in table, i, worldFromLocal.TransformPoint(q), out _)));
+                }
+        return worst;
+    }
+
     /// <summary>The support radius at which field <paramref name="i"/> may jump, or NaN where its n reaches the edge continuously.</summary>
     private static double JumpRadius<TTable>(in TTable table, int i) where TTable : struct, IFieldTable
     {
