@@ -7,12 +7,6 @@ namespace XPrimeRay.RendererCore.Film;
 public static class DielectricSurface
 {
     /// <summary>
-    /// The shading normal (a mesh's interpolated normal, so a smooth mesh refracts like the surface it approximates
-    /// rather than like its facets) turned to face the arriving ray <paramref name="d"/>, unless with it the refracted ray
-    /// would go back out, or the reflected ray in, through the geometric surface (<paramref name="geometric"/>, facing
-    /// the ray): then the geometric normal.
-    /// </summary>
-    /// <summary>
     /// The index just inside a dielectric at hit <paramref name="position"/>: the material's ior, or for glass filled by a
     /// field that field's n read <see cref="SpawnedRays.Offset"/> (relative to 1 + |x|∞) along <paramref name="inward"/>,
     /// where the spawned ray inside starts, so the jump is the one that ray sees.
@@ -42,6 +36,12 @@ public static class DielectricSurface
         return t.IsFinite() && t.Length() > 0 ? t.Normalized() : t0;
     }
 
+    /// <summary>
+    /// The shading normal (a mesh's interpolated normal, so a smooth mesh refracts like the surface it approximates
+    /// rather than like its facets) turned to face the arriving ray <paramref name="d"/>, unless with it the refracted ray
+    /// would go back out, or the reflected ray in, through the geometric surface (<paramref name="geometric"/>, facing
+    /// the ray): then the geometric normal.
+    /// </summary>
     public static Double3 Normal(Double3 d, Double3 shading, Double3 geometric, double n1, double n2)
     {
         Double3 m = Double3.Dot(shading, geometric) > 0 ? shading : geometric;
