@@ -40,6 +40,9 @@ public static class GpuSceneSupport
         int geometry = scene.Primitives.Count + scene.MeshInstances.Count;
         if (geometry > 0)
             throw Refuse($"the scene has {geometry} object(s) (meshes or primitives); the gpu backend traces metric scenes without geometry");
+        if (scene.Render.Footprints == true)
+            throw Refuse("render.footprints (ray bundles filtering the sky and splatting stars with their magnification) has no GPU kernel; "
+                + "the gpu backend reads the sky along each ray's centre, as with render.footprints false");
         if (options.Overlay is not null)
             throw Refuse("the debug overlay (--debug-pixel, --overlay) records segment chains on the CPU");
     }

@@ -1,16 +1,19 @@
 using System;
 using XPrimeRay.RendererCore.Common;
+using XPrimeRay.RendererCore.Film.Footprints;
 using XPrimeRay.RendererCore.Scene;
 
 namespace XPrimeRay.RendererCore.Film;
 
-/// <summary>Radiance seen along an escaping ray's final direction.</summary>
+/// <summary>
+/// Radiance seen along an escaping ray's final direction, at that direction alone or averaged over a ray's sky
+/// footprint (<see cref="SkyFootprint"/>): equirect images through their pyramid, and stars — the celestial field's and
+/// a star catalogue's — as point sources splatted with their lensing magnification (<see cref="PointStars"/>).
+/// </summary>
 public sealed class Background
 {
-    /// <summary>Cube-face cells per edge for the star field; one candidate star per cell.</summary>
-    private const int StarCellsPerFace = 256;
-    /// <summary>Angular radius (radians) of a star's Gaussian spot and the grid lines' half width.</summary>
-    private const double StarSigma = 0.0012, GridHalfWidthDegrees = 0.12;
+    /// <summary>Half width (degrees) of the celestial grid's lines.</summary>
+    private const double GridHalfWidthDegrees = 0.12;
     /// <summary>
     /// Largest |RᵀR − I| entry (and |det R − 1|) accepted as a rotation. Euler-angle products carry ~1e-16 of rounding;
     /// 1e-9 accepts any product of a few rotations yet rejects a scaled or sheared matrix, which would stretch the
@@ -22,6 +25,8 @@ public sealed class Background
     private readonly Affine3 _worldFromSky;
     /// <summary>False for the identity: the lookup then skips the rotation, so an unrotated sky is bit-identical to one without the field.</summary>
     private readonly bool _rotated;
+    private readonly PointStars? _stars;
+    private MipChain? _pyramid;
 
     /// <exception cref="ArgumentException"><see cref="BackgroundDesc.WorldFromSky"/> is not a proper rotation without translation.</exception>
     public Background(BackgroundDesc desc)
@@ -30,6 +35,36 @@ public sealed class Background
         _worldFromSky = desc.WorldFromSky;
         if (RotationProblem(_worldFromSky) is { } problem) throw new ArgumentException(problem, nameof(desc));
         _rotated = !IsIdentity(_worldFromSky);
+        if (desc.Kind == BackgroundKind.Stars) _stars = PointStars.Catalogue(desc.Stars ?? []);
+        else if (desc.Kind == BackgroundKind.Celestial && desc.StarDensity > 0 && desc.StarBrightness > 0)
+            _stars = PointStars.Field(desc.StarDensity, desc.StarBrightness);
+    }
+
+    /// <summary>
+    /// Whether a footprint changes what this sky shows (an equirect image or point stars), so a renderer needs to trace
+    /// a ray bundle for it; false for solid and gradient skies and a celestial sky without stars.
+    /// </summary>
+    public bool UsesFootprint => _stars is not null || (_desc.Kind == BackgroundKind.Equirect && _desc.ImagePixels is not null);
+
+    /// <summary>
+    /// Radiance along <paramref name="direction"/> averaged over <paramref name="footprint"/> (the direction's own
+    /// radiance without one): an equirect image is read over the footprint's box, stars are point sources whose flux is
+    /// shared among the film samples around their image with μ taken from the footprint, and the rest is looked up at
+    /// the direction.
+    /// </summary>
+    public Double3 Radiance(Double3 direction, in SkyFootprint footprint)
+    {
+        if (!footprint.IsValid || !UsesFootprint) return Radiance(direction);
+        Double3 d = direction.Normalized();
+        SkyFootprint f = _rotated ? footprint.Rotated(in _worldFromSky) : footprint;
+        if (_rotated) d = _worldFromSky.TransposeTransformVector(d);
+        Double3 c = _desc.Kind switch
+        {
+            BackgroundKind.Equirect => FilteredEquirect(d, in f),
+            BackgroundKind.Stars => _desc.Color + _stars!.Splat(d, in f),
+            _ => CelestialGrid(d) + _stars!.Splat(d, in f),
+        };
+        return c * _desc.Intensity;
     }
 
     /// <summary>Radiance along the world direction <paramref name="direction"/> (any length), looked up in the sky's own frame.</summary>
@@ -43,6 +78,7 @@ public sealed class Background
             BackgroundKind.Solid => _desc.Color,
             BackgroundKind.Gradient => Gradient(d),
             BackgroundKind.Equirect => Equirect(d),
+            BackgroundKind.Stars => _desc.Color + _stars!.Spots(d),
             _ => Celestial(d),
         };
         return c * _desc.Intensity;
@@ -68,7 +104,10 @@ public sealed class Background
         return t >= 0 ? Double3.Lerp(_desc.Color, _desc.Top, t) : Double3.Lerp(_desc.Color, _desc.Bottom, -t);
     }
 
-    private Double3 Celestial(Double3 d)
+    private Double3 Celestial(Double3 d) => CelestialGrid(d) + Stars(d);
+
+    /// <summary>The celestial sky without its stars: the base colour and the latitude/longitude grid.</summary>
+    private Double3 CelestialGrid(Double3 d)
     {
         Double3 c = _desc.Color;
         if (_desc.GridSpacingDegrees > 0)
@@ -82,7 +121,7 @@ public sealed class Background
             double w = Math.Max(Line(dLat), Math.Abs(lat) < 89 ? Line(dLon) : 0);
             c = Double3.Lerp(c, _desc.GridColor, w);
         }
-        return c + Stars(d);
+        return c;
     }
 
     private static double Line(double distanceDegrees)
@@ -91,56 +130,26 @@ public sealed class Background
         return x >= 1 ? 0 : 1 - x * x;
     }
 
-    private Double3 Stars(Double3 d)
-    {
-        // Cube-map cells: stable, nearly uniform over the sphere, and hashable without trigonometry.
-        CubeCell(d, out int face, out double fu, out double fv);
-        int cu = (int)(fu * StarCellsPerFace), cv = (int)(fv * StarCellsPerFace);
-        double cellSolidAngle = 4 * Math.PI / (6.0 * StarCellsPerFace * StarCellsPerFace);
-        double probability = Math.Min(1, _desc.StarDensity * cellSolidAngle);
-        Double3 sum = default;
-        for (int dv = -1; dv <= 1; dv++)
-        for (int du = -1; du <= 1; du++)
-        {
-            int u = cu + du, v = cv + dv;
-            if (u < 0 || v < 0 || u >= StarCellsPerFace || v >= StarCellsPerFace) continue;
-            ulong h = Hashing.Mix(((ulong)face << 40) ^ ((ulong)u << 20) ^ (ulong)v);
-            ulong state = h;
-            if (Hashing.NextUnit(ref state) >= probability) continue;
-            double su = (u + Hashing.NextUnit(ref state)) / StarCellsPerFace, sv = (v + Hashing.NextUnit(ref state)) / StarCellsPerFace;
-            Double3 star = FaceDirection(face, su, sv);
-            double cosAngle = Double3.Dot(star, d);
-            if (cosAngle < 0.999) continue;
-            double angle2 = 2 * (1 - cosAngle);
-            double mag = Math.Pow(Hashing.NextUnit(ref state), 4) * _desc.StarBrightness;
-            double temp = Hashing.NextUnit(ref state);
-            var tint = new Double3(0.8 + 0.4 * temp, 0.9, 1.2 - 0.4 * temp);
-            sum += tint * (mag * Math.Exp(-angle2 / (2 * StarSigma * StarSigma)));
-        }
-        return sum;
-    }
+    private Double3 Stars(Double3 d) => _stars is null ? default : _stars.Spots(d);
 
-    private static void CubeCell(Double3 d, out int face, out double u, out double v)
+    /// <summary>
+    /// The equirect image over the footprint's box: its axes, taken onto longitude (÷ cos latitude) and latitude, in
+    /// texels. Near a pole the longitude axis grows without bound and the pyramid's anisotropy cap blurs it instead.
+    /// </summary>
+    private Double3 FilteredEquirect(Double3 d, in SkyFootprint f)
     {
-        double ax = Math.Abs(d.X), ay = Math.Abs(d.Y), az = Math.Abs(d.Z);
-        double a, b, m;
-        if (ax >= ay && ax >= az) { face = d.X > 0 ? 0 : 1; m = ax; a = d.Y; b = d.Z; }
-        else if (ay >= az) { face = d.Y > 0 ? 2 : 3; m = ay; a = d.X; b = d.Z; }
-        else { face = d.Z > 0 ? 4 : 5; m = az; a = d.X; b = d.Y; }
-        u = Math.Clamp(0.5 * (a / m + 1), 0, 1 - 1e-12);
-        v = Math.Clamp(0.5 * (b / m + 1), 0, 1 - 1e-12);
-    }
-
-    private static Double3 FaceDirection(int face, double u, double v)
-    {
-        double a = 2 * u - 1, b = 2 * v - 1, s = (face & 1) == 0 ? 1 : -1;
-        Double3 p = (face >> 1) switch
-        {
-            0 => new Double3(s, a, b),
-            1 => new Double3(a, s, b),
-            _ => new Double3(a, b, s),
-        };
-        return p.Normalized();
+        float[]? px = _desc.ImagePixels;
+        int w = _desc.ImageWidth, h = _desc.ImageHeight;
+        if (px is null || w <= 0 || h <= 0) return _desc.Color;
+        MipChain mips = _pyramid ?? System.Threading.Interlocked.CompareExchange(ref _pyramid, new MipChain(px, w, h, wrapY: false), null) ?? _pyramid!;
+        double lon = Math.Atan2(d.X, -d.Z), lat = Math.Asin(Math.Clamp(d.Y, -1, 1));
+        double cosLat = Math.Max(Math.Cos(lat), 1e-9);
+        var east = new Double3(Math.Cos(lon), 0, Math.Sin(lon));
+        var north = new Double3(-Math.Sin(lat) * Math.Sin(lon), Math.Cos(lat), Math.Sin(lat) * Math.Cos(lon));
+        double perLon = w / (2 * Math.PI) / cosLat, perLat = -h / Math.PI, s = f.Scale;
+        return mips.Sample((lon / (2 * Math.PI) + 0.5) * w, (0.5 - lat / Math.PI) * h,
+            s * Double3.Dot(f.Dx, east) * perLon, s * Double3.Dot(f.Dx, north) * perLat,
+            s * Double3.Dot(f.Dy, east) * perLon, s * Double3.Dot(f.Dy, north) * perLat);
     }
 
     private Double3 Equirect(Double3 d)

@@ -5,9 +5,11 @@ using System.Runtime.InteropServices;
 using System.Threading.Tasks;
 using XPrimeRay.RendererCore.CameraModel;
 using XPrimeRay.RendererCore.Common;
+using XPrimeRay.RendererCore.Film.Footprints;
 using XPrimeRay.RendererCore.Film.Relativistic;
 using XPrimeRay.RendererCore.Film.Sampling;
 using XPrimeRay.RendererCore.Geometry;
+using XPrimeRay.RendererCore.Scene;
 using XPrimeRay.RendererCore.Snapshot;
 using XPrimeRay.RendererCore.Telemetry;
 using XPrimeRay.RendererCore.Transport;
@@ -52,6 +54,9 @@ public sealed class BandRenderer<TTransport, TStart, TGeometry> : IBandRenderer
     private readonly RefinePolicy _refine;
     private readonly long _rowBudget;
     private readonly SurfacePaths<TTransport, TStart, TGeometry> _paths;
+    /// <summary>Whether camera rays trace their ray bundle where a lookup uses it (render.footprints, on by default), and the box side a sample stands for.</summary>
+    private readonly bool _footprints;
+    private readonly double _footprintScale;
     private readonly object _slotGate = new();
     private readonly Dictionary<int, BandSlot> _slots = new();
 
@@ -92,6 +97,8 @@ public sealed class BandRenderer<TTransport, TStart, TGeometry> : IBandRenderer
         // The frame budget is split evenly over rows so that no row's share depends on how fast other rows ran.
         _rowBudget = (long)_refine.FrameBudgetPerPixel * film.Width;
         _paths = new SurfacePaths<TTransport, TStart, TGeometry>(snapshot, transport, geometry, _sky, _refine, maxSegmentsPerRay);
+        _footprints = snapshot.Render.Footprints ?? true;
+        _footprintScale = 1 / Math.Sqrt(Math.Max(1, snapshot.Camera.SamplesPerPixel));
     }
 
     /// <summary>Stats stage of a streaming renderer's Pass-1, which runs Pass-2 on each segment as it is produced.</summary>
@@ -204,7 +211,14 @@ public sealed class BandRenderer<TTransport, TStart, TGeometry> : IBandRenderer
     /// </summary>
     private bool CameraRay(int px, int py, int s, out RayState3 ray, out double weight)
     {
-        (double u, double v, double lu, double lv) = SampleSequence.Sample(px, py, s, _snapshot.Render.Seed);
+        FilmPoint(px, py, s, out double x, out double y, out double lu, out double lv, out weight);
+        return _camera.TryGenerateRay(x, y, lu, lv, out ray);
+    }
+
+    /// <summary>Sample <paramref name="s"/>'s film and lens point in pixel (px, py) and its filter weight.</summary>
+    private void FilmPoint(int px, int py, int s, out double x, out double y, out double lu, out double lv, out double weight)
+    {
+        (double u, double v, lu, lv) = SampleSequence.Sample(px, py, s, _snapshot.Render.Seed);
         double dx = 0, dy = 0;
         weight = 1;
         if (_snapshot.Camera.SamplesPerPixel > 1)
@@ -213,7 +227,37 @@ public sealed class BandRenderer<TTransport, TStart, TGeometry> : IBandRenderer
             dy = _filter.Sample(v, out double sy);
             weight = sx * sy;
         }
-        return _camera.TryGenerateRay(px + 0.5 + dx, py + 0.5 + dy, lu, lv, out ray);
+        x = px + 0.5 + dx; y = py + 0.5 + dy;
+    }
+
+    /// <summary>
+    /// The ray bundle's footprint on the first surface a camera sample hit, where its material reads a texture or a
+    /// checker (none otherwise, or with footprints off).
+    /// </summary>
+    private SurfaceFootprint SurfaceFootprintOf(int px, int py, int s, in GeometryHit h)
+    {
+        if (!_footprints) return default;
+        int instance = h.InstanceIndex, material = _snapshot.Instances.MaterialIndex[instance];
+        MaterialTable m = _snapshot.Materials;
+        // Mirrors and dielectrics read no texture at their own surface (what they show comes through spawned rays).
+        if (m.Kind.Length > material && m.Kind[material] is MaterialKind.Mirror or MaterialKind.Dielectric) return default;
+        bool textured = h.PrimitiveId >= 0 && ((m.BaseColorTexture.Length > material && m.BaseColorTexture[material] is not null)
+            || (m.EmissiveTexture.Length > material && m.EmissiveTexture[material] is not null));
+        if (!textured && !m.HasChecker[material]) return default;
+        FilmPoint(px, py, s, out double x, out double y, out double lu, out double lv, out _);
+        if (!RayBundle.TrySurface(_transport, _camera, x, y, lu, lv, h.Position, h.Normal, _footprintScale, out SurfaceFootprint f)) return default;
+        if (!textured) return f;
+        var mesh = _snapshot.Meshes[_snapshot.Instances.MeshId[instance]].Mesh;
+        return f.WithMeshUv(mesh, _snapshot.Instances.LocalFromWorld[instance], h.PrimitiveId);
+    }
+
+    /// <summary>Sky radiance for an escaped camera sample: over its ray bundle's footprint where the sky uses one.</summary>
+    private Double3 SkyRadiance(Background sky, int px, int py, int s, in TransportResult r)
+    {
+        if (!_footprints || !sky.UsesFootprint) return sky.Radiance(r.Final.Direction);
+        FilmPoint(px, py, s, out double x, out double y, out double lu, out double lv, out _);
+        RayBundle.TrySky(_transport, _camera, x, y, lu, lv, r.Final.Direction.Normalized(), r.Universe, _footprintScale, out SkyFootprint f);
+        return sky.Radiance(r.Final.Direction, in f);
     }
 
     /// <summary>Whether pixel <paramref name="pixel"/> has met the adaptive noise target with the samples it holds.</summary>
@@ -335,9 +379,10 @@ public sealed class BandRenderer<TTransport, TStart, TGeometry> : IBandRenderer
         // surfaces only: specular materials need the GRIN transport) shade a hit with the materials of its own universe.
         Double3 radiance = result.Throughput * (search.Hit
             ? _snapshot.Atlas is null
-                ? _paths.Shade(in search.HitInfo, search.HitDirection, 1, result.Throughput, ref search.Tally, ref c, out normal)
+                ? _paths.Shade(in search.HitInfo, search.HitDirection, 1, result.Throughput, ref search.Tally, ref c, out normal,
+                    SurfaceFootprintOf(px, py, s, in search.HitInfo))
                 : ShadeAtlasHit(ref search.HitInfo, search.HitDirection, search.HitUniverse, out normal)
-            : ShadeEnd(in result, ref c));
+            : ShadeEnd(px, py, s, in result, ref c));
         if (search.Hit) c.Hits++;
         _film.AddSample(pixel, radiance, weight);
         c.Rays++;
@@ -359,14 +404,14 @@ public sealed class BandRenderer<TTransport, TStart, TGeometry> : IBandRenderer
     }
 
     /// <summary>Radiance of a ray that hit no geometry: the disk, the sky of its universe (both shifted by g), or black.</summary>
-    private Double3 ShadeEnd(in TransportResult r, ref RowCounters c)
+    private Double3 ShadeEnd(int px, int py, int s, in TransportResult r, ref RowCounters c)
     {
         if (r.HitDisk) { c.Hits++; return _shading.Radiance(r.DiskRadius, r.FrequencyRatio); }
         switch (r.Termination)
         {
             case TerminationCode.Escaped:
                 c.Escaped++;
-                return _shading.Sky((_skies is not null ? _skies[r.Universe] : r.Universe == 0 ? _sky : _farSky).Radiance(r.Final.Direction), r.FrequencyRatio);
+                return _shading.Sky(SkyRadiance(_skies is not null ? _skies[r.Universe] : r.Universe == 0 ? _sky : _farSky, px, py, s, in r), r.FrequencyRatio);
             case TerminationCode.MaxSteps: c.MaxSteps++; return default;
             case TerminationCode.NumericalFailure: c.Failures++; return default;
             default: return default; // a horizon, or a ray its sink stopped (segment cap): no light

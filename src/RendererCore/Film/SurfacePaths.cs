@@ -54,9 +54,10 @@ public sealed class SurfacePaths<TTransport, TStart, TGeometry>
     /// Radiance leaving hit <paramref name="h"/> back along <paramref name="direction"/> (the arriving chord), the hit being
     /// the <paramref name="depth"/>-th surface of the path (1 for a camera ray's hit); <paramref name="weight"/> is the
     /// power fraction the path carries there. <paramref name="facingNormal"/> is the shading normal facing the ray.
+    /// Textures and checkers are averaged over <paramref name="footprint"/> when it is given (a camera ray's first hit).
     /// </summary>
     public Double3 Shade(in GeometryHit h, Double3 direction, int depth, double weight, ref RefineTally tally, ref RowCounters c,
-        out Double3 facingNormal)
+        out Double3 facingNormal, in Footprints.SurfaceFootprint footprint = default)
     {
         Double3 d = direction.Normalized();
         facingNormal = Double3.Dot(h.Normal, d) > 0 ? -h.Normal : h.Normal;
@@ -76,7 +77,7 @@ public sealed class SurfacePaths<TTransport, TStart, TGeometry>
         switch (kind)
         {
             case MaterialKind.Emissive:
-                return SurfaceShading.Emission(m, material, hasUv, uv);
+                return SurfaceShading.Emission(m, material, hasUv, uv, in footprint);
             case MaterialKind.Mirror:
             {
                 if (depth >= _maxDepth) { c.PathDepthLimited++; return default; }
@@ -93,7 +94,7 @@ public sealed class SurfacePaths<TTransport, TStart, TGeometry>
                 double visibility = 1;
                 if (_shadows && SurfaceShading.LightCosine(_snapshot.Light, facingNormal) > 0)
                     visibility = Lit(Spawn(h.Position, geometric), ref tally, ref c) ? 1 : 0;
-                return SurfaceShading.Shade(m, material, _snapshot.Light, h.Position, facingNormal, hasUv, uv, visibility);
+                return SurfaceShading.Shade(m, material, _snapshot.Light, h.Position, facingNormal, hasUv, uv, visibility, in footprint);
             }
         }
     }

@@ -1,5 +1,6 @@
 using System;
 using XPrimeRay.RendererCore.Common;
+using XPrimeRay.RendererCore.Film.Footprints;
 using XPrimeRay.RendererCore.Scene;
 using XPrimeRay.RendererCore.Snapshot;
 
@@ -17,18 +18,25 @@ public static class SurfaceShading
 
     /// <summary>
     /// As above at a point with texture coordinates (meshes with UVs): the material's base-colour and emissive
-    /// textures, when present, multiply its base colour and emission there (bilinear, wrapping).
+    /// textures, when present, multiply its base colour and emission there (bilinear, wrapping). With a
+    /// <paramref name="footprint"/> the textures and the checker are averaged over it (<see cref="TextureSampling.Filtered"/>,
+    /// <see cref="FilteredChecker"/>).
     /// </summary>
     public static Double3 Shade(MaterialTable materials, int material, LightDesc light, Double3 position, Double3 normal,
-        bool hasUv, (double U, double V) uv, double visibility = 1)
+        bool hasUv, (double U, double V) uv, double visibility = 1, in SurfaceFootprint footprint = default)
     {
         Double3 albedo = materials.BaseColor[material];
         Double3 emission = materials.Emission[material];
         TextureDesc? baseTexture = hasUv && materials.BaseColorTexture.Length > material ? materials.BaseColorTexture[material] : null;
         TextureDesc? emissiveTexture = hasUv && materials.EmissiveTexture.Length > material ? materials.EmissiveTexture[material] : null;
-        if (baseTexture is not null) albedo = Double3.Mul(albedo, TextureSampling.Bilinear(baseTexture, uv.U, uv.V));
-        if (emissiveTexture is not null) emission = Double3.Mul(emission, TextureSampling.Bilinear(emissiveTexture, uv.U, uv.V));
-        if (baseTexture is null && materials.HasChecker[material])
+        if (baseTexture is not null) albedo = Double3.Mul(albedo, TextureSampling.Filtered(baseTexture, uv.U, uv.V, in footprint));
+        if (emissiveTexture is not null) emission = Double3.Mul(emission, TextureSampling.Filtered(emissiveTexture, uv.U, uv.V, in footprint));
+        if (baseTexture is null && materials.HasChecker[material] && footprint.IsValid)
+        {
+            double odd = FilteredChecker.OddWeight(position, FilteredChecker.HalfWidths(in footprint), materials.CheckerScale[material]);
+            albedo = Double3.Lerp(albedo, materials.CheckerColor[material], odd);
+        }
+        else if (baseTexture is null && materials.HasChecker[material])
         {
             double s = materials.CheckerScale[material];
             // Tiny offset keeps axis-aligned surfaces (a floor at y = 0) off the checker's cell boundary.
@@ -43,11 +51,11 @@ public static class SurfaceShading
     /// <summary>Cosine of the light's incidence on a surface with unit facing <paramref name="normal"/> (0 when the light is behind it).</summary>
     public static double LightCosine(LightDesc light, Double3 normal) => Math.Max(0, -Double3.Dot(normal, light.Direction.Normalized()));
 
-    /// <summary>A material's emission at a point (its emissive texture applied on meshes with UVs).</summary>
-    public static Double3 Emission(MaterialTable materials, int material, bool hasUv, (double U, double V) uv)
+    /// <summary>A material's emission at a point (its emissive texture applied on meshes with UVs, over the footprint when given).</summary>
+    public static Double3 Emission(MaterialTable materials, int material, bool hasUv, (double U, double V) uv, in SurfaceFootprint footprint = default)
     {
         Double3 emission = materials.Emission[material];
         TextureDesc? texture = hasUv && materials.EmissiveTexture.Length > material ? materials.EmissiveTexture[material] : null;
-        return texture is null ? emission : Double3.Mul(emission, TextureSampling.Bilinear(texture, uv.U, uv.V));
+        return texture is null ? emission : Double3.Mul(emission, TextureSampling.Filtered(texture, uv.U, uv.V, in footprint));
     }
 }

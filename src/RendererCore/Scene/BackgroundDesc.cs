@@ -3,7 +3,7 @@ using XPrimeRay.RendererCore.Common;
 namespace XPrimeRay.RendererCore.Scene;
 
 /// <summary>What an escaping ray sees, looked up along its final direction.</summary>
-public enum BackgroundKind : byte { Solid = 0, Gradient = 1, Celestial = 2, Equirect = 3 }
+public enum BackgroundKind : byte { Solid = 0, Gradient = 1, Celestial = 2, Equirect = 3, Stars = 4 }
 
 /// <summary>Background description. Fields not used by <see cref="Kind"/> are ignored.</summary>
 public sealed record BackgroundDesc
@@ -25,6 +25,8 @@ public sealed record BackgroundDesc
     public float[]? ImagePixels { get; init; }
     public int ImageWidth { get; init; }
     public int ImageHeight { get; init; }
+    /// <summary>Stars: the catalogue of point stars (directions in the sky's own frame) over the solid <see cref="Color"/>.</summary>
+    public StarDesc[]? Stars { get; init; }
     /// <summary>
     /// Orientation of the sky in the world, for every kind: the sky's own direction s is seen along world direction
     /// WorldFromSky·s (so a gradient's zenith lies along WorldFromSky·(0, 1, 0)). Must be a proper rotation without

@@ -52,6 +52,12 @@ public sealed record RenderSettingsDesc
     public const int MaxPathDepthLimit = 64;
     /// <summary>Trace a shadow ray towards the light from every diffuse hit (Tier-0 GRIN scenes; docs/GEOMETRY.md "Shadows").</summary>
     public bool Shadows { get; init; } = true;
+    /// <summary>
+    /// Ray footprints (docs/GEOMETRY.md "Ray footprints"): each camera ray's sky and first-surface lookups are filtered
+    /// over what its pixel covers there, and point stars are splatted with their lensing magnification. Null: the
+    /// backend's default (on in the CPU backends; the gpu backend renders centre-ray lookups and refuses true).
+    /// </summary>
+    public bool? Footprints { get; init; }
     /// <summary>Rays farther than this from the origin, leaving, with no field ahead, escape.</summary>
     public double EscapeRadius { get; init; } = 200;
     public ulong Seed { get; init; }

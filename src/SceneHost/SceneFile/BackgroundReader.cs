@@ -1,4 +1,5 @@
 using System;
+using System.Collections.Generic;
 using System.IO;
 using XPrimeRay.RendererCore.Common;
 using XPrimeRay.RendererCore.Scene;
@@ -11,7 +12,7 @@ namespace XPrimeRay.SceneHost.SceneFile;
 /// </summary>
 internal static class BackgroundReader
 {
-    private static readonly BackgroundKind[] Kinds = [BackgroundKind.Solid, BackgroundKind.Gradient, BackgroundKind.Celestial, BackgroundKind.Equirect];
+    private static readonly BackgroundKind[] Kinds = [BackgroundKind.Solid, BackgroundKind.Gradient, BackgroundKind.Celestial, BackgroundKind.Equirect, BackgroundKind.Stars];
 
     public static BackgroundDesc Read(JsonNode? node, SceneDiagnostics d, string baseDirectory, SceneLoadOptions options)
     {
@@ -21,7 +22,7 @@ internal static class BackgroundReader
             return JsonValueReader.TypeErrorRef<BackgroundDesc>(node, d, "an object", "write { \"type\": \"solid\", \"color\": [0, 0, 0] }") ?? defaults;
         if (node.Find("type")?.Value is not { } typeNode)
         {
-            d.Error(node, "the background has no 'type'", "add \"type\": one of solid, gradient, celestial, equirect");
+            d.Error(node, "the background has no 'type'", "add \"type\": one of solid, gradient, celestial, equirect, stars");
             return defaults;
         }
         if (JsonValueReader.Enum(typeNode, d, "background type", Kinds, lowerCase: true) is not { } kind) return defaults;
@@ -47,8 +48,41 @@ internal static class BackgroundReader
                 StarDensity = b.Number("starDensity", NumberRule.NonNegative) ?? defaults.StarDensity,
                 StarBrightness = b.Number("starBrightness", NumberRule.NonNegative) ?? defaults.StarBrightness,
             },
+            BackgroundKind.Stars => new BackgroundDesc
+            {
+                Kind = kind, Intensity = intensity, WorldFromSky = worldFromSky,
+                Color = b.Color("color") ?? new Double3(0, 0, 0),
+                Stars = Stars(b),
+            },
             _ => Equirect(b, intensity, worldFromSky, baseDirectory, options),
         };
+    }
+
+    /// <summary>"stars": the catalogue, each { "direction": [x, y, z], "flux": number or [r, g, b] }.</summary>
+    private static StarDesc[] Stars(ObjectReader b)
+    {
+        const string example = "[{ \"direction\": [0, 0, -1], \"flux\": 1e-4 }]";
+        if (b.Get("stars") is null)
+        {
+            b.Error("stars", "a 'stars' background needs its catalogue 'stars'", $"add \"stars\": {example}");
+            return [];
+        }
+        if (b.Array("stars", example) is not { } items) return [];
+        var stars = new List<StarDesc>(items.Count);
+        foreach (JsonNode item in items)
+        {
+            if (ObjectReader.Open(item, "star", "a star", b.Diagnostics) is not { } s) continue;
+            Double3? direction = s.Direction("direction", "[0, 0, -1]");
+            if (direction is null && !s.Has("direction")) s.Error("direction", "a star has no 'direction'", "add \"direction\": [x, y, z] (the sky's own frame; −z is the image centre unrotated)");
+            Double3? flux = s.Get("flux") is { } f
+                ? f.Kind == JsonKind.Number
+                    ? JsonValueReader.Number(f, b.Diagnostics, "flux", NumberRule.NonNegative) is { } v ? new Double3(v, v, v) : null
+                    : JsonValueReader.Color(f, b.Diagnostics, "flux")
+                : null;
+            if (flux is null && !s.Has("flux")) s.Error("flux", "a star has no 'flux'", "add \"flux\": a number or [r, g, b] (radiance × steradians)");
+            if (direction is { } dir && flux is { } fl) stars.Add(new StarDesc(dir, fl));
+        }
+        return stars.ToArray();
     }
 
     /// <summary>

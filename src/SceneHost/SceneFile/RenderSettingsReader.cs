@@ -62,6 +62,7 @@ internal static class RenderSettingsReader
             MaxSteps = r.Integer("maxSteps", 1) ?? defaults.MaxSteps,
             MaxPathDepth = r.Integer("maxPathDepth", 1, RenderSettingsDesc.MaxPathDepthLimit) ?? defaults.MaxPathDepth,
             Shadows = r.Bool("shadows") ?? defaults.Shadows,
+            Footprints = r.Bool("footprints") ?? defaults.Footprints,
             EscapeRadius = r.Number("escapeRadius", NumberRule.Positive) ?? defaults.EscapeRadius,
             Seed = r.UInt64("seed") ?? defaults.Seed,
             Exposure = r.Number("exposure", NumberRule.Positive) ?? defaults.Exposure,

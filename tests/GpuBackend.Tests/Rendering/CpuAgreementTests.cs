@@ -77,6 +77,8 @@ public sealed class CpuAgreementTests(SharedDevice shared)
     private (FilmBuffer Cpu, FilmBuffer Gpu) RenderBoth(SceneDescription scene)
     {
         var options = new RenderOptions { Threads = 2 };
+        // The gpu backend reads the sky along each ray's centre: the CPU reference renders without ray footprints too.
+        scene = scene with { Render = scene.Render with { Footprints = false } };
         FilmBuffer cpu = new CoreBackend().RenderFrame(scene, options, new RenderStats());
         FilmBuffer gpu = shared.Backend.RenderFrame(scene, options, new RenderStats());
         return (cpu, gpu);

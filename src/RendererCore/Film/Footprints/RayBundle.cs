@@ -1,0 +1,141 @@
+using System;
+using XPrimeRay.RendererCore.CameraModel;
+using XPrimeRay.RendererCore.Common;
+using XPrimeRay.RendererCore.Transport;
+
+namespace XPrimeRay.RendererCore.Film.Footprints;
+
+/// <summary>
+/// A film sample's ray bundle (as DNGR traces one): besides the sample's own ray, one neighbour offset by
+/// <see cref="Offset"/> pixels along film x and one along film y, through the same lens point and the same transport,
+/// so the bundle works for every tier (GRIN, Gordon media, Kerr, wormholes) without a variational equation. Forward
+/// differences of the neighbours' ends give the footprint's axes per pixel; where a neighbour ends elsewhere (a horizon,
+/// another universe, no plane crossing) the neighbour on the other side is tried. The magnification divides the
+/// launch directions' solid angle by the end directions' (both from the same forward differences, so their O(h) errors
+/// largely cancel) and the sky solid angle per pixel is the camera's own pixel solid angle (central differences of the
+/// camera map alone, which cost no transport) over μ: in flat space μ = 1 and the sky's share is the camera's exactly.
+/// </summary>
+public static class RayBundle
+{
+    /// <summary>
+    /// Neighbour offset in pixels: small enough that the bundle's forward differences err by O(h·∂J/J) ≲ 1 % where the
+    /// map bends on the scale of a pixel, large enough that the integrators' local error (≤ 1e-6 of the step) is far
+    /// below the neighbours' separation (h times a pixel's angle, ~1e-4 rad at 1080p).
+    /// </summary>
+    public const double Offset = 0.25;
+
+    /// <summary>Film offset (pixels) of the camera-only central differences: a pure function of the film point, no integrator noise.</summary>
+    private const double CameraOffset = 1e-3;
+
+    /// <summary>
+    /// The sky footprint of the sample at film point (<paramref name="filmX"/>, <paramref name="filmY"/>) and lens point
+    /// (<paramref name="lensU"/>, <paramref name="lensV"/>), whose ray escaped along unit <paramref name="end"/> into
+    /// universe <paramref name="universe"/>; <paramref name="scale"/> is the box side the sample stands for. False
+    /// (and no footprint) when neither neighbour of an axis escapes into the same universe.
+    /// </summary>
+    public static bool TrySky<TTransport, TCamera>(in TTransport transport, in TCamera camera, double filmX, double filmY, double lensU, double lensV,
+        Double3 end, int universe, double scale, out SkyFootprint footprint)
+        where TTransport : struct, IRayTransport where TCamera : struct, ICameraModelProvider
+    {
+        footprint = default;
+        if (!camera.TryGenerateRay(filmX, filmY, lensU, lensV, out RayState3 centre)) return false;
+        if (!SkyAxis(transport, camera, filmX, filmY, 1, 0, lensU, lensV, centre.Direction, end, universe, out Double3 lx, out Double3 dx)
+            || !SkyAxis(transport, camera, filmX, filmY, 0, 1, lensU, lensV, centre.Direction, end, universe, out Double3 ly, out Double3 dy))
+            return false;
+        double launch = Double3.Cross(lx, ly).Length(), sky = Double3.Cross(dx, dy).Length();
+        double pixel = CameraSolidAngle(camera, filmX, filmY, lensU, lensV);
+        if (!(launch > 0) || !(sky > 0) || !(pixel > 0)) return false;
+        double mu = launch / sky;
+        footprint = new SkyFootprint(dx, dy, pixel / mu, mu, scale);
+        return true;
+    }
+
+    /// <summary>
+    /// The footprint on the surface hit at <paramref name="hit"/> (geometric normal <paramref name="normal"/>) by the
+    /// sample at the given film and lens point: each neighbour is followed until its path crosses the hit's tangent plane.
+    /// False (no footprint) when neither neighbour of an axis crosses it.
+    /// </summary>
+    public static bool TrySurface<TTransport, TCamera>(in TTransport transport, in TCamera camera, double filmX, double filmY, double lensU, double lensV,
+        Double3 hit, Double3 normal, double scale, out SurfaceFootprint footprint)
+        where TTransport : struct, IRayTransport where TCamera : struct, ICameraModelProvider
+    {
+        footprint = default;
+        if (!SurfaceAxis(transport, camera, filmX, filmY, 1, 0, lensU, lensV, hit, normal, out Double3 dx)
+            || !SurfaceAxis(transport, camera, filmX, filmY, 0, 1, lensU, lensV, hit, normal, out Double3 dy))
+            return false;
+        footprint = new SurfaceFootprint(dx, dy, scale);
+        return true;
+    }
+
+    /// <summary>Solid angle per square pixel of the camera's launch directions at a film point (central differences).</summary>
+    public static double CameraSolidAngle<TCamera>(in TCamera camera, double filmX, double filmY, double lensU, double lensV)
+        where TCamera : struct, ICameraModelProvider
+    {
+        const double h = CameraOffset;
+        if (!camera.TryGenerateRay(filmX + h, filmY, lensU, lensV, out RayState3 a) || !camera.TryGenerateRay(filmX - h, filmY, lensU, lensV, out RayState3 b)
+            || !camera.TryGenerateRay(filmX, filmY + h, lensU, lensV, out RayState3 c) || !camera.TryGenerateRay(filmX, filmY - h, lensU, lensV, out RayState3 d))
+            return double.NaN;
+        return Double3.Cross(a.Direction.Normalized() - b.Direction.Normalized(), c.Direction.Normalized() - d.Direction.Normalized()).Length() / (4 * h * h);
+    }
+
+    private static bool SkyAxis<TTransport, TCamera>(in TTransport transport, in TCamera camera, double x, double y, int ax, int ay, double lu, double lv,
+        Double3 launch, Double3 end, int universe, out Double3 launchRate, out Double3 endRate)
+        where TTransport : struct, IRayTransport where TCamera : struct, ICameraModelProvider
+    {
+        launch = launch.Normalized();
+        for (int side = 1; side >= -1; side -= 2)
+        {
+            double h = side * Offset;
+            if (!camera.TryGenerateRay(x + h * ax, y + h * ay, lu, lv, out RayState3 ray)) continue;
+            var sink = new Discard();
+            TransportResult r = transport.Advance(ray, ref sink);
+            if (r.Termination != TerminationCode.Escaped || r.Universe != universe) continue;
+            launchRate = (ray.Direction.Normalized() - launch) / h;
+            endRate = (r.Final.Direction.Normalized() - end) / h;
+            return true;
+        }
+        launchRate = endRate = default;
+        return false;
+    }
+
+    private static bool SurfaceAxis<TTransport, TCamera>(in TTransport transport, in TCamera camera, double x, double y, int ax, int ay, double lu, double lv,
+        Double3 hit, Double3 normal, out Double3 rate)
+        where TTransport : struct, IRayTransport where TCamera : struct, ICameraModelProvider
+    {
+        for (int side = 1; side >= -1; side -= 2)
+        {
+            double h = side * Offset;
+            if (!camera.TryGenerateRay(x + h * ax, y + h * ay, lu, lv, out RayState3 ray)) continue;
+            var sink = new PlaneCrossing(hit, normal);
+            transport.Advance(ray, ref sink);
+            if (!sink.Found) continue;
+            rate = (sink.Crossing - hit) / h;
+            return true;
+        }
+        rate = default;
+        return false;
+    }
+
+    /// <summary>Takes every segment and keeps none: only the ray's end matters.</summary>
+    private struct Discard : ISegmentSink
+    {
+        public bool Accept(in RaySeg segment) => true;
+    }
+
+    /// <summary>Stops the ray where its chain first crosses the plane through <c>point</c> with normal <c>normal</c>.</summary>
+    private struct PlaneCrossing(Double3 point, Double3 normal) : ISegmentSink
+    {
+        public bool Found;
+        public Double3 Crossing;
+
+        public bool Accept(in RaySeg segment)
+        {
+            double a = Double3.Dot(segment.A - point, normal), b = Double3.Dot(segment.B - point, normal);
+            if (a * b > 0 || (a == 0 && b == 0)) return true;
+            double t = a / (a - b);
+            Crossing = segment.A + (segment.B - segment.A) * t;
+            Found = true;
+            return false;
+        }
+    }
+}
