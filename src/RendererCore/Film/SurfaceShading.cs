@@ -33,7 +33,7 @@ public static class SurfaceShading
         if (emissiveTexture is not null) emission = Double3.Mul(emission, TextureSampling.Filtered(emissiveTexture, uv.U, uv.V, in footprint));
         if (baseTexture is null && materials.HasChecker[material] && footprint.IsValid)
         {
-            double odd = FilteredChecker.OddWeight(position, FilteredChecker.HalfWidths(in footprint), materials.CheckerScale[material]);
+            double odd = FilteredChecker.OddWeight(position, in footprint, materials.CheckerScale[material]);
             albedo = Double3.Lerp(albedo, materials.CheckerColor[material], odd);
         }
         else if (baseTexture is null && materials.HasChecker[material])

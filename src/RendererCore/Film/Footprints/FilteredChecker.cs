@@ -5,20 +5,40 @@ namespace XPrimeRay.RendererCore.Film.Footprints;
 
 /// <summary>
 /// The 3-D checker of a material (cells of side s, colour by the parity of ⌊x/s⌋ + ⌊y/s⌋ + ⌊z/s⌋) averaged over a
-/// footprint in closed form. The checker is ½(1 + q(x)q(y)q(z)) of the base colour and ½(1 − q q q) of the checker
-/// colour, q(t) = ±1 the square wave of ⌊t/s⌋'s parity; over an axis-aligned box the product's mean is the product of
-/// the square waves' means, each a difference of the wave's integral (a triangle wave) over the box's width. The box is
-/// the footprint parallelogram's axis-aligned bounding box, which is exact for footprints along the checker's axes and
-/// wider (blurrier, never aliased) for diagonal ones.
+/// footprint box p + α·a + β·b (α, β ∈ [−½, ½], a and b the box's edges). The checker is ½(1 + q(x)q(y)q(z)) of the
+/// base colour and ½(1 − q q q) of the checker colour, q(t) = ±1 the square wave of ⌊t/s⌋'s parity. Along a line of
+/// the box the product q q q is piecewise constant between the cell boundaries each coordinate crosses, so its mean along
+/// the edge that crosses more cells is summed exactly (three merged sequences of crossings); the other edge is sampled
+/// at 4 points per cell it crosses (midpoint rule, at least one point). A box crossing more cells than
+/// <see cref="MaxCrossings"/> allows uses the closed form over the box's axis-aligned bounding box instead (per-axis means
+/// of q multiply there: a triangle wave's differences), which is blurrier for skewed boxes but is then near grey anyway.
 /// </summary>
 public static class FilteredChecker
 {
     /// <summary>Offset that keeps axis-aligned surfaces (a floor at y = 0) off a cell boundary, as the point lookup does.</summary>
     public const double CellOffset = 1e-7;
+    /// <summary>Most cell crossings summed per lookup (lines × crossings per line) before the bounding-box closed form is used.</summary>
+    public const int MaxCrossings = 512;
 
     /// <summary>
-    /// Weight of the checker colour at <paramref name="position"/> over a box with half-widths <paramref name="halfWidth"/>
-    /// (world units per axis): 0 inside an even cell, 1 inside an odd one, ½ where the box spans many cells.
+    /// Weight of the checker colour over the footprint <paramref name="f"/> centred at <paramref name="position"/>:
+    /// 0 inside an even cell, 1 inside an odd one, ½ where the box spans many cells.
+    /// </summary>
+    public static double OddWeight(Double3 position, in SurfaceFootprint f, double scale)
+    {
+        Double3 a = f.DpDx * f.Scale, b = f.DpDy * f.Scale;
+        double ca = Cells(a, scale), cb = Cells(b, scale);
+        if (cb > ca) { (a, b) = (b, a); (ca, cb) = (cb, ca); }
+        int lines = Math.Clamp((int)Math.Ceiling(4 * cb), 1, 64);
+        if (!double.IsFinite(ca) || (ca + 3) * lines > MaxCrossings) return OddWeight(position, (Double3.Abs(a) + Double3.Abs(b)) * 0.5, scale);
+        double sum = 0;
+        for (int j = 0; j < lines; j++) sum += LineMean(position + b * ((j + 0.5) / lines - 0.5), a, scale);
+        return 0.5 * (1 - sum / lines);
+    }
+
+    /// <summary>
+    /// Weight of the checker colour at <paramref name="position"/> over an axis-aligned box with half-widths
+    /// <paramref name="halfWidth"/> (world units per axis).
     /// </summary>
     public static double OddWeight(Double3 position, Double3 halfWidth, double scale)
     {
@@ -27,9 +47,34 @@ public static class FilteredChecker
         return 0.5 * (1 - q);
     }
 
-    /// <summary>Half-widths of the bounding box of the footprint box ±½·scale·(∂p/∂x, ∂p/∂y).</summary>
-    public static Double3 HalfWidths(in SurfaceFootprint f) => (Double3.Abs(f.DpDx) + Double3.Abs(f.DpDy)) * (0.5 * f.Scale);
+    /// <summary>Cell boundaries an edge crosses, summed over the axes.</summary>
+    private static double Cells(Double3 edge, double scale) => (Math.Abs(edge.X) + Math.Abs(edge.Y) + Math.Abs(edge.Z)) / scale;
 
+    /// <summary>Mean of q(x)q(y)q(z) along p + α·a, α ∈ [−½, ½]: the signed lengths between the merged cell crossings.</summary>
+    private static double LineMean(Double3 p, Double3 a, double scale)
+    {
+        Span<double> next = stackalloc double[3], step = stackalloc double[3];
+        double sign = 1;
+        for (int i = 0; i < 3; i++)
+        {
+            double u = (p[i] - 0.5 * a[i]) / scale + CellOffset, rate = a[i] / scale;
+            sign *= (((long)Math.Floor(u)) & 1) == 0 ? 1 : -1;
+            if (rate == 0) { next[i] = double.PositiveInfinity; step[i] = 0; continue; }
+            step[i] = 1 / Math.Abs(rate);
+            // α (from −½) of the first boundary ahead: the next integer above u going up, ⌊u⌋ itself going down.
+            double gap = rate > 0 ? Math.Floor(u) + 1 - u : u - Math.Floor(u);
+            next[i] = gap * step[i] - 0.5;
+        }
+        double at = -0.5, total = 0;
+        while (true)
+        {
+            int k = next[0] <= next[1] ? (next[0] <= next[2] ? 0 : 2) : (next[1] <= next[2] ? 1 : 2);
+            double end = Math.Min(next[k], 0.5);
+            total += sign * (end - at);
+            if (end >= 0.5) return total;
+            at = end; sign = -sign; next[k] += step[k];
+        }
+    }
     /// <summary>Mean of the square wave q over [u − w, u + w] (u, w in cells); q(u) itself where w is below rounding.</summary>
     private static double Wave(double u, double w)
     {

@@ -10,10 +10,11 @@ namespace XPrimeRay.RendererCore.Film.Footprints;
 /// <see cref="Offset"/> pixels along film x and one along film y, through the same lens point and the same transport,
 /// so the bundle works for every tier (GRIN, Gordon media, Kerr, wormholes) without a variational equation. Forward
 /// differences of the neighbours' ends give the footprint's axes per pixel; where a neighbour ends elsewhere (a horizon,
-/// another universe, no plane crossing) the neighbour on the other side is tried. The magnification divides the
-/// launch directions' solid angle by the end directions' (both from the same forward differences, so their O(h) errors
-/// largely cancel) and the sky solid angle per pixel is the camera's own pixel solid angle (central differences of the
-/// camera map alone, which cost no transport) over μ: in flat space μ = 1 and the sky's share is the camera's exactly.
+/// another universe, no plane crossing) the neighbour on the other side is tried. The sky solid angle per square
+/// pixel is the end differences' cross product and the magnification the launch differences' over it. A forward
+/// difference is the map's derivative half an offset away, but a star splatted with it (<see cref="PointStars"/>) uses
+/// the same Jacobian for its kernel's shape and for its normalisation, and the two O(h) errors cancel in the star's total
+/// (the kernel stretched by 1 + ε, its sum over pixels grows by 1 + ε, the weight shrinks by 1/(1 + ε)).
 /// </summary>
 public static class RayBundle
 {
@@ -23,9 +24,6 @@ public static class RayBundle
     /// below the neighbours' separation (h times a pixel's angle, ~1e-4 rad at 1080p).
     /// </summary>
     public const double Offset = 0.25;
-
-    /// <summary>Film offset (pixels) of the camera-only central differences: a pure function of the film point, no integrator noise.</summary>
-    private const double CameraOffset = 1e-3;
 
     /// <summary>
     /// The sky footprint of the sample at film point (<paramref name="filmX"/>, <paramref name="filmY"/>) and lens point
@@ -43,10 +41,8 @@ public static class RayBundle
             || !SkyAxis(transport, camera, filmX, filmY, 0, 1, lensU, lensV, centre.Direction, end, universe, out Double3 ly, out Double3 dy))
             return false;
         double launch = Double3.Cross(lx, ly).Length(), sky = Double3.Cross(dx, dy).Length();
-        double pixel = CameraSolidAngle(camera, filmX, filmY, lensU, lensV);
-        if (!(launch > 0) || !(sky > 0) || !(pixel > 0)) return false;
-        double mu = launch / sky;
-        footprint = new SkyFootprint(dx, dy, pixel / mu, mu, scale);
+        if (!(launch > 0) || !(sky > 0)) return false;
+        footprint = new SkyFootprint(dx, dy, sky, launch / sky, scale);
         return true;
     }
 
@@ -65,17 +61,6 @@ public static class RayBundle
             return false;
         footprint = new SurfaceFootprint(dx, dy, scale);
         return true;
-    }
-
-    /// <summary>Solid angle per square pixel of the camera's launch directions at a film point (central differences).</summary>
-    public static double CameraSolidAngle<TCamera>(in TCamera camera, double filmX, double filmY, double lensU, double lensV)
-        where TCamera : struct, ICameraModelProvider
-    {
-        const double h = CameraOffset;
-        if (!camera.TryGenerateRay(filmX + h, filmY, lensU, lensV, out RayState3 a) || !camera.TryGenerateRay(filmX - h, filmY, lensU, lensV, out RayState3 b)
-            || !camera.TryGenerateRay(filmX, filmY + h, lensU, lensV, out RayState3 c) || !camera.TryGenerateRay(filmX, filmY - h, lensU, lensV, out RayState3 d))
-            return double.NaN;
-        return Double3.Cross(a.Direction.Normalized() - b.Direction.Normalized(), c.Direction.Normalized() - d.Direction.Normalized()).Length() / (4 * h * h);
     }
 
     private static bool SkyAxis<TTransport, TCamera>(in TTransport transport, in TCamera camera, double x, double y, int ax, int ay, double lu, double lv,

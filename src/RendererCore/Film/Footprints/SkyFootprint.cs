@@ -11,7 +11,7 @@ public readonly struct SkyFootprint
 {
     /// <summary>∂(end direction)/∂(film x) and ∂/∂(film y), per pixel.</summary>
     public readonly Double3 Dx, Dy;
-    /// <summary>Sky solid angle per square pixel at this film point (steradians): the camera's pixel solid angle over μ.</summary>
+    /// <summary>Sky solid angle per square pixel at this film point (steradians): |Dx × Dy|, the camera's pixel solid angle over μ.</summary>
     public readonly double SkySolidAngle;
     /// <summary>Lensing magnification μ = dΩ_camera / dΩ_sky of a point star seen here (1 in flat space).</summary>
     public readonly double Magnification;

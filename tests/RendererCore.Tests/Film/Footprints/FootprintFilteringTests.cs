@@ -1,0 +1,100 @@
+using System;
+using XPrimeRay.RendererCore.Common;
+using XPrimeRay.RendererCore.Film;
+using XPrimeRay.RendererCore.Scene;
+using XPrimeRay.RendererCore.Snapshot;
+using XPrimeRay.RendererCore.Telemetry;
+using Xunit;
+using Xunit.Abstractions;
+
+namespace XPrimeRay.RendererCore.Tests.Film.Footprints;
+
+/// <summary>
+/// Footprint-filtered lookups against a heavily supersampled reference: one sample per pixel with ray footprints must
+/// come close to the box-filtered pixel the reference's 256 stratified point samples measure, and much closer than one
+/// unfiltered sample, which aliases.
+/// </summary>
+public class FootprintFilteringTests(ITestOutputHelper output)
+{
+    private const int Width = 64, Height = 48, ReferenceSpp = 256;
+
+    private static float[] Render(SceneDescription scene, int spp, bool footprints)
+    {
+        scene = scene with
+        {
+            Camera = scene.Camera with { SamplesPerPixel = spp },
+            Render = scene.Render with { Footprints = footprints },
+        };
+        return FrameRenderer.Render(SnapshotBuilder.Build(scene), new RenderOptions { Threads = 2 }, new RenderStats()).Radiance;
+    }
+
+    /// <summary>Root-mean-square difference over all channels of all pixels.</summary>
+    private static double Rms(float[] a, float[] b)
+    {
+        double sum = 0;
+        for (int i = 0; i < a.Length; i++) sum += (a[i] - (double)b[i]) * (a[i] - (double)b[i]);
+        return Math.Sqrt(sum / a.Length);
+    }
+
+    private (double Filtered, double Unfiltered) Errors(SceneDescription scene, string what)
+    {
+        float[] reference = Render(scene, ReferenceSpp, false), filtered = Render(scene, 1, true), raw = Render(scene, 1, false);
+        double f = Rms(filtered, reference), u = Rms(raw, reference);
+        output.WriteLine($"{what}: RMS vs {ReferenceSpp}-spp box reference — 1 spp filtered {f:F4}, 1 spp unfiltered {u:F4} (ratio {u / f:F1})");
+        return (f, u);
+    }
+
+    /// <summary>
+    /// A checkered floor (cells 0.25 wide, albedos 0.9 and 0.1) seen from 1 unit up out to the horizon: near the camera a
+    /// cell spans many pixels, far away many cells share a pixel. Bound 0.045 RMS (radiance of order 0.5): the checker's
+    /// mean over the footprint box is exact (<see cref="RendererCore.Film.Footprints.FilteredChecker"/>), so the residual
+    /// is the footprint's: the bundle's box is the first-order (parallelogram) image of the pixel, from forward
+    /// differences, while perspective makes the pixel's floor patch a trapezoid whose far half is longer (±17 % in depth
+    /// across a pixel 10° below the horizon); where cells are about a pixel wide that shifts single pixels by up to 0.05
+    /// (measured against a 64 × 64 brute-force average of one pixel: 0.305 vs 0.287, 0.674 vs 0.627). The
+    /// reference's own error (256 R₂ points per pixel) is part of that residual. Measured: 0.0351 filtered against 0.2456 unfiltered.
+    /// </summary>
+    [Fact]
+    public void FilteredCheckerFloorMatchesTheSupersampledReference()
+    {
+        var floor = new MaterialDesc { Name = "floor", BaseColor = new Double3(0.9, 0.9, 0.9), CheckerColor = new Double3(0.1, 0.1, 0.1), CheckerScale = 0.25 };
+        var scene = new SceneDescription
+        {
+            Camera = new CameraDesc { WorldFromCamera = Affine3.FromTrs(new Double3(0.1, 1, 4), new Double3(-8, 0, 0), Double3.One), FovYDegrees = 40, Width = Width, Height = Height },
+            Primitives = [new PrimitiveDesc { Path = "objects/floor", Kind = PrimitiveKind.Plane, MaterialIndex = 1 }],
+            Materials = [new MaterialDesc(), floor],
+            Background = new BackgroundDesc { Kind = BackgroundKind.Solid, Color = default },
+            Render = new RenderSettingsDesc { Shadows = false },
+        };
+        (double filtered, double unfiltered) = Errors(scene, "checker floor");
+        Assert.True(filtered < 0.045, $"filtered checker RMS {filtered:F4} ≥ 0.045");
+        Assert.True(unfiltered > 4 * filtered, $"filtering gained too little: {unfiltered:F4} unfiltered vs {filtered:F4}");
+    }
+
+    /// <summary>
+    /// An equirect sky of 2-texel checker cells (512 × 256 texels, 1.8 texels per pixel at the horizon: the pattern's
+    /// period is 2.2 pixels, just above Nyquist, where one point sample per pixel aliases into coarse moiré). Bound 0.03
+    /// RMS (values 0.05 to 0.9): the pyramid's trilinear tent is wider than the pixel's box by up to a texel, which keeps
+    /// some of the box average's residual contrast out. Measured: 0.0129 filtered against 0.1195 unfiltered.
+    /// </summary>
+    [Fact]
+    public void FilteredEquirectSkyMatchesTheSupersampledReference()
+    {
+        const int w = 512, h = 256;
+        var pixels = new float[3 * w * h];
+        for (int y = 0; y < h; y++)
+        for (int x = 0; x < w; x++)
+        {
+            float v = ((x / 2 + y / 2) & 1) == 0 ? 0.9f : 0.1f;
+            pixels[3 * (y * w + x)] = v; pixels[3 * (y * w + x) + 1] = v; pixels[3 * (y * w + x) + 2] = 0.5f * v;
+        }
+        var scene = new SceneDescription
+        {
+            Camera = new CameraDesc { WorldFromCamera = Affine3.FromTrs(default, new Double3(10, 20, 0), Double3.One), FovYDegrees = 60, Width = Width, Height = Height },
+            Background = new BackgroundDesc { Kind = BackgroundKind.Equirect, ImagePixels = pixels, ImageWidth = w, ImageHeight = h },
+        };
+        (double filtered, double unfiltered) = Errors(scene, "equirect sky");
+        Assert.True(filtered < 0.03, $"filtered sky RMS {filtered:F4} ≥ 0.03");
+        Assert.True(unfiltered > 4 * filtered, $"filtering gained too little: {unfiltered:F4} unfiltered vs {filtered:F4}");
+    }
+}
