@@ -1,9 +1,13 @@
 using System;
 using XPrimeRay.RendererCore.CameraModel;
 using XPrimeRay.RendererCore.Common;
+using XPrimeRay.RendererCore.Film;
+using XPrimeRay.RendererCore.Film.Footprints;
 using XPrimeRay.RendererCore.Integrators;
 using XPrimeRay.RendererCore.Relativity;
 using XPrimeRay.RendererCore.Scene;
+using XPrimeRay.RendererCore.Snapshot;
+using XPrimeRay.RendererCore.Telemetry;
 using XPrimeRay.RendererCore.Transport;
 using Xunit;
 using Xunit.Abstractions;
@@ -59,7 +63,7 @@ public class PointLensMagnificationTests(ITestOutputHelper output)
 
     private sealed class Probe(CameraDesc camera, double[] offsets) : IGeodesicTransportConsumer
     {
-        public readonly double[] Measured = new double[offsets.Length], Theta = new double[offsets.Length];
+        public readonly double[] Measured = new double[offsets.Length], Theta = new double[offsets.Length], Rendered = new double[offsets.Length];
 
         public void Run<TMetric, TIntegrator>(GeodesicTransport<TMetric, TIntegrator> transport)
             where TMetric : struct, IMetricField where TIntegrator : struct, IIntegrator<RayState4>
@@ -72,8 +76,20 @@ public class PointLensMagnificationTests(ITestOutputHelper output)
                 Double3 d = pinhole.GenerateRay(0, 0, x, y).Direction.Normalized();
                 Theta[i] = Math.Acos(d.X); // forward is +x
                 Assert.True(LensingMagnification.TryMeasure(transport, film, x, y, 0.05, out Measured[i]), $"bundle at offset {offsets[i]} did not escape");
+                // The renderer's own bundle: the sample's ray and its forward neighbours (RayBundle), as a render traces them.
+                Assert.True(film.TryGenerateRay(x, y, 0.5, 0.5, out RayState3 ray));
+                var sink = new Discard();
+                TransportResult end = transport.Advance(ray, ref sink);
+                Assert.True(RayBundle.TrySky(transport, film, x, y, 0.5, 0.5, end.Final.Direction.Normalized(), end.Universe, 1, out SkyFootprint f),
+                    $"the renderer's bundle at offset {offsets[i]} did not escape");
+                Rendered[i] = f.Magnification;
             }
         }
+    }
+
+    private struct Discard : ISegmentSink
+    {
+        public bool Accept(in RaySeg segment) => true;
     }
 
     /// <summary>
@@ -107,6 +123,69 @@ public class PointLensMagnificationTests(ITestOutputHelper output)
             output.WriteLine($"θ = {theta * 180 / Math.PI:F3}° (θ/θ_E {theta / thetaE:F3}): μ bundle {mu:G8}, exact {exact:G8} (rel {mu / exact - 1:E2}), weak field {weak:G6}");
             Assert.True(Math.Abs(mu / exact - 1) < 1e-3, $"θ = {theta}: μ {mu} vs exact {exact}");
             if (theta >= 3 * thetaE) Assert.True(Math.Abs(mu / weak - 1) < 5e-3, $"θ = {theta}: μ {mu} vs weak field {weak}");
+            // The renderer's forward bundle measures μ half an offset along film x (radially) from the sample: its
+            // error is (h/2)·∂ln μ/∂x to first order, ∂ln μ/∂x from the exact oracle by central differences over a tenth of
+            // a pixel. Bound: 1.5 times that plus 1e-3 (the bundle's second-order terms and the integrator, as above).
+            double pixel = FovY * Math.PI / 180 / Size, slope = (Math.Log(ExactMagnification(theta + pixel / 20)) - Math.Log(ExactMagnification(theta - pixel / 20))) / (pixel / 10) * pixel;
+            double bound = 1.5 * RayBundle.Offset / 2 * Math.Abs(slope) + 1e-3, rendered = probe.Rendered[i];
+            output.WriteLine($"   renderer's bundle (h = {RayBundle.Offset} px): μ {rendered:G8} (rel {rendered / exact - 1:E2}, bound {bound:E2})");
+            Assert.True(Math.Abs(rendered / exact - 1) < bound, $"θ = {theta}: renderer's μ {rendered} vs exact {exact} (bound {bound:E2})");
         }
+    }
+
+    /// <summary>
+    /// A point star behind the lens, rendered from a star-catalogue sky with ray footprints: the recorded flux (radiance
+    /// × the pinhole's pixel solid angle cos³θ/f², summed over an image holding both of the star's images) against F·(μ₊ +
+    /// μ₋), each μ from the exact oracle at the image angles θ± that solve β(θ) = ±β_s (bisection), with the unlensed sum F
+    /// and the weak-field total (u² + 2)/(u√(u² + 4)) printed beside it. Bound: per image, the splat's error from the
+    /// map bending within the tent's support, ε/2 + 3ε² with ε = |∂ln μ/∂x| per pixel there (the flat-space tests'
+    /// rule, <c>StarSplatTests</c>), weighted by the image's share of the flux; the primary image at u = 2 is in the weak
+    /// field (ε ≈ 1e-3), the faint secondary (3 % of the light) next to the shadow has ε ≈ 0.2.
+    /// </summary>
+    [Fact]
+    public void LensedStarFluxMatchesThePointLensTotal()
+    {
+        const int size = 161;
+        const double fov = 20;
+        double thetaE = Math.Sqrt(4 * M / Distance), betaS = 2 * thetaE;
+        double Beta(double t) => Math.PI - Sweep(Distance * Math.Sin(t) / Math.Sqrt(1 - 2 * M / Distance));
+        double Solve(double target, double lo, double hi)
+        {
+            for (int i = 0; i < 100; i++) { double mid = (lo + hi) / 2; if ((Beta(mid) - target) * (Beta(lo) - target) > 0) lo = mid; else hi = mid; }
+            return (lo + hi) / 2;
+        }
+        double plus = Solve(betaS, thetaE, 0.5), minus = Solve(-betaS, 6 * M / Distance, thetaE);
+        double muPlus = ExactMagnification(plus), muMinus = ExactMagnification(minus);
+        double pixel = fov * Math.PI / 180 / size;
+        double Epsilon(double t) => Math.Abs(Math.Log(ExactMagnification(t + pixel / 20)) - Math.Log(ExactMagnification(t - pixel / 20))) * 10;
+        double ePlus = Epsilon(plus), eMinus = Epsilon(minus);
+        double bound = (muPlus * (ePlus / 2 + 3 * ePlus * ePlus) + muMinus * (eMinus / 2 + 3 * eMinus * eMinus)) / (muPlus + muMinus);
+
+        var flux = new Double3(1e-3, 1e-3, 1e-3);
+        var scene = new SceneDescription
+        {
+            Camera = new CameraDesc
+            {
+                WorldFromCamera = Affine3.FromColumns(new Double3(0, -1, 0), new Double3(0, 0, 1), new Double3(-1, 0, 0), new Double3(-Distance, 0, 0)),
+                FovYDegrees = fov, Width = size, Height = size,
+            },
+            Background = new BackgroundDesc { Kind = BackgroundKind.Stars, Color = default, Stars = [new StarDesc(new Double3(Math.Cos(betaS), 0, Math.Sin(betaS)), flux)] },
+            // No frequency shift: a static observer at r_O sees the sky blueshifted by 1/√(1 − 2M/r_O), which is not lensing.
+            Metric = new MetricDesc { Kind = MetricKind.Schwarzschild, Mass = M, Tolerance = 1e-8, EscapeRadius = 1e4, MaxSteps = 200_000, Redshift = false },
+        };
+        float[] radiance = FrameRenderer.Render(SnapshotBuilder.Build(scene), new RenderOptions { Threads = 2 }, new RenderStats()).Radiance;
+        double f = size / 2.0 / Math.Tan(fov * Math.PI / 360), recorded = 0;
+        for (int y = 0; y < size; y++)
+        for (int x = 0; x < size; x++)
+        {
+            double dx = x + 0.5 - size / 2.0, dy = y + 0.5 - size / 2.0, cos = f / Math.Sqrt(f * f + dx * dx + dy * dy);
+            recorded += radiance[3 * (y * size + x)] * cos * cos * cos / (f * f);
+        }
+        double u = betaS / thetaE, weak = (u * u + 2) / (u * Math.Sqrt(u * u + 4)), exact = muPlus + muMinus;
+        double error = recorded / flux.X / exact - 1;
+        output.WriteLine($"star at β = {betaS * 180 / Math.PI:F3}° (u = {u}): images at {plus * 180 / Math.PI:F3}° (μ₊ {muPlus:F5}, ε {ePlus:E1}/px) and " +
+            $"{minus * 180 / Math.PI:F3}° (μ₋ {muMinus:F5}, ε {eMinus:E1}/px); recorded {recorded / flux.X:F5} F, exact {exact:F5} F, weak field {weak:F5} F, " +
+            $"unlensed 1 F; relative error {error:E2} (bound {bound:E2})");
+        Assert.True(Math.Abs(error) < bound, $"lensed star flux {recorded / flux.X} F vs exact {exact} F (bound {bound:E2})");
     }
 }
