@@ -97,4 +97,25 @@ public class FootprintFilteringTests(ITestOutputHelper output)
         Assert.True(filtered < 0.03, $"filtered sky RMS {filtered:F4} ≥ 0.03");
         Assert.True(unfiltered > 4 * filtered, $"filtering gained too little: {unfiltered:F4} unfiltered vs {filtered:F4}");
     }
+
+    /// <summary>
+    /// A sample's bundle depends only on its film point, so footprints keep renders identical at any thread count and
+    /// band size: a checker floor under a starry celestial sky at 1 and 3 threads, bit for bit.
+    /// </summary>
+    [Fact]
+    public void FootprintRendersAreIdenticalAtAnyThreadCount()
+    {
+        var floor = new MaterialDesc { Name = "floor", CheckerColor = new Double3(0.1, 0.1, 0.1), CheckerScale = 0.25 };
+        var scene = new SceneDescription
+        {
+            Camera = new CameraDesc { WorldFromCamera = Affine3.FromTrs(new Double3(0, 1, 4), new Double3(-3, 0, 0), Double3.One), FovYDegrees = 50, Width = 40, Height = 30, SamplesPerPixel = 2 },
+            Primitives = [new PrimitiveDesc { Path = "objects/floor", Kind = PrimitiveKind.Plane, MaterialIndex = 1 }],
+            Materials = [new MaterialDesc(), floor],
+            Background = new BackgroundDesc { Kind = BackgroundKind.Celestial, StarDensity = 5000 },
+        };
+        SceneSnapshot snapshot = SnapshotBuilder.Build(scene);
+        float[] one = FrameRenderer.Render(snapshot, new RenderOptions { Threads = 1, RowsPerBand = 30 }, new RenderStats()).Radiance;
+        float[] three = FrameRenderer.Render(snapshot, new RenderOptions { Threads = 3, RowsPerBand = 4 }, new RenderStats()).Radiance;
+        Assert.Equal(one, three);
+    }
 }
