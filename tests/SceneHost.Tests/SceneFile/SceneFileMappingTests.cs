@@ -197,6 +197,20 @@ public class SceneFileMappingTests
         finally { Directory.Delete(dir, recursive: true); }
     }
 
+    [Fact]
+    public void StarCatalogueAndFootprintSettingMap()
+    {
+        SceneDescription s = Load(Header + """
+            "background": { "type": "stars", "color": [0.01, 0, 0], "stars": [ { "direction": [0, 1, -1], "flux": 2e-4 }, { "direction": [1, 0, 0], "flux": [1, 2, 3] } ] },
+            "render": { "footprints": false } }
+            """);
+        Assert.Equal(BackgroundKind.Stars, s.Background.Kind);
+        Assert.Equal(new Double3(0.01, 0, 0), s.Background.Color);
+        Assert.Equal([new StarDesc(new Double3(0, 1, -1), new Double3(2e-4, 2e-4, 2e-4)), new StarDesc(Double3.UnitX, new Double3(1, 2, 3))], s.Background.Stars!);
+        Assert.False(s.Render.Footprints);
+        Assert.Null(Load(Header + "\"name\": \"x\" }").Render.Footprints); // absent: the backend's default
+    }
+
     [Theory]
     [InlineData("solid")]
     [InlineData("gradient")]

@@ -77,7 +77,12 @@ public class SceneFileValidationTests
     [InlineData("\"fields\": [ { \"shape\": §\"Cube\" } ] }", "$.fields[0].shape", "unknown field shape 'Cube'", "allowed values: SphereRadial, BoxVolume")]
     [InlineData("\"fields\": [ { \"flags\": [\"Disabled\", §\"Hidden\"] } ] }", "$.fields[0].flags[1]", "unknown field flag 'Hidden'", "allowed values: Disabled, SlabY")]
     [InlineData("\"objects\": [ { \"type\": §\"cone\" } ] }", "$.objects[0].type", "unknown object type 'cone'", "allowed values: sphere, box, plane, disk")]
-    [InlineData("\"background\": { \"type\": §\"sky\" } }", "$.background.type", "unknown background type 'sky'", "solid, gradient, celestial, equirect")]
+    [InlineData("\"background\": { \"type\": §\"sky\" } }", "$.background.type", "unknown background type 'sky'", "solid, gradient, celestial, equirect, stars")]
+    [InlineData("\"background\": §{ \"type\": \"stars\" } }", "$.background", "a 'stars' background needs its catalogue 'stars'", "\"flux\"")]
+    [InlineData("\"background\": { \"type\": \"stars\", \"stars\": [ §{ \"direction\": [0, 0, -1] } ] } }", "$.background.stars[0]", "a star has no 'flux'", "[r, g, b]")]
+    [InlineData("\"background\": { \"type\": \"stars\", \"stars\": [ { \"direction\": §[0, 0, 0], \"flux\": 1 } ] } }", "$.background.stars[0].direction", "direction is the zero vector", "")]
+    [InlineData("\"background\": { \"type\": \"stars\", \"stars\": [ { \"direction\": [0, 0, -1], \"flux\": §-1 } ] } }", "$.background.stars[0].flux", "flux must not be negative", "")]
+    [InlineData("\"render\": { \"footprints\": §\"yes\" } }", "$.render.footprints", "expected", "")]
     [InlineData("\"objects\": [ §{ \"radius\": 1 } ] }", "$.objects[0]", "the object has no 'type'", "sphere, box, plane, disk")]
     // curves, profiles and expressions
     [InlineData("\"fields\": [ { \"curve\": \"Linear\", \"profile\": §\"Eaton\" } ] }", "$.fields[0].profile", "both 'curve' and 'profile'", "")]
