@@ -35,6 +35,13 @@ public sealed class RefusalTests(SharedDevice shared)
     }
 
     [Fact]
+    public void RayFootprintsAreRefusedWhenAskedFor()
+    {
+        SceneDescription s = Scenes.Load("kerr-disk", 8, 8);
+        Assert.Contains("render.footprints", Refused(s with { Render = s.Render with { Footprints = true } }));
+    }
+
+    [Fact]
     public void ExpressionMetricsAreRefusedWithTheReason()
     {
         SceneDescription s = Scenes.Load("kerr-disk", 8, 8);
