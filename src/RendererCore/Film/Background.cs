@@ -41,16 +41,17 @@ public sealed class Background
     }
 
     /// <summary>
-    /// Whether a footprint changes what this sky shows (an equirect image or point stars), so a renderer needs to trace
-    /// a ray bundle for it; false for solid and gradient skies and a celestial sky without stars.
+    /// Whether a footprint changes what this sky shows (an equirect image, point stars, the celestial grid), so a
+    /// renderer needs to trace a ray bundle for it; false for solid and gradient skies.
     /// </summary>
-    public bool UsesFootprint => _stars is not null || (_desc.Kind == BackgroundKind.Equirect && _desc.ImagePixels is not null);
+    public bool UsesFootprint => _stars is not null || (_desc.Kind == BackgroundKind.Equirect && _desc.ImagePixels is not null)
+        || (_desc.Kind == BackgroundKind.Celestial && _desc.GridSpacingDegrees > 0);
 
     /// <summary>
     /// Radiance along <paramref name="direction"/> averaged over <paramref name="footprint"/> (the direction's own
-    /// radiance without one): an equirect image is read over the footprint's box, stars are point sources whose flux is
-    /// shared among the film samples around their image with μ taken from the footprint, and the rest is looked up at
-    /// the direction.
+    /// radiance without one): an equirect image is read over the footprint's box, the celestial grid's lines are averaged
+    /// across it, and stars are point sources whose flux is shared among the film samples around their image with μ
+    /// taken from the footprint.
     /// </summary>
     public Double3 Radiance(Double3 direction, in SkyFootprint footprint)
     {
@@ -62,7 +63,7 @@ public sealed class Background
         {
             BackgroundKind.Equirect => FilteredEquirect(d, in f),
             BackgroundKind.Stars => _desc.Color + _stars!.Splat(d, in f),
-            _ => CelestialGrid(d) + _stars!.Splat(d, in f),
+            _ => CelestialGrid(d, in f) + (_stars is null ? default : _stars.Splat(d, in f)),
         };
         return c * _desc.Intensity;
     }
@@ -128,6 +129,62 @@ public sealed class Background
     {
         double x = distanceDegrees / GridHalfWidthDegrees;
         return x >= 1 ? 0 : 1 - x * x;
+    }
+
+    /// <summary>
+    /// The grid averaged over a footprint: each family of lines has the profile 1 − (x/w)² (zero beyond the half width
+    /// w) across it, and the footprint box ±½·s·(Dx, Dy) projects onto the lines' normal n (north for parallels, east for
+    /// meridians) as the sum of two boxes of widths s|Dx·n| and s|Dy·n|, over which the profile's mean has a closed form
+    /// (its second antiderivative at the four corners), summed over the neighbouring lines the footprint reaches; the two
+    /// families combine by the larger weight, as the point lookup does.
+    /// </summary>
+    private Double3 CelestialGrid(Double3 d, in SkyFootprint f)
+    {
+        Double3 c = _desc.Color;
+        if (!(_desc.GridSpacingDegrees > 0)) return c;
+        double latR = Math.Asin(Math.Clamp(d.Y, -1, 1)), lonR = Math.Atan2(d.X, -d.Z);
+        double lat = latR * 180 / Math.PI, lon = lonR * 180 / Math.PI, cosLat = Math.Cos(latR), sp = _desc.GridSpacingDegrees;
+        var east = new Double3(Math.Cos(lonR), 0, Math.Sin(lonR));
+        var north = new Double3(-Math.Sin(latR) * Math.Sin(lonR), cosLat, Math.Sin(latR) * Math.Cos(lonR));
+        double toDegrees = f.Scale * 180 / Math.PI;
+        double wLat = FilteredLines(lat - sp * Math.Round(lat / sp), toDegrees * Math.Abs(Double3.Dot(f.Dx, north)), toDegrees * Math.Abs(Double3.Dot(f.Dy, north)), sp);
+        // Meridians: offsets measured as angles on the sphere (longitude × cos latitude), their spacing shrinking alike.
+        double wLon = Math.Abs(lat) < 89
+            ? FilteredLines((lon - sp * Math.Round(lon / sp)) * cosLat, toDegrees * Math.Abs(Double3.Dot(f.Dx, east)), toDegrees * Math.Abs(Double3.Dot(f.Dy, east)), sp * cosLat)
+            : 0;
+        return Double3.Lerp(c, _desc.GridColor, Math.Max(wLat, wLon));
+    }
+
+    /// <summary>
+    /// Mean of the line profile at offset + u + v, u and v uniform over widths <paramref name="a"/> and <paramref name="b"/>
+    /// (degrees), for lines every <paramref name="spacing"/> degrees.
+    /// </summary>
+    private static double FilteredLines(double offset, double a, double b, double spacing)
+    {
+        const double w = GridHalfWidthDegrees, tiny = 1e-6 * w;
+        if (a < b) (a, b) = (b, a);
+        if (!(a > tiny)) return Line(Math.Abs(offset));
+        // Past a few spacings the mean is the lines' coverage: each contributes 4w/3 of profile per spacing.
+        if (!(a + b < 8 * spacing) || !(spacing > 2 * w)) return Math.Min(1, 4 * w / (3 * spacing));
+        double reach = (a + b) / 2 + w, sum = 0;
+        for (long k = (long)Math.Floor((offset - reach) / spacing); k <= (long)Math.Ceiling((offset + reach) / spacing); k++)
+        {
+            double x = offset - k * spacing;
+            sum += b > tiny
+                ? (G(x + (a + b) / 2) - G(x + (a - b) / 2) - G(x - (a - b) / 2) + G(x - (a + b) / 2)) / (a * b)
+                : (F(x + a / 2) - F(x - a / 2)) / a;
+        }
+        return Math.Clamp(sum, 0, 1);
+
+        // F: ∫ from −∞ to x of one line's profile; G: ∫ of F.
+        static double F(double x) => x <= -w ? 0 : x >= w ? 4 * w / 3 : x + w - (x * x * x + w * w * w) / (3 * w * w);
+        static double G(double x)
+        {
+            if (x <= -w) return 0;
+            if (x >= w) return 4 * w * w / 3 + 4 * w / 3 * (x - w);
+            double t = x + w;
+            return t * t / 2 - (x * x * x * x / 4 - w * w * w * w / 4 + w * w * w * t) / (3 * w * w);
+        }
     }
 
     private Double3 Stars(Double3 d) => _stars is null ? default : _stars.Spots(d);

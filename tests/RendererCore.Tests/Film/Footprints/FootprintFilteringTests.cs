@@ -99,6 +99,27 @@ public class FootprintFilteringTests(ITestOutputHelper output)
     }
 
     /// <summary>
+    /// The celestial grid with lines a fifth of a pixel wide (0.24° lines every 5°, 1.25° pixels): one point sample per
+    /// pixel catches a line or misses it. Bound 0.015 RMS (grid colour ≤ 0.6 over a dark sky; lines cover ~6 % of the
+    /// image): the lines' profile is averaged exactly over the footprint parallelogram's projection across them, so what
+    /// is left is the first-order footprint (forward differences, a parallelogram for the pixel) and the crossings, where
+    /// the two families combine by the larger of their means rather than the mean of the larger. Measured: 0.0100
+    /// filtered against 0.0755 unfiltered.
+    /// </summary>
+    [Fact]
+    public void FilteredCelestialGridMatchesTheSupersampledReference()
+    {
+        var scene = new SceneDescription
+        {
+            Camera = new CameraDesc { WorldFromCamera = Affine3.FromTrs(default, new Double3(25, 10, 0), Double3.One), FovYDegrees = 60, Width = Width, Height = Height },
+            Background = new BackgroundDesc { Kind = BackgroundKind.Celestial, GridSpacingDegrees = 5, StarDensity = 0 },
+        };
+        (double filtered, double unfiltered) = Errors(scene, "celestial grid");
+        Assert.True(filtered < 0.015, $"filtered grid RMS {filtered:F4} ≥ 0.015");
+        Assert.True(unfiltered > 4 * filtered, $"filtering gained too little: {unfiltered:F4} unfiltered vs {filtered:F4}");
+    }
+
+    /// <summary>
     /// A sample's bundle depends only on its film point, so footprints keep renders identical at any thread count and
     /// band size: a checker floor under a starry celestial sky at 1 and 3 threads, bit for bit.
     /// </summary>
