@@ -9,6 +9,9 @@ namespace XPrimeRay.RendererCore.CameraModel;
 /// angle their launch directions span at the camera to the solid angle their end directions span on the sky,
 /// μ = dΩ_camera / dΩ_sky (each the cross product of the central differences of unit directions). A point star seen at
 /// that film point is μ times brighter than unlensed; 1 in flat space. Central differences make the estimate O(h²).
+/// The renderer's own bundle (<see cref="Film.Footprints.RayBundle"/>, whose <see cref="Film.Footprints.SkyFootprint.Magnification"/>
+/// weights star splats) uses two forward neighbours instead, at 3× a ray's transport rather than 5×; this four-ray
+/// form is the reference it is tested beside.
 /// </summary>
 public static class LensingMagnification
 {

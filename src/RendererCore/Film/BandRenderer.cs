@@ -98,7 +98,9 @@ public sealed class BandRenderer<TTransport, TStart, TGeometry> : IBandRenderer
         _rowBudget = (long)_refine.FrameBudgetPerPixel * film.Width;
         _paths = new SurfacePaths<TTransport, TStart, TGeometry>(snapshot, transport, geometry, _sky, _refine, maxSegmentsPerRay);
         _footprints = snapshot.Render.Footprints ?? true;
-        _footprintScale = 1 / Math.Sqrt(Math.Max(1, snapshot.Camera.SamplesPerPixel));
+        // Above one sample a sample stands for a half-pixel box (a quarter of the pixel, as at 4 spp) whatever the count,
+        // so a pixel's samples do not depend on the frame's spp (progressive passes add the samples of a larger frame).
+        _footprintScale = snapshot.Camera.SamplesPerPixel > 1 ? 0.5 : 1;
     }
 
     /// <summary>Stats stage of a streaming renderer's Pass-1, which runs Pass-2 on each segment as it is produced.</summary>

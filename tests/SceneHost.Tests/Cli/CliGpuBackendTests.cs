@@ -15,7 +15,11 @@ public class CliGpuBackendTests
     public void GpuRenderWritesTheCoreImage()
     {
         using var dir = new OutputFolder();
-        string[] common = [BundledScenes.Scene("kerr-disk"), "--width", "24", "--height", "16"];
+        // The gpu backend reads the sky at each ray's centre: the core render it must equal runs without ray footprints.
+        string scene = dir.File("kerr-disk.json");
+        File.WriteAllText(scene, File.ReadAllText(BundledScenes.Scene("kerr-disk"))
+            .Replace("\"name\": \"kerr-disk\",", "\"name\": \"kerr-disk\", \"render\": { \"footprints\": false },"));
+        string[] common = [scene, "--width", "24", "--height", "16"];
         CliResult gpu = CliRunner.Run(["render", .. common, "-o", dir.File("gpu.png"), "--linear", dir.File("gpu.pfm"), "--backend", "gpu"]);
         Assert.True(gpu.ExitCode == 0, gpu.ToString());
         CliResult core = CliRunner.Run(["render", .. common, "-o", dir.File("core.png"), "--linear", dir.File("core.pfm"), "--backend", "core"]);

@@ -15,7 +15,7 @@ public readonly struct SkyFootprint
     public readonly double SkySolidAngle;
     /// <summary>Lensing magnification μ = dΩ_camera / dΩ_sky of a point star seen here (1 in flat space).</summary>
     public readonly double Magnification;
-    /// <summary>Side, in pixels, of the film box one sample stands for (1 at one sample per pixel, 1/√spp above); 0: no footprint.</summary>
+    /// <summary>Side, in pixels, of the film box one sample stands for (1 at one sample per pixel, ½ above: a quarter of the pixel, whatever the count, so samples do not depend on the frame's spp); 0: no footprint.</summary>
     public readonly double Scale;
 
     public SkyFootprint(Double3 dx, Double3 dy, double skySolidAngle, double magnification, double scale)

@@ -14,7 +14,7 @@ public readonly struct SurfaceFootprint
     public readonly Double3 DpDx, DpDy;
     /// <summary>∂(u, v)/∂(film x) and ∂/∂(film y) (meshes with UVs; zero elsewhere).</summary>
     public readonly double DuDx, DvDx, DuDy, DvDy;
-    /// <summary>Side, in pixels, of the film box one sample stands for; 0: no footprint.</summary>
+    /// <summary>Side, in pixels, of the film box one sample stands for (1 at one sample per pixel, ½ above); 0: no footprint.</summary>
     public readonly double Scale;
     public readonly bool HasUv;
 
