@@ -78,7 +78,7 @@ public static class ConfigResolver
             };
             r = r with
             {
-                Seed = o.Film.Seed ?? r.Seed, Exposure = o.Film.Exposure ?? r.Exposure,
+                Seed = o.Film.Seed ?? r.Seed, Exposure = o.Film.Exposure ?? r.Exposure, Footprints = o.Film.Footprints ?? r.Footprints,
                 Integrator = o.RayMarch.Integrator ?? r.Integrator, Tolerance = o.RayMarch.Tolerance ?? r.Tolerance,
                 StepLength = o.RayMarch.StepLength ?? r.StepLength, MinStepLength = o.RayMarch.DtMin ?? r.MinStepLength,
                 MaxStepLength = o.RayMarch.DtMax ?? r.MaxStepLength, MaxSteps = o.RayMarch.MaxStepsPerRay ?? r.MaxSteps,
@@ -134,6 +134,8 @@ public static class ConfigResolver
             ["film.adaptive"] = cam.Adaptive.Enabled
                 ? string.Create(CultureInfo.InvariantCulture, $"min {cam.Adaptive.MinSamples}, noise {cam.Adaptive.NoiseTarget:G}") : "off",
             ["film.seed"] = r.Seed.ToString(CultureInfo.InvariantCulture), ["film.exposure"] = D(r.Exposure),
+            // Unset, the CPU backends trace footprints and the gpu backend reads each ray's centre: say both.
+            ["film.footprints"] = r.Footprints is bool fp ? B(fp) : "default (cpu backends on, gpu off)",
             ["raymarch.transport"] = r.Transport.ToString(), ["raymarch.transportModel"] = r.TransportModel.ToString(),
             ["raymarch.integrator"] = r.Integrator.ToString(),
             ["raymarch.tolerance"] = D(r.Tolerance), ["raymarch.stepLength"] = D(r.StepLength),

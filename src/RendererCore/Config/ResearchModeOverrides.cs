@@ -16,6 +16,8 @@ public sealed record FilmOverrides
     public Film.Sampling.PixelFilter? Filter { get; init; }
     /// <summary>Adaptive sampling, replacing the scene's <c>camera.adaptive</c> (<see cref="Film.Sampling.AdaptiveSampling.Off"/> turns it off).</summary>
     public Film.Sampling.AdaptiveSampling? Adaptive { get; init; }
+    /// <summary>Ray footprints (<c>film.footprints</c>), replacing the scene's <c>render.footprints</c>.</summary>
+    public bool? Footprints { get; init; }
 }
 
 /// <summary>Broadphase group: how segments find geometry candidates.</summary>

@@ -11,7 +11,7 @@ public static class ResearchOverrideParser
     public static IReadOnlyDictionary<string, string> Keys { get; } = new Dictionary<string, string>(StringComparer.Ordinal)
     {
         ["film.width"] = "pixels", ["film.height"] = "pixels", ["film.spp"] = "samples per pixel", ["film.seed"] = "whole number ≥ 0",
-        ["film.exposure"] = "positive number", ["film.camera"] = RendererCore.CameraModel.FilmCamera.Names.Replace(", ", " | "),
+        ["film.exposure"] = "positive number", ["film.footprints"] = "true | false", ["film.camera"] = RendererCore.CameraModel.FilmCamera.Names.Replace(", ", " | "),
         ["broadphase.maxSegmentsPerRay"] = "whole number ≥ 1",
         ["raymarch.integrator"] = "Euler | Midpoint | RK4 | RKF45 | DOPRI5 | Verlet | ImplicitMidpoint", ["raymarch.tolerance"] = "positive number",
         ["raymarch.stepLength"] = "positive number", ["raymarch.dtMin"] = "positive number", ["raymarch.dtMax"] = "positive number",
@@ -77,6 +77,7 @@ public static class ResearchOverrideParser
                 "film.seed" => o with { Film = o.Film with { Seed = ValueParsing.Seed(key, value, expected) } },
                 "film.camera" => o with { Film = o.Film with { CameraModel = ValueParsing.Parse(key, value, expected, CameraModelName) } },
                 "film.exposure" => o with { Film = o.Film with { Exposure = ValueParsing.PositiveReal(key, value, expected) } },
+                "film.footprints" => o with { Film = o.Film with { Footprints = ValueParsing.Parse(key, value, expected, bool.Parse) } },
                 "broadphase.maxSegmentsPerRay" => o with { Broadphase = o.Broadphase with { MaxSegmentsPerRay = ValueParsing.Positive(key, value, expected) } },
                 "raymarch.integrator" => o with { RayMarch = o.RayMarch with { Integrator = ValueParsing.Parse(key, value, expected, ValueParsing.EnumName<IntegratorKind>) } },
                 "raymarch.tolerance" => o with { RayMarch = o.RayMarch with { Tolerance = ValueParsing.PositiveReal(key, value, expected) } },

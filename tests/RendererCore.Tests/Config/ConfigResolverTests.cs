@@ -83,6 +83,17 @@ public class ConfigResolverTests
         Assert.Equal(0, Resolve(overrides: new ResearchModeOverrides { SoftGate = new SoftGateOverrides { Enabled = false } }).Scene.Render.RefinePixelBudget);
     }
 
+    /// <summary>film.footprints replaces the scene's render.footprints and is echoed; unset, the echo says what each backend does.</summary>
+    [Fact]
+    public void FootprintsOverrideReachesTheSceneAndTheEcho()
+    {
+        var off = Resolve(overrides: new ResearchModeOverrides { Film = new FilmOverrides { Footprints = false } });
+        Assert.False(off.Scene.Render.Footprints);
+        Assert.Equal("false", off.Values["film.footprints"]);
+        Assert.StartsWith("default", Resolve().Values["film.footprints"]);
+        Assert.NotEqual(off.Hash, Resolve().Hash);
+    }
+
     /// <summary>The charter's random probe chance was parsed and hashed but read by nothing; it is not a key any more.</summary>
     [Fact]
     public void NoSoftGateKeyIsEchoedThatNothingReads()

@@ -17,7 +17,13 @@ public class CliGpuBackendTests
     public void GpuRenderWritesTheCoreImage(string scene)
     {
         using var dir = new OutputFolder();
-        string[] common = [BundledScenes.Scene(scene), "--width", "24", "--height", "16"];
+        // The gpu backend reads the sky and surfaces at each ray's centre: the core render it must equal runs without ray footprints.
+        string copy = dir.File(scene + ".json");
+        var root = System.Text.Json.Nodes.JsonNode.Parse(File.ReadAllText(BundledScenes.Scene(scene)))!.AsObject();
+        if (root["render"] is not System.Text.Json.Nodes.JsonObject render) root["render"] = render = new System.Text.Json.Nodes.JsonObject();
+        render["footprints"] = false;
+        File.WriteAllText(copy, root.ToJsonString());
+        string[] common = [copy, "--width", "24", "--height", "16"];
         CliResult gpu = CliRunner.Run(["render", .. common, "-o", dir.File("gpu.png"), "--linear", dir.File("gpu.pfm"), "--backend", "gpu"]);
         Assert.True(gpu.ExitCode == 0, gpu.ToString());
         CliResult core = CliRunner.Run(["render", .. common, "-o", dir.File("core.png"), "--linear", dir.File("core.pfm"), "--backend", "core"]);
