@@ -1,6 +1,7 @@
 using System;
 using System.Collections.Generic;
 using XPrimeRay.RendererCore.Common;
+using XPrimeRay.RendererCore.Film;
 using XPrimeRay.RendererCore.Transport;
 
 namespace XPrimeRay.GodotAdapter;

@@ -3,6 +3,7 @@ using XPrimeRay.RendererCore.Common;
 using XPrimeRay.RendererCore.Film;
 using XPrimeRay.RendererCore.Geometry;
 using XPrimeRay.RendererCore.Relativity;
+using XPrimeRay.RendererCore.Relativity.Metrics;
 using XPrimeRay.RendererCore.Scheduler;
 using XPrimeRay.RendererCore.Snapshot;
 using XPrimeRay.SceneHost.Godot;

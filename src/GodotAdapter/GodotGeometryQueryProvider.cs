@@ -10,6 +10,7 @@ using XPrimeRay.RendererCore.Common;
 using XPrimeRay.RendererCore.Geometry;
 using XPrimeRay.RendererCore.Snapshot;
 using XPrimeRay.RendererCore.Transport;
+using XPrimeRay.RendererCore.Accel;
 
 namespace XPrimeRay.GodotAdapter;
 

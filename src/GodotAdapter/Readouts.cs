@@ -2,6 +2,7 @@ using System.Globalization;
 using System.Text;
 using XPrimeRay.RendererCore.Fields;
 using XPrimeRay.RendererCore.Scheduler;
+using XPrimeRay.RendererCore.Snapshot;
 
 namespace XPrimeRay.GodotAdapter;
 

@@ -1,8 +1,10 @@
 using System.Collections.Generic;
 using System.Linq;
 using XPrimeRay.RendererCore.Relativity;
+using XPrimeRay.RendererCore.Relativity.Metrics;
 using XPrimeRay.RendererCore.Scene;
 using XPrimeRay.RendererCore.Snapshot;
+using XPrimeRay.RendererCore.Tiers;
 using XPrimeRay.RendererCore.Transport;
 using XPrimeRay.SceneHost.Godot;
 

@@ -56,7 +56,7 @@ public class AddonFolderTests
         // scripts/pack-addon.sh names the zip and the NuGet packages with the repository's version (Directory.Build.props).
         string cfg = File.ReadAllText(Repository.File(AddonScript.Folder + "/plugin.cfg"));
         string plugin = Regex.Match(cfg, "^version=\"(?<v>[^\"]*)\"", RegexOptions.Multiline).Groups["v"].Value;
-        string packages = typeof(SnapshotBuilder).Assembly.GetCustomAttribute<AssemblyInformationalVersionAttribute>()!.InformationalVersion;
+        string packages = typeof(GodotSnapshotBuilder).Assembly.GetCustomAttribute<AssemblyInformationalVersionAttribute>()!.InformationalVersion;
         Assert.Equal(packages, plugin);
     }
 }

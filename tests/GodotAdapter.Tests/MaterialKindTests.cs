@@ -30,7 +30,7 @@ public class MaterialKindTests
             Ball("Lamp", ("albedo_color", new GodotColor(0, 0, 0)), ("emission_enabled", true), ("emission", new GodotColor(1, 1, 1))),
             Ball("Matte", ("albedo_color", new GodotColor(0.5f, 0.5f, 0.5f))),
         ]);
-        SceneDescription d = SnapshotBuilder.DescribeGodotScene(root, out IReadOnlyList<string> warnings);
+        SceneDescription d = GodotSnapshotBuilder.DescribeGodotScene(root, out IReadOnlyList<string> warnings);
         MaterialDesc Of(string name) => d.Materials[d.Primitives.Single(p => p.Path.EndsWith("/" + name)).MaterialIndex];
         Assert.Equal(MaterialKind.Mirror, Of("Chrome").Kind);
         Assert.Equal((MaterialKind.Dielectric, 1.33), (Of("Glass").Kind, Of("Glass").Ior));

@@ -6,6 +6,7 @@ using Godot;
 using XPrimeRay.RendererCore.Common;
 using XPrimeRay.RendererCore.Geometry;
 using XPrimeRay.RendererCore.Relativity;
+using XPrimeRay.RendererCore.Relativity.Charts;
 using XPrimeRay.RendererCore.Scene;
 using XPrimeRay.RendererCore.Scene.MetricParameters;
 using XPrimeRay.RendererCore.Scheduler;
@@ -115,7 +116,7 @@ public class MetricNodeTests
     public void ALiveNodeWithEveryExportAtItsDefaultIsTheDefaultMetricWithoutWarnings(MetricKind kind)
     {
         // The live reader reads every export, including those of other metric types: at their defaults they are not "given".
-        SceneDescription d = SnapshotBuilder.DescribeGodotScene(Scene(LiveDefaults(kind), null), out var warnings);
+        SceneDescription d = GodotSnapshotBuilder.DescribeGodotScene(Scene(LiveDefaults(kind), null), out var warnings);
         Assert.DoesNotContain(warnings, w => w.Contains("MetricSource3D"));
         Assert.Equal(new MetricDesc { Kind = kind, Placement = d.Metric!.Placement }, d.Metric);
     }
@@ -129,7 +130,7 @@ public class MetricNodeTests
             (M.Parameter(DiskParameters.OuterColor), new GodotColor(0.25, 0.5, 0.75)), (M.Parameter(GeodesicParameters.ProjectEvery), 0.0),
             (M.Parameter(KerrParameters.Spin), 0.3)); // Spin does not apply to a wormhole
         var pose = Affine3.Translation(new Double3(1, 2, 3)).Compose(Affine3.RotationY(Math.PI / 2));
-        SceneDescription fromLive = SnapshotBuilder.DescribeGodotScene(Scene(live, pose), out var liveWarnings);
+        SceneDescription fromLive = GodotSnapshotBuilder.DescribeGodotScene(Scene(live, pose), out var liveWarnings);
         string tscn = """
             [gd_scene format=3]
             [ext_resource type="Script" path="res://addons/xprimeray/MetricSource3D.cs" id="1"]
@@ -162,7 +163,7 @@ public class MetricNodeTests
         Transform3D global = parent * child; // oracle: Godot's global transform, in its own float math
         var root = Node("Main", "Node3D", children: Node("Rig", "Node3D", Conversions.ToAffine3(parent), children:
             Node("Hole", "Node3D", Conversions.ToAffine3(child), AddonNames.MetricSource3D, LiveDefaults(MetricKind.Kerr))));
-        Affine3 p = SnapshotBuilder.DescribeGodotScene(root, out _).Metric!.Placement;
+        Affine3 p = GodotSnapshotBuilder.DescribeGodotScene(root, out _).Metric!.Placement;
         Assert.True(MetricPlacement.IsRigid(p));
         // Float rounding of the composed basis: a few 1e-7; the spin axis keeps the node's +Y direction.
         Assert.True((Conversions.ToDouble3(global.Basis.Y).Normalized() - p.TransformVector(Double3.UnitZ)).Length() < 1e-6);
@@ -170,7 +171,7 @@ public class MetricNodeTests
 
         var scaled = new Transform3D(child.Basis * Basis.FromScale(new Vector3(1, 1.001f, 1)), child.Origin); // the node's own scale
         var bad = Node("Main", "Node3D", children: Node("Hole", "Node3D", Conversions.ToAffine3(scaled), AddonNames.MetricSource3D, LiveDefaults(MetricKind.Kerr)));
-        var e = Assert.Throws<GodotSceneException>(() => SnapshotBuilder.DescribeGodotScene(bad, out _));
+        var e = Assert.Throws<GodotSceneException>(() => GodotSnapshotBuilder.DescribeGodotScene(bad, out _));
         Assert.Equal(Hole, e.Errors.Single().Node);
         Assert.StartsWith("its global transform scales its axes by (1, 1.001, 1)", e.Errors.Single().Problem);
     }

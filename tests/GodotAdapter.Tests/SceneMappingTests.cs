@@ -17,7 +17,7 @@ public class SceneMappingTests
     /// <summary>Godot's float math against the double core: see ConversionsTests for the tolerance.</summary>
     private const double Tol = 1e-5;
 
-    private static SceneDescription Map(GodotNode root, out IReadOnlyList<string> warnings) => SnapshotBuilder.DescribeGodotScene(root, out warnings);
+    private static SceneDescription Map(GodotNode root, out IReadOnlyList<string> warnings) => GodotSnapshotBuilder.DescribeGodotScene(root, out warnings);
 
     [Fact]
     public void FieldWorldTransformIsTheParentChainComposedAsGodotDoes()
@@ -208,7 +208,7 @@ public class SceneMappingTests
             Node("Lens", "Node3D", Affine3.Translation(new Double3(0, 0, -3)), AddonNames.FieldSource3D),
             Mesh("Ball", Res("SphereMesh"), Affine3.Translation(new Double3(0, 0, -6))),
         ]);
-        var snapshot = SnapshotBuilder.BuildFromGodotScene(root, out _);
+        var snapshot = GodotSnapshotBuilder.BuildFromGodotScene(root, out _);
         Assert.Equal(new[] { "fields/Main/Lens" }, snapshot.Fields.Paths);
         Assert.Equal(new[] { "objects/Main/Ball" }, snapshot.Geometry.Paths);
         // n at the field centre: 1 + amplitude·(a + b·0) with the defaults a = 1, amplitude = 0.1.

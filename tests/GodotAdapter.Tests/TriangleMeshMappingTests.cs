@@ -22,7 +22,7 @@ public class TriangleMeshMappingTests
     private static GodotResource ArrayMesh(string id, params GodotMeshSurface[] surfaces) =>
         new("ArrayMesh", Props((GodotMeshSurface.PropertyKey, surfaces.ToList())), id);
 
-    private static SceneDescription Map(GodotNode root, out IReadOnlyList<string> warnings) => SnapshotBuilder.DescribeGodotScene(root, out warnings);
+    private static SceneDescription Map(GodotNode root, out IReadOnlyList<string> warnings) => GodotSnapshotBuilder.DescribeGodotScene(root, out warnings);
 
     [Fact]
     public void OneMeshDescPerResourceSharedByEveryInstance()
@@ -98,7 +98,7 @@ public class TriangleMeshMappingTests
     public void MeshInstancesBuildIntoTheSnapshotAndAreHitWhereTheQuadIs()
     {
         var root = Node("Main", "Node3D", children: Mesh("Q", ArrayMesh("q", Quad()), Affine3.Translation(new Double3(-0.5, -0.5, -3))));
-        SceneSnapshot snapshot = SnapshotBuilder.BuildFromGodotScene(root, out _);
+        SceneSnapshot snapshot = GodotSnapshotBuilder.BuildFromGodotScene(root, out _);
         Assert.Contains("objects/Main/Q", snapshot.Geometry.Paths);
         var provider = new XPrimeRay.RendererCore.Geometry.BVHGeometryQueryProvider(snapshot);
         var seg = new XPrimeRay.RendererCore.Transport.RaySeg { A = new Double3(0.1, 0.2, 0), B = new Double3(0.1, 0.2, -6) };

@@ -5,7 +5,7 @@ using XPrimeRay.RendererCore.Scene;
 namespace XPrimeRay.Addon;
 
 /// <summary>
-/// Asks for the cached n/∇n grid (core <c>XPrimeRay.RendererCore.Fields.FieldGrid3D</c>) over the fields'
+/// Asks for the cached n/∇n grid (core <c>XPrimeRay.RendererCore.Fields.CachedFieldGrid</c>) over the fields'
 /// region: Pass-1 then reads trilinear samples instead of evaluating every field. One per scene.
 /// </summary>
 [GlobalClass]

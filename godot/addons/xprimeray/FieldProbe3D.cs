@@ -2,6 +2,7 @@
 using Godot;
 using XPrimeRay.GodotAdapter;
 using XPrimeRay.RendererCore.Fields;
+using XPrimeRay.RendererCore.Snapshot;
 
 namespace XPrimeRay.Addon;
 

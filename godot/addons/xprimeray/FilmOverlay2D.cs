@@ -3,6 +3,7 @@ using System.Collections.Generic;
 using Godot;
 using XPrimeRay.GodotAdapter;
 using XPrimeRay.RendererCore.Common;
+using XPrimeRay.RendererCore.Film;
 using XPrimeRay.RendererCore.Transport;
 
 namespace XPrimeRay.Addon;

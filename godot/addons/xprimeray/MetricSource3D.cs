@@ -83,10 +83,15 @@ public partial class MetricSource3D : Node3D
     [Export(PropertyHint.Range, "0,100,0.001,or_greater")] public double DiskIntensity { get; set; } = DD.Intensity;
     /// <summary>Spiral arms or hot spots that turn with the disk's matter; DiskTime is the observer time in M.</summary>
     [Export] public DiskPatternKind DiskPattern { get; set; } = DD.Pattern;
+    /// <value>arms or spots</value>
     [Export(PropertyHint.Range, "1,64,1,or_greater")] public int DiskPatternCount { get; set; } = DD.PatternCount;
+    /// <value>—</value>
     [Export(PropertyHint.Range, "0,10,0.001,or_greater")] public double DiskPatternContrast { get; set; } = DD.PatternContrast;
+    /// <value>degrees</value>
     [Export(PropertyHint.Range, "0.1,90,0.1")] public double DiskPatternPitch { get; set; } = DD.PatternPitch;
+    /// <value>metric length units (M)</value>
     [Export(PropertyHint.Range, "0.001,100,0.001,or_greater")] public double DiskPatternWidth { get; set; } = DD.PatternWidth;
+    /// <value>metric time units (M)</value>
     [Export(PropertyHint.Range, "-100000,100000,0.001,or_greater,or_less")] public double DiskTime { get; set; } = DD.Time;
 
     [ExportGroup("Geodesics")]

@@ -123,7 +123,7 @@ internal static class RenderCommand
         ? string.Create(CultureInfo.InvariantCulture, $"adaptive {System.Linq.Enumerable.Average(o.Film.SampleCount):F1} spp on average (cap {o.Scene.Camera.SamplesPerPixel})")
         : $"{o.Scene.Camera.SamplesPerPixel} spp";
 
-    private static XPrimeRay.RendererCore.CameraModel.CameraModelKind ParseCameraModel(string text) =>
+    private static XPrimeRay.RendererCore.Scene.CameraModelKind ParseCameraModel(string text) =>
         XPrimeRay.RendererCore.CameraModel.FilmCamera.Parse(text)
         ?? throw new UsageException($"--camera '{text}' is not a camera model; use one of: {XPrimeRay.RendererCore.CameraModel.FilmCamera.Names}.");
 

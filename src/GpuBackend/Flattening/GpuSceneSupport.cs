@@ -2,10 +2,11 @@ using XPrimeRay.RendererCore.CameraModel;
 using XPrimeRay.RendererCore.Config;
 using XPrimeRay.RendererCore.Fields;
 using XPrimeRay.RendererCore.Film;
-using XPrimeRay.RendererCore.Film.Sampling;
 using XPrimeRay.RendererCore.Integrators;
+using XPrimeRay.RendererCore.Sampling;
 using XPrimeRay.RendererCore.Scene;
 using XPrimeRay.RendererCore.Snapshot;
+using XPrimeRay.RendererCore.Tiers;
 using XPrimeRay.RendererCore.Transport;
 
 namespace XPrimeRay.GpuBackend.Flattening;
@@ -60,7 +61,7 @@ public static class GpuSceneSupport
         if (r.TransportModel == TransportModel.GordonGeodesic)
             throw Refuse("render.transportModel GordonGeodesic (light dragged by moving media) has no GPU kernel (the gpu backend integrates the GRIN ray equation)");
         if (r.UseFieldGrid)
-            throw Refuse("render.useFieldGrid (the cached FieldGrid3D of n) has no GPU kernel (the gpu backend evaluates the analytic fields); remove useFieldGrid");
+            throw Refuse("render.useFieldGrid (the cached CachedFieldGrid of n) has no GPU kernel (the gpu backend evaluates the analytic fields); remove useFieldGrid");
         foreach (FieldSourceDesc f in scene.Fields)
             if (f.Curve == FieldCurveType.Expression)
                 throw Refuse($"field '{f.Path}' has an Expression curve, an interpreted expression tree (classes) that GPU kernels cannot run; " +

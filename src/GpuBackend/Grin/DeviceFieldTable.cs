@@ -1,7 +1,6 @@
 using ILGPU;
 using XPrimeRay.RendererCore.Common;
 using XPrimeRay.RendererCore.Fields;
-using XPrimeRay.RendererCore.Fields.Tables;
 
 namespace XPrimeRay.GpuBackend.Grin;
 

@@ -1,7 +1,7 @@
 using XPrimeRay.GpuBackend.Kernels;
 using XPrimeRay.RendererCore.CameraModel;
 using XPrimeRay.RendererCore.Common;
-using XPrimeRay.RendererCore.Fields.Tables;
+using XPrimeRay.RendererCore.Fields;
 using XPrimeRay.RendererCore.Transport;
 
 namespace XPrimeRay.GpuBackend.Grin;

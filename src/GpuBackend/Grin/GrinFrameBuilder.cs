@@ -3,9 +3,9 @@ using XPrimeRay.GpuBackend.Kernels;
 using XPrimeRay.RendererCore.CameraModel;
 using XPrimeRay.RendererCore.Common;
 using XPrimeRay.RendererCore.Fields;
-using XPrimeRay.RendererCore.Fields.Tables;
 using XPrimeRay.RendererCore.Integrators;
 using XPrimeRay.RendererCore.Snapshot;
+using XPrimeRay.RendererCore.Tiers;
 using XPrimeRay.RendererCore.Transport;
 using XPrimeRay.RendererCore.Transport.Grin;
 

@@ -5,6 +5,8 @@ using XPrimeRay.GpuBackend.Chains;
 using XPrimeRay.GpuBackend.Devices;
 using XPrimeRay.RendererCore.Integrators;
 using XPrimeRay.RendererCore.Relativity;
+using XPrimeRay.RendererCore.Relativity.Geodesics;
+using XPrimeRay.RendererCore.Relativity.Metrics;
 
 namespace XPrimeRay.GpuBackend.Kernels;
 

@@ -1,6 +1,8 @@
 using XPrimeRay.RendererCore.CameraModel;
 using XPrimeRay.RendererCore.Integrators;
 using XPrimeRay.RendererCore.Relativity;
+using XPrimeRay.RendererCore.Relativity.Geodesics;
+using XPrimeRay.RendererCore.Relativity.Metrics;
 
 namespace XPrimeRay.GpuBackend.Kernels;
 

@@ -3,6 +3,8 @@ using XPrimeRay.GpuBackend.Chains;
 using XPrimeRay.RendererCore.Common;
 using XPrimeRay.RendererCore.Integrators;
 using XPrimeRay.RendererCore.Relativity;
+using XPrimeRay.RendererCore.Relativity.Geodesics;
+using XPrimeRay.RendererCore.Relativity.Metrics;
 using XPrimeRay.RendererCore.Transport;
 
 namespace XPrimeRay.GpuBackend.Kernels;

@@ -1,6 +1,7 @@
 using XPrimeRay.GpuBackend.Chains;
 using XPrimeRay.RendererCore.Common;
 using XPrimeRay.RendererCore.Relativity;
+using XPrimeRay.RendererCore.Relativity.Geodesics;
 using XPrimeRay.RendererCore.Transport;
 
 namespace XPrimeRay.GpuBackend.Kernels;

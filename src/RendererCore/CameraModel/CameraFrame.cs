@@ -4,7 +4,7 @@ namespace XPrimeRay.RendererCore.CameraModel;
 
 /// <summary>
 /// A camera's origin and unit axes in the scene: right +X, up +Y, forward −Z of its transform (Godot convention).
-/// Every camera model and <see cref="Relativity.TetradLaunch"/> take their axes from here, so the film's local
+/// Every camera model and <see cref="TetradLaunch"/> take their axes from here, so the film's local
 /// directions mean the same thing in flat space and in an observer's frame.
 /// </summary>
 public readonly struct CameraFrame

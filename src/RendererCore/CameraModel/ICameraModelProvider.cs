@@ -5,7 +5,7 @@ namespace XPrimeRay.RendererCore.CameraModel;
 /// <summary>
 /// Initial ray states for film points (charter §13.5): the one seam through which every backend and tier turns film
 /// samples into scene rays. Implemented by structs for the hot path. A curved-spacetime transport launches the returned
-/// world ray through the observer tetrad at its origin (<see cref="Relativity.TetradLaunch"/>), so a model written for
+/// world ray through the observer tetrad at its origin (<see cref="TetradLaunch"/>), so a model written for
 /// flat space needs nothing else to work in a metric.
 /// </summary>
 public interface ICameraModelProvider

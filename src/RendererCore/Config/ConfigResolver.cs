@@ -248,10 +248,10 @@ public static class ConfigResolver
     private static void CheckCameraModel(CameraDesc c)
     {
         string model = CameraModel.FilmCamera.Name(c.Model);
-        if (c.Model != CameraModel.CameraModelKind.ThinLens && (c.Aperture ?? c.FocusDistance) is not null)
+        if (c.Model != Scene.CameraModelKind.ThinLens && (c.Aperture ?? c.FocusDistance) is not null)
             throw new ConfigRefusedException($"the scene's camera sets {(c.Aperture is not null ? "aperture" : "focusDistance")}, which only the thinLens model uses, "
                 + $"but the camera model is {model}; remove it from the scene or use the thinLens model.");
-        if (c.Model != CameraModel.CameraModelKind.Orthographic && c.ViewHeight is not null)
+        if (c.Model != Scene.CameraModelKind.Orthographic && c.ViewHeight is not null)
             throw new ConfigRefusedException($"the scene's camera sets viewHeight, which only the orthographic model uses, but the camera model is {model}; "
                 + "remove it from the scene or use the orthographic model.");
         if (CameraModel.FilmCamera.Problem(c) is { } problem) throw new ConfigRefusedException(problem + ".");

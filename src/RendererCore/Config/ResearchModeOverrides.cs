@@ -11,11 +11,11 @@ public sealed record FilmOverrides
     public ulong? Seed { get; init; }
     public double? Exposure { get; init; }
     /// <summary>The camera model (<c>--camera</c>, <c>film.camera</c>), replacing the scene's <c>camera.model</c>.</summary>
-    public CameraModel.CameraModelKind? CameraModel { get; init; }
+    public Scene.CameraModelKind? CameraModel { get; init; }
     /// <summary>The reconstruction filter, replacing the scene's <c>camera.filter</c>.</summary>
-    public Film.Sampling.PixelFilter? Filter { get; init; }
-    /// <summary>Adaptive sampling, replacing the scene's <c>camera.adaptive</c> (<see cref="Film.Sampling.AdaptiveSampling.Off"/> turns it off).</summary>
-    public Film.Sampling.AdaptiveSampling? Adaptive { get; init; }
+    public Sampling.PixelFilter? Filter { get; init; }
+    /// <summary>Adaptive sampling, replacing the scene's <c>camera.adaptive</c> (<see cref="XPrimeRay.RendererCore.Sampling.AdaptiveSampling.Off"/> turns it off).</summary>
+    public Sampling.AdaptiveSampling? Adaptive { get; init; }
     /// <summary>Ray footprints (<c>film.footprints</c>), replacing the scene's <c>render.footprints</c>.</summary>
     public bool? Footprints { get; init; }
 }
@@ -44,7 +44,7 @@ public sealed record RayMarchOverrides
     public Scene.TransportMode? Transport { get; init; }
     /// <summary>GRIN ray equation, or null geodesics of the fields' Gordon optical metric (the upward bridge).</summary>
     public Scene.TransportModel? TransportModel { get; init; }
-    /// <summary>Sample n and ∇n on the cached FieldGrid3D instead of evaluating the fields.</summary>
+    /// <summary>Sample n and ∇n on the cached CachedFieldGrid instead of evaluating the fields.</summary>
     public bool? FieldGrid { get; init; }
     /// <summary>Samples per axis of the field grid.</summary>
     public int? FieldGridResolution { get; init; }

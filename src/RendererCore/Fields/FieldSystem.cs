@@ -1,7 +1,6 @@
 using System;
 using System.Runtime.CompilerServices;
 using XPrimeRay.RendererCore.Common;
-using XPrimeRay.RendererCore.Fields.Tables;
 using XPrimeRay.RendererCore.Snapshot;
 
 namespace XPrimeRay.RendererCore.Fields;

@@ -1,5 +1,4 @@
 using XPrimeRay.RendererCore.Common;
-using XPrimeRay.RendererCore.Fields.Tables;
 
 namespace XPrimeRay.RendererCore.Fields;
 

@@ -2,6 +2,7 @@ using System;
 using XPrimeRay.RendererCore.Common;
 using XPrimeRay.RendererCore.Geometry;
 using XPrimeRay.RendererCore.Snapshot;
+using XPrimeRay.RendererCore.Tiers;
 using XPrimeRay.RendererCore.Transport;
 
 namespace XPrimeRay.RendererCore.Film;
@@ -14,7 +15,7 @@ public static class BandRenderers
     /// chains and runs Pass-2 in <see cref="IBandRenderer.Pass2"/>: for geometry providers that must not be called from
     /// Pass-1's workers (host physics engines). The image is the same either way.
     /// </summary>
-    /// <exception cref="Relativity.MetricSetupException">The metric's observer cannot exist at the camera, or the camera has no chart point.</exception>
+    /// <exception cref="XPrimeRay.RendererCore.Relativity.Metrics.MetricSetupException">The metric's observer cannot exist at the camera, or the camera has no chart point.</exception>
     public static IBandRenderer Create<TGeometry>(SceneSnapshot snapshot, TGeometry geometry, FilmBuffer film,
         int maxSegmentsPerRay, DebugOverlayBus? overlay = null, bool deferPass2 = false) where TGeometry : struct, IGeometryQueryProvider
     {

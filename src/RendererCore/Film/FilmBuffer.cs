@@ -51,7 +51,7 @@ public sealed class FilmBuffer
     internal double[] LuminanceSum { get; private set; } = [];
     internal double[] LuminanceSquares { get; private set; } = [];
     /// <summary>
-    /// The mean weight of a sample under the film's reconstruction filter (<see cref="Sampling.FilterSampler"/>):
+    /// The mean weight of a sample under the film's reconstruction filter (<see cref="XPrimeRay.RendererCore.Sampling.FilterSampler"/>):
     /// a pixel's value is Σ wᵢLᵢ / (n × this), 1 for positive filters.
     /// </summary>
     internal double WeightMean { get; set; } = 1;

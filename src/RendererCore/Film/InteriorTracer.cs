@@ -1,6 +1,7 @@
 using System.Runtime.CompilerServices;
 using XPrimeRay.RendererCore.Geometry;
 using XPrimeRay.RendererCore.Snapshot;
+using XPrimeRay.RendererCore.Tiers;
 using XPrimeRay.RendererCore.Transport;
 
 namespace XPrimeRay.RendererCore.Film;

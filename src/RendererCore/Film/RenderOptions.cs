@@ -18,7 +18,7 @@ public sealed record RenderOptions
     /// <summary>Run Pass-2 on the calling thread (Legacy backend: host physics engines are not thread-safe).</summary>
     public bool SerialPass2 { get; init; }
     /// <summary>Records chosen pixels' chains and hits when set.</summary>
-    public Common.DebugOverlayBus? Overlay { get; init; }
+    public Film.DebugOverlayBus? Overlay { get; init; }
     public CancellationToken Cancellation { get; init; }
     public IProgress<RenderProgress>? Progress { get; init; }
 }

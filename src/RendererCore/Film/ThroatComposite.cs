@@ -6,6 +6,7 @@ using XPrimeRay.RendererCore.Common;
 using XPrimeRay.RendererCore.Geometry;
 using XPrimeRay.RendererCore.Integrators;
 using XPrimeRay.RendererCore.Relativity;
+using XPrimeRay.RendererCore.Relativity.Geodesics;
 using XPrimeRay.RendererCore.Relativity.Metrics;
 using XPrimeRay.RendererCore.Relativity.Wormholes;
 using XPrimeRay.RendererCore.Scene;
@@ -43,7 +44,7 @@ public sealed class ThroatComposite
     /// at the atlas's film size, on <paramref name="threads"/> threads (the films do not depend on the count).
     /// </summary>
     /// <exception cref="ArgumentException">The snapshot has no atlas.</exception>
-    /// <exception cref="Relativity.MetricSetupException">The atlas's wormholes are malformed (as for the per-ray transport).</exception>
+    /// <exception cref="XPrimeRay.RendererCore.Relativity.Metrics.MetricSetupException">The atlas's wormholes are malformed (as for the per-ray transport).</exception>
     public static ThroatComposite Render(SceneSnapshot snapshot, int threads, int maxSegmentsPerRay)
     {
         AtlasDesc atlas = snapshot.Atlas?.Desc ?? throw new ArgumentException("throat compositing needs a scene with an atlas", nameof(snapshot));

@@ -1,5 +1,6 @@
 using System;
 using System.Runtime.CompilerServices;
+using XPrimeRay.RendererCore.Accel;
 using XPrimeRay.RendererCore.Accel.Mesh;
 using XPrimeRay.RendererCore.Scene;
 using XPrimeRay.RendererCore.Snapshot;

@@ -43,7 +43,7 @@ public struct AdaptiveStepController
 
     /// <summary>
     /// A controller with the default safety and factors for bounds and tolerances that the caller has already validated
-    /// (e.g. <see cref="Relativity.GeodesicSettings"/>'s): no argument checks, so GPU kernels, which cannot throw, build it too.
+    /// (e.g. <see cref="XPrimeRay.RendererCore.Relativity.Geodesics.GeodesicSettings"/>'s): no argument checks, so GPU kernels, which cannot throw, build it too.
     /// </summary>
     public static AdaptiveStepController Prevalidated(double minStep, double maxStep, double absTol, double relTol) =>
         new(minStep, maxStep, absTol, relTol, 0.9, 0.2, 5.0, 16, checkedAlready: true);

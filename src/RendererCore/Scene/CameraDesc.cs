@@ -1,6 +1,6 @@
 using XPrimeRay.RendererCore.CameraModel;
 using XPrimeRay.RendererCore.Common;
-using XPrimeRay.RendererCore.Film.Sampling;
+using XPrimeRay.RendererCore.Sampling;
 
 namespace XPrimeRay.RendererCore.Scene;
 

@@ -109,7 +109,7 @@ public sealed record MetricDesc
     public double Step { get; init; } = 0.5;
     public int MaxSteps { get; init; } = 20_000;
     public double EscapeRadius { get; init; } = 1000;
-    /// <summary>Relative horizon safety margin: rays stop at r ≤ r₊(1 + margin), capped inside the prograde photon orbit (<see cref="Relativity.HorizonStop"/>).</summary>
+    /// <summary>Relative horizon safety margin: rays stop at r ≤ r₊(1 + margin), capped inside the prograde photon orbit (<see cref="XPrimeRay.RendererCore.Relativity.Metrics.HorizonStop"/>).</summary>
     public double HorizonMargin { get; init; } = 1e-2;
     /// <summary>Largest step as a fraction of the current radius (caps steps far from the hole; the error controller acts below it).</summary>
     public double MaxStepFraction { get; init; } = 0.1;

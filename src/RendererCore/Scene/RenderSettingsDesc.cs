@@ -66,7 +66,7 @@ public sealed record RenderSettingsDesc
     public double BendBeta { get; init; } = 0.05;
     public double BendGamma { get; init; } = 1;
     public double BendScale { get; init; } = 1;
-    /// <summary>Use the cached FieldGrid3D of n and ∇n instead of analytic evaluation.</summary>
+    /// <summary>Use the cached CachedFieldGrid of n and ∇n instead of analytic evaluation.</summary>
     public bool UseFieldGrid { get; init; }
     /// <summary>Rescale the optical momentum onto |p| = n after every step (Research Mode Tier 2).</summary>
     public bool ConstraintProjection { get; init; }

@@ -1,5 +1,6 @@
 using XPrimeRay.RendererCore.Common;
 using XPrimeRay.RendererCore.Scene;
+using XPrimeRay.RendererCore.Tiers;
 
 namespace XPrimeRay.RendererCore.Snapshot;
 

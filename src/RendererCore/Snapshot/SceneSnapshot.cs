@@ -1,3 +1,4 @@
+using XPrimeRay.RendererCore.Accel;
 using XPrimeRay.RendererCore.Accel.Mesh;
 using XPrimeRay.RendererCore.Fields;
 using XPrimeRay.RendererCore.Geometry;
@@ -26,7 +27,7 @@ public sealed class SceneSnapshot
     public double SceneScale { get; init; } = 1;
     public CurvatureBoundGrid CurvatureGrid { get; init; } = CurvatureBoundGrid.Empty;
     /// <summary>Cached n/∇n grid when the render settings ask for one.</summary>
-    public FieldGrid3D? FieldGrid { get; init; }
+    public CachedFieldGrid? FieldGrid { get; init; }
     public MaterialTable Materials { get; init; } = new();
     public CameraDesc Camera { get => _camera; init => _camera = value; }
     private CameraDesc _camera = new();

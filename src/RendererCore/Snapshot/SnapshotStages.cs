@@ -1,3 +1,4 @@
+using XPrimeRay.RendererCore.Accel;
 using XPrimeRay.RendererCore.Accel.Mesh;
 using XPrimeRay.RendererCore.Common;
 using XPrimeRay.RendererCore.Fields;
@@ -32,7 +33,7 @@ public sealed class SnapshotStages
     private FieldTLAS? _fieldTlas;
     private GeometryTLAS? _geometryTlas;
     private CurvatureBoundGrid _curvature = CurvatureBoundGrid.Empty;
-    private FieldGrid3D? _fieldGrid;
+    private CachedFieldGrid? _fieldGrid;
 
     internal SnapshotStages(SceneDescription scene, FieldEntitySOA fields, PackedParamBuffer parameters,
         InstanceSOA instances, GeometryEntitySOA geometry, MaterialTable materials, Aabb3 region, double sceneScale,
@@ -73,7 +74,7 @@ public sealed class SnapshotStages
     public void BuildCurvatureGrid() => _curvature = CurvatureBoundGrid.Build(Fields, GridRegion, CurvatureGridCells);
 
     public void BuildFieldGrid() => _fieldGrid = _scene.Render.UseFieldGrid && !_region.IsEmpty
-        ? FieldGrid3D.Build(Fields, GridRegion, _scene.Render.FieldGridResolution)
+        ? CachedFieldGrid.Build(Fields, GridRegion, _scene.Render.FieldGridResolution)
         : null;
 
     /// <summary>The immutable snapshot from every stage built so far; BLASes not built yet are built here, serially.</summary>
@@ -101,7 +102,7 @@ public sealed class SnapshotStages
     }
 
     private SceneSnapshot Snapshot(FieldEntitySOA fields, PackedParamBuffer parameters, FieldTLAS? tlas, Aabb3 region, CurvatureBoundGrid curvature,
-        FieldGrid3D? fieldGrid, TriangleBvh[] meshes, SceneSnapshot?[] media, bool primary) => new()
+        CachedFieldGrid? fieldGrid, TriangleBvh[] meshes, SceneSnapshot?[] media, bool primary) => new()
     {
         Name = _scene.Name,
         Fields = fields,

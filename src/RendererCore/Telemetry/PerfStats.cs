@@ -1,6 +1,5 @@
 using System;
 using System.Collections.Generic;
-using XPrimeRay.RendererCore.Film;
 
 namespace XPrimeRay.RendererCore.Telemetry;
 
@@ -39,12 +38,12 @@ public sealed class PerfStats
         return new WindowSummary(sorted.Count, sum / sorted.Count, sorted[0], sorted[^1], sorted[(int)Math.Ceiling(0.95 * sorted.Count) - 1]);
     }
 
-    /// <summary>Checks a film and its counters; returns every violation found (empty when all hold).</summary>
-    public static IReadOnlyList<InvariantViolation> Check(FilmBuffer film, RenderStats stats, int maxSegmentsPerRay)
+    /// <summary>Checks a film's radiance and its counters; returns every violation found (empty when all hold).</summary>
+    public static IReadOnlyList<InvariantViolation> Check(ReadOnlySpan<float> radiance, RenderStats stats, int maxSegmentsPerRay)
     {
         var list = new List<InvariantViolation>();
         int nan = 0;
-        foreach (float v in film.Radiance) if (float.IsNaN(v)) nan++;
+        foreach (float v in radiance) if (float.IsNaN(v)) nan++;
         if (nan > 0) list.Add(new InvariantViolation("no-nan", $"{nan} radiance values are NaN"));
         if (stats.MaxSegmentsPerRay > maxSegmentsPerRay || (stats.Rays > 0 && stats.Segments > stats.Rays * (long)maxSegmentsPerRay))
             list.Add(new InvariantViolation("segments-per-ray", $"a ray produced {stats.MaxSegmentsPerRay} segments ({stats.Segments} for {stats.Rays} rays); the bound is {maxSegmentsPerRay} per ray"));

@@ -29,7 +29,7 @@ public struct TransportResult
     /// <summary>
     /// Where <see cref="HitDisk"/>: the chart's coordinate time at the crossing less the launch's, t_disk − t_launch (camera
     /// rays are traced back in time, so this is minus the light travel time), and Ω = dφ/dt of the disk's Keplerian orbit
-    /// at <see cref="DiskRadius"/> (<see cref="Relativity.IMetricField.KeplerianAngularVelocity"/>). What a disk pattern
+    /// at <see cref="DiskRadius"/> (<see cref="XPrimeRay.RendererCore.Relativity.Metrics.IMetricField.KeplerianAngularVelocity"/>). What a disk pattern
     /// turns with (<see cref="Film.Relativistic.DiskPattern"/>); 0 elsewhere.
     /// </summary>
     public double DiskTime;

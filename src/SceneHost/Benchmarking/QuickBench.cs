@@ -7,6 +7,7 @@ using XPrimeRay.RendererCore.Film;
 using XPrimeRay.RendererCore.Scene;
 using XPrimeRay.RendererCore.Snapshot;
 using XPrimeRay.RendererCore.Telemetry;
+using XPrimeRay.RendererCore.Tiers;
 using XPrimeRay.RendererCore.Transport;
 
 namespace XPrimeRay.SceneHost.Benchmarking;

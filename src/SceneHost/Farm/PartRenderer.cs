@@ -10,6 +10,7 @@ using XPrimeRay.RendererCore.RenderBackends;
 using XPrimeRay.RendererCore.Scene;
 using XPrimeRay.RendererCore.Snapshot;
 using XPrimeRay.RendererCore.Telemetry;
+using XPrimeRay.RendererCore.Tiers;
 using XPrimeRay.RendererCore.Transport;
 using XPrimeRay.SceneHost.Output;
 using XPrimeRay.SceneHost.Rendering;
@@ -83,7 +84,7 @@ public static class PartRenderer
                     bytes = writer.Bytes; sha = writer.Sha256();
                 });
             }
-            catch (RendererCore.Relativity.MetricSetupException e) { throw new UsageException(e.Message); }
+            catch (RendererCore.Relativity.Metrics.MetricSetupException e) { throw new UsageException(e.Message); }
             catch (OperationCanceledException) { interrupted = true; }
             return 0;
         });

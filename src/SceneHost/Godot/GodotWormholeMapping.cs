@@ -2,6 +2,7 @@ using System;
 using System.Collections.Generic;
 using XPrimeRay.RendererCore.Common;
 using XPrimeRay.RendererCore.Relativity;
+using XPrimeRay.RendererCore.Relativity.Charts;
 using XPrimeRay.RendererCore.Scene;
 using XPrimeRay.SceneHost.SceneFile;
 

@@ -4,16 +4,17 @@ using System.Diagnostics;
 using System.IO;
 using System.Linq;
 using System.Reflection;
-using System.Threading;
 using System.Security.Cryptography;
+using System.Threading;
 using XPrimeRay.RendererCore.Common;
 using XPrimeRay.RendererCore.Config;
 using XPrimeRay.RendererCore.Film;
 using XPrimeRay.RendererCore.RenderBackends;
-using XPrimeRay.RendererCore.Scheduler;
 using XPrimeRay.RendererCore.Scene;
+using XPrimeRay.RendererCore.Scheduler;
 using XPrimeRay.RendererCore.Snapshot;
 using XPrimeRay.RendererCore.Telemetry;
+using XPrimeRay.RendererCore.Tiers;
 using XPrimeRay.RendererCore.Transport;
 using XPrimeRay.SceneHost.Output;
 
@@ -64,7 +65,7 @@ public static class HeadlessRenderer
             if (x < 0 || y < 0 || x >= scene.Camera.Width || y >= scene.Camera.Height)
                 throw new UsageException($"--debug-pixel {x},{y} is outside the {scene.Camera.Width}x{scene.Camera.Height} film.");
         // The overlay draws chains through the pinhole projection; on another model's film its lines would be in the wrong place.
-        if (request.OverlayPng is not null && scene.Camera.Model is not (RendererCore.CameraModel.CameraModelKind.Pinhole or RendererCore.CameraModel.CameraModelKind.ThinLens))
+        if (request.OverlayPng is not null && scene.Camera.Model is not (RendererCore.Scene.CameraModelKind.Pinhole or RendererCore.Scene.CameraModelKind.ThinLens))
             throw new UsageException($"--overlay draws rays with the perspective projection, which the {RendererCore.CameraModel.FilmCamera.Name(scene.Camera.Model)} camera does not use; "
                 + "render the overlay with --camera pinhole, or export the rays with --polylines.");
         RenderMemoryEstimate.Of(config, request).ThrowIfTooLarge(request.MemoryLimitBytes);
@@ -73,7 +74,7 @@ public static class HeadlessRenderer
             () => RenderFilm(config, request.Backend, request.Threads, overlay, stats, progress, cancellation));
         FilmBuffer film = frame.Film;
         var options = new RenderOptions { MaxSegmentsPerRay = config.MaxSegmentsPerRay };
-        var violations = PerfStats.Check(film, stats, options.MaxSegmentsPerRay);
+        var violations = PerfStats.Check(film.Radiance, stats, options.MaxSegmentsPerRay);
 
         // Nothing finished: an all-black image would only replace whatever good file is there.
         bool write = film.RowsDone > 0 || !cancellation.IsCancellationRequested;
@@ -186,7 +187,7 @@ public static class HeadlessRenderer
             stats.Merge(orchestrator.Stats);
             return new FrameOutcome(orchestrator.Film, orchestrator.SamplePassesDone, orchestrator.IsComplete);
         }
-        catch (RendererCore.Relativity.MetricSetupException e) { throw new UsageException(e.Message); }
+        catch (RendererCore.Relativity.Metrics.MetricSetupException e) { throw new UsageException(e.Message); }
     }
 
     /// <summary>

@@ -5,6 +5,7 @@ using System.IO;
 using System.Text;
 using System.Text.Json;
 using XPrimeRay.RendererCore.Common;
+using XPrimeRay.RendererCore.Film;
 using XPrimeRay.SceneHost.Output;
 
 namespace XPrimeRay.SceneHost.Rendering;

@@ -1,8 +1,8 @@
 using System;
 using System.Collections.Generic;
 using XPrimeRay.RendererCore.Config;
-using XPrimeRay.RendererCore.Film.Sampling;
 using XPrimeRay.RendererCore.Integrators;
+using XPrimeRay.RendererCore.Sampling;
 using XPrimeRay.RendererCore.Scene;
 
 namespace XPrimeRay.SceneHost.Rendering;

@@ -35,7 +35,7 @@ public sealed record RenderRequest
     public int? SamplesPerPixel { get; init; }
     public ulong? Seed { get; init; }
     /// <summary>The camera model replacing the scene's <c>camera.model</c> (<c>--camera</c>).</summary>
-    public RendererCore.CameraModel.CameraModelKind? CameraModel { get; init; }
+    public RendererCore.Scene.CameraModelKind? CameraModel { get; init; }
     /// <summary>A quality preset (<c>--quality</c>), applied under <see cref="Overrides"/> and the flags.</summary>
     public RenderQuality? Quality { get; init; }
     public int Threads { get; init; } = System.Environment.ProcessorCount;

@@ -37,7 +37,7 @@ public static class ResearchOverrideParser
     }
 
     /// <summary>A camera model from its scene-file name (any letter case).</summary>
-    public static RendererCore.CameraModel.CameraModelKind CameraModelName(string value) =>
+    public static RendererCore.Scene.CameraModelKind CameraModelName(string value) =>
         RendererCore.CameraModel.FilmCamera.Parse(value) ?? throw new FormatException($"'{value}' is not a camera model.");
 
     /// <summary>An atlas compositing mode from its scene-file name (any letter case).</summary>

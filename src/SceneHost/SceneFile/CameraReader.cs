@@ -1,7 +1,7 @@
 using System;
 using XPrimeRay.RendererCore.CameraModel;
 using XPrimeRay.RendererCore.Common;
-using XPrimeRay.RendererCore.Film.Sampling;
+using XPrimeRay.RendererCore.Sampling;
 using XPrimeRay.RendererCore.Scene;
 
 namespace XPrimeRay.SceneHost.SceneFile;

@@ -15,7 +15,7 @@ internal static class PrimitiveReader
 
     private const string MeshType = "mesh";
 
-    public static IReadOnlyList<PrimitiveDesc> ReadAll(IReadOnlyList<JsonNode>? items, MaterialTable materials, MeshLibrary meshes,
+    public static IReadOnlyList<PrimitiveDesc> ReadAll(IReadOnlyList<JsonNode>? items, SceneFileMaterials materials, MeshLibrary meshes,
         List<MeshInstanceRef> meshInstances, SceneDiagnostics d)
     {
         var primitives = new List<PrimitiveDesc>();
@@ -71,7 +71,7 @@ internal static class PrimitiveReader
         return JsonValueReader.Enum(type, d, "object type", Kinds, lowerCase: true);
     }
 
-    private static MeshInstanceRef? ReadMesh(ObjectReader o, string path, MaterialTable materials, MeshLibrary meshes)
+    private static MeshInstanceRef? ReadMesh(ObjectReader o, string path, SceneFileMaterials materials, MeshLibrary meshes)
     {
         Affine3 worldFromLocal = TransformReader.Read(o.Object("transform", "transform", "the mesh transform"));
         int? material = o.Has("material") ? materials.Resolve(o.Get("material"), path) : null;

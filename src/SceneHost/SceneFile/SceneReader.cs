@@ -22,7 +22,7 @@ internal static class SceneReader
         if (NameCheck.Problem(name) is { } badName) { s.Error("name", badName, NameCheck.Fix); name = "scene"; }
         CameraDesc camera = CameraReader.Read(s.Object("camera", "camera", "the camera"));
         IReadOnlyList<FieldSourceDesc> fields = FieldReader.ReadAll(s.Array("fields", "[ { \"rOuter\": 1 } ]"), d, options);
-        MaterialTable materials = MaterialTable.Read(s.Get("materials"), d);
+        SceneFileMaterials materials = SceneFileMaterials.Read(s.Get("materials"), d);
         CheckInteriorFields(materials, fields, d);
         MeshLibrary meshes = MeshLibrary.Read(s.Get("meshes"), d, baseDirectory, options);
         var meshInstances = new List<MeshInstanceRef>();
@@ -42,7 +42,7 @@ internal static class SceneReader
     }
 
     /// <summary>A dielectric's "interior" must name a field of the scene.</summary>
-    private static void CheckInteriorFields(MaterialTable materials, IReadOnlyList<FieldSourceDesc> fields, SceneDiagnostics d)
+    private static void CheckInteriorFields(SceneFileMaterials materials, IReadOnlyList<FieldSourceDesc> fields, SceneDiagnostics d)
     {
         foreach ((int material, JsonNode node) in materials.InteriorReferences)
         {

@@ -1,4 +1,9 @@
 using XPrimeRay.RendererCore.Relativity;
+using XPrimeRay.RendererCore.Relativity.Charts;
+using XPrimeRay.RendererCore.Relativity.Geodesics;
+using XPrimeRay.RendererCore.Relativity.Metrics;
+using XPrimeRay.RendererCore.Relativity.Tensors;
+using XPrimeRay.RendererCore.Scene;
 
 namespace XPrimeRay.SceneHost.Tracing;
 

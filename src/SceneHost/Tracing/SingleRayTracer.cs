@@ -1,11 +1,12 @@
 using System;
 using System.Collections.Generic;
 using XPrimeRay.RendererCore.Common;
+using XPrimeRay.RendererCore.Geometry;
 using XPrimeRay.RendererCore.Integrators;
 using XPrimeRay.RendererCore.Relativity;
-using XPrimeRay.RendererCore.Geometry;
 using XPrimeRay.RendererCore.Scene;
 using XPrimeRay.RendererCore.Snapshot;
+using XPrimeRay.RendererCore.Tiers;
 using XPrimeRay.RendererCore.Transport;
 
 namespace XPrimeRay.SceneHost.Tracing;

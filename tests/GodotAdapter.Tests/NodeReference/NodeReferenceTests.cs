@@ -139,8 +139,8 @@ public class NodeReferenceTests
                 : [Node("Lens", "Node3D", null, AddonNames.FieldSource3D, props(AddonNames.FieldSource3D)), Node("Grid", "Node", null, AddonNames.FieldGrid3D, props(AddonNames.FieldGrid3D))];
             return Node("Main", "Node3D", children: [camera, .. rest]);
         }
-        SceneDescription live = SnapshotBuilder.DescribeGodotScene(Scene(LiveDefaults), out var liveWarnings);
-        SceneDescription stored = SnapshotBuilder.DescribeGodotScene(Scene(_ => new Dictionary<string, object?>()), out var storedWarnings);
+        SceneDescription live = GodotSnapshotBuilder.DescribeGodotScene(Scene(LiveDefaults), out var liveWarnings);
+        SceneDescription stored = GodotSnapshotBuilder.DescribeGodotScene(Scene(_ => new Dictionary<string, object?>()), out var storedWarnings);
         Assert.Equal(storedWarnings, liveWarnings);
         Assert.Equal(stored.Camera, live.Camera);
         Assert.Equal(stored.Render, live.Render);

@@ -4,6 +4,7 @@ using XPrimeRay.RendererCore.Common;
 using XPrimeRay.RendererCore.Config;
 using XPrimeRay.RendererCore.Film;
 using XPrimeRay.RendererCore.Integrators;
+using XPrimeRay.RendererCore.Relativity.Geodesics;
 using XPrimeRay.RendererCore.RenderBackends;
 using XPrimeRay.RendererCore.Scene;
 using XPrimeRay.RendererCore.Telemetry;

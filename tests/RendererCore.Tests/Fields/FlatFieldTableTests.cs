@@ -1,7 +1,6 @@
 using System;
 using XPrimeRay.RendererCore.Common;
 using XPrimeRay.RendererCore.Fields;
-using XPrimeRay.RendererCore.Fields.Tables;
 using XPrimeRay.RendererCore.Integrators;
 using XPrimeRay.RendererCore.Scene;
 using XPrimeRay.RendererCore.Snapshot;

@@ -4,7 +4,7 @@ using XPrimeRay.RendererCore.CameraModel;
 using XPrimeRay.RendererCore.Common;
 using XPrimeRay.RendererCore.Fields;
 using XPrimeRay.RendererCore.Film;
-using XPrimeRay.RendererCore.Film.Sampling;
+using XPrimeRay.RendererCore.Sampling;
 using XPrimeRay.RendererCore.Scene;
 using XPrimeRay.RendererCore.Snapshot;
 using XPrimeRay.RendererCore.Telemetry;

@@ -1,6 +1,7 @@
 using XPrimeRay.RendererCore.Fields;
 using XPrimeRay.RendererCore.Scene;
 using XPrimeRay.RendererCore.Snapshot;
+using XPrimeRay.RendererCore.Tiers;
 using XPrimeRay.RendererCore.Transport;
 using Xunit;
 

@@ -2,6 +2,7 @@ using System;
 using XPrimeRay.RendererCore.Common;
 using XPrimeRay.RendererCore.Relativity;
 using XPrimeRay.RendererCore.Relativity.Gordon;
+using XPrimeRay.RendererCore.Relativity.Tensors;
 using Xunit;
 
 namespace XPrimeRay.RendererCore.Tests.Gordon;

@@ -2,7 +2,10 @@ using System;
 using System.Collections.Generic;
 using XPrimeRay.RendererCore.Common;
 using XPrimeRay.RendererCore.Relativity;
+using XPrimeRay.RendererCore.Relativity.Geodesics;
 using XPrimeRay.RendererCore.Relativity.Gordon;
+using XPrimeRay.RendererCore.Relativity.Metrics;
+using XPrimeRay.RendererCore.Relativity.Tensors;
 using XPrimeRay.RendererCore.Tests.Relativity;
 using Xunit;
 

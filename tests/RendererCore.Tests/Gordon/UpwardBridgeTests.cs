@@ -4,10 +4,12 @@ using XPrimeRay.RendererCore.Config;
 using XPrimeRay.RendererCore.Fields;
 using XPrimeRay.RendererCore.Integrators;
 using XPrimeRay.RendererCore.Relativity;
+using XPrimeRay.RendererCore.Relativity.Geodesics;
 using XPrimeRay.RendererCore.Relativity.Gordon;
 using XPrimeRay.RendererCore.Scene;
 using XPrimeRay.RendererCore.Snapshot;
 using XPrimeRay.RendererCore.Tests.TestSupport;
+using XPrimeRay.RendererCore.Tiers;
 using XPrimeRay.RendererCore.Transport;
 using Xunit;
 

@@ -1,8 +1,10 @@
 using System;
+using XPrimeRay.RendererCore.Relativity;
+using XPrimeRay.RendererCore.Relativity.Geodesics;
+using XPrimeRay.RendererCore.Relativity.Metrics;
+using XPrimeRay.RendererCore.Relativity.Tensors;
 using Xunit;
 using Xunit.Abstractions;
-using XPrimeRay.RendererCore.Relativity;
-using XPrimeRay.RendererCore.Relativity.Metrics;
 
 namespace XPrimeRay.RendererCore.Tests.Relativity;
 

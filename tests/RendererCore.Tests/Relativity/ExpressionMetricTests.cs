@@ -1,7 +1,8 @@
 using System;
-using Xunit;
 using XPrimeRay.RendererCore.Relativity;
 using XPrimeRay.RendererCore.Relativity.Metrics;
+using XPrimeRay.RendererCore.Relativity.Tensors;
+using Xunit;
 
 namespace XPrimeRay.RendererCore.Tests.Relativity;
 

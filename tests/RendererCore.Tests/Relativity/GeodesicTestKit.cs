@@ -1,6 +1,8 @@
 using System;
 using XPrimeRay.RendererCore.Integrators;
 using XPrimeRay.RendererCore.Relativity;
+using XPrimeRay.RendererCore.Relativity.Geodesics;
+using XPrimeRay.RendererCore.Relativity.Metrics;
 
 namespace XPrimeRay.RendererCore.Tests.Relativity;
 

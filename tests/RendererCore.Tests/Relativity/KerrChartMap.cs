@@ -1,5 +1,6 @@
 using System;
 using XPrimeRay.RendererCore.Relativity;
+using XPrimeRay.RendererCore.Relativity.Tensors;
 
 namespace XPrimeRay.RendererCore.Tests.Relativity;
 

@@ -1,8 +1,10 @@
 using System;
 using System.Collections.Generic;
-using Xunit;
 using XPrimeRay.RendererCore.Relativity;
+using XPrimeRay.RendererCore.Relativity.Geodesics;
 using XPrimeRay.RendererCore.Relativity.Metrics;
+using XPrimeRay.RendererCore.Relativity.Tensors;
+using Xunit;
 
 namespace XPrimeRay.RendererCore.Tests.Relativity;
 

@@ -1,8 +1,12 @@
 using System;
+using XPrimeRay.RendererCore.CameraModel;
+using XPrimeRay.RendererCore.Relativity;
+using XPrimeRay.RendererCore.Relativity.Geodesics;
+using XPrimeRay.RendererCore.Relativity.Metrics;
+using XPrimeRay.RendererCore.Relativity.Tensors;
+using XPrimeRay.RendererCore.Scene;
 using Xunit;
 using Xunit.Abstractions;
-using XPrimeRay.RendererCore.Relativity;
-using XPrimeRay.RendererCore.Relativity.Metrics;
 
 namespace XPrimeRay.RendererCore.Tests.Relativity;
 

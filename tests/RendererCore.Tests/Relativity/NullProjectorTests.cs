@@ -1,10 +1,12 @@
 using System;
-using Xunit;
 using XPrimeRay.RendererCore.Common;
 using XPrimeRay.RendererCore.Integrators;
-using XPrimeRay.RendererCore.Transport;
 using XPrimeRay.RendererCore.Relativity;
+using XPrimeRay.RendererCore.Relativity.Geodesics;
 using XPrimeRay.RendererCore.Relativity.Metrics;
+using XPrimeRay.RendererCore.Relativity.Tensors;
+using XPrimeRay.RendererCore.Transport;
+using Xunit;
 
 namespace XPrimeRay.RendererCore.Tests.Relativity;
 

@@ -1,5 +1,7 @@
 using System;
 using XPrimeRay.RendererCore.Relativity;
+using XPrimeRay.RendererCore.Relativity.Geodesics;
+using XPrimeRay.RendererCore.Relativity.Tensors;
 using Xunit;
 
 namespace XPrimeRay.RendererCore.Tests.Relativity;

@@ -1,4 +1,5 @@
 using XPrimeRay.RendererCore.Relativity;
+using XPrimeRay.RendererCore.Relativity.Tensors;
 using Xunit;
 
 namespace XPrimeRay.RendererCore.Tests.Relativity;

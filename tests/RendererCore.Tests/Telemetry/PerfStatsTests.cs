@@ -54,12 +54,12 @@ public class PerfStatsTests
         var film = new FilmBuffer(4, 2);
         var stats = new RenderStats();
         stats.Add(new RowCounters { Rays = 8, Segments = 8 * 5 });
-        Assert.Empty(PerfStats.Check(film, stats, maxSegmentsPerRay: 5));
+        Assert.Empty(PerfStats.Check(film.Radiance, stats, maxSegmentsPerRay: 5));
 
         film.Radiance[3] = float.NaN;
         film.Radiance[10] = float.NaN;
         stats.Add(new RowCounters { Segments = 1 }); // 41 segments for 8 rays: above 5 per ray
-        var v = PerfStats.Check(film, stats, maxSegmentsPerRay: 5);
+        var v = PerfStats.Check(film.Radiance, stats, maxSegmentsPerRay: 5);
         Assert.Equal(["no-nan", "segments-per-ray"], v.Select(x => x.Check));
         Assert.Contains("2 radiance values", v[0].Detail);
     }
@@ -69,6 +69,6 @@ public class PerfStatsTests
     {
         var stats = new RenderStats();
         FilmBuffer f = FrameRenderer.Render(XPrimeRay.RendererCore.Snapshot.SnapshotBuilder.Build(Scheduler.OrchestrationScenes.Lens(1)), new RenderOptions { Threads = 2, MaxSegmentsPerRay = 1 << 16 }, stats);
-        Assert.Empty(PerfStats.Check(f, stats, 1 << 16));
+        Assert.Empty(PerfStats.Check(f.Radiance, stats, 1 << 16));
     }
 }

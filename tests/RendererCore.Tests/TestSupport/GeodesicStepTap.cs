@@ -1,6 +1,7 @@
 using System;
 using XPrimeRay.RendererCore.Integrators;
 using XPrimeRay.RendererCore.Relativity;
+using XPrimeRay.RendererCore.Relativity.Geodesics;
 
 namespace XPrimeRay.RendererCore.Tests.TestSupport;
 

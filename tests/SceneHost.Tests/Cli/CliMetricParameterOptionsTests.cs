@@ -66,7 +66,7 @@ public class CliMetricParameterOptionsTests
         JsonElement t = CliRunner.TraceJson("--metric", "Kerr", "--spin", "0.5", "--from", "30,0,2", "--dir", "-1,0.2,0", "--observer", "circular",
             "--disk", "6,20", "--escape-radius", "60");
         JsonElement s = t.GetProperty("metric_settings");
-        var expected = new MetricDesc { Spin = 0.5, Observer = RendererCore.Relativity.ObserverKind.Circular, EscapeRadius = 60, Disk = new AccretionDiskDesc() };
+        var expected = new MetricDesc { Spin = 0.5, Observer = RendererCore.Scene.ObserverKind.Circular, EscapeRadius = 60, Disk = new AccretionDiskDesc() };
         Assert.Equal(MetricParameterTable.InEffect(expected).Select(p => p.JsonName), s.EnumerateObject().Select(p => p.Name));
         Assert.Equal("circular", s.GetProperty("observer").GetString());
         Assert.Equal(0, s.GetProperty("orbit_radius").GetDouble());

@@ -37,7 +37,7 @@ public class ConfigOverridesTests
         ("seed", "18446744073709551615", c => c.Scene.Render.Seed, ulong.MaxValue),
         ("width", "40", c => c.Scene.Camera.Width, 40),
         ("height", "20", c => c.Scene.Camera.Height, 20),
-        ("camera", "equirectangular", c => c.Scene.Camera.Model, RendererCore.CameraModel.CameraModelKind.Equirectangular),
+        ("camera", "equirectangular", c => c.Scene.Camera.Model, RendererCore.Scene.CameraModelKind.Equirectangular),
     ];
 
     [Fact]

@@ -36,7 +36,7 @@ public class MetricPlacementTests(ITestOutputHelper output)
         Affine3 p = Load(""", "placement": { "position": [5, -3, 2], "axis": [0, 2, 0] }""").Metric!.Placement;
         Assert.True((p.TransformVector(Double3.UnitZ) - Double3.UnitY).Length() < 1e-15, $"+z goes to {p.TransformVector(Double3.UnitZ)}");
         Assert.Equal(new Double3(5, -3, 2), p.T);
-        Assert.True(RendererCore.Relativity.MetricPlacement.IsRigid(p));
+        Assert.True(RendererCore.Relativity.Charts.MetricPlacement.IsRigid(p));
         Affine3 r = Load(""", "placement": { "rotation": [-90, 0, 0] }""").Metric!.Placement;
         Assert.True((r.TransformVector(Double3.UnitZ) - Double3.UnitY).Length() < 1e-15, "rotation [-90, 0, 0] should also stand +z on +y");
         Assert.Equal(Affine3.Identity.M00, Load("").Metric!.Placement.M00);

@@ -7,12 +7,15 @@ using XPrimeRay.RendererCore.Film;
 using XPrimeRay.RendererCore.Geometry;
 using XPrimeRay.RendererCore.Integrators;
 using XPrimeRay.RendererCore.Relativity;
+using XPrimeRay.RendererCore.Relativity.Geodesics;
+using XPrimeRay.RendererCore.Relativity.Metrics;
 using XPrimeRay.RendererCore.Scene;
 using XPrimeRay.RendererCore.Snapshot;
 using XPrimeRay.RendererCore.Telemetry;
+using XPrimeRay.RendererCore.Tiers;
 using XPrimeRay.RendererCore.Transport;
-using XPrimeRay.SceneHost.Tracing;
 using XPrimeRay.SceneHost.Tests.TestSupport;
+using XPrimeRay.SceneHost.Tracing;
 using Xunit;
 using Xunit.Abstractions;
 

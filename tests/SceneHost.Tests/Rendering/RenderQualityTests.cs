@@ -1,6 +1,6 @@
 using XPrimeRay.RendererCore.Config;
-using XPrimeRay.RendererCore.Film.Sampling;
 using XPrimeRay.RendererCore.Integrators;
+using XPrimeRay.RendererCore.Sampling;
 using XPrimeRay.RendererCore.Scene;
 using XPrimeRay.SceneHost.Rendering;
 using Xunit;

@@ -1,5 +1,5 @@
 using XPrimeRay.RendererCore.CameraModel;
-using XPrimeRay.RendererCore.Film.Sampling;
+using XPrimeRay.RendererCore.Sampling;
 using XPrimeRay.RendererCore.Scene;
 using XPrimeRay.SceneHost.SceneFile;
 using Xunit;

@@ -2,6 +2,7 @@ using System;
 using System.Linq;
 using XPrimeRay.RendererCore.Common;
 using XPrimeRay.RendererCore.Relativity;
+using XPrimeRay.RendererCore.Scene;
 using XPrimeRay.SceneHost.Validation;
 using XPrimeRay.SceneHost.Validation.KerrObservers;
 using XPrimeRay.SceneHost.Validation.Suites;

@@ -1,6 +1,7 @@
 using System;
 using XPrimeRay.RendererCore.Common;
 using XPrimeRay.RendererCore.Relativity;
+using XPrimeRay.RendererCore.Relativity.Charts;
 using XPrimeRay.RendererCore.Scene;
 using XPrimeRay.RendererCore.Transport;
 

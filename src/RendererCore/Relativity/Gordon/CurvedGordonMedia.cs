@@ -1,12 +1,13 @@
 using XPrimeRay.RendererCore.Common;
 using XPrimeRay.RendererCore.Fields;
+using XPrimeRay.RendererCore.Relativity.Metrics;
 using XPrimeRay.RendererCore.Snapshot;
 
 namespace XPrimeRay.RendererCore.Relativity.Gordon;
 
 /// <summary>
 /// Builds <see cref="CurvedGordonMetric{TBackground, TIndex}"/> for a snapshot's fields on a background metric: the
-/// cached <see cref="FieldGrid3D"/> when the snapshot has one (boxes grown by a cell, see
+/// cached <see cref="CachedFieldGrid"/> when the snapshot has one (boxes grown by a cell, see
 /// <see cref="CurvedMediaSupport.Of"/>), the exact <see cref="FieldSystem"/> otherwise. It does not validate: call
 /// <see cref="GordonMedium"/>.From and
 /// <see cref="CurvedGordonValidation.Validate{TBackground}(in TBackground, SceneSnapshot, MediumVelocityField, Affine3)"/> first.

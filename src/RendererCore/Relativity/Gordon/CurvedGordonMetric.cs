@@ -2,7 +2,10 @@ using System;
 using System.Runtime.CompilerServices;
 using XPrimeRay.RendererCore.Common;
 using XPrimeRay.RendererCore.Fields;
+using XPrimeRay.RendererCore.Relativity.Charts;
+using XPrimeRay.RendererCore.Relativity.Geodesics;
 using XPrimeRay.RendererCore.Relativity.Metrics;
+using XPrimeRay.RendererCore.Relativity.Tensors;
 
 namespace XPrimeRay.RendererCore.Relativity.Gordon;
 

@@ -1,7 +1,9 @@
 using System;
 using System.Globalization;
 using XPrimeRay.RendererCore.Common;
+using XPrimeRay.RendererCore.Relativity.Charts;
 using XPrimeRay.RendererCore.Relativity.Metrics;
+using XPrimeRay.RendererCore.Relativity.Tensors;
 using XPrimeRay.RendererCore.Snapshot;
 
 namespace XPrimeRay.RendererCore.Relativity.Gordon;

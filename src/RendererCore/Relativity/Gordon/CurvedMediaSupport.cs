@@ -41,7 +41,7 @@ public readonly struct CurvedMediaSupport
 
     /// <summary>
     /// The enabled fields' support boxes (<see cref="FieldEntitySOA.WorldBounds"/>). With a cached
-    /// <see cref="FieldGrid3D"/> each box grows by one grid cell per axis (clipped to the grid), because the
+    /// <see cref="CachedFieldGrid"/> each box grows by one grid cell per axis (clipped to the grid), because the
     /// trilinear n of a cell that touches a box differs from 1 up to one cell outside it.
     /// </summary>
     public static CurvedMediaSupport Of(SceneSnapshot snapshot)
@@ -51,7 +51,7 @@ public readonly struct CurvedMediaSupport
         for (int i = 0; i < f.Count; i++) if ((f.Flags[i] & FieldFlags.Disabled) == 0) count++;
         var boxes = new Aabb3[count];
         var paths = new string[count];
-        FieldGrid3D? grid = snapshot.FieldGrid;
+        CachedFieldGrid? grid = snapshot.FieldGrid;
         for (int i = 0, j = 0; i < f.Count; i++)
         {
             if ((f.Flags[i] & FieldFlags.Disabled) != 0) continue;
@@ -71,7 +71,7 @@ public readonly struct CurvedMediaSupport
     /// <summary>Smallest t ≥ 0 at which p + t·d (unit d) enters a medium box; +∞ if none lies ahead.</summary>
     public double EntryDistance(Double3 p, Double3 d) => _volumes.EntryDistance(p, d);
 
-    private static Aabb3 GrownByOneCell(Aabb3 box, FieldGrid3D grid)
+    private static Aabb3 GrownByOneCell(Aabb3 box, CachedFieldGrid grid)
     {
         Double3 e = grid.Bounds.Extent;
         var cell = new Double3(e.X / (grid.NX - 1), e.Y / (grid.NY - 1), e.Z / (grid.NZ - 1));

@@ -1,6 +1,10 @@
 using System;
 using XPrimeRay.RendererCore.Common;
 using XPrimeRay.RendererCore.Fields;
+using XPrimeRay.RendererCore.Relativity.Charts;
+using XPrimeRay.RendererCore.Relativity.Geodesics;
+using XPrimeRay.RendererCore.Relativity.Metrics;
+using XPrimeRay.RendererCore.Relativity.Tensors;
 using XPrimeRay.RendererCore.Transport;
 
 namespace XPrimeRay.RendererCore.Relativity.Gordon;

@@ -1,4 +1,5 @@
 using XPrimeRay.RendererCore.Fields;
+using XPrimeRay.RendererCore.Relativity.Metrics;
 
 namespace XPrimeRay.RendererCore.Relativity.Gordon;
 

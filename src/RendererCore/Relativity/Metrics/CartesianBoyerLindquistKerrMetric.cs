@@ -1,5 +1,8 @@
 using System;
 using XPrimeRay.RendererCore.Common;
+using XPrimeRay.RendererCore.Relativity.Charts;
+using XPrimeRay.RendererCore.Relativity.Geodesics;
+using XPrimeRay.RendererCore.Relativity.Tensors;
 
 namespace XPrimeRay.RendererCore.Relativity.Metrics;
 

@@ -2,6 +2,10 @@ using System;
 using System.Collections.Generic;
 using XPrimeRay.RendererCore.Common;
 using XPrimeRay.RendererCore.Fields.Expressions;
+using XPrimeRay.RendererCore.Relativity.Charts;
+using XPrimeRay.RendererCore.Relativity.Geodesics;
+using XPrimeRay.RendererCore.Relativity.Tensors;
+using XPrimeRay.RendererCore.Scene.MetricParameters;
 
 namespace XPrimeRay.RendererCore.Relativity.Metrics;
 
@@ -15,7 +19,7 @@ namespace XPrimeRay.RendererCore.Relativity.Metrics;
 public readonly struct ExpressionMetric : IMetricField
 {
     /// <summary>Variable order of every component formula.</summary>
-    public static readonly IReadOnlyList<string> Variables = ["t", "x", "y", "z"];
+    public static IReadOnlyList<string> Variables => ExpressionParameters.Variables;
 
     private readonly CompiledFunction[] _components;
     private readonly double _horizonRadius;

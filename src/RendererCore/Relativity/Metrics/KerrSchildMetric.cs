@@ -1,6 +1,9 @@
 using System;
 using System.Runtime.CompilerServices;
 using XPrimeRay.RendererCore.Common;
+using XPrimeRay.RendererCore.Relativity.Charts;
+using XPrimeRay.RendererCore.Relativity.Geodesics;
+using XPrimeRay.RendererCore.Relativity.Tensors;
 
 namespace XPrimeRay.RendererCore.Relativity.Metrics;
 

@@ -1,5 +1,7 @@
 using System;
 using XPrimeRay.RendererCore.Common;
+using XPrimeRay.RendererCore.Relativity.Charts;
+using XPrimeRay.RendererCore.Relativity.Tensors;
 
 namespace XPrimeRay.RendererCore.Relativity.Metrics;
 

@@ -1,4 +1,6 @@
 using XPrimeRay.RendererCore.Common;
+using XPrimeRay.RendererCore.Relativity.Geodesics;
+using XPrimeRay.RendererCore.Relativity.Tensors;
 
 namespace XPrimeRay.RendererCore.Relativity.Wormholes;
 

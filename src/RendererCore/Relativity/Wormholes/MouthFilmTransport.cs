@@ -1,5 +1,6 @@
 using System;
 using XPrimeRay.RendererCore.Integrators;
+using XPrimeRay.RendererCore.Relativity.Geodesics;
 using XPrimeRay.RendererCore.Relativity.Metrics;
 using XPrimeRay.RendererCore.Transport;
 

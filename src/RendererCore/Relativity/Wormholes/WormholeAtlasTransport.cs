@@ -1,7 +1,9 @@
 using System;
 using XPrimeRay.RendererCore.Common;
 using XPrimeRay.RendererCore.Integrators;
+using XPrimeRay.RendererCore.Relativity.Geodesics;
 using XPrimeRay.RendererCore.Relativity.Metrics;
+using XPrimeRay.RendererCore.Relativity.Tensors;
 using XPrimeRay.RendererCore.Transport;
 
 namespace XPrimeRay.RendererCore.Relativity.Wormholes;

@@ -1,13 +1,15 @@
 using System;
 using System.Collections.Generic;
-using XPrimeRay.RendererCore.Relativity.Metrics;
 
 namespace XPrimeRay.RendererCore.Scene.MetricParameters;
 
 /// <summary>A metric of ten user formulas g_μν(t, x, y, z) on the Cartesian chart, with an optional spherical horizon.</summary>
 public static class ExpressionParameters
 {
-    public static readonly MetricParameter Components = MetricParameter.Formulas("components", 10, ExpressionMetric.Variables,
+    /// <summary>Variable order of every component formula: the coordinates of the Cartesian chart.</summary>
+    public static readonly IReadOnlyList<string> Variables = ["t", "x", "y", "z"];
+
+    public static readonly MetricParameter Components = MetricParameter.Formulas("components", 10, Variables,
         "g_tt, g_tx, g_ty, g_tz, g_xx, g_xy, g_xz, g_yy, g_yz, g_zz as formulas of t, x, y, z (the GRIN expression syntax).",
         m => m.Components, (m, v) => m with { Components = v });
 

@@ -1,5 +1,6 @@
 using System.Collections.Generic;
 using XPrimeRay.RendererCore.Relativity;
+using XPrimeRay.RendererCore.Scene;
 
 namespace XPrimeRay.RendererCore.Scene.MetricParameters;
 

@@ -8,15 +8,13 @@ namespace XPrimeRay.RendererCore.Transport.Grin;
 /// ds/dσ = |p|. This is Hamilton's equations for H = (|p|² − n²)/2 = 0, separable into T(p) + V(x), so
 /// Störmer–Verlet is symplectic on it; s = ∫|p| dσ is exactly the Euclidean arc length of the solution.
 /// </summary>
-public struct GrinRaySystem<TField> : IOdeSystem<GrinState>, ITransportModel where TField : struct, IRefractiveIndexField
+public struct GrinRaySystem<TField> : IOdeSystem<GrinState> where TField : struct, IRefractiveIndexField
 {
     private readonly TField _field;
 
     public GrinRaySystem(TField field) { _field = field; }
 
     public readonly TField Field => _field;
-
-    public readonly TransportModelKind ModelKind => TransportModelKind.Grin;
 
     public readonly GrinState Derivative(in GrinState y)
     {

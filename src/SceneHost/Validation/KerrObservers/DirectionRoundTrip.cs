@@ -1,7 +1,11 @@
 using System;
+using XPrimeRay.RendererCore.CameraModel;
 using XPrimeRay.RendererCore.Common;
 using XPrimeRay.RendererCore.Integrators;
 using XPrimeRay.RendererCore.Relativity;
+using XPrimeRay.RendererCore.Relativity.Geodesics;
+using XPrimeRay.RendererCore.Relativity.Metrics;
+using XPrimeRay.RendererCore.Tiers;
 using XPrimeRay.SceneHost.Tracing;
 
 namespace XPrimeRay.SceneHost.Validation.KerrObservers;

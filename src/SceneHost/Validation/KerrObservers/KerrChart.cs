@@ -1,5 +1,6 @@
 using System;
 using XPrimeRay.RendererCore.Common;
+using XPrimeRay.RendererCore.Relativity.Charts;
 
 namespace XPrimeRay.SceneHost.Validation.KerrObservers;
 

@@ -3,6 +3,8 @@ using System.Collections.Generic;
 using XPrimeRay.RendererCore.Geometry;
 using XPrimeRay.RendererCore.Integrators;
 using XPrimeRay.RendererCore.Relativity;
+using XPrimeRay.RendererCore.Relativity.Geodesics;
+using XPrimeRay.RendererCore.Relativity.Metrics;
 using XPrimeRay.RendererCore.Transport;
 
 namespace XPrimeRay.SceneHost.Validation.KerrObservers;

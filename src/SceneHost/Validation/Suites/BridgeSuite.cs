@@ -5,9 +5,12 @@ using System.Globalization;
 using XPrimeRay.RendererCore.Common;
 using XPrimeRay.RendererCore.Integrators;
 using XPrimeRay.RendererCore.Relativity;
+using XPrimeRay.RendererCore.Relativity.Geodesics;
 using XPrimeRay.RendererCore.Relativity.Gordon;
 using XPrimeRay.RendererCore.Relativity.Metrics;
+using XPrimeRay.RendererCore.Relativity.Tensors;
 using XPrimeRay.RendererCore.Snapshot;
+using XPrimeRay.RendererCore.Tiers;
 using XPrimeRay.RendererCore.Transport;
 
 namespace XPrimeRay.SceneHost.Validation.Suites;

@@ -31,7 +31,7 @@ public class AtlasRingTests
     private const double MouthRadius = Rho + W / 2;
     private static readonly MouthPlacement A = new(0, Affine3.FromTrs(new Double3(3, -2, 1), new Double3(10, 20, 30), Double3.One), 2);
     private static readonly MouthPlacement B = new(1, Affine3.FromTrs(new Double3(-5, 4, 0), new Double3(-40, 0, 70), Double3.One), 0.5);
-    private static readonly WormholeAtlasTransport<CompactFlareProfile, XPrimeRay.RendererCore.Integrators.DormandPrince5<XPrimeRay.RendererCore.Relativity.RayState4>> Transport =
+    private static readonly WormholeAtlasTransport<CompactFlareProfile, XPrimeRay.RendererCore.Integrators.DormandPrince5<XPrimeRay.RendererCore.Relativity.Geodesics.RayState4>> Transport =
         AtlasTestKit.Transport(AtlasTestKit.TwoUniverses(A, B));
 
     [Fact]

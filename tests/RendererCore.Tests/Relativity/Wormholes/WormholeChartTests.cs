@@ -1,9 +1,11 @@
 using System;
-using Xunit;
 using XPrimeRay.RendererCore.Common;
 using XPrimeRay.RendererCore.Relativity;
+using XPrimeRay.RendererCore.Relativity.Geodesics;
 using XPrimeRay.RendererCore.Relativity.Metrics;
+using XPrimeRay.RendererCore.Relativity.Tensors;
 using XPrimeRay.RendererCore.Relativity.Wormholes;
+using Xunit;
 
 namespace XPrimeRay.RendererCore.Tests.Relativity.Wormholes;
 
