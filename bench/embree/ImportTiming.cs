@@ -18,8 +18,8 @@ internal static class ImportTiming
     {
         ReadOnlySpan<float> p = mesh.Positions;
         ReadOnlySpan<int> idx = mesh.Indices;
-        var min = new float[] { float.MaxValue, float.MaxValue, float.MaxValue };
-        var max = new float[] { float.MinValue, float.MinValue, float.MinValue };
+        float[] min = new float[] { float.MaxValue, float.MaxValue, float.MaxValue };
+        float[] max = new float[] { float.MinValue, float.MinValue, float.MinValue };
         for (int i = 0; i < p.Length; i++) { min[i % 3] = Math.Min(min[i % 3], p[i]); max[i % 3] = Math.Max(max[i % 3], p[i]); }
         int positionBytes = 4 * p.Length, indexBytes = 4 * idx.Length;
         var inv = System.Globalization.CultureInfo.InvariantCulture;

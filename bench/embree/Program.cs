@@ -39,8 +39,8 @@ internal static class Program
         long before = GC.GetTotalAllocatedBytes(true);
         TriangleBvh.Build(mesh, new TriangleBvhBuildOptions { MaxDegreeOfParallelism = 1 });
         double buildMb = (GC.GetTotalAllocatedBytes(true) - before) / 1e6;
-        TriangleBvh bvh = TriangleBvh.Build(mesh);
-        var mask = new byte[rays.Length];
+        var bvh = TriangleBvh.Build(mesh);
+        byte[] mask = new byte[rays.Length];
         (double trace, double traceCpu) = Best(7, () =>
         {
             for (int i = 0; i < rays.Length; i++) mask[i] = bvh.ClosestHit(rays[i].A, rays[i].B, out _) ? (byte)1 : (byte)0;

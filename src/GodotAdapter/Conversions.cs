@@ -51,7 +51,7 @@ public static class Conversions
     /// <summary>x, y, z per vector, as the core's mesh arrays take them.</summary>
     public static float[] ToFloats(Vector3[] v)
     {
-        var r = new float[3 * v.Length];
+        float[] r = new float[3 * v.Length];
         for (int i = 0; i < v.Length; i++) { r[3 * i] = (float)v[i].X; r[3 * i + 1] = (float)v[i].Y; r[3 * i + 2] = (float)v[i].Z; }
         return r;
     }
@@ -59,7 +59,7 @@ public static class Conversions
     /// <summary>u, v per vector.</summary>
     public static float[] ToFloats(Vector2[] v)
     {
-        var r = new float[2 * v.Length];
+        float[] r = new float[2 * v.Length];
         for (int i = 0; i < v.Length; i++) { r[2 * i] = (float)v[i].X; r[2 * i + 1] = (float)v[i].Y; }
         return r;
     }

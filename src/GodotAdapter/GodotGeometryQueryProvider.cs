@@ -109,7 +109,7 @@ public readonly struct GodotGeometryQueryProvider : IGeometryQueryProvider
             // CapsuleShape3D lies along its local +Y, with Height the whole length, caps included.
             Double3 y = ab / length;
             Double3 x = Double3.Cross(Math.Abs(y.X) < 0.9 ? new Double3(1, 0, 0) : new Double3(0, 1, 0), y).Normalized();
-            Double3 z = Double3.Cross(x, y);
+            var z = Double3.Cross(x, y);
             s.Capsule.Radius = (real_t)radius;
             s.Capsule.Height = (real_t)(length + 2 * radius);
             s.Overlap.Shape = s.Capsule;
@@ -156,7 +156,7 @@ public readonly struct GodotGeometryQueryProvider : IGeometryQueryProvider
             ulong collider = result["collider_id"].AsUInt64();
             if (s.EntityOf.TryGetValue(collider, out int entity) && (count > MaxCandidates || listed.Contains(entity)))
             {
-                Double3 p = Conversions.ToDouble3(result["position"].AsVector3());
+                var p = Conversions.ToDouble3(result["position"].AsVector3());
                 hit = new GeometryHit
                 {
                     T = Math.Clamp(Double3.Dot(p - segment.A, ab) / len2, 0, 1),

@@ -66,7 +66,7 @@ public class AdapterHelperTests
     public void FilmImageUsesTheHeadlessToneMapping()
     {
         var film = new FilmBuffer(2, 1);
-        var bytes = new byte[FilmImage.ByteCount(film)];
+        byte[] bytes = new byte[FilmImage.ByteCount(film)];
         Assert.Equal(6, bytes.Length);
         FilmImage.ToRgb8(film, 1, bytes);
         Assert.All(bytes, b => Assert.Equal(0, b)); // black film → black image

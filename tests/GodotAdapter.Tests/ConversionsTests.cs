@@ -24,7 +24,7 @@ public class ConversionsTests
     public void TransformedPointsAgreeWithGodot()
     {
         Transform3D t = Sample();
-        Affine3 a = Conversions.ToAffine3(t);
+        var a = Conversions.ToAffine3(t);
         foreach (var p in new[] { new Vector3(0, 0, 0), new Vector3(1, 0, 0), new Vector3(-0.4f, 2.5f, 1.25f) })
             AssertClose(t * p, a.TransformPoint(Conversions.ToDouble3(p)));
     }
@@ -33,7 +33,7 @@ public class ConversionsTests
     public void BasisColumnsAreTheImagesOfTheAxes()
     {
         Basis b = Sample().Basis;
-        Affine3 a = Conversions.ToAffine3(b);
+        var a = Conversions.ToAffine3(b);
         AssertClose(b.X, a.Column(0));
         AssertClose(b.Y, a.Column(1));
         AssertClose(b.Z, a.Column(2));
@@ -55,7 +55,7 @@ public class ConversionsTests
     {
         // float → double → float is exact, so converting back must reproduce every element bit for bit.
         Transform3D t = Sample();
-        Transform3D back = Conversions.ToTransform3D(Conversions.ToAffine3(t));
+        var back = Conversions.ToTransform3D(Conversions.ToAffine3(t));
         Assert.Equal(t.Basis.Row0, back.Basis.Row0);
         Assert.Equal(t.Basis.Row1, back.Basis.Row1);
         Assert.Equal(t.Basis.Row2, back.Basis.Row2);
@@ -76,7 +76,7 @@ public class ConversionsTests
     {
         // Godot looks down −Z; the core camera uses the same convention, so −Z of the converted basis is Godot's forward.
         var t = Transform3D.Identity.LookingAt(new Vector3(1, -1, -2), Vector3.Up);
-        Affine3 a = Conversions.ToAffine3(t);
+        var a = Conversions.ToAffine3(t);
         AssertClose(-t.Basis.Z, a.TransformVector(new Double3(0, 0, -1)));
         AssertClose(new Vector3(1, -1, -2).Normalized(), a.TransformVector(new Double3(0, 0, -1)));
     }

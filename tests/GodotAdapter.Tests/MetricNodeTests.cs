@@ -213,13 +213,13 @@ public class MetricNodeTests
         // Seen from the spin axis, an axisymmetric hole and disk look the same turned about the view: the disk's image is
         // as tall as it is wide. Seen from within its plane (along the node's +Z), a thin disk shows no face, only the
         // thin lensed images of its far side, so it covers a fraction of the film it covers face-on.
-        Affine3 node = Affine3.RotationX(tiltDegrees * Math.PI / 180);
+        var node = Affine3.RotationX(tiltDegrees * Math.PI / 180);
         Double3 axis = node.Column(1), side = node.Column(2);
         var kerr = With(LiveDefaults(MetricKind.Kerr), (M.Parameter(KerrParameters.Spin), 0.6), (M.Disk, true));
         (int Count, int W, int H) Hits(Double3 eye, Double3 up)
         {
             var film = Render(Scene(kerr, node, Camera(Pose(eye, -eye, up), 48, 48, 70)), FilmFrame.CoreBands);
-            var hits = Enumerable.Range(0, film.Termination.Length).Where(i => film.Termination[i] == (byte)TerminationCode.Hit).ToArray();
+            int[] hits = Enumerable.Range(0, film.Termination.Length).Where(i => film.Termination[i] == (byte)TerminationCode.Hit).ToArray();
             Assert.NotEmpty(hits);
             return (hits.Length, hits.Max(i => i % 48) - hits.Min(i => i % 48) + 1, hits.Max(i => i / 48) - hits.Min(i => i / 48) + 1);
         }

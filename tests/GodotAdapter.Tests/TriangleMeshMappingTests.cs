@@ -49,11 +49,11 @@ public class TriangleMeshMappingTests
     {
         SceneDescription d = Map(Node("Main", "Node3D", children: Mesh("Q", ArrayMesh("q", Quad()))), out _);
         var mesh = d.Meshes.Single().Mesh;
-        var ix = mesh.Indices.ToArray();
+        int[] ix = mesh.Indices.ToArray();
         for (int t = 0; t < 2; t++)
         {
             Double3 P(int v) => new(QuadPositions[3 * v], QuadPositions[3 * v + 1], QuadPositions[3 * v + 2]);
-            Double3 n = Double3.Cross(P(ix[3 * t + 1]) - P(ix[3 * t]), P(ix[3 * t + 2]) - P(ix[3 * t]));
+            var n = Double3.Cross(P(ix[3 * t + 1]) - P(ix[3 * t]), P(ix[3 * t + 2]) - P(ix[3 * t]));
             // Oracle: the authored normals say the quad faces +Z, so the counter-clockwise face normal must be +Z.
             Assert.True(n.Z > 0, $"triangle {t} faces {n.Z}");
         }

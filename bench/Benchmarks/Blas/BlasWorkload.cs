@@ -28,7 +28,7 @@ public static class BlasWorkload
         Double3 eye = Eye, target = Target;
         Double3 forward = (target - eye).Normalized();
         Double3 right = Double3.Cross(Double3.UnitY, forward).Normalized();
-        Double3 up = Double3.Cross(forward, right);
+        var up = Double3.Cross(forward, right);
         double tanHalf = Math.Tan(Math.PI / 6);
         var rays = new (Double3, Double3)[Width * Height];
         for (int y = 0; y < Height; y++)

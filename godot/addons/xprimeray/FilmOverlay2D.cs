@@ -64,7 +64,7 @@ public partial class FilmOverlay2D : Control
     /// <summary>Points behind the camera cannot be projected; they break the line instead.</summary>
     private static void Add(Camera3D camera, Double3 p, List<Vector2> into)
     {
-        Vector3 v = Conversions.ToVector3(p);
+        var v = Conversions.ToVector3(p);
         if (!camera.IsPositionBehind(v)) into.Add(camera.UnprojectPosition(v));
     }
 }

@@ -184,7 +184,7 @@ public partial class GrinFilmCamera : Camera3D
         }
         var settings = new FilmFrameSettings(Budgets(), Threads > 0 ? Threads : System.Environment.ProcessorCount, OverlayColumns, OverlayRows);
         FilmBandsFactory bands = Backend == BackendMode.Legacy ? (snapshot, film, overlay) => LegacyBands(snapshot, root, film, overlay) : FilmFrame.CoreBands;
-        FilmFrame? frame = FilmFrame.TryStart(LiveSceneReader.Read(root), root.Name, settings, bands, out IReadOnlyList<string> warnings, out string? error);
+        var frame = FilmFrame.TryStart(LiveSceneReader.Read(root), root.Name, settings, bands, out IReadOnlyList<string> warnings, out string? error);
         Report(warnings);
         _orchestrator = frame?.Orchestrator;
         Snapshot = frame?.Snapshot;

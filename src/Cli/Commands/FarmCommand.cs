@@ -160,7 +160,7 @@ internal static class FarmCommand
     {
         if (file is null) { Console.Out.Write(text); return; }
         OutputPathCheck.EnsureWritable(file);
-        AtomicFileWriter.Write(file, s => { var bytes = System.Text.Encoding.UTF8.GetBytes(text); s.Write(bytes, 0, bytes.Length); });
+        AtomicFileWriter.Write(file, s => { byte[] bytes = System.Text.Encoding.UTF8.GetBytes(text); s.Write(bytes, 0, bytes.Length); });
         Console.Error.WriteLine($"wrote {file}");
     }
 

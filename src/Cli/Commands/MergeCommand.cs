@@ -32,7 +32,7 @@ internal static class MergeCommand
             // where it is already there, after the merge where --wait had to wait for it.
             SceneHost.Animation.FrameRange MovieFrames()
             {
-                PartManifest first = PartManifest.Read(firstManifest);
+                var first = PartManifest.Read(firstManifest);
                 if (first.Split != "frames")
                     throw new SceneHost.UsageException($"--movie assembles the frames of a --split frames render; these parts are {first.Split} of one image: drop --movie.");
                 var sequence = new SceneHost.Animation.FrameRange(first.SequenceFirst!.Value, first.SequenceLast!.Value);

@@ -41,7 +41,7 @@ internal sealed class SplitOptions
         }
         if (frames is not null || movie is not null) throw new SceneHost.UsageException($"--frames and --movie render a sequence, and --split {mode.ToString().ToLowerInvariant()} cuts one image. Give each task its share of the frames with --split frames, or split a single frame (--task-index without --frames).");
         if (tonemapGiven) throw new SceneHost.UsageException("--tonemap shapes the merged PNG: give it to `xprimeray merge`, not to a part.");
-        TaskSlot slot = TaskSlot.Resolve(parse.GetValue(_index), parse.GetValue(_count), mode, TaskSlot.ProcessEnvironment);
+        var slot = TaskSlot.Resolve(parse.GetValue(_index), parse.GetValue(_count), mode, TaskSlot.ProcessEnvironment);
         using var cancel = new CancellationTokenSource();
         ConsoleCancelEventHandler onCancel = (_, e) => { e.Cancel = true; cancel.Cancel(); };
         Console.CancelKeyPress += onCancel;

@@ -90,7 +90,7 @@ internal static class SweepCommand
             int? only = parse.GetValue(point);
             if (parse.GetValue(pointFromEnv))
             {
-                TaskSlot slot = TaskSlot.Resolve(null, points.Count, SplitMode.Tiles, TaskSlot.ProcessEnvironment);
+                var slot = TaskSlot.Resolve(null, points.Count, SplitMode.Tiles, TaskSlot.ProcessEnvironment);
                 only = slot.Index;
             }
             if (only is { } single)

@@ -56,7 +56,7 @@ public sealed class GpuDevice : IDisposable
             catch { cuda.Dispose(); throw; }
         }
         notice?.Invoke(CpuFallbackNotice);
-        Context cpu = Context.Create(builder => builder.CPU().Inlining(InliningMode.Conservative));
+        var cpu = Context.Create(builder => builder.CPU().Inlining(InliningMode.Conservative));
         try { return new GpuDevice(cpu, cpu.CreateCPUAccelerator(0)); }
         catch { cpu.Dispose(); throw; }
     }
@@ -65,7 +65,7 @@ public sealed class GpuDevice : IDisposable
     {
         try
         {
-            using Context probe = Context.Create(builder => builder.Cuda());
+            using var probe = Context.Create(builder => builder.Cuda());
             return probe.GetCudaDevices().Count > 0;
         }
         catch (Exception e) when (e is DllNotFoundException or TypeInitializationException or CudaException or NotSupportedException)

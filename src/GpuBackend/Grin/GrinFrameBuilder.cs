@@ -22,9 +22,9 @@ public static class GrinFrameBuilder
     public static GrinFrame Build<TIntegrator>(Accelerator accelerator, SceneSnapshot snapshot, in GrinRayTransport<FieldSystem, TIntegrator> transport,
         int maxSegmentsPerRay, DeviceBuffers owner) where TIntegrator : struct, IIntegrator<GrinState>
     {
-        FlatFieldTable flat = FlatFieldTable.Of(snapshot.Fields, snapshot.FieldParams);
-        ViewValues<FieldRecord> records = ViewValues<FieldRecord>.Upload(accelerator, flat.Records, owner);
-        ViewValues<float> parameters = ViewValues<float>.Upload(accelerator, flat.Parameters, owner);
+        var flat = FlatFieldTable.Of(snapshot.Fields, snapshot.FieldParams);
+        var records = ViewValues<FieldRecord>.Upload(accelerator, flat.Records, owner);
+        var parameters = ViewValues<float>.Upload(accelerator, flat.Parameters, owner);
         FieldVolumes volumes = transport.Volumes;
         CurvatureBoundGrid grid = volumes.Curvature;
         var boxes = ViewValues<Aabb3>.Upload(accelerator, volumes.Boxes, owner);

@@ -77,8 +77,8 @@ public sealed class AabbBvh
             if (b.Min.IsFinite() && b.Max.IsFinite()) bounded++; else unbounded++;
         }
 
-        var treeItems = new int[bounded];
-        var unboundedItems = new int[unbounded];
+        int[] treeItems = new int[bounded];
+        int[] unboundedItems = new int[unbounded];
         bounded = unbounded = 0;
         for (int i = 0; i < sanitized.Length; i++)
         {

@@ -39,7 +39,7 @@ public struct ObserverTetrad
     {
         metric.Metric(in x, out Metric4 g);
         Vector4d u = FourVelocity(in metric, in g, in x, kind, orbitRadius);
-        Double3 right = Double3.Cross(forward, up);
+        var right = Double3.Cross(forward, up);
         var t = new ObserverTetrad { Position = x, U = u };
         t.Forward = Orthonormal(in g, ChartMap.VectorFromScene(in metric, in x, forward), in u, default, default);
         t.Up = Orthonormal(in g, ChartMap.VectorFromScene(in metric, in x, up), in u, in t.Forward, default);

@@ -1,6 +1,6 @@
-using XPrimeRay.RendererCore.Common;
 using System;
 using System.Runtime.CompilerServices;
+using XPrimeRay.RendererCore.Common;
 
 namespace XPrimeRay.RendererCore.Common;
 

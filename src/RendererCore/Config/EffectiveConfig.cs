@@ -48,7 +48,7 @@ public sealed record EffectiveConfig
     public static string Canonical(IReadOnlyDictionary<string, string> values)
     {
         var sb = new StringBuilder();
-        foreach (var key in values.Keys.OrderBy(k => k, StringComparer.Ordinal)) sb.Append(key).Append('=').Append(values[key]).Append('\n');
+        foreach (string? key in values.Keys.OrderBy(k => k, StringComparer.Ordinal)) sb.Append(key).Append('=').Append(values[key]).Append('\n');
         return sb.ToString();
     }
 

@@ -44,7 +44,7 @@ public sealed class CachedFieldGrid
         e = bounds.Extent;
         int Nodes(double len) => Math.Max(2, (int)Math.Ceiling((resolution - 1) * len / longest) + 1);
         int nx = Nodes(e.X), ny = Nodes(e.Y), nz = Nodes(e.Z);
-        var data = new float[nx * ny * nz * 4];
+        float[] data = new float[nx * ny * nz * 4];
         for (int iz = 0; iz < nz; iz++)
         for (int iy = 0; iy < ny; iy++)
         for (int ix = 0; ix < nx; ix++)
@@ -79,7 +79,7 @@ public sealed class CachedFieldGrid
     public double Sample(Double3 p, out Double3 gradient)
     {
         if (!Bounds.Contains(p)) { gradient = default; return 1; }
-        Double3 t = Double3.Mul(p - Bounds.Min, _invSpacing);
+        var t = Double3.Mul(p - Bounds.Min, _invSpacing);
         int ix = Math.Min((int)t.X, NX - 2), iy = Math.Min((int)t.Y, NY - 2), iz = Math.Min((int)t.Z, NZ - 2);
         double fx = t.X - ix, fy = t.Y - iy, fz = t.Z - iz;
         double n = 0, gx = 0, gy = 0, gz = 0;

@@ -68,7 +68,7 @@ public sealed class CurvatureBoundGrid
         int Cells(double len) => Math.Clamp((int)Math.Ceiling(maxCellsPerAxis * len / longest), 1, maxCellsPerAxis);
         int nx = Cells(e.X), ny = Cells(e.Y), nz = Cells(e.Z);
         var cell = new Double3(e.X / nx, e.Y / ny, e.Z / nz);
-        var kmax = new double[nx * ny * nz];
+        double[] kmax = new double[nx * ny * nz];
         Span<double> samples = stackalloc double[SamplesPerAxis * SamplesPerAxis * SamplesPerAxis];
 
         for (int iz = 0; iz < nz; iz++)

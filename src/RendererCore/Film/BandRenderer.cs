@@ -463,7 +463,7 @@ public sealed class BandRenderer<TTransport, TStart, TGeometry> : IBandRenderer
         if (h.PrimitiveId < 0)
             return SurfaceShading.Shade(scene.Materials, material, scene.Light, h.Position, facingNormal);
         var mesh = scene.Meshes[scene.Instances.MeshId[instance]].Mesh;
-        MeshSurface surface = MeshSurface.At(mesh, scene.Instances.LocalFromWorld[instance], h.PrimitiveId, h.U, h.V, facingNormal);
+        var surface = MeshSurface.At(mesh, scene.Instances.LocalFromWorld[instance], h.PrimitiveId, h.U, h.V, facingNormal);
         facingNormal = surface.Normal;
         return SurfaceShading.Shade(scene.Materials, material, scene.Light, h.Position, surface.Normal, surface.HasUv, surface.Uv);
     }

@@ -79,7 +79,7 @@ public sealed class SurfacePaths<TTransport, TStart, TGeometry>
         if (h.PrimitiveId >= 0)
         {
             var mesh = _snapshot.Meshes[_snapshot.Instances.MeshId[instance]].Mesh;
-            MeshSurface surface = MeshSurface.At(mesh, _snapshot.Instances.LocalFromWorld[instance], h.PrimitiveId, h.U, h.V, facingNormal);
+            var surface = MeshSurface.At(mesh, _snapshot.Instances.LocalFromWorld[instance], h.PrimitiveId, h.U, h.V, facingNormal);
             facingNormal = surface.Normal; hasUv = surface.HasUv; uv = surface.Uv;
         }
         MaterialKind kind = m.Kind.Length > material ? m.Kind[material] : MaterialKind.Diffuse;

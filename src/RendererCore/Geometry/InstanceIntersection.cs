@@ -43,7 +43,7 @@ internal static class InstanceIntersection
     public static GeometryHit FromMesh(InstanceSOA instances, int i, TriangleMesh mesh, in RaySeg seg, in MeshHit h)
     {
         mesh.TryGetTriangle(h.Triangle, out Double3 v0, out Double3 v1, out Double3 v2);
-        Double3 localNormal = Double3.Cross(v1 - v0, v2 - v0);
+        var localNormal = Double3.Cross(v1 - v0, v2 - v0);
         return new GeometryHit
         {
             T = h.T,

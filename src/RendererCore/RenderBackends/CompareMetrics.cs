@@ -55,7 +55,7 @@ public sealed record CompareMetrics(
     {
         RequireSameSize(a, b);
         int pixels = a.Width * a.Height;
-        var diff = new double[pixels];
+        double[] diff = new double[pixels];
         double max = 0;
         for (int p = 0; p < pixels; p++)
         {
@@ -64,7 +64,7 @@ public sealed record CompareMetrics(
             diff[p] = d;
             max = Math.Max(max, d);
         }
-        var rgb = new float[pixels * 3];
+        float[] rgb = new float[pixels * 3];
         for (int p = 0; p < pixels; p++)
         {
             bool mask = (a.Termination[p] == (byte)TerminationCode.Hit) != (b.Termination[p] == (byte)TerminationCode.Hit);

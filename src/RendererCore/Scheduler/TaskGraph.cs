@@ -54,7 +54,7 @@ public sealed class TaskGraph
     {
         if (maxParallelism < 1) throw new ArgumentOutOfRangeException(nameof(maxParallelism), "Need at least one worker.");
         lock (_completed) _completed.Clear();
-        var waiting = new int[_nodes.Count];
+        int[] waiting = new int[_nodes.Count];
         var ready = new SortedSet<int>();
         foreach (TaskNode n in _nodes)
         {

@@ -124,9 +124,9 @@ public static class SnapshotBuilder
     private static (FieldEntitySOA, PackedParamBuffer) BuildFields(FieldSourceDesc[] src)
     {
         int n = src.Length;
-        var data = new float[n * PackedParamBuffer.BlockSize];
+        float[] data = new float[n * PackedParamBuffer.BlockSize];
         var expressions = new List<CompiledIndexExpression>();
-        var exprIndex = new int[n];
+        int[] exprIndex = new int[n];
         var worldFromLocal = new Affine3[n];
         var localFromWorld = new Affine3[n];
         var bounds = new Aabb3[n];

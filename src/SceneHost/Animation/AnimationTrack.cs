@@ -34,7 +34,7 @@ public sealed record AnimationTrack(string Target, Interpolation Interpolation, 
 
     private static double[] Lerp(double[] a, double[] b, double u)
     {
-        var v = new double[a.Length];
+        double[] v = new double[a.Length];
         for (int k = 0; k < a.Length; k++) v[k] = a[k] + (b[k] - a[k]) * u;
         return v;
     }

@@ -29,7 +29,7 @@ public static class FramePartRenderer
     /// <summary>The frames part <paramref name="index"/> of <paramref name="count"/> renders of <paramref name="sequence"/>.</summary>
     public static FrameRange FramesOf(int index, int count, FrameRange sequence)
     {
-        PartRange r = PartRange.Of(index, count, sequence.Count);
+        var r = PartRange.Of(index, count, sequence.Count);
         return new FrameRange(sequence.First + r.Start, sequence.First + r.End - 1);
     }
 

@@ -71,7 +71,7 @@ public static class PartFile
             int first = _stream.ReadByte();
             if (first < 0) return null;
             _hash.AppendData([(byte)first]);
-            var name = new byte[first];
+            byte[] name = new byte[first];
             Fill(name);
             Span<byte> head = stackalloc byte[9];
             Fill(head);

@@ -30,7 +30,7 @@ public static class PartMerger
     {
         if (request.Parts.Count == 0) throw new UsageException("give the part manifests to merge (e.g. shot.part*.json).");
         CheckOutputs(request);
-        List<string> paths = request.Parts.Select(PartPaths.ManifestOf).Distinct(StringComparer.Ordinal).ToList();
+        var paths = request.Parts.Select(PartPaths.ManifestOf).Distinct(StringComparer.Ordinal).ToList();
         WaitFor(paths, request.WaitSeconds, request.Log, cancellation);
         List<(string Path, PartManifest Manifest)> parts = paths.Select(p => (p, PartManifest.Read(p))).ToList();
         (string refPath, PartManifest reference) = parts[0];
@@ -141,9 +141,9 @@ public static class PartMerger
     private static void MergeSamples(List<(string Path, PartManifest Manifest)> parts, FilmBuffer film)
     {
         int pixels = film.Width * film.Height;
-        var sums = new double[pixels * 3];
-        var chunk = new double[ChunkValues];
-        var ints = new int[pixels];
+        double[] sums = new double[pixels * 3];
+        double[] chunk = new double[ChunkValues];
+        int[] ints = new int[pixels];
         foreach (var (path, m) in parts)
         {
             using var reader = Open(path, m);

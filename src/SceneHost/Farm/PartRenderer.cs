@@ -175,8 +175,8 @@ public static class PartRenderer
         /// </summary>
         public long Samples(PartFile.Writer writer)
         {
-            var refinements = new int[_width * _height];
-            var counts = new int[_width * _height];
+            int[] refinements = new int[_width * _height];
+            int[] counts = new int[_width * _height];
             long fallbacks = 0;
             int samples = range.Length;
             for (int s = range.Start; s < range.End && !cancellation.IsCancellationRequested; s++)

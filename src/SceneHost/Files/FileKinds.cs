@@ -31,7 +31,7 @@ public static class FileKinds
         {
             try
             {
-                var status = new byte[StatBufferBytes];
+                byte[] status = new byte[StatBufferBytes];
                 if (NativeStat(path, status) != 0) return Managed(path);
                 return (BitConverter.ToInt32(status, 4) & TypeMask) switch
                 {

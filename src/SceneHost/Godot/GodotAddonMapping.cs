@@ -157,7 +157,7 @@ internal static class GodotAddonMapping
     {
         Double3 z = m.Column(2).Normalized();
         Double3 x = Double3.Cross(m.Column(1), z).Normalized();
-        Double3 y = Double3.Cross(z, x);
+        var y = Double3.Cross(z, x);
         return Affine3.FromColumns(x, y, z, m.T);
     }
 }

@@ -1,8 +1,8 @@
 using System;
 using System.Collections.Generic;
-using XPrimeRay.SceneHost.Images;
 using XPrimeRay.RendererCore.Common;
 using XPrimeRay.RendererCore.Scene;
+using XPrimeRay.SceneHost.Images;
 
 namespace XPrimeRay.SceneHost.Godot;
 

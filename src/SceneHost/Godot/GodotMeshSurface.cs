@@ -30,14 +30,14 @@ public sealed record GodotMeshSurface(int Primitive, float[] Positions, int[] In
     public int[] CounterClockwiseIndices()
     {
         int[] src = Indices.Length > 0 ? Indices : Sequence(VertexCount - VertexCount % 3);
-        var r = new int[src.Length - src.Length % 3];
+        int[] r = new int[src.Length - src.Length % 3];
         for (int t = 0; t + 2 < src.Length; t += 3) { r[t] = src[t]; r[t + 1] = src[t + 2]; r[t + 2] = src[t + 1]; }
         return r;
     }
 
     private static int[] Sequence(int n)
     {
-        var s = new int[Math.Max(n, 0)];
+        int[] s = new int[Math.Max(n, 0)];
         for (int i = 0; i < s.Length; i++) s[i] = i;
         return s;
     }

@@ -44,7 +44,7 @@ public static class GodotMetricPlacement
         // The spin axis (Y) is kept exactly in direction; X and Z are made perpendicular to it.
         Double3 up = y.Normalized();
         Double3 right = Double3.Cross(y, z).Normalized();
-        Double3 back = Double3.Cross(right, up);
+        var back = Double3.Cross(right, up);
         return Affine3.FromColumns(right, up, back, world.T).Compose(NodeFromMetric);
     }
 }

@@ -56,7 +56,7 @@ internal static class GodotSurfaceDecoder
         double[] box = Aabb(d);
         if (compressed && box.Length != 6) { warn($"{who}: a compressed surface needs its aabb; skipped"); return null; }
 
-        var positions = new float[3 * count];
+        float[] positions = new float[3 * count];
         for (int v = 0; v < count; v++)
             for (int k = 0; k < 3; k++)
                 positions[3 * v + k] = compressed
@@ -153,7 +153,7 @@ internal static class GodotSurfaceDecoder
     private static double[] Doubles(object? v, string constructor, int n)
     {
         if (v is not GodotCall c || c.Name != constructor || c.Arguments.Count != n) return [];
-        var r = new double[n];
+        double[] r = new double[n];
         for (int i = 0; i < n; i++) { if (c.Arguments[i] is not double x) return []; r[i] = x; }
         return r;
     }
@@ -167,7 +167,7 @@ internal static class GodotSurfaceDecoder
             try { return Convert.FromBase64String(base64); }
             catch (FormatException) { warn($"{who}: {key} is not valid base64"); return null; }
         }
-        var bytes = new byte[c.Arguments.Count];
+        byte[] bytes = new byte[c.Arguments.Count];
         for (int i = 0; i < bytes.Length; i++)
         {
             if (c.Arguments[i] is not double b || b < 0 || b > 255 || b != Math.Floor(b)) { warn($"{who}: {key} holds a value that is not a byte"); return null; }

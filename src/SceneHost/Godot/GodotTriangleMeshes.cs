@@ -90,7 +90,7 @@ internal sealed class GodotTriangleMeshes
             warn($"{owner}: the instanced scene {shownAs} cannot be imported ({e.Message}); skipped");
             return null;
         }
-        var index = new int[s.Meshes.Count];
+        int[] index = new int[s.Meshes.Count];
         for (int m = 0; m < s.Meshes.Count; m++)
         {
             ImportedMesh mesh = s.Meshes[m];
@@ -153,7 +153,7 @@ internal sealed class GodotTriangleMeshes
                 return null;
             }
             Double3 a = P(s, ccw[t]), b = P(s, ccw[t + 1]), c = P(s, ccw[t + 2]);
-            Double3 n = Double3.Cross(b - a, c - a);
+            var n = Double3.Cross(b - a, c - a);
             if (!(n.Length() > 0) || !double.IsFinite(n.Length())) { dropped++; continue; }
             kept.Add(ccw[t]); kept.Add(ccw[t + 1]); kept.Add(ccw[t + 2]);
         }

@@ -114,7 +114,7 @@ public static class GodotWormholeMapping
         scale = m.Column(0).Length();
         placement = Affine3.Identity;
         if (!(scale > 0) || !double.IsFinite(scale)) return "has a zero or non-finite scale";
-        Affine3 unit = Affine3.FromColumns(m.Column(0) / scale, m.Column(1) / scale, m.Column(2) / scale, m.T);
+        var unit = Affine3.FromColumns(m.Column(0) / scale, m.Column(1) / scale, m.Column(2) / scale, m.T);
         if (Math.Abs(m.Column(1).Length() / scale - 1) > 1e-6 || Math.Abs(m.Column(2).Length() / scale - 1) > 1e-6 || !MetricPlacement.IsRigid(in unit))
             return "is not a rotation, a translation and one uniform scale";
         placement = unit;

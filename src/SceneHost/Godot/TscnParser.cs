@@ -142,7 +142,7 @@ internal sealed class TscnParser
     private double[] Numbers(string name, List<object?> args, int count, int line, int col)
     {
         if (args.Count != count) throw Error(line, col, $"{name} needs {count} numbers, found {args.Count}", $"write {name}({string.Join(", ", new string('0', count).ToCharArray())})");
-        var r = new double[count];
+        double[] r = new double[count];
         for (int i = 0; i < count; i++)
             r[i] = args[i] is double d ? d : throw Error(line, col, $"argument {i + 1} of {name} is not a number", "write plain numbers");
         return r;

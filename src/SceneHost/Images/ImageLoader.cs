@@ -98,9 +98,9 @@ public static class ImageLoader
             if (info is { } i && (long)i.Width * i.Height > InputLimits.ImagePixels)
                 throw new FormatException($"the image is {i.Width}x{i.Height}, more than the {InputLimits.ImagePixels} pixels an image may have");
         }
-        ImageResult image = ImageResult.FromMemory(data, ColorComponents.RedGreenBlue);
+        var image = ImageResult.FromMemory(data, ColorComponents.RedGreenBlue);
         byte[] encoded = image.Data;
-        var pixels = new float[encoded.Length];
+        float[] pixels = new float[encoded.Length];
         float[] table = SrgbToLinear8;
         for (int i = 0; i < encoded.Length; i++)
             pixels[i] = table[encoded[i]];
@@ -109,7 +109,7 @@ public static class ImageLoader
 
     private static float[] BuildSrgbTable()
     {
-        var table = new float[256];
+        float[] table = new float[256];
         for (int k = 0; k < 256; k++)
             table[k] = (float)SrgbTransfer.Eotf(k / 255.0);
         return table;

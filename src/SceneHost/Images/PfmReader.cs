@@ -36,7 +36,7 @@ public static class PfmReader
             throw new FormatException($"PFM data truncated: {data.Length - pos} bytes, {needed} needed");
 
         bool littleEndian = scale < 0;
-        var pixels = new float[(long)width * height * 3];
+        float[] pixels = new float[(long)width * height * 3];
         ReadOnlySpan<byte> samples = data.Slice(pos);
         for (int fileRow = 0; fileRow < height; fileRow++)
         {

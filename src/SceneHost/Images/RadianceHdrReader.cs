@@ -37,8 +37,8 @@ public static class RadianceHdrReader
             throw new FormatException($"Radiance image {width}x{height} has more than the {Files.InputLimits.ImagePixels} pixels an image may have");
         if ((long)height * 4 > data.Length - pos || (long)width * height * 3 > Array.MaxLength)
             throw new FormatException($"Radiance image {width}x{height} does not fit the {data.Length - pos} bytes of pixel data");
-        var pixels = new float[(long)width * height * 3];
-        var scanline = new byte[width * 4];
+        float[] pixels = new float[(long)width * height * 3];
+        byte[] scanline = new byte[width * 4];
         for (int fileRow = 0; fileRow < height; fileRow++)
         {
             ReadScanline(data, ref pos, scanline, width);

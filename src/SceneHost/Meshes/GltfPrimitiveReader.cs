@@ -38,7 +38,7 @@ internal static class GltfPrimitiveReader
     private static float[] Vectors3(Accessor a, string semantic, string where, string path)
     {
         IList<Vector3> values = Guard(() => a.AsVector3Array(), a, semantic, where, path);
-        var result = new float[3 * values.Count];
+        float[] result = new float[3 * values.Count];
         for (int i = 0; i < values.Count; i++)
         {
             Vector3 v = values[i];
@@ -53,7 +53,7 @@ internal static class GltfPrimitiveReader
     private static float[] Vectors2(Accessor a, string where, string path)
     {
         IList<Vector2> values = Guard(() => a.AsVector2Array(), a, "TEXCOORD_0", where, path);
-        var result = new float[2 * values.Count];
+        float[] result = new float[2 * values.Count];
         for (int i = 0; i < values.Count; i++)
         {
             Vector2 v = values[i];

@@ -37,7 +37,7 @@ internal sealed class ObjGroup
         if (!withUv && _cornersWithUv > 0) stats.PartialUvsDropped++;
         if (!withNormal && _cornersWithNormal > 0) stats.PartialNormalsDropped++;
         int n = _vertices.Count;
-        var p = new float[3 * n];
+        float[] p = new float[3 * n];
         float[]? uv = withUv ? new float[2 * n] : null;
         float[]? nrm = withNormal ? new float[3 * n] : null;
         for (int i = 0; i < n; i++)

@@ -51,8 +51,8 @@ public static class ExrWriter
 
         // The offset table precedes the blocks, so the blocks are compressed first (together no larger than the raw image).
         int blocks = (height + LinesPerBlock - 1) / LinesPerBlock;
-        var chunks = new byte[blocks][];
-        var table = new byte[8 * blocks];
+        byte[][] chunks = new byte[blocks][];
+        byte[] table = new byte[8 * blocks];
         long offset = header.Length + table.Length;
         for (int b = 0; b < blocks; b++)
         {
@@ -93,7 +93,7 @@ public static class ExrWriter
     {
         int y0 = block * LinesPerBlock, lines = Math.Min(LinesPerBlock, height - y0);
         int lineBytes = channels.Sum(c => Bytes(c.Type)) * width;
-        var raw = new byte[lineBytes * lines];
+        byte[] raw = new byte[lineBytes * lines];
         int o = 0;
         for (int y = y0; y < y0 + lines; y++)
             foreach (ImageChannel c in channels)
@@ -101,7 +101,7 @@ public static class ExrWriter
                     WriteSample(raw.AsSpan(o), c, p);
         byte[] packed = Compress(raw);
         byte[] data = packed.Length < raw.Length ? packed : raw;
-        var chunk = new byte[8 + data.Length];
+        byte[] chunk = new byte[8 + data.Length];
         BinaryPrimitives.WriteInt32LittleEndian(chunk, y0);
         BinaryPrimitives.WriteInt32LittleEndian(chunk.AsSpan(4), data.Length);
         data.CopyTo(chunk, 8);
@@ -126,7 +126,7 @@ public static class ExrWriter
     /// <summary>ZIP_COMPRESSION's transform: bytes split into even and odd positions, then differences mod 256, then zlib.</summary>
     private static byte[] Compress(byte[] raw)
     {
-        var t = new byte[raw.Length];
+        byte[] t = new byte[raw.Length];
         int half = (raw.Length + 1) / 2;
         for (int i = 0, a = 0, b = half; i < raw.Length; i++)
             if ((i & 1) == 0) t[a++] = raw[i]; else t[b++] = raw[i];
@@ -162,7 +162,7 @@ public static class ExrWriter
 
     private static byte[] Box(int x0, int y0, int x1, int y1) => [.. Int32(x0), .. Int32(y0), .. Int32(x1), .. Int32(y1)];
 
-    private static byte[] Int32(int v) { var b = new byte[4]; BinaryPrimitives.WriteInt32LittleEndian(b, v); return b; }
+    private static byte[] Int32(int v) { byte[] b = new byte[4]; BinaryPrimitives.WriteInt32LittleEndian(b, v); return b; }
 
-    private static byte[] Single(float v) { var b = new byte[4]; BinaryPrimitives.WriteSingleLittleEndian(b, v); return b; }
+    private static byte[] Single(float v) { byte[] b = new byte[4]; BinaryPrimitives.WriteSingleLittleEndian(b, v); return b; }
 }

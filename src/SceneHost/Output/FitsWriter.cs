@@ -57,7 +57,7 @@ public static class FitsWriter
         s.Write(head);
 
         int size = Math.Abs(bitpix) / 8;
-        var row = new byte[width * size];
+        byte[] row = new byte[width * size];
         long written = 0;
         foreach (ImageChannel plane in image.Planes)
             for (int y = height - 1; y >= 0; y--)

@@ -48,7 +48,7 @@ public static class NpyWriter
         if (dict.Length > ushort.MaxValue)
             throw new ArgumentException($"NPY v1.0 header would be {dict.Length} bytes (max {ushort.MaxValue}); shape has too many dimensions.", nameof(shape));
 
-        var header = new byte[Magic.Length + 2 + dict.Length];
+        byte[] header = new byte[Magic.Length + 2 + dict.Length];
         Magic.CopyTo(header, 0);
         BinaryPrimitives.WriteUInt16LittleEndian(header.AsSpan(Magic.Length), (ushort)dict.Length);
         Encoding.ASCII.GetBytes(dict.ToString(), header.AsSpan(Magic.Length + 2));

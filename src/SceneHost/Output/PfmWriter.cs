@@ -22,7 +22,7 @@ public static class PfmWriter
         LinearImageChecks.RequireRgb(rgb.Length, width, height);
         stream.Write(Encoding.ASCII.GetBytes(Header(width, height)));
         int rowFloats = width * 3;
-        var row = new byte[rowFloats * sizeof(float)];
+        byte[] row = new byte[rowFloats * sizeof(float)];
         for (int y = height - 1; y >= 0; y--)
         {
             ReadOnlySpan<float> source = rgb.Slice(y * rowFloats, rowFloats);

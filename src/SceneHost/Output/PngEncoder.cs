@@ -54,7 +54,7 @@ public static class PngEncoder
 
     private static byte[] BuildHeader(int width, int height, int channels)
     {
-        var header = new byte[13];
+        byte[] header = new byte[13];
         BinaryPrimitives.WriteInt32BigEndian(header.AsSpan(0), width);
         BinaryPrimitives.WriteInt32BigEndian(header.AsSpan(4), height);
         header[8] = 8;                               // bit depth
@@ -70,8 +70,8 @@ public static class PngEncoder
         using var compressed = new MemoryStream();
         using (var zlib = new ZLibStream(compressed, CompressionLevel.SmallestSize, leaveOpen: true))
         {
-            var filtered = new byte[rowBytes + 1];
-            var previous = new byte[rowBytes]; // the row above the first row is defined as zeros
+            byte[] filtered = new byte[rowBytes + 1];
+            byte[] previous = new byte[rowBytes]; // the row above the first row is defined as zeros
             for (int y = 0; y < height; y++)
             {
                 ReadOnlySpan<byte> row = pixels.Slice(y * rowBytes, rowBytes);

@@ -30,9 +30,9 @@ public static class RadianceHdrWriter
         stream.Write(Encoding.UTF8.GetBytes(head.ToString()));
 
         bool rle = width is >= MinRleWidth and <= MaxRleWidth;
-        var pixels = new byte[width * 4];
-        var planar = new byte[width];
-        var encoded = new byte[width * 2 + 4];
+        byte[] pixels = new byte[width * 4];
+        byte[] planar = new byte[width];
+        byte[] encoded = new byte[width * 2 + 4];
         byte[] scanlineStart = { 2, 2, (byte)(width >> 8), (byte)(width & 0xFF) };
         for (int y = 0; y < height; y++)
         {

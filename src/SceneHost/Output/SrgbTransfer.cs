@@ -52,7 +52,7 @@ public static class SrgbTransfer
 
     private static double[] BuildStepThresholds()
     {
-        var t = new double[255];
+        double[] t = new double[255];
         for (int k = 0; k < 255; k++)
             t[k] = InverseOetf((k + 0.5) / 255.0);
         return t;

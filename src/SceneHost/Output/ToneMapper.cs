@@ -41,7 +41,7 @@ public static class ToneMapper
     /// <summary>Allocating convenience form of <see cref="Map(ReadOnlySpan{float}, Span{byte}, ToneMapSettings)"/>.</summary>
     public static byte[] Map(ReadOnlySpan<float> linearRgb, ToneMapSettings settings, out int nanPixels)
     {
-        var output = new byte[linearRgb.Length];
+        byte[] output = new byte[linearRgb.Length];
         nanPixels = Map(linearRgb, output, settings);
         return output;
     }

@@ -57,7 +57,7 @@ public static class StatsReport
             {
                 w.WriteString("config_hash", config.Hash);
                 w.WriteStartObject("effective_config");
-                foreach (var key in System.Linq.Enumerable.OrderBy(config.Values.Keys, k => k, System.StringComparer.Ordinal)) w.WriteString(key, config.Values[key]);
+                foreach (string? key in System.Linq.Enumerable.OrderBy(config.Values.Keys, k => k, System.StringComparer.Ordinal)) w.WriteString(key, config.Values[key]);
                 w.WriteEndObject();
             }
             w.WriteNumber("max_constraint_drift", s.MaxConstraintDrift);

@@ -26,7 +26,7 @@ internal static class AnimationReader
     public static ReadAnimation? Read(JsonNode root, SceneDiagnostics d)
     {
         if (root.Find("animation") is not { } member) return null;
-        ObjectReader? a = ObjectReader.Open(member.Value, "animation", "the animation", d);
+        var a = ObjectReader.Open(member.Value, "animation", "the animation", d);
         if (a is null) return null;
         (int first, int last) = Frames(a) ?? (0, 0);
         double fps = a.Number("fps", NumberRule.Positive) ?? 24;
@@ -97,7 +97,7 @@ internal static class AnimationReader
         bool ok = true;
         foreach (JsonNode kn in keyNodes ?? [])
         {
-            ObjectReader? k = ObjectReader.Open(kn, "keyframe", "a keyframe", d);
+            var k = ObjectReader.Open(kn, "keyframe", "a keyframe", d);
             if (k is null) { ok = false; continue; }
             int? frame = k.Integer("frame", 0, 9_999_999);
             if (frame is null && !k.Has("frame")) d.Error(k.Node, "the keyframe has no 'frame'", "add \"frame\": N (a whole frame number)");
@@ -150,7 +150,7 @@ internal static class AnimationReader
         if (n.Kind == JsonKind.Number) return JsonValueReader.Number(n, d, "a keyframe value") is { } x ? [x] : null;
         if (n.Kind != JsonKind.Array || n.Items.Count == 0 || n.Items.Any(i => i.Kind != JsonKind.Number))
             return JsonValueReader.TypeErrorRef<double[]>(n, d, "a number or an array of numbers", "animate numeric keys only, e.g. \"value\": [0, 1, 5] or \"value\": 45");
-        var v = new double[n.Items.Count];
+        double[] v = new double[n.Items.Count];
         for (int i = 0; i < v.Length; i++)
             if (JsonValueReader.Number(n.Items[i], d, "a keyframe value") is { } x) v[i] = x;
             else return null;

@@ -21,7 +21,7 @@ internal static class CameraReader
 
         Double3? positionRead = c.Vec3("position", example: "[0, 1, 5]");
         Double3 position = positionRead ?? Double3.Zero;
-        Affine3 worldFromCamera = Affine3.Translation(position);
+        var worldFromCamera = Affine3.Translation(position);
         double? targetDistance = null;
         if (c.Has("lookAt") && c.Has("rotation"))
             c.Error("rotation", "the camera gives both 'lookAt' and 'rotation'",
@@ -138,7 +138,7 @@ internal static class CameraReader
             return null;
         }
         Double3 f = forward.Normalized();
-        Double3 right = Double3.Cross(f, u.Normalized());
+        var right = Double3.Cross(f, u.Normalized());
         if (right.Length() < 1e-9)
         {
             c.Error(c.Has("up") ? "up" : "lookAt", "the view direction (lookAt − position) is parallel to 'up'",

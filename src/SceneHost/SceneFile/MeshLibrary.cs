@@ -38,7 +38,7 @@ internal sealed class MeshLibrary
                 d.Error(m.Line, m.Column, m.Path, badName, NameCheck.Fix);
                 continue;
             }
-            ObjectReader? o = ObjectReader.Open(m.Value, "meshFile", $"mesh '{m.Key}'", d);
+            var o = ObjectReader.Open(m.Value, "meshFile", $"mesh '{m.Key}'", d);
             if (o is null) { library._byName[m.Key] = ("", null); continue; }
             if (o.Get("file") is null)
             {

@@ -1,11 +1,11 @@
 using System;
 using System.Collections.Generic;
 using System.IO;
-using System.Text;
 using System.Linq;
+using System.Text;
+using XPrimeRay.RendererCore.Scene;
 using XPrimeRay.SceneHost.Animation;
 using XPrimeRay.SceneHost.Files;
-using XPrimeRay.RendererCore.Scene;
 
 namespace XPrimeRay.SceneHost.SceneFile;
 

@@ -22,9 +22,9 @@ internal static class SceneReader
         if (NameCheck.Problem(name) is { } badName) { s.Error("name", badName, NameCheck.Fix); name = "scene"; }
         CameraDesc camera = CameraReader.Read(s.Object("camera", "camera", "the camera"));
         IReadOnlyList<FieldSourceDesc> fields = FieldReader.ReadAll(s.Array("fields", "[ { \"rOuter\": 1 } ]"), d, options);
-        SceneFileMaterials materials = SceneFileMaterials.Read(s.Get("materials"), d);
+        var materials = SceneFileMaterials.Read(s.Get("materials"), d);
         CheckInteriorFields(materials, fields, d);
-        MeshLibrary meshes = MeshLibrary.Read(s.Get("meshes"), d, baseDirectory, options);
+        var meshes = MeshLibrary.Read(s.Get("meshes"), d, baseDirectory, options);
         var meshInstances = new List<MeshInstanceRef>();
         IReadOnlyList<PrimitiveDesc> primitives = PrimitiveReader.ReadAll(s.Array("objects", "[ { \"type\": \"sphere\" } ]"), materials,
             meshes, meshInstances, d);

@@ -88,7 +88,7 @@ public static class ReportHtml
                 foreach (var q in usable) sb.Append(Inv, $"<circle cx=\"{Px(q.X):F1}\" cy=\"{Py(q.Y):F1}\" r=\"2.4\" fill=\"none\" stroke=\"{color}\" stroke-width=\"1.3\"/>");
             else
             {
-                var coords = string.Join(" ", usable.Select(q => string.Create(Inv, $"{Px(q.X):F1},{Py(q.Y):F1}")));
+                string coords = string.Join(" ", usable.Select(q => string.Create(Inv, $"{Px(q.X):F1},{Py(q.Y):F1}")));
                 sb.Append(Inv, $"<polyline fill=\"none\" stroke=\"{color}\" stroke-width=\"1.6\"{(s.Dashed ? " stroke-dasharray=\"5,4\"" : "")} points=\"{coords}\"/>");
             }
             sb.Append(Inv, $"<text x=\"{L + 8}\" y=\"{T + 14 + 13 * i}\" font-size=\"11\" fill=\"{color}\">{E(s.Name)}</text>");

@@ -101,7 +101,7 @@ public static class ReportJson
         byte[] bytes;
         try { bytes = Files.InputFile.ReadAllBytes(path, Files.InputLimits.SceneFileBytes, "validation report"); }
         catch (Files.InputFileException e) { throw new UsageException(e.Message + "."); }
-        using JsonDocument doc = JsonDocument.Parse(bytes);
+        using var doc = JsonDocument.Parse(bytes);
         JsonElement root = doc.RootElement;
         if (!root.TryGetProperty("format", out var f) || f.GetString() != Format)
             throw new UsageException($"'{path}' is not an xPRIMEray validation report (expected \"format\": \"{Format}\").");

@@ -155,7 +155,7 @@ public class NodeReferenceTests
     {
         AddonScript script = Scripts.Single(s => s.ClassName == node);
         Type type = NodeReferencePage.TypeOf(script)!;
-        HashSet<string> read = LivePropertyNames.ForNode(script.BaseName, node, typeof(Node3D).IsAssignableFrom(type)).ToHashSet();
+        var read = LivePropertyNames.ForNode(script.BaseName, node, typeof(Node3D).IsAssignableFrom(type)).ToHashSet();
         var props = new Dictionary<string, object?>();
         foreach (ScriptMember m in script.Exports.Where(e => read.Contains(e.Name)))
         {

@@ -24,7 +24,7 @@ public sealed class GpuDeviceTests(SharedDevice shared)
     public void ForcingTheCpuAcceleratorAnnouncesIt()
     {
         string? notice = null;
-        using GpuDevice cpu = GpuDevice.Open(n => notice = n, forceCpu: true);
+        using var cpu = GpuDevice.Open(n => notice = n, forceCpu: true);
         Assert.False(cpu.IsCuda);
         Assert.Equal(GpuDevice.CpuFallbackNotice, notice);
     }

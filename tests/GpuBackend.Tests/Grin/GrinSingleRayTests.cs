@@ -100,7 +100,7 @@ public sealed class GrinSingleRayTests(SharedDevice shared)
             var buffer = new SegmentChainBuffer<RayState3>();
             var sink = new ChainSink<RayState3>(buffer, 1 << 16);
             TransportResult cpu = transport.Advance(start, ref sink, ref sink);
-            TransportResult gpu = outcomes[p].ToTransportResult();
+            var gpu = outcomes[p].ToTransportResult();
             AssertSame(cpu, gpu, $"ray {p}");
             RaySeg[] cpuChain = buffer.Slice(0, buffer.Count).ToArray(), gpuChain = deviceSegments.AsSpan(p * slots, gpu.Segments).ToArray();
             Assert.True(gpu.Segments <= slots);

@@ -133,7 +133,7 @@ public sealed class CpuAgreementTests(SharedDevice shared)
 
     private void AssertAgree(FilmBuffer cpu, FilmBuffer gpu, string what)
     {
-        CompareMetrics m = CompareMetrics.Of(cpu, gpu);
+        var m = CompareMetrics.Of(cpu, gpu);
         int pixels = cpu.Width * cpu.Height;
         int terminationMismatches = 0;
         for (int p = 0; p < pixels; p++) if (cpu.Termination[p] != gpu.Termination[p]) terminationMismatches++;

@@ -34,10 +34,10 @@ public class AabbBvhAllocationTests
     {
         var rng = new Random(3);
         Aabb3[] boxes = BvhTestData.MixedBoxes(rng, 800);
-        AabbBvh bvh = AabbBvh.Build(boxes);
+        var bvh = AabbBvh.Build(boxes);
         var points = new Double3[500];
         for (int i = 0; i < points.Length; i++) points[i] = BvhTestData.Point(rng, 12);
-        var buffer = new int[boxes.Length];
+        int[] buffer = new int[boxes.Length];
 
         long warm = 0;
         for (int i = 0; i < 3; i++) warm += RunQueries(bvh, points, buffer); // JIT / tiering warm-up

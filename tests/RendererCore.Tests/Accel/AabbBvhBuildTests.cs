@@ -19,7 +19,7 @@ public class AabbBvhBuildTests
     /// </summary>
     private static int CheckStructure(AabbBvh bvh, Aabb3[] boxes)
     {
-        var seen = new int[boxes.Length];
+        int[] seen = new int[boxes.Length];
         int maxDepth = 0;
         if (bvh.Nodes.Length > 0)
         {
@@ -55,7 +55,7 @@ public class AabbBvhBuildTests
             }
             Assert.Equal(nodes.Length, visitedNodes); // no orphan nodes
         }
-        var unbounded = bvh.UnboundedItems.ToArray();
+        int[] unbounded = bvh.UnboundedItems.ToArray();
         Assert.Equal(unbounded.OrderBy(i => i), unbounded);
         foreach (int u in unbounded) seen[u]++;
         for (int i = 0; i < boxes.Length; i++)
@@ -116,13 +116,13 @@ public class AabbBvhBuildTests
     public void DepthStaysWithinBoundForAdversarialInputs(string name)
     {
         Aabb3[] boxes = AdversarialBoxes(name);
-        AabbBvh bvh = AabbBvh.Build(boxes);
+        var bvh = AabbBvh.Build(boxes);
         int depth = CheckStructure(bvh, boxes);
         Assert.True(depth <= AabbBvh.MaxDepth, $"depth {depth}");
 
         // Queries stay exact on these trees too.
         var rng = new Random(5);
-        var buf = new int[boxes.Length];
+        int[] buf = new int[boxes.Length];
         for (int q = 0; q < 20; q++)
         {
             Aabb3 target = boxes[rng.Next(boxes.Length)];
@@ -137,7 +137,7 @@ public class AabbBvhBuildTests
     {
         // Keeps the adversarial test honest: a balanced tree over 1000 items has depth 8, so a depth far
         // above that shows the SAH went lopsided and the median fallback is what held the bound.
-        AabbBvh bvh = AabbBvh.Build(AdversarialBoxes("exponential-flat"));
+        var bvh = AabbBvh.Build(AdversarialBoxes("exponential-flat"));
         Assert.True(bvh.Depth > 30, $"depth {bvh.Depth}");
     }
 

@@ -22,8 +22,8 @@ public class AabbBvhQueryTests
     {
         var rng = new Random(1000 + count);
         Aabb3[] boxes = BvhTestData.MixedBoxes(rng, count);
-        AabbBvh bvh = AabbBvh.Build(boxes);
-        var buffer = new int[count + 1];
+        var bvh = AabbBvh.Build(boxes);
+        int[] buffer = new int[count + 1];
         int nonEmptyResults = 0;
         for (int q = 0; q < 200; q++)
         {
@@ -48,8 +48,8 @@ public class AabbBvhQueryTests
     {
         var rng = new Random(2000 + count);
         Aabb3[] boxes = BvhTestData.MixedBoxes(rng, count);
-        AabbBvh bvh = AabbBvh.Build(boxes);
-        var buffer = new int[count + 1];
+        var bvh = AabbBvh.Build(boxes);
+        int[] buffer = new int[count + 1];
         for (int q = 0; q < 200; q++)
         {
             Double3 a = BvhTestData.QueryPoint(rng, boxes);
@@ -75,14 +75,14 @@ public class AabbBvhQueryTests
     [Fact]
     public void NaNBoundsAreWidenedSoTheItemIsNeverMissed()
     {
-        var nan = double.NaN;
+        double nan = double.NaN;
         Aabb3[] boxes =
         {
             new(new Double3(nan, nan, nan), new Double3(nan, nan, nan)),      // e.g. a transformed infinite box
             new(new Double3(nan, 0, 0), new Double3(1, 1, 1)),                // x ∈ (−∞, 1]
             new(new Double3(5, 5, 5), new Double3(6, 6, 6)),
         };
-        AabbBvh bvh = AabbBvh.Build(boxes);
+        var bvh = AabbBvh.Build(boxes);
         Span<int> buf = stackalloc int[4];
         int n = bvh.CollectPoint(new Double3(-1e6, 0.5, 0.5), buf);
         Assert.Equal(new[] { 0, 1 }, buf[..n].ToArray().OrderBy(i => i));
@@ -118,7 +118,7 @@ public class AabbBvhQueryTests
     {
         var rng = new Random(11);
         Aabb3[] boxes = Enumerable.Range(0, 200).Select(_ => new Aabb3(BvhTestData.Point(rng, 1) - Double3.One, BvhTestData.Point(rng, 1) + Double3.One)).ToArray();
-        AabbBvh bvh = AabbBvh.Build(boxes);
+        var bvh = AabbBvh.Build(boxes);
         Double3 p = Double3.Zero;
         int total = BvhTestData.BruteForcePoint(boxes, p).Count;
         Assert.True(total > 10);
@@ -137,13 +137,13 @@ public class AabbBvhQueryTests
     {
         var rng = new Random(13);
         Aabb3[] boxes = BvhTestData.MixedBoxes(rng, 400);
-        AabbBvh bvh = AabbBvh.Build(boxes);
+        var bvh = AabbBvh.Build(boxes);
         Double3 a = new(-12, 0, 0), b = new(12, 0, 0);
         var full = BvhTestData.NewRecorder();
         bvh.QuerySegment(a, b, 1.0, ref full);
         Assert.True(full.Items.Count > 8);
 
-        var small = new int[5];
+        int[] small = new int[5];
         int n = bvh.CollectSegment(a, b, 1.0, small);
         Assert.Equal(full.Items.Count, n);                 // n > small.Length flags truncation
         Assert.Equal(full.Items.Take(5), small);          // the written part is the visiting-order prefix

@@ -90,7 +90,7 @@ public sealed class LayerOrderTests
         Assert.True(start >= 0, "docs/ARCHITECTURE.md has no \"## Layers\" section");
         int end = doc.IndexOf("\n## ", start + 1, StringComparison.Ordinal);
         string section = doc.Substring(start, (end < 0 ? doc.Length : end) - start);
-        var listed = System.Text.RegularExpressions.Regex.Matches(section, @"^\d+\. `([A-Za-z.]+)`", System.Text.RegularExpressions.RegexOptions.Multiline)
+        string[] listed = System.Text.RegularExpressions.Regex.Matches(section, @"^\d+\. `([A-Za-z.]+)`", System.Text.RegularExpressions.RegexOptions.Multiline)
             .Select(m => m.Groups[1].Value).ToArray();
         Assert.Equal(Layers, listed);
     }

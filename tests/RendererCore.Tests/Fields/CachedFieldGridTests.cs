@@ -48,7 +48,7 @@ public class CachedFieldGridTests
     public void MeasuredErrorBoundsFreshProbes()
     {
         FieldSystem field = SmoothField();
-        CachedFieldGrid grid = CachedFieldGrid.Build(field, Region, 33);
+        var grid = CachedFieldGrid.Build(field, Region, 33);
         var rng = new Random(99);
         double worst = 0;
         for (int i = 0; i < 20000; i++)

@@ -49,7 +49,7 @@ public sealed class FlatFieldTableTests
     public void GrinRaysOverTheFlatFormAreTheCpuRays()
     {
         SceneSnapshot snapshot = Overlapping();
-        TransportSettings settings = TransportSettings.From(snapshot.Render);
+        var settings = TransportSettings.From(snapshot.Render);
         var volumes = FieldVolumes.Of(snapshot);
         var cpu = new GrinRayTransport<FieldSystem, DormandPrince5<GrinState>>(snapshot.FieldSystem, settings, volumes);
         var field = new TableField<FlatFieldTable>(FlatFieldTable.Of(snapshot.Fields, snapshot.FieldParams));

@@ -13,7 +13,7 @@ public class BackgroundTests
     {
         // 4×2 image, each pixel its own colour (R = column, G = row) so the lookup can be read back.
         int w = 4, h = 2;
-        var px = new float[w * h * 3];
+        float[] px = new float[w * h * 3];
         for (int y = 0; y < h; y++)
         for (int x = 0; x < w; x++) { px[(y * w + x) * 3] = x; px[(y * w + x) * 3 + 1] = y; }
         var bg = new Background(new BackgroundDesc { Kind = BackgroundKind.Equirect, ImagePixels = px, ImageWidth = w, ImageHeight = h });
@@ -81,7 +81,7 @@ public class BackgroundTests
         // 4×2 image, R = column; −Z of the sky (longitude 0) reads R = 1.5. A right-handed 90° turn about +Y takes −Z to −X,
         // so the old scalar "rotation": 90 (a lookup at longitude + 90°) and the vector [0, 90, 0] both show it there.
         int w = 4, h = 2;
-        var px = new float[w * h * 3];
+        float[] px = new float[w * h * 3];
         for (int y = 0; y < h; y++)
         for (int x = 0; x < w; x++) px[(y * w + x) * 3] = x;
         var bg = new Background(new BackgroundDesc { Kind = BackgroundKind.Equirect, ImagePixels = px, ImageWidth = w, ImageHeight = h, WorldFromSky = Euler(0, 90, 0) });

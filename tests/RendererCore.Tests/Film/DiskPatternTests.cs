@@ -107,7 +107,7 @@ public class DiskPatternTests(ITestOutputHelper output)
     public void ThePatternsAzimuthIsMeasuredInThePlacedMetricsOwnFrame()
     {
         var disk = new AccretionDiskDesc { InnerRadius = 6, OuterRadius = 20, Pattern = DiskPatternKind.Spiral, PatternCount = 2, PatternContrast = 0.9, PatternPitch = 40, Time = 30 };
-        Affine3 placement = Affine3.FromTrs(new Double3(40, -25, 12), new Double3(31, -47, 113), new Double3(1, 1, 1));
+        var placement = Affine3.FromTrs(new Double3(40, -25, 12), new Double3(31, -47, 113), new Double3(1, 1, 1));
         var placed = new RelativisticShading(disk, redshift: true, placement);
         var atOrigin = new RelativisticShading(disk, redshift: true);
         for (int k = 0; k < 12; k++)

@@ -30,7 +30,7 @@ public class MeshSurfaceTests
         float[] normals = { 0, 0, 1, 0.6f, 0, 0.8f, 0, 0.6f, 0.8f };
         var mesh = new TriangleMesh(FlatTriangle, OneTriangle, normals);
         double b1 = 0.2, b2 = 0.3, b0 = 0.5;
-        MeshSurface s = MeshSurface.At(mesh, Affine3.Identity, 0, b1, b2, Up);
+        var s = MeshSurface.At(mesh, Affine3.Identity, 0, b1, b2, Up);
 
         // By hand: 0.5·(0, 0, 1) + 0.2·(0.6, 0, 0.8) + 0.3·(0, 0.6, 0.8), in the stored floats, then unit length.
         double x = b1 * (double)0.6f, y = b2 * (double)0.6f, z = b0 + (b1 + b2) * (double)0.8f;
@@ -56,8 +56,8 @@ public class MeshSurfaceTests
         float[] normals = { 0, 0, 1, 0.6f, 0, 0.8f, 0, 0.6f, 0.8f };
         var mesh = new TriangleMesh(FlatTriangle, OneTriangle, normals);
         // A ray arriving from below gets the geometric normal −z; the shading normal must follow it.
-        MeshSurface front = MeshSurface.At(mesh, Affine3.Identity, 0, 0.2, 0.3, Up);
-        MeshSurface back = MeshSurface.At(mesh, Affine3.Identity, 0, 0.2, 0.3, -Up);
+        var front = MeshSurface.At(mesh, Affine3.Identity, 0, 0.2, 0.3, Up);
+        var back = MeshSurface.At(mesh, Affine3.Identity, 0, 0.2, 0.3, -Up);
         AssertClose(-front.Normal, back.Normal);
         Assert.True(Double3.Dot(back.Normal, -Up) > 0);
     }
@@ -92,7 +92,7 @@ public class MeshSurfaceTests
         Double3 e1 = worldFromLocal.TransformVector(new Double3(1, 0, -1));
         Double3 e2 = worldFromLocal.TransformVector(new Double3(0, 1, 0));
         Double3 expected = Double3.Cross(e1, e2).Normalized(); // (1, 0, 2)/√5
-        MeshSurface s = MeshSurface.At(mesh, localFromWorld, 0, 0.3, 0.3, expected);
+        var s = MeshSurface.At(mesh, localFromWorld, 0, 0.3, 0.3, expected);
         AssertClose(expected, s.Normal);
         Assert.True(Math.Abs(Double3.Dot(s.Normal, e1)) < Tol && Math.Abs(Double3.Dot(s.Normal, e2)) < Tol);
     }
@@ -102,7 +102,7 @@ public class MeshSurfaceTests
     {
         float[] uvs = { 0, 0, 1, 0, 0.5f, 1 };
         var mesh = new TriangleMesh(FlatTriangle, OneTriangle, default, uvs);
-        MeshSurface s = MeshSurface.At(mesh, Affine3.Identity, 0, 0.25, 0.5, Up);
+        var s = MeshSurface.At(mesh, Affine3.Identity, 0, 0.25, 0.5, Up);
         Assert.True(s.HasUv);
         // u = 0.25·1 + 0.5·0.5 = 0.5, v = 0.5·1 = 0.5 (all exact in binary).
         Assert.Equal(0.5, s.U);

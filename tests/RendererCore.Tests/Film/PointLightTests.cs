@@ -67,7 +67,7 @@ public class PointLightTests
                 double r = toLight.Length();
                 e += l.Color * (l.Intensity * (toLight.Y / r) / (r * r));
             }
-            Double3 expected = Double3.Mul(new Double3(0.8, 0.6, 0.4), e);
+            var expected = Double3.Mul(new Double3(0.8, 0.6, 0.4), e);
             Double3 actual = Pixel(film, py * film.Width + px);
             worst = Math.Max(worst, (actual - expected).MaxAbsComponent() / Math.Max(1e-3, expected.MaxAbsComponent()));
         }

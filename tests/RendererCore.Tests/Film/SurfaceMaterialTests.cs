@@ -59,7 +59,7 @@ public class SurfaceMaterialTests
         {
             int i = py * film.Width + px;
             Double3 d = camera.GenerateRay(px, py, 0.5, 0.5).Direction;
-            Double3 expected = Double3.Mul(tint, background.Radiance(-d));
+            var expected = Double3.Mul(tint, background.Radiance(-d));
             var actual = new Double3(film.Radiance[3 * i], film.Radiance[3 * i + 1], film.Radiance[3 * i + 2]);
             worst = Math.Max(worst, (actual - expected).MaxAbsComponent());
         }
@@ -125,7 +125,7 @@ public class SurfaceMaterialTests
         {
             var idx = mesh.Indices;
             Double3 a = mesh.GetVertex(idx[3 * t]), b = mesh.GetVertex(idx[3 * t + 1]), c = mesh.GetVertex(idx[3 * t + 2]);
-            Double3 n = Double3.Cross(b - a, c - a);
+            var n = Double3.Cross(b - a, c - a);
             if (n.Length() > 1e-12) Assert.True(Double3.Dot(n, a + b + c) > 0, $"triangle {t} faces inwards");
         }
         var scene = new SceneDescription

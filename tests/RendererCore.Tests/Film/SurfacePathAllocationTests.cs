@@ -38,7 +38,7 @@ public class SurfacePathAllocationTests
         public void Run<TTransport, TStart>(TTransport transport) where TTransport : struct, IRayTransport<TStart> where TStart : struct
         {
             var geometry = new BVHGeometryQueryProvider(snapshot);
-            RefinePolicy refine = RefinePolicy.Of(snapshot, transport.CanRetrace);
+            var refine = RefinePolicy.Of(snapshot, transport.CanRetrace);
             var paths = new SurfacePaths<TTransport, TStart, BVHGeometryQueryProvider>(snapshot, transport, geometry, new Background(snapshot.Background), refine, 1 << 16);
             // A hit on the ball's upper front (the refracted ray crosses the lens and lands on the floor or the sky) and one
             // on the floor in front of it (diffuse: the directional and the point light's shadow rays).

@@ -16,7 +16,7 @@ public class TextureSamplingTests
     /// <summary>Texture whose texel (x, y) is (f, 10·f, 7) with f = x + width·y: red tells the texel apart.</summary>
     private static TextureDesc Indexed(int width, int height)
     {
-        var px = new float[3 * width * height];
+        float[] px = new float[3 * width * height];
         for (int y = 0; y < height; y++)
             for (int x = 0; x < width; x++)
             {

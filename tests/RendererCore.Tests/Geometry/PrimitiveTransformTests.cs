@@ -97,7 +97,7 @@ public class PrimitiveTransformTests
     [Fact]
     public void PlaneWorldBoundsStayInfiniteUnderRotation()
     {
-        Affine3 w = Affine3.FromTrs(new Double3(1, 2, 3), new Double3(30, 0, 0), Double3.One);
+        var w = Affine3.FromTrs(new Double3(1, 2, 3), new Double3(30, 0, 0), Double3.One);
         Aabb3 b = LocalPrimitive.WorldBounds(PrimitiveKind.Plane, w);
         Assert.Equal(Aabb3.Infinite.Min, b.Min);
         Assert.Equal(Aabb3.Infinite.Max, b.Max);

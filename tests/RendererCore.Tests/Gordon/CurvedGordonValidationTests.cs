@@ -30,7 +30,7 @@ public class CurvedGordonValidationTests
     private static void Validate<TBackground>(TBackground background, params FieldSourceDesc[] fields) where TBackground : struct, IMetricField
     {
         SceneSnapshot snapshot = TransportHarness.Snapshot(fields);
-        GordonMedium medium = GordonMedium.From(snapshot.FieldSources, snapshot.FieldSystem);
+        var medium = GordonMedium.From(snapshot.FieldSources, snapshot.FieldSystem);
         CurvedGordonValidation.Validate(in background, snapshot, medium.Velocity, Affine3.Identity);
     }
 

@@ -103,8 +103,8 @@ public class GordonMetricTests
     public void ExpressionVelocityAgreesWithTheAnalyticRotation()
     {
         // v = Ω × x with Ω = (0, 0, 0.2) is (−0.2 y, 0.2 x, 0): same field two ways, values and Jacobians exact.
-        VelocityProfile analytic = VelocityProfile.RigidRotation(new Double3(0, 0, 0.2), default);
-        VelocityProfile formula = VelocityProfile.Expression(["-0.2*y", "0.2*x", "0"]);
+        var analytic = VelocityProfile.RigidRotation(new Double3(0, 0, 0.2), default);
+        var formula = VelocityProfile.Expression(["-0.2*y", "0.2*x", "0"]);
         var p = new Double3(0.7, -1.1, 0.4);
         Double3 va = analytic.At(p, out VelocityGradient ja), vf = formula.At(p, out VelocityGradient jf);
         Assert.Equal(0, (va - vf).Length(), 1e-15);
@@ -115,7 +115,7 @@ public class GordonMetricTests
     public void VortexTendsToCirculationOverTwoPiR()
     {
         // Far outside the core v_φ = Γ/(2π r)·r²/(r² + r_c²); at r = 100 r_c the exact profile is checked.
-        VelocityProfile vortex = VelocityProfile.Vortex(2, 0.01, Double3.UnitZ, default);
+        var vortex = VelocityProfile.Vortex(2, 0.01, Double3.UnitZ, default);
         Double3 v = vortex.At(new Double3(1, 0, 5), out _);
         Assert.Equal(2 / (2 * Math.PI) / (1 + 1e-4), v.Y, 1e-14);
         Assert.Equal(0, v.X, 1e-15);

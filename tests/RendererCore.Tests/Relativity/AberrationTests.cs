@@ -38,8 +38,8 @@ public class AberrationTests
     private double WorstAberrationError<TMetric>(TMetric m, Vector4d x, Double3 motion, double r) where TMetric : struct, IMetricField
     {
         var up = new Double3(0, 0, 1);
-        ObserverTetrad s = ObserverTetrad.Build(in m, in x, ObserverKind.Static, motion, up);
-        ObserverTetrad c = ObserverTetrad.Build(in m, in x, ObserverKind.Circular, motion, up);
+        var s = ObserverTetrad.Build(in m, in x, ObserverKind.Static, motion, up);
+        var c = ObserverTetrad.Build(in m, in x, ObserverKind.Circular, motion, up);
         m.Metric(in x, out Metric4 g);
         double v = Math.Sqrt(1 / (r - 2)), gamma = 1 / Math.Sqrt(1 - v * v);
         // The relative speed the tetrads carry: −g(u_s, u_c) = γ (independent of any photon).

@@ -132,7 +132,7 @@ public class CartesianBoyerLindquistKerrTests(ITestOutputHelper output)
         Vector4d kBl = KerrChartMap.Solve(KerrChartMap.CartesianJacobian(in bl), in start.K);
         var ks0 = new RayState4(map.ToKerrSchild(in bl), KerrChartMap.Apply(map.KerrSchildJacobian(in bl), in kBl));
 
-        FirstIntegrals i0 = FirstIntegrals.OfKerr(in cart, in start);
+        var i0 = FirstIntegrals.OfKerr(in cart, in start);
         Assert.True(Math.Abs(i0.AngularMomentumZ) < 1e-12 * Math.Abs(i0.Energy), "the ray must have L_z = 0 (it then crosses the axis)");
         double drift = 0, minRho = double.PositiveInfinity;
         bool Stop(RayState4 s, double r) => r <= HorizonStop.Radius(cart.HorizonRadius, HorizonStop.KerrProgradePhotonOrbit(M, a), 0.01)
@@ -145,7 +145,7 @@ public class CartesianBoyerLindquistKerrTests(ITestOutputHelper output)
                 // Q's formula divides by sin²θ: skip the few samples on the axis. Below r = 1.5 M a captured ray winds ever faster
                 // in BL's φ as Δ → 0 (the chart's horizon singularity, not the pole): there the constants are not what is tested.
                 if (rho < 1e-3 * Math.Abs(s.X[3]) || CartesianBoyerLindquistKerrMetric.RadiusAt(in s.X) < 1.5) return;
-                FirstIntegrals f = FirstIntegrals.OfKerr(in cart, in s);
+                var f = FirstIntegrals.OfKerr(in cart, in s);
                 drift = Math.Max(drift, Math.Max(Math.Abs(f.Energy - i0.Energy) / Math.Abs(i0.Energy), Math.Abs(f.Carter - i0.Carter) / i0.Carter));
             }, s => CartesianBoyerLindquistKerrMetric.RadiusAt(in s.X) - endR);
         RayState4 kEnd = GeodesicTestKit.Integrate(ks, ks0, tol, s => Stop(s, ks.RadiusAt(s.X[1], s.X[2], s.X[3])), out int kSteps, null,

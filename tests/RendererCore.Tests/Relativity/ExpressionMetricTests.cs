@@ -18,7 +18,7 @@ public class ExpressionMetricTests
         string f = $"(2*{m}*{r}^3/({r}^4+{a2}*z^2))";
         string s = $"({r}^2+{a2})";
         string[] l = ["1", $"(({r}*x+{a}*y)/{s})", $"(({r}*y-{a}*x)/{s})", $"(z/{r})"];
-        var result = new string[10];
+        string[] result = new string[10];
         for (int mu = 0; mu < 4; mu++)
             for (int nu = mu; nu < 4; nu++)
             {

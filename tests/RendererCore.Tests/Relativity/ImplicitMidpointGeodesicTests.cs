@@ -47,7 +47,7 @@ public class ImplicitMidpointGeodesicTests
     private static FirstIntegrals Integrals(in RayState4 s)
     {
         Hole.InverseMetric(in s.X, out Metric4 inv);
-        FirstIntegrals f = FirstIntegrals.OfKerr(in Hole, new RayState4(in s.X, inv.Apply(in s.K)));
+        var f = FirstIntegrals.OfKerr(in Hole, new RayState4(in s.X, inv.Apply(in s.K)));
         double ct = s.X[3] / Hole.RadiusAt(s.X[1], s.X[2], s.X[3]);
         return new FirstIntegrals(f.Energy, f.AngularMomentumZ, f.Carter + Spin * Spin * ct * ct, f.NullNorm);
     }

@@ -45,7 +45,7 @@ public class IsotropicSchwarzschildCrossTierTests
     /// <summary>Tier 2: swept azimuth from the start (on the sphere r0, inbound) until the ray is back at r0 outbound.</summary>
     private static double GeodesicSweep(double b, out double r0)
     {
-        KerrSchildMetric hole = KerrSchildMetric.Schwarzschild(M);
+        var hole = KerrSchildMetric.Schwarzschild(M);
         RayState4 start = SchwarzschildDeflectionTests.StartWithImpactParameter(hole, 1000, b);
         double rs = Radius(in start);
         r0 = rs;

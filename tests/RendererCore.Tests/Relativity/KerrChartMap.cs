@@ -87,7 +87,7 @@ internal sealed class KerrChartMap(double mass, double spin)
     /// <summary>Solves J w = v (Gaussian elimination with partial pivoting): a vector's components back through J.</summary>
     public static Vector4d Solve(double[,] j, in Vector4d v)
     {
-        var m = new double[4, 5];
+        double[,] m = new double[4, 5];
         for (int i = 0; i < 4; i++) { for (int k = 0; k < 4; k++) m[i, k] = j[i, k]; m[i, 4] = v[i]; }
         for (int c = 0; c < 4; c++)
         {

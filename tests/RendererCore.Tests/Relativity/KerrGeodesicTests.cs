@@ -42,7 +42,7 @@ public class KerrGeodesicTests
             double kx = -x[1] / 15 + 1.1 * (rng.NextDouble() - 0.5), ky = -x[2] / 15 + 1.1 * (rng.NextDouble() - 0.5),
                 kz = -x[3] / 15 + 1.1 * (rng.NextDouble() - 0.5);
             RayState4 start = NullRay(Kerr, x, kx, ky, kz);
-            FirstIntegrals i0 = FirstIntegrals.OfKerr(in Kerr, in start);
+            var i0 = FirstIntegrals.OfKerr(in Kerr, in start);
             double e0 = i0.Energy, scaleL = Math.Abs(i0.AngularMomentumZ) + e0, scaleQ = Math.Abs(i0.Carter) + e0 * e0;
             bool inside = false;
             GeodesicTestKit.Integrate<KerrSchildMetric, TIntegrator>(Kerr, start, tol,
@@ -54,7 +54,7 @@ public class KerrGeodesicTests
                 out _,
                 s =>
                 {
-                    FirstIntegrals i = FirstIntegrals.OfKerr(in Kerr, in s);
+                    var i = FirstIntegrals.OfKerr(in Kerr, in s);
                     worstE = Math.Max(worstE, Math.Abs(i.Energy - e0) / e0);
                     worstL = Math.Max(worstL, Math.Abs(i.AngularMomentumZ - i0.AngularMomentumZ) / scaleL);
                     worstQ = Math.Max(worstQ, Math.Abs(i.Carter - i0.Carter) / scaleQ);
@@ -106,7 +106,7 @@ public class KerrGeodesicTests
             var x = new Vector4d(0, 10 * rng.NextDouble() - 5, 10 * rng.NextDouble() - 5, 10 * rng.NextDouble() - 5);
             if (hole.IsInsideHorizon(in x, 0.1)) continue;
             RayState4 s = NullRay(hole, x, rng.NextDouble() - 0.5, rng.NextDouble() - 0.5, rng.NextDouble() - 0.5);
-            FirstIntegrals fi = FirstIntegrals.OfKerr(in hole, in s);
+            var fi = FirstIntegrals.OfKerr(in hole, in s);
             hole.Metric(in s.X, out Metric4 g);
             Vector4d p = g.Apply(in s.K);
             double lx = x[2] * p[3] - x[3] * p[2], ly = x[3] * p[1] - x[1] * p[3], lz = x[1] * p[2] - x[2] * p[1];
@@ -211,12 +211,12 @@ public class KerrGeodesicTests
         // codes divide by sinθ) must integrate with the same accuracy as any other. Checked through E and the
         // null norm (L_z is ~0 and Q's BL form is singular exactly on the axis).
         RayState4 start = NullRay(Kerr, new Vector4d(0, 1e-7, 0, 30), -0.05, 1e-9, -1);
-        FirstIntegrals i0 = FirstIntegrals.OfKerr(in Kerr, in start);
+        var i0 = FirstIntegrals.OfKerr(in Kerr, in start);
         double worstE = 0, worstNorm = 0, closest = double.PositiveInfinity;
         GeodesicTestKit.Integrate(Kerr, start, 1e-10, s => s.X[3] < -30 || Kerr.IsInsideHorizon(in s.X, 0.05), out _,
             s =>
             {
-                FirstIntegrals i = FirstIntegrals.OfKerr(in Kerr, in s);
+                var i = FirstIntegrals.OfKerr(in Kerr, in s);
                 worstE = Math.Max(worstE, Math.Abs(i.Energy - i0.Energy) / i0.Energy);
                 worstNorm = Math.Max(worstNorm, Math.Abs(i.NullNorm) / (s.K[0] * s.K[0]));
                 if (s.X[3] > 3) closest = Math.Min(closest, Math.Sqrt(s.X[1] * s.X[1] + s.X[2] * s.X[2]));

@@ -26,7 +26,7 @@ public class ObserverTetradTests
     public void TetradIsOrthonormal(ObserverKind kind, double x, double y, double z)
     {
         var p = new Vector4d(0, x, y, z);
-        ObserverTetrad t = ObserverTetrad.Build(in Kerr, in p, kind, new Double3(-1, 0.1, 0), new Double3(0, 0, 1));
+        var t = ObserverTetrad.Build(in Kerr, in p, kind, new Double3(-1, 0.1, 0), new Double3(0, 0, 1));
         Kerr.Metric(in p, out Metric4 g);
         Vector4d[] e = [t.U, t.Right, t.Up, t.Forward];
         // Gram–Schmidt in double on O(1) components: orthonormal to rounding (1e-12 leaves a 10⁴ margin).
@@ -93,8 +93,8 @@ public class ObserverTetradTests
         var m = KerrSchildMetric.Schwarzschild(1);
         const double r = 10;
         var x = new Vector4d(0, r, 0, 0);
-        ObserverTetrad s = ObserverTetrad.Build(in m, in x, ObserverKind.Static, new Double3(0, 1, 0), new Double3(0, 0, 1));
-        ObserverTetrad c = ObserverTetrad.Build(in m, in x, ObserverKind.Circular, new Double3(0, 1, 0), new Double3(0, 0, 1));
+        var s = ObserverTetrad.Build(in m, in x, ObserverKind.Static, new Double3(0, 1, 0), new Double3(0, 0, 1));
+        var c = ObserverTetrad.Build(in m, in x, ObserverKind.Circular, new Double3(0, 1, 0), new Double3(0, 0, 1));
         m.Metric(in x, out Metric4 g);
         Vector4d k = s.Momentum(new Double3(0, 0, 1)); // traced back along +y = the orbit's direction of motion
         double ratio = g.Dot(in k, in c.U) / g.Dot(in k, in s.U);

@@ -1,8 +1,8 @@
 using System;
-using Xunit;
-using Xunit.Abstractions;
 using XPrimeRay.RendererCore.Relativity.Metrics;
 using XPrimeRay.RendererCore.Relativity.Wormholes;
+using Xunit;
+using Xunit.Abstractions;
 
 namespace XPrimeRay.RendererCore.Tests.Relativity;
 

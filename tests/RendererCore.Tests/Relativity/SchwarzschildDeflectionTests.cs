@@ -111,7 +111,7 @@ public class SchwarzschildDeflectionTests
         // amplifies local errors), 4e-11 at 6, ≤ 1e-11 beyond; the bound is 10× the worst measured.
         Assert.True(error < 3e-9, $"|error| = {error:E3}");
         // The start really has the requested b (L/E is what the oracle assumes).
-        FirstIntegrals fi = FirstIntegrals.Of(Hole, StartWithImpactParameter(Hole, distance, b));
+        var fi = FirstIntegrals.Of(Hole, StartWithImpactParameter(Hole, distance, b));
         Assert.Equal(-b, fi.ImpactParameter, 1e-12 * b);
     }
 

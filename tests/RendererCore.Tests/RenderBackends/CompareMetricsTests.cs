@@ -24,7 +24,7 @@ public class CompareMetricsTests
     [Fact]
     public void IdenticalFilmsHaveZeroErrorAndInfinitePsnr()
     {
-        CompareMetrics m = CompareMetrics.Of(Film(), Film());
+        var m = CompareMetrics.Of(Film(), Film());
         Assert.Equal(0, m.Rmse);
         Assert.Equal(0, m.MaxAbsDifference);
         Assert.Equal(double.PositiveInfinity, m.Psnr);
@@ -37,7 +37,7 @@ public class CompareMetricsTests
     public void AConstantOffsetGivesRmseMaxAndPsnrOfTheOffset()
     {
         const double d = 0.125; // every value stays in [0, 1], so the clamped PSNR sees the same offset
-        CompareMetrics m = CompareMetrics.Of(Film((float)d), Film());
+        var m = CompareMetrics.Of(Film((float)d), Film());
         // The films hold exact dyadic values, so the sums are exact and only the final sqrt/log10 round (≤ 1 ulp).
         Assert.Equal(d, m.Rmse, 15);
         Assert.Equal(d, m.MaxAbsDifference, 15);
@@ -50,7 +50,7 @@ public class CompareMetricsTests
     {
         FilmBuffer a = Film(), b = Film();
         for (int i = 0; i < a.Radiance.Length; i++) { a.Radiance[i] = 3; b.Radiance[i] = 2; } // both clamp to 1
-        CompareMetrics m = CompareMetrics.Of(a, b);
+        var m = CompareMetrics.Of(a, b);
         Assert.Equal(1, m.Rmse);
         Assert.Equal(double.PositiveInfinity, m.Psnr);
     }
@@ -93,7 +93,7 @@ public class CompareMetricsTests
     {
         var sa = new RenderStats(); sa.AddStage("pass1", 6); sa.AddStage("onlyA", 1); sa.AddStage("zeroB", 1);
         var sb = new RenderStats(); sb.AddStage("pass1", 2); sb.AddStage("zeroB", 0);
-        CompareMetrics m = CompareMetrics.Of(Film(), Film(), sa, sb);
+        var m = CompareMetrics.Of(Film(), Film(), sa, sb);
         Assert.Equal(3, m.StageTimeRatio["pass1"]);
         Assert.Single(m.StageTimeRatio);
     }

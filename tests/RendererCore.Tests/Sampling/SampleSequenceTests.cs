@@ -21,7 +21,7 @@ public class SampleSequenceTests(ITestOutputHelper output)
     {
         const int Pixels = 400;
         int[] counts = [16, 1024];
-        var film = new double[2]; var lens = new double[2]; var random = new double[2];
+        double[] film = new double[2]; double[] lens = new double[2]; double[] random = new double[2];
         for (int c = 0; c < 2; c++)
         {
             int n = counts[c];

@@ -39,7 +39,7 @@ public class FrameTaskGraphTests
     {
         const int rowsPerBand = 4; // 18 rows → 5 bands, the last one clipped to 2 rows
         var graph = FrameTaskGraph.Build(Scene, new RenderOptions { Threads = 2, RowsPerBand = rowsPerBand }, new RenderStats(), new FrameGraphResult());
-        Dictionary<string, string[]> deps = graph.Nodes.ToDictionary(n => n.Name, n => n.Dependencies.Select(d => d.Name).OrderBy(x => x, StringComparer.Ordinal).ToArray());
+        var deps = graph.Nodes.ToDictionary(n => n.Name, n => n.Dependencies.Select(d => d.Name).OrderBy(x => x, StringComparer.Ordinal).ToArray());
         string[] S(params string[] names) => names.OrderBy(x => x, StringComparer.Ordinal).ToArray();
 
         Assert.Equal(S(), deps["snapshot.entities"]);

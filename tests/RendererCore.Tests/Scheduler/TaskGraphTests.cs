@@ -40,9 +40,9 @@ public class TaskGraphTests
         for (int trial = 0; trial < 15; trial++)
         {
             List<int[]> deps = RandomDag(rng, rng.Next(1, 25));
-            var start = new long[deps.Count];
-            var finish = new long[deps.Count];
-            var runs = new int[deps.Count];
+            long[] start = new long[deps.Count];
+            long[] finish = new long[deps.Count];
+            int[] runs = new int[deps.Count];
             long clock = 0;
             int running = 0, maxRunning = 0;
             int[] spins = deps.Select(_ => rng.Next(0, 20000)).ToArray();
@@ -89,7 +89,7 @@ public class TaskGraphTests
 
             // Oracle: a serial list scheduler that always picks the lowest-numbered node whose dependencies are done.
             var expected = new List<int>();
-            var done = new bool[deps.Count];
+            bool[] done = new bool[deps.Count];
             while (expected.Count < deps.Count)
             {
                 int next = Enumerable.Range(0, deps.Count).First(i => !done[i] && deps[i].All(d => done[d]));

@@ -22,7 +22,7 @@ public readonly struct FishEyeCircle
         Double3 d = direction.Normalized();
         Double3 p = start - lensCenter;
         Double3 conjugate = Conjugate(lensCenter, profileRadius, start);
-        Double3 n = Double3.Cross(p, d);
+        var n = Double3.Cross(p, d);
         if (n.Length() < 1e-9 * p.Length()) throw new ArgumentException("A radial ray is a straight line, not a circle.");
         Normal = n.Normalized();
         Double3 m = Double3.Cross(Normal, d).Normalized();

@@ -30,7 +30,7 @@ public static class TransportHarness
         ref SegmentRecorder sink)
     {
         FieldSystem field = snapshot.FieldSystem;
-        FieldVolumes volumes = FieldVolumes.Of(snapshot);
+        var volumes = FieldVolumes.Of(snapshot);
         switch (settings.Integrator)
         {
             case IntegratorKind.Euler: { var i = new Euler<GrinState>(); return GrinTransport.Advance(in field, ref i, start, in settings, in volumes, ref sink); }

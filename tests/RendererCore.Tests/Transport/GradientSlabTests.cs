@@ -85,7 +85,7 @@ public class GradientSlabTests
         var recorder = new System.Collections.Generic.List<StepRecord>();
         var integrator = new RecordingIntegrator<DormandPrince5<XPrimeRay.RendererCore.Transport.Grin.GrinState>>(recorder);
         FieldSystem field = slab.FieldSystem;
-        FieldVolumes volumes = FieldVolumes.Of(slab);
+        var volumes = FieldVolumes.Of(slab);
         var sink = new SegmentRecorder();
         XPrimeRay.RendererCore.Transport.Grin.GrinTransport.Advance(in field, ref integrator, new RayState3(start, dir), in settings, in volumes, ref sink);
 

@@ -59,7 +59,7 @@ public class IndexJumpTests
             Assert.Equal(2, r.InterfaceEvents);
             Assert.Equal(2, sink.Segments.Count(s => s.EndEvent == InterfaceEvent.Refract));
             // The exit line: through the final point along the final direction; its distance from the entry line.
-            Double3 shift = Double3.Cross(r.Final.Position - p0, d0);
+            var shift = Double3.Cross(r.Final.Position - p0, d0);
             double tt = Math.Asin(Math.Sin(ti) / Glass);
             double expected = Math.Sin(ti - tt) / Math.Cos(tt);
             worstShift = Math.Max(worstShift, Math.Abs(shift.Length() - expected));

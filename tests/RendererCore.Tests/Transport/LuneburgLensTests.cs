@@ -29,7 +29,7 @@ public class LuneburgLensTests
     {
         // In the x–z plane, and off it; up to 0.85 R (nearer grazing the entry is ill-conditioned).
         double[][] offsets = [[0.05, 0], [0.3, 0], [0.6, 0], [0.85, 0], [-0.45, 0], [0.3, -0.4], [-0.5, 0.5], [0, 0.7]];
-        foreach (var o in offsets) yield return [o[0], o[1]];
+        foreach (double[] o in offsets) yield return [o[0], o[1]];
     }
 
     /// <summary>

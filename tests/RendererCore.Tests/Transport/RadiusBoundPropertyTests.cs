@@ -72,7 +72,7 @@ public class RadiusBoundPropertyTests
         Stats stats, string label)
     {
         FieldSystem field = snapshot.FieldSystem;
-        FieldVolumes volumes = FieldVolumes.Of(snapshot);
+        var volumes = FieldVolumes.Of(snapshot);
         var steps = new List<StepRecord>();
         var sink = new SegmentRecorder();
         switch (kind)

@@ -38,7 +38,7 @@ public class TransportAllocationTests
     {
         SceneSnapshot lens = TransportHarness.Snapshot(new FieldSourceDesc { Path = "lens", Curve = FieldCurveType.Luneburg, ROuter = 1 });
         FieldSystem field = lens.FieldSystem;
-        FieldVolumes volumes = FieldVolumes.Of(lens);
+        var volumes = FieldVolumes.Of(lens);
         var settings = TransportSettings.From(new RenderSettingsDesc()).With(kind, 1e-6, 0.05);
         for (int warm = 0; warm < 3; warm++) TraceMany(kind, in field, in settings, in volumes); // JIT and tiering happen here
         long before = GC.GetAllocatedBytesForCurrentThread();
@@ -55,7 +55,7 @@ public class TransportAllocationTests
         // A homogeneous n = 1.5 ball with a jump at its rim: every ray that meets it locates two interfaces.
         SceneSnapshot ball = TransportHarness.Snapshot(new FieldSourceDesc { Path = "ball", Curve = FieldCurveType.Linear, A = 1, B = 0, Amplitude = 0.5, ROuter = 1 });
         FieldSystem field = ball.FieldSystem;
-        FieldVolumes volumes = FieldVolumes.Of(ball);
+        var volumes = FieldVolumes.Of(ball);
         var settings = TransportSettings.From(new RenderSettingsDesc()).With(IntegratorKind.RK4, 1e-6, 0.05);
         for (int warm = 0; warm < 3; warm++) TraceMany(IntegratorKind.RK4, in field, in settings, in volumes);
         long before = GC.GetAllocatedBytesForCurrentThread();

@@ -48,7 +48,7 @@ public class CliHelpAndDefaultsTests
         CliResult r = CliRunner.Run("render", "-o", dir.File("default.png"), "--width", "64", "--height", "36", "-q");
 
         Assert.True(r.ExitCode == 0, r.ToString());
-        PngImage png = PngImage.Load(dir.File("default.png"));
+        var png = PngImage.Load(dir.File("default.png"));
         Assert.Equal((64, 36), (png.Width, png.Height));
         Assert.Equal("default", PngText.Read(dir.File("default.png"))["xprimeray.scene"]);
         Assert.Equal("default.json", PngText.Read(dir.File("default.png"))["Source"]);

@@ -90,7 +90,7 @@ public class CliLayeredOutputTests
         uint[] Npy(string file, out string descr)
         {
             byte[] b = File.ReadAllBytes(dir.File(file));
-            NpyHeader head = NpyHeader.Parse(b);
+            var head = NpyHeader.Parse(b);
             descr = head.Descr;
             int size = descr.EndsWith('1') ? 1 : 4;
             return Enumerable.Range(0, (int)head.ElementCount).Select(i => size == 1 ? b[head.DataOffset + i] : BitConverter.ToUInt32(b, head.DataOffset + 4 * i)).ToArray();

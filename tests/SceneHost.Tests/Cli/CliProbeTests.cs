@@ -25,7 +25,7 @@ public class CliProbeTests
         if (dir is { } d) args = [.. args, "--dir", string.Create(inv, $"{d.X:R},{d.Y:R},{d.Z:R}")];
         CliResult r = CliRunner.Run(args);
         Assert.True(r.ExitCode == 0, r.ToString());
-        using JsonDocument doc = JsonDocument.Parse(r.StdOut);
+        using var doc = JsonDocument.Parse(r.StdOut);
         return doc.RootElement.Clone();
     }
 

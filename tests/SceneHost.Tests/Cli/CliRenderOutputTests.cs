@@ -43,7 +43,7 @@ public class CliRenderOutputTests
         using var dir = new OutputFolder();
         CliResult r = Render(dir, "--spp", "2", "--seed", "7");
 
-        PngImage png = PngImage.Load(dir.File("out.png"));
+        var png = PngImage.Load(dir.File("out.png"));
         Assert.Equal((W, H), (png.Width, png.Height));
         // A lit scene is neither all black nor one flat colour.
         Assert.True(png.Rgb.Distinct().Count() > 16, "the image is (nearly) flat");
@@ -149,7 +149,7 @@ public class CliRenderOutputTests
         foreach (var (name, (descr, shape, itemSize)) in expected)
         {
             byte[] file = File.ReadAllBytes(dir.File(name + ".npy"));
-            NpyHeader header = NpyHeader.Parse(file);
+            var header = NpyHeader.Parse(file);
             Assert.Equal(descr, header.Descr);
             Assert.False(header.FortranOrder);
             Assert.Equal(shape, header.Shape);
@@ -189,7 +189,7 @@ public class CliRenderOutputTests
         }
         Assert.InRange(hits, 1, W * H - 1); // the sky shows above the back wall
 
-        using JsonDocument stats = JsonDocument.Parse(File.ReadAllBytes(dir.File("stats.json")));
+        using var stats = JsonDocument.Parse(File.ReadAllBytes(dir.File("stats.json")));
         JsonElement counters = stats.RootElement.GetProperty("counters");
         // With 1 spp each pixel is one ray, so the hit counter and the termination AOV count the same rays.
         Assert.Equal(hits, counters.GetProperty("hits").GetInt64());
@@ -224,7 +224,7 @@ public class CliRenderOutputTests
         using var dir = new OutputFolder();
         Render(dir, "--spp", spp.ToString(CultureInfo.InvariantCulture), "--stats", dir.File("stats.json"), "--threads", "2", "-q");
 
-        using JsonDocument doc = JsonDocument.Parse(File.ReadAllBytes(dir.File("stats.json")));
+        using var doc = JsonDocument.Parse(File.ReadAllBytes(dir.File("stats.json")));
         JsonElement root = doc.RootElement;
         Assert.Equal("luneburg", root.GetProperty("name").GetString());
         Assert.Equal(W, root.GetProperty("width").GetInt32());

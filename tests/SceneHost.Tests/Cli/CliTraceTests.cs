@@ -22,7 +22,7 @@ public class CliTraceTests
         CliResult r = CliRunner.Run("trace", BundledScenes.Scene("luneburg"), "--from", from, "--dir", dir, "--json");
         Assert.True(r.ExitCode == 0, r.ToString());
         Assert.Equal("", r.StdErr);
-        using JsonDocument doc = JsonDocument.Parse(r.StdOut);
+        using var doc = JsonDocument.Parse(r.StdOut);
         return doc.RootElement.Clone();
     }
 
@@ -76,7 +76,7 @@ public class CliTraceTests
         CliResult r = CliRunner.Run("render", BundledScenes.Scene("luneburg"), "-o", dir.File("x.png"), "--width", "2", "--height", "2",
             "--stats", dir.File("s.json"), "-q");
         Assert.True(r.ExitCode == 0, r.ToString());
-        using JsonDocument stats = JsonDocument.Parse(System.IO.File.ReadAllBytes(dir.File("s.json")));
+        using var stats = JsonDocument.Parse(System.IO.File.ReadAllBytes(dir.File("s.json")));
         return stats.RootElement.GetProperty("instances").EnumerateArray().Select(e => e.GetString()!).ToArray();
     }
 

@@ -51,7 +51,7 @@ public class FrameSplitTests
             {
                 CliResult r = Part(parts, i, n);
                 Assert.True(r.ExitCode == 0, r.ToString());
-                PartManifest m = PartManifest.Read(Path.Combine(parts, $"shot.part{i:D4}of{n:D4}.json"));
+                var m = PartManifest.Read(Path.Combine(parts, $"shot.part{i:D4}of{n:D4}.json"));
                 // Contiguous blocks: part i holds frames 2 + ⌊7i/n⌋ … 2 + ⌊7(i+1)/n⌋ − 1.
                 Assert.Equal((2 + 7 * i / n, 2 + 7 * (i + 1) / n), (m.RangeStart, m.RangeEnd));
                 Assert.Equal(Enumerable.Range(m.RangeStart, m.RangeEnd - m.RangeStart), m.Frames!.Select(f => f.Frame));
@@ -145,7 +145,7 @@ public class FrameSplitTests
             Environment.SetEnvironmentVariable(index, null);
             Environment.SetEnvironmentVariable(count, null);
         }
-        PartManifest m = PartManifest.Read(dir.File("shot.part0002of0004.json"));
+        var m = PartManifest.Read(dir.File("shot.part0002of0004.json"));
         Assert.Equal((2, 4, 5, 7), (m.TaskIndex, m.TaskCount, m.RangeStart, m.RangeEnd)); // 2 + ⌊7·2/4⌋ = 5, 2 + ⌊7·3/4⌋ = 7
         Assert.Equal(["shot.0005.png", "shot.0006.png", "shot.part0002of0004.json"], Directory.GetFiles(dir.Path).Select(Path.GetFileName).Order());
     }

@@ -20,7 +20,7 @@ public class SlurmClusterTests
     [SkippableFact]
     public void AFourTaskArrayAndItsMergeGiveTheLocalRenderBytes()
     {
-        using SingleNodeSlurm? cluster = SingleNodeSlurm.Start(out string whyNot);
+        using var cluster = SingleNodeSlurm.Start(out string whyNot);
         Skip.If(cluster is null, "no Slurm cluster could be started here: " + whyNot);
         using var dir = new OutputFolder();
         string scene = BundledScenes.Scene("kerr-disk");
@@ -55,7 +55,7 @@ public class SlurmClusterTests
     [SkippableFact]
     public void AFramesArrayAndItsMergeGiveTheLocalSequenceBytes()
     {
-        using SingleNodeSlurm? cluster = SingleNodeSlurm.Start(out string whyNot);
+        using var cluster = SingleNodeSlurm.Start(out string whyNot);
         Skip.If(cluster is null, "no Slurm cluster could be started here: " + whyNot);
         using var dir = new OutputFolder();
         string scene = BundledScenes.Scene("kerr-spiral-shot");
@@ -89,7 +89,7 @@ public class SlurmClusterTests
     [SkippableFact]
     public void AnEmittedSweepRendersOnePointPerArrayTask()
     {
-        using SingleNodeSlurm? cluster = SingleNodeSlurm.Start(out string whyNot);
+        using var cluster = SingleNodeSlurm.Start(out string whyNot);
         Skip.If(cluster is null, "no Slurm cluster could be started here: " + whyNot);
         using var dir = new OutputFolder();
         string scene = BundledScenes.Scene("kerr-disk");

@@ -86,7 +86,7 @@ public class SweepTests
     {
         string text = SceneVariant.Derive(BundledScenes.Scene("mesh-lens"), [(SceneVariant.Inclination, "70")]);
         using var doc = JsonDocument.Parse(text, new JsonDocumentOptions { CommentHandling = JsonCommentHandling.Skip });
-        var files = doc.RootElement.Descendants().Where(p => p.Name == "file").Select(p => p.Value.GetString()!).ToArray();
+        string[] files = doc.RootElement.Descendants().Where(p => p.Name == "file").Select(p => p.Value.GetString()!).ToArray();
         Assert.NotEmpty(files);
         Assert.All(files, f => Assert.True(Path.IsPathRooted(f) && File.Exists(f), f));
     }

@@ -48,7 +48,7 @@ public class TaskSlotTests
         int next = 0;
         for (int i = 0; i < count; i++)
         {
-            PartRange r = PartRange.Of(i, count, total);
+            var r = PartRange.Of(i, count, total);
             Assert.Equal(next, r.Start);
             Assert.True(r.Length >= total / count && r.Length <= total / count + 1);
             next = r.End;

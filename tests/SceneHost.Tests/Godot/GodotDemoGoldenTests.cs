@@ -37,7 +37,7 @@ public class GodotDemoGoldenTests
             return;
         }
         Assert.True(File.Exists(golden), $"no golden for the Godot demo {scene} ({golden}); generate it with {GoldenImageTests.UpdateVariable}=1");
-        ImageDiff diff = ImageDiff.Compare(PngImage.Load(golden), PngImage.Load(png), GoldenImageTests.PixelThreshold);
+        var diff = ImageDiff.Compare(PngImage.Load(golden), PngImage.Load(png), GoldenImageTests.PixelThreshold);
         Assert.True(diff.FractionOverThreshold <= GoldenImageTests.MaxFractionOver && diff.MeanAbsDiff < GoldenImageTests.MaxMeanAbsDiff,
             $"the Godot demo {scene} differs from its golden: {diff}");
     }

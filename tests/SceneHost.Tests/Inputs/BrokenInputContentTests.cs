@@ -64,7 +64,7 @@ public class BrokenInputContentTests
     {
         using var dir = new TempDirectory();
         const int w = 3, h = 2;
-        var rgb = new float[w * h * 3];
+        float[] rgb = new float[w * h * 3];
         rgb[((1 * w) + 2) * 3 + 1] = float.NaN;    // pixel (2, 1), green
         PfmWriter.WriteFile(dir.File("sky.pfm"), rgb, w, h);
         rgb[((1 * w) + 2) * 3 + 1] = 0;

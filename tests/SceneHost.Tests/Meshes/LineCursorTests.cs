@@ -42,7 +42,7 @@ public class LineCursorTests
         const string alphabet = "ab \t\r\n#/";
         for (int n = 0; n < 2000; n++)
         {
-            var chars = new char[rng.Next(0, 24)];
+            char[] chars = new char[rng.Next(0, 24)];
             for (int i = 0; i < chars.Length; i++) chars[i] = alphabet[rng.Next(alphabet.Length)];
             string text = new(chars);
             Assert.Equal(Reader(text), Cursor(text));

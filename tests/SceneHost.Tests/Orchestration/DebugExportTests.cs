@@ -31,7 +31,7 @@ public class DebugExportTests
     {
         using var dir = new TempDirectory();
         RenderOutcome o = Render(dir, "rays.json", budget);
-        using JsonDocument doc = JsonDocument.Parse(File.ReadAllBytes(dir.File("rays.json")));
+        using var doc = JsonDocument.Parse(File.ReadAllBytes(dir.File("rays.json")));
         JsonElement[] rays = doc.RootElement.GetProperty("rays").EnumerateArray().ToArray();
         // Sorted by row, then column; one ray (sample 0) per watched pixel.
         Assert.Equal([(2, 1), (20, 8), (16, 15)], rays.Select(r => (r.GetProperty("x").GetInt32(), r.GetProperty("y").GetInt32())));

@@ -20,7 +20,7 @@ public class Crc32Tests
         var random = new Random(12345);
         for (int length = 0; length < 300; length += 7)
         {
-            var data = new byte[length];
+            byte[] data = new byte[length];
             random.NextBytes(data);
             Assert.Equal(PngTestChunks.BitwiseCrc(data), Crc32.Compute(data));
         }

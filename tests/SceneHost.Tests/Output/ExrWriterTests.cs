@@ -22,7 +22,7 @@ public class ExrWriterTests
 
     private static float[] Rgb()
     {
-        var rgb = new float[3 * W * H];
+        float[] rgb = new float[3 * W * H];
         for (int p = 0; p < W * H; p++)
         {
             rgb[3 * p] = 0.001f + p * 0.37f;                         // 0.001 … 260: many binades
@@ -95,7 +95,7 @@ public class ExrWriterTests
 
         byte[] bytes = File.ReadAllBytes(raw);
         Assert.Equal(3 * 4 * W * H, bytes.Length);
-        var planes = new float[bytes.Length / 4];
+        float[] planes = new float[bytes.Length / 4];
         Buffer.BlockCopy(bytes, 0, planes, 0, bytes.Length);
         int worst = -1;
         double worstError = 0;
@@ -115,7 +115,7 @@ public class ExrWriterTests
     [Fact]
     public void RejectsDuplicateAndOverlongNamesAndShortChannels()
     {
-        var data = new float[4];
+        float[] data = new float[4];
         Assert.Throws<ArgumentException>(() => ExrWriter.Write(Stream.Null, 2, 2, [new("R", SampleType.Float, data), new("R", SampleType.Float, data)]));
         Assert.Throws<ArgumentException>(() => ExrWriter.Write(Stream.Null, 2, 2, [new(new string('x', 32), SampleType.Float, data)]));
         Assert.Throws<ArgumentException>(() => ExrWriter.Write(Stream.Null, 2, 3, [new("R", SampleType.Float, data)]));

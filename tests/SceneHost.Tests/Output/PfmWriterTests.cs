@@ -37,7 +37,7 @@ public class PfmWriterTests
         string path = dir.File("beauty.pfm");
         var random = new Random(5);
         int width = 7, height = 3;
-        var rgb = new float[width * height * 3];
+        float[] rgb = new float[width * height * 3];
         for (int i = 0; i < rgb.Length; i++)
             rgb[i] = (float)(random.NextDouble() * 1e4 - 10);
         rgb[0] = float.NaN;

@@ -87,7 +87,7 @@ public class PngEncoderTests
         };
         var chunks = PngTestChunks.Parse(PngEncoder.Encode(new byte[3], 1, 1, 3, text));
 
-        var tEXt = chunks.Where(c => c.Type == "tEXt").Select(c => Encoding.Latin1.GetString(c.Data)).ToArray();
+        string[] tEXt = chunks.Where(c => c.Type == "tEXt").Select(c => Encoding.Latin1.GetString(c.Data)).ToArray();
         Assert.Equal(new[] { "Software\0xPRIMEray 0.1", "Comment\0seed=42 café" }, tEXt);
         var iTXt = Assert.Single(chunks, c => c.Type == "iTXt");
         Assert.Equal(Encoding.UTF8.GetBytes("Scene\0\0\0\0\0λ-lens.json"), iTXt.Data);
@@ -137,7 +137,7 @@ public class PngEncoderTests
 
     internal static byte[] MakeImage(string kind, int width, int height, int channels)
     {
-        var pixels = new byte[width * height * channels];
+        byte[] pixels = new byte[width * height * channels];
         var random = new Random(7);
         for (int y = 0; y < height; y++)
             for (int x = 0; x < width; x++)

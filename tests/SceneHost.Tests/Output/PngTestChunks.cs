@@ -46,7 +46,7 @@ internal static class PngTestChunks
 
     public static uint ChunkCrc(Chunk chunk)
     {
-        var buffer = new byte[4 + chunk.Data.Length];
+        byte[] buffer = new byte[4 + chunk.Data.Length];
         Encoding.ASCII.GetBytes(chunk.Type, buffer);
         chunk.Data.CopyTo(buffer, 4);
         return BitwiseCrc(buffer);
@@ -66,7 +66,7 @@ internal static class PngTestChunks
         byte[] bytes = raw.ToArray();
         if (bytes.Length != (rowBytes + 1) * height)
             throw new InvalidDataException($"inflated {bytes.Length} bytes, expected {(rowBytes + 1) * height}");
-        var types = new byte[height];
+        byte[] types = new byte[height];
         for (int y = 0; y < height; y++)
             types[y] = bytes[y * (rowBytes + 1)];
         return types;

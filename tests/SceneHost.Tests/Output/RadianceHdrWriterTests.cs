@@ -93,7 +93,7 @@ public class RadianceHdrWriterTests
     public void RleActuallyCompressesFlatRegions()
     {
         // A constant 300-wide row is 3 runs (127+127+46) in each of 4 channel planes instead of 1200 flat bytes: proves the RLE path ran.
-        var rgb = new float[300 * 3];
+        float[] rgb = new float[300 * 3];
         Array.Fill(rgb, 0.25f);
         using var stream = new MemoryStream();
         RadianceHdrWriter.Write(stream, rgb, 300, 1);
@@ -139,7 +139,7 @@ public class RadianceHdrWriterTests
     private static float[] MakeImage(int width, int height)
     {
         var random = new Random(11);
-        var rgb = new float[width * height * 3];
+        float[] rgb = new float[width * height * 3];
         for (int i = 0; i < rgb.Length; i++)
         {
             int x = (i / 3) % width;

@@ -84,7 +84,7 @@ public class CliGeodesicTraceTests
         string file = dir.File("chain.json");
         JsonElement t = Trace("--metric", "Kerr", "--mass", "1", "--spin", "0.9", "--from", "40,0,3", "--dir", "-1,0.1,-0.05",
             "--segments", file);
-        using JsonDocument doc = JsonDocument.Parse(File.ReadAllBytes(file));
+        using var doc = JsonDocument.Parse(File.ReadAllBytes(file));
         JsonElement root = doc.RootElement;
         Assert.Equal(t.GetProperty("termination").GetString(), root.GetProperty("termination").GetString());
         JsonElement segments = root.GetProperty("segments");

@@ -49,11 +49,11 @@ public class KerrBoyerLindquistPoleTests(ITestOutputHelper output)
         CliResult r = CliRunner.Run("render", scene, "-o", dir.File("bl.png"), "--aov", "termination=" + dir.File("t.npy"));
         Assert.True(r.ExitCode == 0, r.ToString());
         byte[] file = File.ReadAllBytes(dir.File("t.npy"));
-        NpyHeader h = NpyHeader.Parse(file);
+        var h = NpyHeader.Parse(file);
         byte[] term = file.AsSpan(h.DataOffset).ToArray();
         Assert.Equal(129, term.Length);
         // 0 escaped, 4 horizon; 2 (max steps) or 3 (numerical failure) anywhere is the fault.
-        var bad = Enumerable.Range(0, term.Length).Where(i => term[i] is 2 or 3).Select(i => $"row {i}: {term[i]}").ToArray();
+        string[] bad = Enumerable.Range(0, term.Length).Where(i => term[i] is 2 or 3).Select(i => $"row {i}: {term[i]}").ToArray();
         Assert.True(bad.Length == 0, "failed rays at " + string.Join(", ", bad));
         Assert.Contains(term, t => t == 4);
         Assert.Contains(term, t => t == 0);

@@ -67,7 +67,7 @@ public class MetricPlacementTests(ITestOutputHelper output)
     public void MovingHoleAndCameraTogetherChangesNothing()
     {
         SceneDescription home = Load("");
-        Affine3 motion = Affine3.FromTrs(new Double3(40, -25, 12), new Double3(31, -47, 113), Double3.One);
+        var motion = Affine3.FromTrs(new Double3(40, -25, 12), new Double3(31, -47, 113), Double3.One);
         SceneDescription moved = home with
         {
             Camera = home.Camera with { WorldFromCamera = motion.Compose(home.Camera.WorldFromCamera) },

@@ -45,7 +45,7 @@ public class MetricSceneCliTests(ITestOutputHelper output)
         Assert.Equal(130, code);
         Assert.DoesNotContain("   at ", cli.StdErr);
         Assert.Contains("interrupted: 0/1 sample passes complete", cli.StdErr);
-        PngImage png = PngImage.Load(dir.File("int.png"));
+        var png = PngImage.Load(dir.File("int.png"));
         Assert.Equal((size, size), (png.Width, png.Height));
         string[] rows = PngText.Read(dir.File("int.png"))["xprimeray.rows"].Split('/');
         int done = int.Parse(rows[0]);
@@ -65,7 +65,7 @@ public class MetricSceneCliTests(ITestOutputHelper output)
         string passes = r.StdErr.Split("reached: ")[1].Split(' ')[0];
         int done = int.Parse(passes.Split('/')[0]);
         Assert.True(done >= 1 && done < 100000, passes);
-        PngImage png = PngImage.Load(dir.File("tb.png"));
+        var png = PngImage.Load(dir.File("tb.png"));
         Assert.Equal((16, 16), (png.Width, png.Height));
         Assert.Contains(png.Rgb, v => v > 0); // the disk is in view
     }
@@ -254,7 +254,7 @@ public class MetricSceneCliTests(ITestOutputHelper output)
     private static T[] Npy<T>(OutputFolder dir, string name) where T : unmanaged
     {
         byte[] file = File.ReadAllBytes(dir.File(name + ".npy"));
-        NpyHeader h = NpyHeader.Parse(file);
+        var h = NpyHeader.Parse(file);
         return System.Runtime.InteropServices.MemoryMarshal.Cast<byte, T>(file.AsSpan(h.DataOffset)).ToArray();
     }
 

@@ -124,7 +124,7 @@ public class MetricSceneRenderTests(ITestOutputHelper output)
     {
         Double3 back = (eye - target).Normalized();
         Double3 right = Double3.Cross(up, back).Normalized();
-        Double3 trueUp = Double3.Cross(back, right);
+        var trueUp = Double3.Cross(back, right);
         return Affine3.FromColumns(right, trueUp, back, eye);
     }
 }

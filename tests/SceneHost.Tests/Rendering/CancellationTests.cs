@@ -3,8 +3,8 @@ using System.Collections.Generic;
 using System.Linq;
 using System.Threading;
 using XPrimeRay.RendererCore.Film;
-using XPrimeRay.SceneHost.Tests.Output;
 using XPrimeRay.SceneHost.Rendering;
+using XPrimeRay.SceneHost.Tests.Output;
 using XPrimeRay.SceneHost.Tests.TestSupport;
 using Xunit;
 
@@ -33,7 +33,7 @@ public class CancellationTests
         }, progress, cancel.Token);
         Assert.False(o.Complete);
         Assert.InRange(o.Film.RowsDone, 1, 63);
-        PngImage png = PngImage.Load(dir.File("out.png"));
+        var png = PngImage.Load(dir.File("out.png"));
         Assert.Equal((40, 64), (png.Width, png.Height));
         Assert.Equal($"{o.Film.RowsDone}/64", PngText.Read(dir.File("out.png"))["xprimeray.rows"]);
     }

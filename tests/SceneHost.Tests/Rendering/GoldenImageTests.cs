@@ -73,7 +73,7 @@ public class GoldenImageTests
         Assert.True(File.Exists(golden), $"no golden image for scene '{scene}' ({golden}); generate it with {UpdateVariable}=1 (see the class remarks)");
         PngImage expected = PngImage.Load(golden), actual = PngImage.Load(png);
         Assert.Equal((width, height), (expected.Width, expected.Height));
-        ImageDiff diff = ImageDiff.Compare(expected, actual, PixelThreshold);
+        var diff = ImageDiff.Compare(expected, actual, PixelThreshold);
         _log.WriteLine($"{scene}: {diff}");
         if (diff.FractionOverThreshold > MaxFractionOver || diff.MeanAbsDiff >= MaxMeanAbsDiff)
         {
@@ -100,7 +100,7 @@ public class GoldenImageTests
         // The metric must not be so loose that it passes anything: a uniform shift by 2/255 (a barely visible
         // exposure change) fails on the mean, and a blob of 1 % of the pixels changed strongly fails on the count.
         var rng = new Random(3);
-        var baseline = new byte[Width * Height * 3];
+        byte[] baseline = new byte[Width * Height * 3];
         rng.NextBytes(baseline);
         for (int i = 0; i < baseline.Length; i++) baseline[i] = (byte)Math.Clamp((int)baseline[i], 10, 245);
         var image = new PngImage(Width, Height, baseline);

@@ -1,7 +1,7 @@
 using System.IO;
 using System.Linq;
-using XPrimeRay.SceneHost.SceneFile;
 using XPrimeRay.RendererCore.Scene;
+using XPrimeRay.SceneHost.SceneFile;
 using XPrimeRay.SceneHost.Tests.Output;
 using XPrimeRay.SceneHost.Tests.TestSupport;
 using XPrimeRay.SceneHost.Tracing;

@@ -33,7 +33,7 @@ public class GeneratedFilesTests
     {
         string committed = File.ReadAllText(RepositoryFile(MetricSchemaWriter.File));
         string refreshed = MetricSchemaWriter.Refresh(committed);
-        using JsonDocument doc = JsonDocument.Parse(refreshed);
+        using var doc = JsonDocument.Parse(refreshed);
         JsonElement defs = doc.RootElement.GetProperty("$defs");
         Assert.Equal(["metric", "observer", "accretionDisk"], defs.EnumerateObject().Select(p => p.Name).TakeLast(3));
         int cut = committed.IndexOf("\n    \"metric\": {\n", StringComparison.Ordinal);

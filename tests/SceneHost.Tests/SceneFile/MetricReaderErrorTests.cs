@@ -168,7 +168,7 @@ public class MetricReaderErrorTests(ITestOutputHelper output)
     {
         CliResult r = CliRunner.Run(args);
         Assert.True(r.ExitCode == 0, r.ToString());
-        using JsonDocument doc = JsonDocument.Parse(r.StdOut);
+        using var doc = JsonDocument.Parse(r.StdOut);
         return doc.RootElement.Clone();
     }
 }

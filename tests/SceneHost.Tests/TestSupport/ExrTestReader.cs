@@ -76,10 +76,10 @@ internal static class ExrTestReader
     private static byte[] Unzip(byte[] packed, int raw)
     {
         using var z = new ZLibStream(new MemoryStream(packed), CompressionMode.Decompress);
-        var t = new byte[raw];
+        byte[] t = new byte[raw];
         z.ReadExactly(t);
         for (int i = 1; i < t.Length; i++) t[i] = (byte)(t[i - 1] + t[i] - 128);   // predictor: running sum
-        var o = new byte[raw];
+        byte[] o = new byte[raw];
         int half = (raw + 1) / 2;
         for (int i = 0; i < raw; i++) o[i] = (i & 1) == 0 ? t[i / 2] : t[half + i / 2];  // even bytes first, then odd
         return o;

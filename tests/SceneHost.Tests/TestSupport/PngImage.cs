@@ -10,7 +10,7 @@ internal sealed record PngImage(int Width, int Height, byte[] Rgb)
 
     public static PngImage Decode(byte[] png)
     {
-        ImageResult image = ImageResult.FromMemory(png, ColorComponents.RedGreenBlue);
+        var image = ImageResult.FromMemory(png, ColorComponents.RedGreenBlue);
         return new PngImage(image.Width, image.Height, image.Data);
     }
 }

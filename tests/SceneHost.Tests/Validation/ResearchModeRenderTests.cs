@@ -41,7 +41,7 @@ public class ResearchModeRenderTests
         var text = PngText.Read(dir.File("x.png"));
         Assert.Equal(o.Config!.Hash, text["xprimeray.config_hash"]);
         Assert.Equal(o.Config.CanonicalText, text["xprimeray.config"]);
-        using JsonDocument stats = JsonDocument.Parse(File.ReadAllBytes(dir.File("x.json")));
+        using var stats = JsonDocument.Parse(File.ReadAllBytes(dir.File("x.json")));
         Assert.Equal(o.Config.Hash, stats.RootElement.GetProperty("config_hash").GetString());
         Assert.Equal("DOPRI5", stats.RootElement.GetProperty("effective_config").GetProperty("raymarch.integrator").GetString());
         // The preset changes effective values, so it must change the hash.

@@ -16,7 +16,7 @@ public static class ProceduralMeshes
     {
         if (rings < 2 || segments < 3) throw new ArgumentOutOfRangeException(nameof(rings), "need rings ≥ 2 and segments ≥ 3");
         int ringVerts = (rings - 1) * segments;
-        var pos = new float[3 * (ringVerts + 2)];
+        float[] pos = new float[3 * (ringVerts + 2)];
         int north = ringVerts, south = ringVerts + 1;
         for (int r = 1; r < rings; r++)
         {
@@ -33,7 +33,7 @@ public static class ProceduralMeshes
         pos[3 * north + 1] = radius * (displace?.Invoke(0, 1, 0) ?? 1f);
         pos[3 * south + 1] = -radius * (displace?.Invoke(0, -1, 0) ?? 1f);
 
-        var idx = new int[3 * 2 * segments * (rings - 1)];
+        int[] idx = new int[3 * 2 * segments * (rings - 1)];
         int k = 0;
         for (int s = 0; s < segments; s++)
         {
@@ -59,7 +59,7 @@ public static class ProceduralMeshes
     public static TriangleMesh Grid(int nx, int ny, float x0 = 0, float y0 = 0, float z = 0, float spacing = 1,
         Func<int, int, float>? height = null)
     {
-        var pos = new float[3 * (nx + 1) * (ny + 1)];
+        float[] pos = new float[3 * (nx + 1) * (ny + 1)];
         for (int j = 0; j <= ny; j++)
             for (int i = 0; i <= nx; i++)
             {
@@ -68,7 +68,7 @@ public static class ProceduralMeshes
                 pos[3 * v + 1] = y0 + spacing * j;
                 pos[3 * v + 2] = z + (height?.Invoke(i, j) ?? 0);
             }
-        var idx = new int[6 * nx * ny];
+        int[] idx = new int[6 * nx * ny];
         int k = 0;
         for (int j = 0; j < ny; j++)
             for (int i = 0; i < nx; i++)
@@ -108,7 +108,7 @@ public static class ProceduralMeshes
     public static TriangleMesh Cube(int n, float halfWidth = 1f)
     {
         // Vertices on the surface lattice of an (n+1)³ grid, deduplicated by lattice coordinate.
-        var map = new int[(n + 1) * (n + 1) * (n + 1)];
+        int[] map = new int[(n + 1) * (n + 1) * (n + 1)];
         Array.Fill(map, -1);
         var pos = new System.Collections.Generic.List<float>();
         int Vertex(int i, int j, int k)
@@ -123,7 +123,7 @@ public static class ProceduralMeshes
             }
             return map[key];
         }
-        var idx = new int[3 * 12 * n * n];
+        int[] idx = new int[3 * 12 * n * n];
         int t = 0;
         for (int axis = 0; axis < 3; axis++)
             for (int side = 0; side < 2; side++)

@@ -281,7 +281,7 @@ internal sealed class TriangleBvhBuilder
         for (int b = 0; b < 3 * MaxBins; b++) bins[b] = empty;
         ref Bin set = ref MemoryMarshal.GetReference(bins);
         ref PrimRef p = ref Unsafe.Add(ref MemoryMarshal.GetArrayDataReference(_refs), start);
-        Vector128<int> last = Vector128.Create(binCount - 1);
+        var last = Vector128.Create(binCount - 1);
         for (int k = 0; k < count; k++) AddToBins(ref set, Unsafe.Add(ref p, k), lo, scale, last);
 
         float bestCost = NoSplit;
@@ -324,7 +324,7 @@ internal sealed class TriangleBvhBuilder
         left = right = EmptyRange;
         ref PrimRef refs = ref MemoryMarshal.GetArrayDataReference(_refs);
         Vector128<float> keep = Keep;
-        Vector128<int> last = Vector128.Create(int.MaxValue); // the clamp to the top bin cannot move a bin across plane
+        var last = Vector128.Create(int.MaxValue); // the clamp to the top bin cannot move a bin across plane
         int i = start, j = start + count - 1;
         while (true)
         {

@@ -53,7 +53,7 @@ public static class ExpressionCompiler
     private static string[] CheckVariables(IReadOnlyList<string> variables)
     {
         ArgumentNullException.ThrowIfNull(variables);
-        var names = new string[variables.Count];
+        string[] names = new string[variables.Count];
         var seen = new HashSet<string>(StringComparer.Ordinal);
         for (int i = 0; i < names.Length; i++)
         {

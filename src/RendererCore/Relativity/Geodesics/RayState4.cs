@@ -34,7 +34,7 @@ public struct RayState4 : IStateVector<RayState4>
         if (Vector256.IsHardwareAccelerated)
         {
             // Same IEEE products and sums as the scalar form (no fused multiply-add), so results are bit-identical.
-            Vector256<double> s = Vector256.Create(h);
+            var s = Vector256.Create(h);
             RayState4 r;
             Unsafe.SkipInit(out r);
             Writable(ref r.X) = AsVector(in X) + AsVector(in d.X) * s;

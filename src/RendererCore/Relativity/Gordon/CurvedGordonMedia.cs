@@ -22,7 +22,7 @@ public static class CurvedGordonMedia
         where TBackground : struct, IMetricField
         where TConsumer : ICurvedGordonConsumer
     {
-        CurvedMediaSupport media = CurvedMediaSupport.Of(snapshot);
+        var media = CurvedMediaSupport.Of(snapshot);
         if (snapshot.FieldGrid is { } grid)
             consumer.Run(new CurvedGordonMetric<TBackground, FieldGridIndex>(background, grid.AsField(), velocity, media, sceneFromChart));
         else

@@ -50,7 +50,7 @@ public readonly struct CurvedMediaSupport
         int count = 0;
         for (int i = 0; i < f.Count; i++) if ((f.Flags[i] & FieldFlags.Disabled) == 0) count++;
         var boxes = new Aabb3[count];
-        var paths = new string[count];
+        string[] paths = new string[count];
         CachedFieldGrid? grid = snapshot.FieldGrid;
         for (int i = 0, j = 0; i < f.Count; i++)
         {

@@ -77,7 +77,7 @@ public readonly struct VelocityProfile
                 // â × r = â × r⊥, so w = â × r has the constant Jacobian [â]×; s² = |r⊥|² has gradient 2 r⊥.
                 Double3 r = p - _center;
                 Double3 perp = r - _axis * Double3.Dot(_axis, r);
-                Double3 w = Double3.Cross(_axis, r);
+                var w = Double3.Cross(_axis, r);
                 double inv = 1 / (perp.LengthSquared() + _core2);
                 jacobian = VelocityGradient.CrossWith(_axis) * (_kappa * inv)
                     + VelocityGradient.Outer(w, perp) * (-2 * _kappa * inv * inv);

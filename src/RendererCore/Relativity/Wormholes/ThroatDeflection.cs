@@ -133,8 +133,8 @@ public sealed class ThroatDeflection
     private static double[][] Trace<TProfile, TIntegrator>(WormholeAtlasTransport<TProfile, TIntegrator> transport, double[] bs, double r)
         where TProfile : struct, IWormholeProfile where TIntegrator : struct, IIntegrator<RayState4>
     {
-        var sweep = new double[bs.Length];
-        var length = new double[bs.Length];
+        double[] sweep = new double[bs.Length];
+        double[] length = new double[bs.Length];
         Parallel.For(0, bs.Length, j =>
         {
             double b = bs[j];

@@ -67,7 +67,7 @@ public readonly struct WormholeChart<TProfile> : IChartMap where TProfile : stru
         if (!(n.Length() > 1e-12 * p.Length()))
             n = Double3.Cross(e1, Math.Abs(e1.X) < 0.9 ? Double3.UnitX : Double3.UnitY);
         Double3 e3 = n.Normalized(), e2 = Double3.Cross(e3, e1);
-        Affine3 turn = Affine3.FromColumns(e1, e2, e3, default);
+        var turn = Affine3.FromColumns(e1, e2, e3, default);
         return new WormholeChart<TProfile>(in this, A.Turned(in turn), B.Turned(in turn));
     }
 

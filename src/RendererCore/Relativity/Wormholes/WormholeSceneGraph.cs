@@ -125,7 +125,7 @@ public sealed class WormholeSceneGraph<TProfile> where TProfile : struct, IWormh
     /// <summary>Universes a ray starting in <paramref name="universe"/> can reach through any number of throats (itself included), ascending.</summary>
     public IReadOnlyList<int> ReachableFrom(int universe)
     {
-        var seen = new bool[UniverseCount];
+        bool[] seen = new bool[UniverseCount];
         var stack = new Stack<int>();
         stack.Push(universe);
         seen[universe] = true;
@@ -149,7 +149,7 @@ public sealed class WormholeSceneGraph<TProfile> where TProfile : struct, IWormh
         get
         {
             // A graph on U vertices with a loop edge or with more edges than a forest allows has a cycle; union–find counts that.
-            var parent = new int[UniverseCount];
+            int[] parent = new int[UniverseCount];
             for (int u = 0; u < UniverseCount; u++) parent[u] = u;
             int Find(int u) { while (parent[u] != u) u = parent[u] = parent[parent[u]]; return u; }
             foreach (WormholeChart<TProfile> w in _wormholes)

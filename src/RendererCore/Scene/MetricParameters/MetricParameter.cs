@@ -149,7 +149,7 @@ public sealed record MetricParameter
         string Name(T value) => lowerCase ? value.ToString().ToLowerInvariant() : value.ToString();
         // Plain loops rather than LINQ over the enum: every value-type instantiation of LINQ is JIT-compiled at start-up
         // (the CLI runs without tiered compilation), which cost tens of milliseconds per render.
-        var names = new string[allowed.Count];
+        string[] names = new string[allowed.Count];
         for (int i = 0; i < names.Length; i++) names[i] = Name(allowed[i]);
         T Parse(string name)
         {

@@ -54,7 +54,7 @@ public sealed class ExpectedCamera
 
     private static double[] Orthonormal(double[] v, double[] u, double[]? e1, double[]? e2)
     {
-        var w = (double[])v.Clone();
+        double[] w = (double[])v.Clone();
         double cu = Linear.Eta(w, u);
         for (int i = 0; i < 4; i++) w[i] += cu * u[i]; // η(u, u) = −1
         foreach (double[]? e in new[] { e1, e2 })
@@ -79,7 +79,7 @@ public sealed class ExpectedCamera
     /// <summary>The unit FIDO direction of motion of the photon the camera sees along the unit look direction (right, up, forward).</summary>
     public Double3 PhotonDirection(Double3 look)
     {
-        var p = new double[4];
+        double[] p = new double[4];
         for (int i = 0; i < 4; i++) p[i] = _u[i] - look.X * _right[i] - look.Y * _up[i] - look.Z * _forward[i];
         return new Double3(p[1], p[2], p[3]) / p[0];
     }

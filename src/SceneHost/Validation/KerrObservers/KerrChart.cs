@@ -71,7 +71,7 @@ public readonly struct KerrChart(KerrChartKind kind, double mass, double spin)
     /// <summary>Chart components of a BL vector: J v.</summary>
     public static double[] FromBoyerLindquist(double[,] jacobian, double[] v)
     {
-        var w = new double[4];
+        double[] w = new double[4];
         for (int m = 0; m < 4; m++)
             for (int n = 0; n < 4; n++) w[m] += jacobian[m, n] * v[n];
         return w;

@@ -9,7 +9,7 @@ internal static class Linear
     public static double[] Solve(double[,] a, double[] b)
     {
         int n = b.Length;
-        var m = new double[n, n + 1];
+        double[,] m = new double[n, n + 1];
         for (int i = 0; i < n; i++) { for (int k = 0; k < n; k++) m[i, k] = a[i, k]; m[i, n] = b[i]; }
         for (int c = 0; c < n; c++)
         {
@@ -23,7 +23,7 @@ internal static class Linear
                 for (int k = c; k <= n; k++) m[i, k] -= f * m[c, k];
             }
         }
-        var x = new double[n];
+        double[] x = new double[n];
         for (int i = 0; i < n; i++) x[i] = m[i, n] / m[i, i];
         return x;
     }

@@ -67,7 +67,7 @@ public sealed class GrinSuite : IValidationSuite
             var d = new Double3(Math.Cos(a), Math.Sin(a), 0.2 * Math.Sin(3 * a)).Normalized();
             // Keep rays whose circle (radius ρ = (|P|² + R²)/(2|P·m|), m ⟂ d in the ray's plane through the centre)
             // stays well inside the support (|x| ≤ |c| + ρ < 6) and reaches P′ within the 20-unit path limit.
-            Double3 m = Double3.Cross(Double3.Cross(p, d).Normalized(), d);
+            var m = Double3.Cross(Double3.Cross(p, d).Normalized(), d);
             double rho = (p.LengthSquared() + R * R) / (2 * Math.Abs(Double3.Dot(p, m)));
             if (!(rho <= 2.5)) continue;
             used++;

@@ -225,7 +225,7 @@ public sealed class KerrObserverSuite : IValidationSuite
         const int zoom = 4;
         byte[] rgb = ToneMapper.Map(film.Radiance, new ToneMapSettings(1, ToneCurve.AcesFitted), out _);
         int w = film.Width * zoom, h = film.Height * zoom;
-        var big = new byte[3 * w * h];
+        byte[] big = new byte[3 * w * h];
         for (int y = 0; y < h; y++)
             for (int x = 0; x < w; x++)
                 Array.Copy(rgb, 3 * ((y / zoom) * film.Width + x / zoom), big, 3 * (y * w + x), 3);

@@ -47,7 +47,7 @@ public sealed class NumericalSuite : IValidationSuite
     private static Double3 Exact(double s)
     {
         Double3 normal = Double3.Cross(Start, Direction).Normalized();
-        Double3 m = Double3.Cross(normal, Direction);
+        var m = Double3.Cross(normal, Direction);
         // Centre c = P + ρ·σm with |c|² − ρ² = −R² (the circle cuts the sphere |x| = R at antipodes).
         double pm = Double3.Dot(Start, m);
         double sigma = pm > 0 ? -1 : 1;

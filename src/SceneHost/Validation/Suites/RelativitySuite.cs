@@ -190,14 +190,14 @@ public sealed class RelativitySuite : IValidationSuite
         foreach (var (b, z) in new[] { (3.0, 2.0), (6.0, 0.0), (8.0, -3.0), (12.0, 5.0), (4.0, 4.0), (20.0, 1.0) })
         {
             RayState4 start = Start(kerr, 50, b, z);
-            FirstIntegrals f0 = FirstIntegrals.OfKerr(kerr, start);
+            var f0 = FirstIntegrals.OfKerr(kerr, start);
             double scale = Math.Max(1, Math.Abs(f0.Carter));
             Integrate(kerr, start, 1e-10,
                 s => kerr.IsInsideHorizon(in s.X, 0.05) || (Radius(in s) > 60 && s.X[1] * s.K[1] + s.X[2] * s.K[2] + s.X[3] * s.K[3] > 0),
                 s => 0,
                 s =>
                 {
-                    FirstIntegrals f = FirstIntegrals.OfKerr(kerr, s);
+                    var f = FirstIntegrals.OfKerr(kerr, s);
                     worst = Math.Max(worst, Math.Abs(f.Energy - f0.Energy) / Math.Abs(f0.Energy));
                     worst = Math.Max(worst, Math.Abs(f.AngularMomentumZ - f0.AngularMomentumZ) / Math.Max(1, Math.Abs(f0.AngularMomentumZ)));
                     worst = Math.Max(worst, Math.Abs(f.Carter - f0.Carter) / scale);

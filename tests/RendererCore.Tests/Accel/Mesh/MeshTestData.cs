@@ -26,8 +26,8 @@ internal static class MeshTestData
     /// <summary>Triangles with random corners in [−w, w]³, sizes from slivers to a third of the box.</summary>
     public static TriangleMesh RandomTriangles(Random rng, int count, double halfWidth)
     {
-        var pos = new float[9 * count];
-        var idx = new int[3 * count];
+        float[] pos = new float[9 * count];
+        int[] idx = new int[3 * count];
         for (int t = 0; t < count; t++)
         {
             Double3 c = Point(rng, halfWidth);
@@ -45,7 +45,7 @@ internal static class MeshTestData
     /// <summary>A terrain-like grid with random heights: shared vertices, many near-coplanar neighbours.</summary>
     public static TriangleMesh BumpyGrid(Random rng, int n)
     {
-        var heights = new float[(n + 1) * (n + 1)];
+        float[] heights = new float[(n + 1) * (n + 1)];
         for (int i = 0; i < heights.Length; i++) heights[i] = (float)Uniform(rng, -0.5, 0.5);
         return ProceduralMeshes.Grid(n, n, -n / 2f, -n / 2f, 0, 1, (i, j) => heights[j * (n + 1) + i]);
     }

@@ -33,9 +33,9 @@ public class TriangleBvhAllocationTests
     {
         var rng = new Random(41);
         TriangleMesh mesh = MeshTestData.BumpyGrid(rng, 20);
-        TriangleBvh bvh = TriangleBvh.Build(mesh);
+        var bvh = TriangleBvh.Build(mesh);
         var segments = MeshTestData.Segments(rng, 500, 11);
-        var buffer = new int[mesh.TriangleCount];
+        int[] buffer = new int[mesh.TriangleCount];
         double warm = 0;
         for (int i = 0; i < 3; i++) warm = RunQueries(bvh, segments, buffer); // JIT and tiering warm-up
 

@@ -35,9 +35,9 @@ public class TriangleBvhBuildTests
     {
         var rng = new Random(32);
         TriangleMesh mesh = MeshTestData.RandomTriangles(rng, 5000, 10);
-        TriangleBvh bvh = TriangleBvh.Build(mesh);
+        var bvh = TriangleBvh.Build(mesh);
         ReadOnlySpan<BlasNode> nodes = bvh.Nodes;
-        var seen = new bool[mesh.TriangleCount];
+        bool[] seen = new bool[mesh.TriangleCount];
         int leaves = 0;
         for (int i = 0; i < nodes.Length; i++)
         {
@@ -71,11 +71,11 @@ public class TriangleBvhBuildTests
     public void IdenticalTrianglesStillBuildWithinTheDepthBound()
     {
         // 3000 copies of one triangle: no SAH split exists; the median fallback must terminate and bound depth.
-        var pos = new float[] { 0, 0, 0, 1, 0, 0, 0, 1, 0 };
-        var idx = new int[3 * 3000];
+        float[] pos = new float[] { 0, 0, 0, 1, 0, 0, 0, 1, 0 };
+        int[] idx = new int[3 * 3000];
         for (int i = 0; i < idx.Length; i++) idx[i] = i % 3;
         var mesh = new TriangleMesh(pos, idx);
-        TriangleBvh bvh = TriangleBvh.Build(mesh);
+        var bvh = TriangleBvh.Build(mesh);
         Assert.InRange(bvh.Depth, 1, TriangleBvh.MaxDepth);
         Assert.True(bvh.ClosestHit(new Double3(0.2, 0.2, 1), new Double3(0.2, 0.2, -1), out MeshHit hit));
         Assert.Equal(0, hit.Triangle); // ties at equal t go to the lowest index
@@ -86,8 +86,8 @@ public class TriangleBvhBuildTests
     {
         // Sizes and gaps growing geometrically make SAH peel one triangle per level; the guard must cap the depth.
         int count = 200;
-        var pos = new float[9 * count];
-        var idx = new int[3 * count];
+        float[] pos = new float[9 * count];
+        int[] idx = new int[3 * count];
         for (int t = 0; t < count; t++)
         {
             float x = MathF.Pow(1.15f, t);
@@ -95,7 +95,7 @@ public class TriangleBvhBuildTests
             Array.Copy(c, 0, pos, 9 * t, 9);
             for (int k = 0; k < 3; k++) idx[3 * t + k] = 3 * t + k;
         }
-        TriangleBvh bvh = TriangleBvh.Build(new TriangleMesh(pos, idx));
+        var bvh = TriangleBvh.Build(new TriangleMesh(pos, idx));
         Assert.InRange(bvh.Depth, 1, TriangleBvh.MaxDepth);
     }
 }

@@ -36,7 +36,7 @@ public class TriangleBvhQueryTests
     {
         var rng = new Random(100 + seed);
         (TriangleMesh mesh, double w, double zScale) = MakeMesh(kind, rng);
-        TriangleBvh bvh = TriangleBvh.Build(mesh);
+        var bvh = TriangleBvh.Build(mesh);
         int hits = 0, misses = 0;
         foreach ((Double3 a, Double3 b) in MeshTestData.Segments(rng, 1500, w, zScale))
         {
@@ -60,7 +60,7 @@ public class TriangleBvhQueryTests
     {
         var rng = new Random(7);
         TriangleMesh mesh = MeshTestData.RandomTriangles(rng, 800, 4);
-        TriangleBvh bvh = TriangleBvh.Build(mesh);
+        var bvh = TriangleBvh.Build(mesh);
         int checkedHits = 0;
         foreach ((Double3 a, Double3 b) in MeshTestData.Segments(rng, 2000, 5))
         {
@@ -85,8 +85,8 @@ public class TriangleBvhQueryTests
     {
         var rng = new Random(21);
         TriangleMesh mesh = MeshTestData.BumpyGrid(rng, 24);
-        TriangleBvh bvh = TriangleBvh.Build(mesh);
-        var buffer = new int[mesh.TriangleCount];
+        var bvh = TriangleBvh.Build(mesh);
+        int[] buffer = new int[mesh.TriangleCount];
         int nonEmpty = 0;
         foreach ((Double3 a, Double3 b) in MeshTestData.Segments(rng, 400, 13, 0.1))
         {
@@ -102,7 +102,7 @@ public class TriangleBvhQueryTests
     public void CapsuleTruncationReportsTheTotal()
     {
         TriangleMesh mesh = ProceduralMeshes.Grid(10, 10);
-        TriangleBvh bvh = TriangleBvh.Build(mesh);
+        var bvh = TriangleBvh.Build(mesh);
         Span<int> small = stackalloc int[5];
         int total = bvh.CollectCapsule(new Double3(-1, 5, 0), new Double3(11, 5, 0), 0.1, small);
         // The line y = 5 ± 0.1 crosses the boxes of the two rows of quads it borders: 2 rows × 10 quads × 2.
@@ -112,7 +112,7 @@ public class TriangleBvhQueryTests
     [Fact]
     public void DegenerateSegmentsNeverHit()
     {
-        TriangleBvh bvh = TriangleBvh.Build(ProceduralMeshes.Grid(4, 4));
+        var bvh = TriangleBvh.Build(ProceduralMeshes.Grid(4, 4));
         var p = new Double3(1.5, 1.5, 0); // on the grid, but a point is no segment
         Assert.False(bvh.AnyHit(p, p));
         Assert.False(bvh.ClosestHit(p, p, out _));

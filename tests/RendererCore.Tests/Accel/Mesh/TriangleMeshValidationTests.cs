@@ -59,7 +59,7 @@ public class TriangleMeshValidationTests
     public void BvhSkipsBadTrianglesAndHitsOnlyValidOnes()
     {
         TriangleMesh mesh = MixedBadMesh();
-        TriangleBvh bvh = TriangleBvh.Build(mesh);
+        var bvh = TriangleBvh.Build(mesh);
         Assert.Equal(2, bvh.TriangleOrder.Length);
         Assert.Equal(new[] { 0, 5 }, bvh.TriangleOrder.ToArray().Order().ToArray());
         // Straight down through every triangle's area: only the valid ones may answer.
@@ -87,7 +87,7 @@ public class TriangleMeshValidationTests
     public void MeshWithoutValidTrianglesGivesAnEmptyBvh()
     {
         var mesh = new TriangleMesh(new float[] { 0, 0, 0, 1, 1, 1, 2, 2, 2 }, new[] { 0, 1, 2, 0, 0, 7 });
-        TriangleBvh bvh = TriangleBvh.Build(mesh);
+        var bvh = TriangleBvh.Build(mesh);
         Assert.Equal(0, bvh.Nodes.Length);
         Assert.False(bvh.AnyHit(new Double3(-1, -1, -1), new Double3(3, 3, 3)));
         Assert.False(bvh.ClosestHit(new Double3(-1, -1, -1), new Double3(3, 3, 3), out _));

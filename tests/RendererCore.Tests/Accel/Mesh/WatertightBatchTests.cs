@@ -21,14 +21,14 @@ public class WatertightBatchTests
         // A unit grid's triangles: vertices on integers, so segments aimed at grid points meet edges exactly.
         TriangleMesh mesh = ProceduralMeshes.Grid(3, 3);
         int slots = mesh.TriangleCount;
-        var groups = new float[WatertightBatch.FloatsFor(slots)];
+        float[] groups = new float[WatertightBatch.FloatsFor(slots)];
         for (int s = 0; s < slots; s++)
         {
             mesh.TryGetTriangle(s, out Double3 v0, out Double3 v1, out Double3 v2);
             Double3[] c = [v0, v1, v2];
             for (int k = 0; k < 9; k++) groups[WatertightBatch.IndexOf(s, k)] = (float)c[k / 3][k % 3];
         }
-        var t4 = new double[12];
+        double[] t4 = new double[12];
         int accepted = 0, exactCases = 0, rejected = 0;
         for (int i = 0; i < 20000; i++)
         {

@@ -16,7 +16,7 @@ public class WatertightnessTests
     public void SegmentsFromInsideAClosedSphereAlwaysHit()
     {
         TriangleMesh mesh = ProceduralMeshes.UvSphere(32, 64, 1f);
-        TriangleBvh bvh = TriangleBvh.Build(mesh);
+        var bvh = TriangleBvh.Build(mesh);
         var rng = new Random(5);
         for (int i = 0; i < 20000; i++)
         {
@@ -32,7 +32,7 @@ public class WatertightnessTests
     public void SegmentsFromInsideAClosedCubeThroughItsVerticesAlwaysHit()
     {
         TriangleMesh mesh = ProceduralMeshes.Cube(6, 1f);
-        TriangleBvh bvh = TriangleBvh.Build(mesh);
+        var bvh = TriangleBvh.Build(mesh);
         var rng = new Random(6);
         for (int i = 0; i < 10000; i++)
         {
@@ -54,7 +54,7 @@ public class WatertightnessTests
         // exactly through vertices and shared edges — the worst case for a non-watertight test.
         const int n = 40;
         TriangleMesh mesh = ProceduralMeshes.Grid(n, n, -20, -20, 0);
-        TriangleBvh bvh = TriangleBvh.Build(mesh);
+        var bvh = TriangleBvh.Build(mesh);
         var rng = new Random(8);
         int slips = 0;
         for (int i = 0; i < 10000; i++)
@@ -82,7 +82,7 @@ public class WatertightnessTests
         // the shared-edge sign consistency must still cover every direction.
         var rng = new Random(9);
         TriangleMesh mesh = MeshTestData.BumpyGrid(rng, 30);
-        TriangleBvh bvh = TriangleBvh.Build(mesh);
+        var bvh = TriangleBvh.Build(mesh);
         for (int i = 0; i < 10000; i++)
         {
             int gi = rng.Next(1, 30), gj = rng.Next(1, 30);
@@ -108,7 +108,7 @@ public class WatertightnessTests
             Double3 v0 = new(p[0], p[1], p[2]), v1 = new(p[3], p[4], p[5]), v2 = new(p[6], p[7], p[8]);
             Double3 a = MeshTestData.Point(rng, 3), b = MeshTestData.Point(rng, 3);
             Double3 d = b - a, e1 = v1 - v0, e2 = v2 - v0, s = a - v0;
-            Double3 normal = Double3.Cross(e1, e2);
+            var normal = Double3.Cross(e1, e2);
             double det = -Double3.Dot(d, normal);
             if (Math.Abs(det) < 0.05 * d.Length() * normal.Length()) continue;
             double t = Double3.Dot(s, normal) / det;

@@ -20,7 +20,7 @@ public class WideBvhTests
     {
         var rng = new Random(300 + seed);
         TriangleMesh mesh = ProceduralMeshes.Terrain(resolution);
-        TriangleBvh bvh = TriangleBvh.Build(mesh);
+        var bvh = TriangleBvh.Build(mesh);
         Assert.NotNull(bvh.Wide);
         Aabb3 box = bvh.Bounds;
         int hits = 0, checkedBrute = 0;
@@ -56,7 +56,7 @@ public class WideBvhTests
     public void SingleLeafMeshUsesAOneChildRoot()
     {
         TriangleMesh mesh = ProceduralMeshes.Grid(1, 1); // 2 triangles: the binary root is a leaf
-        TriangleBvh bvh = TriangleBvh.Build(mesh);
+        var bvh = TriangleBvh.Build(mesh);
         Assert.Equal(1, bvh.Nodes.Length);
         Assert.Equal(1, bvh.Wide!.NodeCount);
         var rng = new Random(5);
@@ -81,10 +81,10 @@ public class WideBvhTests
     public void SlabTestPathsAgreeWithTheBinarySlabTestLaneByLane()
     {
         var rng = new Random(77);
-        var node = new float[WideBvh.NodeFloats];
+        float[] node = new float[WideBvh.NodeFloats];
         var boxes = new BlasNode[WideBvh.Width];
-        var tScalar = new double[WideBvh.Width];
-        var tVector = new double[WideBvh.Width];
+        double[] tScalar = new double[WideBvh.Width];
+        double[] tVector = new double[WideBvh.Width];
         int hits = 0, lanes = 0;
         for (int round = 0; round < 3000; round++)
         {

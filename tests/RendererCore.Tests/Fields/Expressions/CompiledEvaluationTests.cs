@@ -17,7 +17,7 @@ public class CompiledEvaluationTests
     [MemberData(nameof(Samples))]
     public void CompiledValueEqualsTreeWalkingReference(string formula)
     {
-        SampleFormula sample = SampleFormula.Named(formula);
+        var sample = SampleFormula.Named(formula);
         var compiled = CompiledIndexExpression.Compile(sample.Formula);
         ExprNode raw = ExpressionCompiler.Parse(sample.Formula, Xyzr);
         foreach (Double3 p in sample.Points(100, seed: 29))
@@ -36,7 +36,7 @@ public class CompiledEvaluationTests
     [MemberData(nameof(Samples))]
     public void CompiledPartialsEqualReferenceEvaluationOfTheDerivativeTrees(string formula)
     {
-        SampleFormula sample = SampleFormula.Named(formula);
+        var sample = SampleFormula.Named(formula);
         // Checks the compiler (sharing, power fast path, stores) apart from the differentiator: r is an
         // independent fourth input here, and each partial tree is walked by the oracle.
         var compiled = ExpressionCompiler.Compile(sample.Formula, Xyzr);

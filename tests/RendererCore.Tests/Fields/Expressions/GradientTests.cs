@@ -15,7 +15,7 @@ public class GradientTests
     [MemberData(nameof(Samples))]
     public void GradientMatchesCentralDifferencesOfTheReferenceEvaluator(string formula)
     {
-        SampleFormula sample = SampleFormula.Named(formula);
+        var sample = SampleFormula.Named(formula);
         var compiled = CompiledIndexExpression.Compile(sample.Formula);
         const double h = 1e-5;
         foreach (Double3 p in sample.Points(40, seed: 17))

@@ -81,7 +81,7 @@ public class FootprintFilteringTests(ITestOutputHelper output)
     public void FilteredEquirectSkyMatchesTheSupersampledReference()
     {
         const int w = 512, h = 256;
-        var pixels = new float[3 * w * h];
+        float[] pixels = new float[3 * w * h];
         for (int y = 0; y < h; y++)
         for (int x = 0; x < w; x++)
         {

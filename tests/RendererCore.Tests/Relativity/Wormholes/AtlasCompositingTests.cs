@@ -1,12 +1,12 @@
 using System;
-using Xunit;
-using Xunit.Abstractions;
 using XPrimeRay.RendererCore.Common;
 using XPrimeRay.RendererCore.Film;
 using XPrimeRay.RendererCore.Scene;
 using XPrimeRay.RendererCore.Snapshot;
 using XPrimeRay.RendererCore.Telemetry;
 using XPrimeRay.RendererCore.Transport;
+using Xunit;
+using Xunit.Abstractions;
 
 namespace XPrimeRay.RendererCore.Tests.Relativity.Wormholes;
 

@@ -1,6 +1,4 @@
 using System;
-using Xunit;
-using Xunit.Abstractions;
 using XPrimeRay.RendererCore.CameraModel;
 using XPrimeRay.RendererCore.Common;
 using XPrimeRay.RendererCore.Film;
@@ -8,6 +6,8 @@ using XPrimeRay.RendererCore.Scene;
 using XPrimeRay.RendererCore.Snapshot;
 using XPrimeRay.RendererCore.Telemetry;
 using XPrimeRay.RendererCore.Transport;
+using Xunit;
+using Xunit.Abstractions;
 
 namespace XPrimeRay.RendererCore.Tests.Relativity.Wormholes;
 

@@ -1,9 +1,9 @@
 using System;
-using Xunit;
-using Xunit.Abstractions;
 using XPrimeRay.RendererCore.Common;
 using XPrimeRay.RendererCore.Relativity.Metrics;
 using XPrimeRay.RendererCore.Relativity.Wormholes;
+using Xunit;
+using Xunit.Abstractions;
 
 namespace XPrimeRay.RendererCore.Tests.Relativity.Wormholes;
 

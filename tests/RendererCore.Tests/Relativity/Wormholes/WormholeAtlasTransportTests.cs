@@ -1,11 +1,11 @@
 using System;
 using System.Collections.Generic;
-using Xunit;
-using Xunit.Abstractions;
 using XPrimeRay.RendererCore.Common;
 using XPrimeRay.RendererCore.Relativity.Metrics;
 using XPrimeRay.RendererCore.Relativity.Wormholes;
 using XPrimeRay.RendererCore.Transport;
+using Xunit;
+using Xunit.Abstractions;
 
 namespace XPrimeRay.RendererCore.Tests.Relativity.Wormholes;
 
@@ -112,7 +112,7 @@ public class WormholeAtlasTransportTests
         {
             double b = rng.NextDouble() * 1.9, tilt = rng.NextDouble() * 2 * Math.PI;
             if (Math.Abs(b - 1) < 0.01) continue;  // rays winding at the throat's circular orbit take arbitrarily many turns
-            Double3 local = new Double3(40, b * Math.Cos(tilt), b * Math.Sin(tilt));
+            var local = new Double3(40, b * Math.Cos(tilt), b * Math.Sin(tilt));
             AtlasResult r = AtlasTestKit.Trace(in transport, A.PointToWorld(local), A.DirectionToWorld(new Double3(-1, 0, 0)), out _, out _);
             Assert.Equal(TerminationCode.Escaped, r.Transport.Termination);
             Assert.Equal(b < 1 ? 1 : 0, r.Transport.Universe);

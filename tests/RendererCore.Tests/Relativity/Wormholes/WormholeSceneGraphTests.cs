@@ -1,9 +1,9 @@
 using System;
 using System.Collections.Generic;
-using Xunit;
 using XPrimeRay.RendererCore.Common;
 using XPrimeRay.RendererCore.Relativity.Metrics;
 using XPrimeRay.RendererCore.Relativity.Wormholes;
+using Xunit;
 
 namespace XPrimeRay.RendererCore.Tests.Relativity.Wormholes;
 
