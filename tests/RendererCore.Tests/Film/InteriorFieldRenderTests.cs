@@ -32,7 +32,9 @@ public class InteriorFieldRenderTests
         Materials = [new MaterialDesc(), ball, new MaterialDesc { Name = "floor", CheckerColor = new Double3(0.1, 0.1, 0.1), CheckerScale = 0.5 }],
         Background = Sky,
         // No shadows: glass casts a full shadow (docs/GEOMETRY.md "Shadows"), the bare field none.
-        Render = new RenderSettingsDesc { Integrator = RendererCore.Integrators.IntegratorKind.DOPRI5, Tolerance = 1e-10, MaxPathDepth = 12, Shadows = false },
+        // Footprints off: a camera ray's first hit is filtered over its footprint, a ray spawned inside the glass is read at its
+        // centre, so the filled ball and the bare field would differ at every checker edge for that reason alone.
+        Render = new RenderSettingsDesc { Integrator = RendererCore.Integrators.IntegratorKind.DOPRI5, Tolerance = 1e-10, MaxPathDepth = 12, Shadows = false, Footprints = false },
     };
 
     private static FilmBuffer Render(SceneDescription s, RenderStats stats) => FrameRenderer.Render(SnapshotBuilder.Build(s), new RenderOptions { Threads = 2 }, stats);

@@ -19,7 +19,8 @@ public class CliGpuBackendTests
         using var dir = new OutputFolder();
         // The gpu backend reads the sky and surfaces at each ray's centre: the core render it must equal runs without ray footprints.
         string copy = dir.File(scene + ".json");
-        var root = System.Text.Json.Nodes.JsonNode.Parse(File.ReadAllText(BundledScenes.Scene(scene)))!.AsObject();
+        var root = System.Text.Json.Nodes.JsonNode.Parse(File.ReadAllText(BundledScenes.Scene(scene)), null,
+            new System.Text.Json.JsonDocumentOptions { CommentHandling = System.Text.Json.JsonCommentHandling.Skip, AllowTrailingCommas = true })!.AsObject();
         if (root["render"] is not System.Text.Json.Nodes.JsonObject render) root["render"] = render = new System.Text.Json.Nodes.JsonObject();
         render["footprints"] = false;
         File.WriteAllText(copy, root.ToJsonString());
