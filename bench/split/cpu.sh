@@ -15,6 +15,8 @@ while [[ $# -gt 0 && $1 == --* ]]; do
 done
 scene=$1; shift
 "$root/xprimeray" --version >/dev/null   # builds Release once, outside the timings
+# The parts are named after the single render (-o one.png): a part records the one-machine command line, output name
+# included, so the merged PNG can equal the single render byte for byte.
 # Timed runs start the built program directly: the launcher's source scan (and any rebuild) is not the renderer's cost.
 x=(dotnet "$root/src/Cli/bin/Release/net10.0/xprimeray.dll")
 work="$(mktemp -d)"; trap 'rm -rf "$work"' EXIT
@@ -24,12 +26,12 @@ echo "# start-up: an 8x8 render of the same scene takes $start s CPU"
 echo "round single_cpu_s parts_cpu_s merge_cpu_s ratio load1"
 for ((r = 1; r <= rounds; r++)); do
   one=$(cpu "${x[@]}" render "$scene" -o "$work/one.png" --threads 1 -q "$@")
-  rm -f "$work"/p.part*; parts=0
+  rm -f "$work"/one.part*; parts=0
   for ((i = 0; i < tasks; i++)); do
-    t=$(cpu "${x[@]}" render "$scene" -o "$work/p.png" --split "$split" --task-index "$i" --task-count "$tasks" --threads 1 -q "$@")
+    t=$(cpu "${x[@]}" render "$scene" -o "$work/one.png" --split "$split" --task-index "$i" --task-count "$tasks" --threads 1 -q "$@")
     parts=$(awk -v a="$parts" -v b="$t" 'BEGIN { printf "%.3f", a + b }')
   done
-  merge=$(cpu "${x[@]}" merge "$work"/p.part*.json -o "$work/merged.png" -q)
+  merge=$(cpu "${x[@]}" merge "$work"/one.part*.json -o "$work/merged.png" -q)
   cmp -s "$work/one.png" "$work/merged.png" || { echo "merged PNG differs from the single render" >&2; exit 1; }
   ratio=$(awk -v p="$parts" -v m="$merge" -v o="$one" 'BEGIN { printf "%.3f", (p + m) / o }')
   echo "$r $one $parts $merge $ratio $(cut -d' ' -f1 /proc/loadavg)"
