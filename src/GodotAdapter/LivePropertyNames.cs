@@ -19,6 +19,7 @@ public static class LivePropertyNames
         ["MeshInstance3D"] = ["mesh", "material_override", "surface_material_override/0"],
         ["Camera3D"] = ["fov", "size", "projection", "keep_aspect", "current"],
         ["DirectionalLight3D"] = ["light_color", "light_energy"],
+        ["OmniLight3D"] = ["light_color", "light_energy", "omni_range", "omni_attenuation"],
         ["WorldEnvironment"] = ["environment"],
         [AddonNames.FieldSource3D] = Constants(typeof(AddonNames.Field)),
         [AddonNames.FieldGrid3D] = Constants(typeof(AddonNames.Grid)),

@@ -106,14 +106,14 @@ public class SceneMappingTests
         [
             Mesh("Ship", Res("ArrayMesh")),  // no surfaces
             Mesh("Pipe", Res("CylinderMesh")),
-            Node("Lamp", "OmniLight3D"),
+            Node("Spot", "SpotLight3D"),
             Node("Probe", "Node3D", null, AddonNames.FieldProbe3D),
         ]);
         SceneDescription d = Map(root, out var warnings);
         Assert.Empty(d.Primitives);
         Assert.Contains(warnings, w => w.Contains("Main/Ship") && w.Contains("no surfaces"));
         Assert.Contains(warnings, w => w.Contains("Main/Pipe") && w.Contains("CylinderMesh"));
-        Assert.Contains(warnings, w => w.Contains("Main/Lamp") && w.Contains("OmniLight3D"));
+        Assert.Contains(warnings, w => w.Contains("Main/Spot") && w.Contains("SpotLight3D"));
         Assert.DoesNotContain(warnings, w => w.Contains("Probe"));
     }
 
@@ -165,6 +165,43 @@ public class SceneMappingTests
         Assert.Equal(0.214041, l.Color.X, 6);
         Assert.Equal((1.0, 0.0), (l.Color.Y, l.Color.Z));
         Assert.Equal(2.0, l.Intensity);
+    }
+
+    [Fact]
+    public void OmniLightIsAPointLightWithGodotsAttenuation()
+    {
+        var t = Affine3.FromTrs(new Double3(1, 2, 3), new Double3(10, 20, 30), Double3.One);
+        var root = Node("Main", "Node3D", children:
+            Node("Lamp", "Node3D", children: Node("Bulb", "OmniLight3D", t, props: Props(("light_color", new GodotColor(1, 0.5, 0)),
+                ("light_energy", 4.0), ("omni_range", 7.5), ("omni_attenuation", 2.0)))));
+        LightDesc l = Map(root, out var warnings).Light;
+        Assert.DoesNotContain(warnings, w => w.Contains("Bulb"));
+        PointLightDesc p = Assert.Single(l.Points);
+        Assert.Equal(new Double3(1, 2, 3), p.Position);
+        Assert.Equal(new Double3(1, 0.214041, 0), new Double3(p.Color.X, Math.Round(p.Color.Y, 6), p.Color.Z));
+        Assert.Equal((4.0, 7.5, 2.0), (p.Intensity, p.Range, p.Decay));
+        // Godot lights a scene without a DirectionalLight3D by its omni lights alone.
+        Assert.Equal(0, l.Intensity);
+    }
+
+    [Fact]
+    public void OmniLightDefaultsAreGodots()
+    {
+        var root = Node("Main", "Node3D", children: [Node("Sun", "DirectionalLight3D", Affine3.Identity), Node("Bulb", "OmniLight3D", Affine3.Identity)]);
+        LightDesc l = Map(root, out _).Light;
+        // OmniLight3D's defaults in Godot 4.4: omni_range 5, omni_attenuation 1, light_energy 1, white.
+        Assert.Equal(new PointLightDesc { Range = 5, Decay = 1 }, Assert.Single(l.Points));
+        Assert.Equal(1, l.Intensity);
+    }
+
+    [Fact]
+    public void OmniLightBesideAMetricIsNamedAndSkipped()
+    {
+        var root = Node("Main", "Node3D", children:
+            [Node("Hole", "Node3D", null, AddonNames.MetricSource3D, Props()), Node("Bulb", "OmniLight3D", Affine3.Identity)]);
+        SceneDescription d = Map(root, out var warnings);
+        Assert.Empty(d.Light.Points);
+        Assert.Contains(warnings, w => w.Contains("Main/Bulb (OmniLight3D)") && w.Contains("MetricSource3D") && w.Contains("DirectionalLight3D"));
     }
 
     [Fact]

@@ -61,15 +61,35 @@ public static class SurfaceShading
 
     /// <summary>
     /// Irradiance from point light <paramref name="light"/> on a surface at <paramref name="position"/> with unit facing
-    /// <paramref name="normal"/>: Color·Intensity·cos θ / r² (0 when the light is behind the surface), unshadowed.
+    /// <paramref name="normal"/>: Color·Intensity·cos θ·w(r) / r^Decay (0 when the light is behind the surface or beyond
+    /// its range), unshadowed; see <see cref="PointLightDesc"/>.
     /// </summary>
     public static Double3 PointIrradiance(PointLightDesc light, Double3 position, Double3 normal)
     {
         Double3 toLight = light.Position - position;
         double r2 = toLight.LengthSquared();
         if (!(r2 > 0)) return default;
-        double cos = Double3.Dot(normal, toLight) / Math.Sqrt(r2);
-        return cos > 0 ? light.Color * (light.Intensity * cos / r2) : default;
+        double r = Math.Sqrt(r2);
+        double cos = Double3.Dot(normal, toLight) / r;
+        if (!(cos > 0)) return default;
+        // The inverse-square default keeps its plain division (the bytes of scenes without range or decay do not move);
+        // other decays (Godot's omni_attenuation) go through Pow.
+        double e = light.Decay == 2 ? light.Intensity * cos / r2 : light.Intensity * cos * Math.Pow(r, -light.Decay);
+        if (!double.IsPositiveInfinity(light.Range)) e *= RangeWindow(r, light.Range);
+        return e > 0 ? light.Color * e : default;
+    }
+
+    /// <summary>
+    /// (1 − (r/range)⁴)², clamped at 0: the smooth cut-off Godot 4 applies to omni lights, so a light fades to nothing at
+    /// its range without a visible edge; 1 for an infinite range.
+    /// </summary>
+    public static double RangeWindow(double r, double range)
+    {
+        if (double.IsPositiveInfinity(range)) return 1;
+        double q = r / range;
+        q *= q;
+        double w = Math.Max(1 - q * q, 0);
+        return w * w;
     }
 
     /// <summary>Cosine of the light's incidence on a surface with unit facing <paramref name="normal"/> (0 when the light is behind it).</summary>

@@ -17,15 +17,19 @@ public sealed class AtlasSnapshot
     /// <summary>Universe <paramref name="universe"/>'s snapshot: <paramref name="root"/> for 0, else the child scene's.</summary>
     public SceneSnapshot Universe(SceneSnapshot root, int universe) => universe == 0 ? root : _children[universe - 1];
 
-    /// <exception cref="ArgumentException">A universe holds an atlas of its own or a metric (all universes are declared by the root, and are flat).</exception>
+    /// <exception cref="SnapshotBuildException">A universe holds an atlas of its own, a metric (all universes are declared by the root, and are flat) or point lights.</exception>
     public static AtlasSnapshot Build(AtlasDesc desc)
     {
         for (int i = 0; i < desc.Universes.Count; i++)
         {
             if (desc.Universes[i].Atlas is not null)
-                throw new ArgumentException($"universe {i + 1} ('{desc.Universes[i].Name}') declares universes of its own: declare every universe in the root scene's atlas");
+                throw new SnapshotBuildException($"atlas/universes/{i + 1}", $"universe {i + 1} ('{desc.Universes[i].Name}') declares universes of its own: declare every universe in the root scene's atlas");
             if (desc.Universes[i].Metric is not null)
-                throw new ArgumentException($"universe {i + 1} ('{desc.Universes[i].Name}') has a metric: universes of an atlas are flat; remove its 'metric'");
+                throw new SnapshotBuildException($"atlas/universes/{i + 1}", $"universe {i + 1} ('{desc.Universes[i].Name}') has a metric: universes of an atlas are flat; remove its 'metric'");
+            // As in the root scene (SnapshotBuilder refuses them there): shadow rays would have to start at far-side surfaces.
+            if (desc.Universes[i].Light.Points.Count > 0)
+                throw new SnapshotBuildException($"atlas/universes/{i + 1}", $"universe {i + 1} ('{desc.Universes[i].Name}') has {desc.Universes[i].Light.Points.Count} point light(s), but an atlas scene's rays start only from the camera, "
+                    + "so nothing would cast their shadows; remove its 'light.points' and light it with its directional light");
         }
         return new AtlasSnapshot(desc, desc.Universes.Select(u => SnapshotBuilder.Build(u)).ToArray());
     }

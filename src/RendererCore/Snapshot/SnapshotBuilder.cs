@@ -269,6 +269,8 @@ public static class SnapshotBuilder
             PointLightDesc p = points[i];
             if (!p.Position.IsFinite() || !(p.Intensity >= 0) || !double.IsFinite(p.Intensity) || !p.Color.IsFinite())
                 throw new SnapshotBuildException($"light/points/{i}", "a point light needs a finite position, a finite colour and an intensity ≥ 0.");
+            if (!(p.Range > 0) || !(p.Decay >= 0) || !double.IsFinite(p.Decay))
+                throw new SnapshotBuildException($"light/points/{i}", $"a point light needs a range > 0 (or none) and a finite decay ≥ 0, not range {p.Range}, decay {p.Decay}.");
         }
         if (points.Count == 0) return;
         string? why = scene.Metric is not null ? $"the scene has a {scene.Metric.Kind} metric, whose rays start only from the camera's observer"

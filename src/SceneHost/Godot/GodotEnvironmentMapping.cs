@@ -6,7 +6,7 @@ using XPrimeRay.SceneHost.Images;
 
 namespace XPrimeRay.SceneHost.Godot;
 
-/// <summary>DirectionalLight3D → <see cref="LightDesc"/>; WorldEnvironment → <see cref="BackgroundDesc"/>.</summary>
+/// <summary>DirectionalLight3D → <see cref="LightDesc"/>; OmniLight3D → <see cref="PointLightDesc"/>; WorldEnvironment → <see cref="BackgroundDesc"/>.</summary>
 internal static class GodotEnvironmentMapping
 {
     /// <summary>Godot's default clear colour (project setting rendering/environment/defaults/default_clear_color).</summary>
@@ -24,6 +24,50 @@ internal static class GodotEnvironmentMapping
             Color = GodotColorSpace.ToLinear(GodotValues.Color(p, "light_color", new GodotColor(1, 1, 1), owner, warn)),
             Intensity = GodotValues.Number(p, "light_energy", 1, owner, warn),
         };
+    }
+
+    /// <summary>
+    /// OmniLight3D → <see cref="PointLightDesc"/> at the node's origin, with Godot's own attenuation: light_energy the
+    /// intensity, omni_range the range (Godot's default 5) and omni_attenuation the decay (default 1), both entering
+    /// (1 − (r/range)⁴)²·r^−decay as in the engine's shaders.
+    /// </summary>
+    public static PointLightDesc OmniLight(GodotNode node, Affine3 world, string owner, Action<string> warn)
+    {
+        var p = node.Properties;
+        double range = GodotValues.Number(p, "omni_range", 5, owner, warn);
+        if (!(range > 0)) { warn($"{owner}: omni_range {range} is not positive; using Godot's default 5"); range = 5; }
+        double decay = GodotValues.Number(p, "omni_attenuation", 1, owner, warn);
+        if (!(decay >= 0)) { warn($"{owner}: omni_attenuation {decay} is negative; using Godot's default 1"); decay = 1; }
+        double energy = GodotValues.Number(p, "light_energy", 1, owner, warn);
+        if (!(energy >= 0)) { warn($"{owner}: light_energy {energy} is negative; using 0"); energy = 0; }
+        return new PointLightDesc
+        {
+            Position = world.TransformPoint(default),
+            Color = GodotColorSpace.ToLinear(GodotValues.Color(p, "light_color", new GodotColor(1, 1, 1), owner, warn)),
+            Intensity = energy,
+            Range = range,
+            Decay = decay,
+        };
+    }
+
+    /// <summary>
+    /// The scene's light with its OmniLight3Ds as point lights. A scene with omni lights and no DirectionalLight3D has no
+    /// directional light (intensity 0), as in the engine; one with neither keeps the default light so it is not black.
+    /// Where point lights cannot be rendered (<paramref name="refusal"/> says why) each omni light is warned about and skipped.
+    /// </summary>
+    public static LightDesc WithOmniLights(LightDesc? directional, IReadOnlyList<(string Owner, GodotNode Node, Affine3 World)> omni,
+        string? refusal, Action<string> warn)
+    {
+        if (omni.Count == 0) return directional ?? new LightDesc();
+        if (refusal is not null)
+        {
+            foreach (var (owner, _, _) in omni)
+                warn($"{owner}: point lights cannot be rendered here ({refusal}, so no shadow ray starts at a surface); it is skipped — light the scene with a DirectionalLight3D");
+            return directional ?? new LightDesc();
+        }
+        var points = new List<PointLightDesc>(omni.Count);
+        foreach (var (owner, node, world) in omni) points.Add(OmniLight(node, world, owner, warn));
+        return (directional ?? new LightDesc { Intensity = 0 }) with { Points = points };
     }
 
     /// <summary>Clear-colour and custom-colour backgrounds become solid colours; a panorama sky becomes an equirect background.</summary>

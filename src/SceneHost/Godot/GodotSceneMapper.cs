@@ -67,6 +67,7 @@ public static class GodotSceneMapper
                 if (s.Light is null) s.Light = GodotEnvironmentMapping.Light(node, world, owner, s.Warn);
                 else s.Warn($"{owner}: only one DirectionalLight3D is rendered; this one is ignored");
                 break;
+            case "OmniLight3D": s.OmniLights.Add((owner, node, world)); break;
             case "WorldEnvironment":
                 if (s.Background is null) s.Background = GodotEnvironmentMapping.Background(node, owner, s.Warn);
                 else s.Warn($"{owner}: a second WorldEnvironment is ignored");
@@ -120,6 +121,7 @@ public static class GodotSceneMapper
         public readonly List<(string Path, GodotNode Node, Affine3 World, bool Film)> Cameras = new();
         public readonly List<(string Owner, GodotNode Node, Affine3 World)> Metrics = new();
         public readonly List<(string Owner, GodotNode Node, Affine3 World)> Mouths = new();
+        public readonly List<(string Owner, GodotNode Node, Affine3 World)> OmniLights = new();
         public readonly List<GodotSceneError> Errors = new();
         public LightDesc? Light;
         public BackgroundDesc? Background;
@@ -155,13 +157,24 @@ public static class GodotSceneMapper
                 Meshes = Triangles.Meshes.ToArray(),
                 MeshInstances = Triangles.Instances.ToArray(),
                 Materials = Materials.ToArray(),
-                Light = Light ?? new LightDesc(),
+                Light = GodotEnvironmentMapping.WithOmniLights(Light, OmniLights, NoPointLightsBecause(metric, atlas, render), Warn),
                 Background = Background ?? new BackgroundDesc(),
                 Render = render,
                 Metric = metric,
                 Atlas = atlas,
             };
         }
+
+        /// <summary>
+        /// Why this scene cannot have point lights (the core refuses them where no shadow ray starts at a surface), or
+        /// null: OmniLight3Ds there are warned about and skipped, since a Godot scene keeps its lights for the engine's view.
+        /// </summary>
+        private static string? NoPointLightsBecause(MetricDesc? metric, AtlasDesc? atlas, RenderSettingsDesc render) =>
+            metric is not null ? "the scene has a MetricSource3D, whose rays start only from the camera"
+            : atlas is not null || GodotWormholeMapping.ReadingFarScene ? "a wormhole scene's rays start only from the camera"
+            : render.Transport == TransportMode.AnalyticBend ? "the AnalyticBend transport bends rays relative to the camera only"
+            : render.TransportModel == TransportModel.GordonGeodesic ? "the Gordon transport model launches rays from the camera only"
+            : null;
 
         /// <summary>The one metric node's metric (fields and geometry are kept beside it: the core decides how they combine).</summary>
         private MetricDesc? Metric()

@@ -25,6 +25,9 @@ public static class GodotWormholeMapping
     /// <summary>Set while a far scene is read: its own mouths are an error, and are not followed (no loops of files).</summary>
     [ThreadStatic] private static bool _readingFar;
 
+    /// <summary>True while a mouth's far scene is being read (on this thread): its nodes form a universe of an atlas.</summary>
+    internal static bool ReadingFarScene => _readingFar;
+
     /// <summary>The atlas of <paramref name="mouths"/> (null when there are none); problems go to <paramref name="error"/> as (owner, line, problem, fix).</summary>
     public static AtlasDesc? Atlas(IReadOnlyList<(string Owner, GodotNode Node, Affine3 World)> mouths, Action<string> warn,
         Action<string, int, string, string> error)

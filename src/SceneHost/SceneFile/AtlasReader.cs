@@ -120,6 +120,12 @@ internal static class AtlasReader
                     $"remove {problem} from '{node.Text}'");
                 return null;
             }
+            if (scene.Light.Points.Count > 0)
+            {
+                d.Error(node, $"universe {index}'s scene file '{node.Text}' has point lights (\"light.points\"), but an atlas's rays start only from the camera, so no shadow ray could start at its surfaces",
+                    $"remove \"points\" from the light of '{node.Text}' and light it with its directional light");
+                return null;
+            }
             return SceneMeshes.Merge(scene, meshes);
         }
         catch (SceneFileException e)

@@ -37,6 +37,8 @@ internal static class LightReader
                 Position = p.Vec3("position", NumberRule.Any, "[0, 3, 0]") ?? default(Double3),
                 Color = p.Color("color") ?? defaults.Color,
                 Intensity = p.Number("intensity", NumberRule.NonNegative) ?? defaults.Intensity,
+                Range = p.Number("range", NumberRule.Positive) ?? defaults.Range,
+                Decay = p.Number("decay", NumberRule.NonNegative) ?? defaults.Decay,
             });
         }
         return points;

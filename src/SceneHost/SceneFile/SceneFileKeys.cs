@@ -35,7 +35,7 @@ public static class SceneFileKeys
         ["meshFile"] = ["file"],
         ["mesh"] = ["type", "name", "mesh", "transform", "material"],
         ["light"] = ["direction", "color", "intensity", "ambient", "points"],
-        ["pointLight"] = ["position", "color", "intensity"],
+        ["pointLight"] = ["position", "color", "intensity", "range", "decay"],
         ["solidBackground"] = ["type", "color", "rotation", "intensity"],
         ["gradientBackground"] = ["type", "top", "bottom", "horizon", "rotation", "intensity"],
         ["celestialBackground"] = ["type", "gridSpacing", "gridColor", "starDensity", "starBrightness", "rotation", "intensity"],

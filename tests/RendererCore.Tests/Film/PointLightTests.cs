@@ -79,6 +79,38 @@ public class PointLightTests
     }
 
     [Fact]
+    public void ARangedLampFadesAsGodotsOmniLight()
+    {
+        // Godot 4's omni attenuation (its scene shaders): (1 − (r/range)⁴)², clamped at 0, times r^−decay. Decay 1 with a
+        // range of 3.5 from a lamp 2 above the floor: the lit disc ends at ρ = √(3.5² − 2²) ≈ 2.87, inside the frame.
+        var lamp = new PointLightDesc { Position = new Double3(0, 2, 0), Intensity = 3, Range = 3.5, Decay = 1 };
+        SceneSnapshot snapshot = SnapshotBuilder.Build(Floor([], [lamp]));
+        FilmBuffer film = FrameRenderer.Render(snapshot, new RenderOptions { Threads = 2 }, new RenderStats());
+        var camera = new PinholeCamera(snapshot.Camera);
+        double worst = 0;
+        int inside = 0, beyond = 0;
+        for (int py = 0; py < film.Height; py++)
+        for (int px = 0; px < film.Width; px++)
+        {
+            if (FloorPoint(camera, px, py) is not { } x) continue;
+            Double3 toLight = lamp.Position - x;
+            double r = toLight.Length();
+            double q = Math.Pow(r / lamp.Range, 4);
+            double window = r >= lamp.Range ? 0 : (1 - q) * (1 - q);
+            var expected = new Double3(0.8, 0.6, 0.4) * (lamp.Intensity * (toLight.Y / r) * window / r);
+            Double3 actual = Pixel(film, py * film.Width + px);
+            if (r >= lamp.Range) { beyond++; Assert.Equal(default, actual); continue; }
+            inside++;
+            worst = Math.Max(worst, (actual - expected).MaxAbsComponent() / Math.Max(1e-3, expected.MaxAbsComponent()));
+        }
+        _out.WriteLine($"{inside} floor pixels inside the range, {beyond} beyond; worst relative error {worst:E2}");
+        Assert.True(inside > 200 && beyond > 100, "the frame must show the lit disc and the floor beyond its range");
+        // As for the inverse-square floor: float film storage (6e-8) and the plane's 1e-9 hit band; the window's slope near
+        // the rim amplifies the band's error, hence the 1e-3 floor on the denominator.
+        Assert.True(worst < 1e-6, $"floor radiance off by {worst:E2} (relative)");
+    }
+
+    [Fact]
     public void ABallsShadowFallsWhereTheSegmentToTheLampMeetsIt()
     {
         // Lamp at (0, 4, 0) over a ball of radius 0.5 at (0, 2, 0): the shadow is the disc of radius 4·tan(asin(1/4)) ≈ 1.033.

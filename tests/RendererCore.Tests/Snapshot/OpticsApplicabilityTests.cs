@@ -59,5 +59,18 @@ public class OpticsApplicabilityTests
         Assert.Contains("directional light", e.Message);
         var bad = new SceneDescription { Light = new LightDesc { Points = [new PointLightDesc { Position = new Double3(double.NaN, 0, 0) }] } };
         Assert.Contains("light/points/0", Assert.Throws<SnapshotBuildException>(() => SnapshotBuilder.Build(bad)).Message);
+        var unbounded = new SceneDescription { Light = new LightDesc { Points = [new PointLightDesc { Range = 0 }] } };
+        Assert.Contains("range > 0", Assert.Throws<SnapshotBuildException>(() => SnapshotBuilder.Build(unbounded)).Message);
+    }
+
+    [Fact]
+    public void PointLightsInAFarUniverseAreRefused()
+    {
+        // A far universe's surfaces are reached only through the atlas, whose rays start at the camera: its point
+        // lights would light nothing (they did, silently, before this check).
+        var far = new SceneDescription { Name = "ice", Light = new LightDesc { Points = [new PointLightDesc { Position = new Double3(0, 3, 0) }] } };
+        var e = Assert.Throws<SnapshotBuildException>(() => AtlasSnapshot.Build(new AtlasDesc { Universes = [far] }));
+        Assert.Contains("universe 1 ('ice')", e.Message);
+        Assert.Contains("light.points", e.Message);
     }
 }

@@ -104,6 +104,10 @@ public class AtlasReaderTests
         File.WriteAllText(dir.File("cam.json"), "{ \"format\": \"xprimeray-scene/1\", \"camera\": { \"fovY\": 30 } }");
         SceneFileException e = Fail(Root("\"universes\": [\"cam.json\"], \"wormholes\": [ { \"a\": {}, \"b\": {} } ]"), baseDirectory: dir.Path);
         Assert.Contains("has a \"camera\"", e.Message);
+        File.WriteAllText(dir.File("lamp.json"), "{ \"format\": \"xprimeray-scene/1\", \"light\": { \"points\": [ { \"position\": [0, 3, 0] } ] } }");
+        SceneFileException lamp = Fail(Root("\"universes\": [\"lamp.json\"], \"wormholes\": [ { \"a\": {}, \"b\": {} } ]"), baseDirectory: dir.Path);
+        Assert.Contains("has point lights", lamp.Message);
+        Assert.Contains("directional light", lamp.Message);
     }
 
     [Fact]

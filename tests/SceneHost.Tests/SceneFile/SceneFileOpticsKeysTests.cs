@@ -17,13 +17,13 @@ public class SceneFileOpticsKeysTests
         SceneDescription d = Load(Head + """
             "fields": [ { "name": "core", "curve": "Linear", "a": 1, "b": 0, "amplitude": 0.4, "rOuter": 2 } ],
             "materials": { "lens": { "type": "dielectric", "interior": "core" } },
-            "light": { "intensity": 0, "points": [ { "position": [1, 2, 3], "intensity": 5, "color": [1, 0.5, 0.25] }, { "position": [0, 4, 0] } ] } }
+            "light": { "intensity": 0, "points": [ { "position": [1, 2, 3], "intensity": 5, "color": [1, 0.5, 0.25] }, { "position": [0, 4, 0], "range": 6, "decay": 1 } ] } }
             """);
         Assert.Equal("fields/core", d.Materials.Single(m => m.Name == "lens").InteriorField);
         Assert.Equal(0, d.Light.Intensity);
         Assert.Equal(2, d.Light.Points.Count);
         Assert.Equal(new PointLightDesc { Position = new Double3(1, 2, 3), Intensity = 5, Color = new Double3(1, 0.5, 0.25) }, d.Light.Points[0]);
-        Assert.Equal(new PointLightDesc { Position = new Double3(0, 4, 0) }, d.Light.Points[1]);
+        Assert.Equal(new PointLightDesc { Position = new Double3(0, 4, 0), Range = 6, Decay = 1 }, d.Light.Points[1]);
     }
 
     [Theory]
@@ -38,6 +38,8 @@ public class SceneFileOpticsKeysTests
     [InlineData("\"light\": { \"points\": [ §{ \"intensity\": 2 } ] } }", "$.light.points[0]", "point light 0 has no position", "\"position\"")]
     [InlineData("\"light\": { \"points\": [ { \"position\": [0, 1, 0], \"intensity\": §-1 } ] } }", "$.light.points[0].intensity", "intensity", "")]
     [InlineData("\"light\": { \"points\": [ { \"position\": [0, 1, 0], §\"radius\": 1 } ] } }", "$.light.points[0].radius", "unknown key 'radius' in point light 0", "")]
+    [InlineData("\"light\": { \"points\": [ { \"position\": [0, 1, 0], \"range\": §0 } ] } }", "$.light.points[0].range", "range", "")]
+    [InlineData("\"light\": { \"points\": [ { \"position\": [0, 1, 0], \"decay\": §-2 } ] } }", "$.light.points[0].decay", "decay", "")]
     public void MisuseIsOneErrorAtItsToken(string marked, string path, string problem, string fix)
     {
         var e = ExpectSingleError(Head + marked, path, problem);
