@@ -38,6 +38,7 @@ internal static class SweepCommand
         var tone = new Option<ToneCurve>("--tonemap") { Description = "Tone curve of the PNGs.", DefaultValueFactory = _ => ToneCurve.AcesFitted, CustomParser = ValueArguments.Choice<ToneCurve> };
         var linear = new Option<bool>("--linear") { Description = "Also write each point's linear radiance (SCENE-iiii.pfm)." };
         var quiet = new Option<bool>("--quiet", "-q") { Description = "No progress lines." };
+        var force = new Option<bool>("--force") { Description = "Render every point, even one whose image is already there as this sweep would write it (same configuration hash, every row, same tone curve)." };
         var point = new Option<int?>("--point") { Description = "Render only point I (0-based, index.csv's numbering).", CustomParser = r => ValueArguments.WholeNumber(r) };
         var pointFromEnv = new Option<bool>("--point-from-env") { Description = "Render only the point of this array task (SLURM_ARRAY_TASK_ID or JOB_COMPLETION_INDEX): what --emit's tasks run." };
         var emit = new Option<Emit?>("--emit") { Description = "Render nothing here: write a Slurm submission script (slurm) or Kubernetes Indexed Job (k8s) with one task per point.", CustomParser = r => ValueArguments.Choice<Emit>(r) };
@@ -51,7 +52,7 @@ internal static class SweepCommand
         var mount = new Option<string?>("--mount") { Description = "With --emit k8s: where the claim is mounted (the scene and --out must be under it)." };
         var command = new Command("sweep", "Render a scene over every combination of parameter values, with an index of images, values and config hashes.")
         {
-            scene, vary, outDir, width, height, spp, seed, set, preset, tier, deterministic, backend, threads, tone, linear, quiet, point, pointFromEnv,
+            scene, vary, outDir, width, height, spp, seed, set, preset, tier, deterministic, backend, threads, tone, linear, quiet, force, point, pointFromEnv,
             emit, jobFile, cpus, program, partition, time, image, claim, mount,
         };
         command.SetAction(parse => ErrorReporting.Run(() =>
@@ -96,7 +97,7 @@ internal static class SweepCommand
             if (only is { } single)
             {
                 if (single < 0 || single >= points.Count) throw new UsageException($"--point must be in 0..{points.Count - 1} for this sweep's {points.Count} points (got {single}).");
-                RenderPoint(settings, points[single], points.Count, silent);
+                RenderPoint(settings, points[single], points.Count, silent, parse.GetValue(force));
                 return ExitCodes.Ok;
             }
             foreach (string f in SweepPlan.WriteIndex(settings, points)) if (!silent) Console.Error.WriteLine($"wrote {f}");
@@ -116,6 +117,7 @@ internal static class SweepCommand
                 if (settings.Research.DeterministicMode) task.Add("--deterministic");
                 Add("--backend", parse.GetValue(backend)); Add("--tonemap", settings.ToneCurve);
                 if (settings.Linear) task.Add("--linear");
+                if (parse.GetValue(force)) task.Add("--force");
                 task.Add("--point-from-env");
                 string name = FarmNames.Label(Path.GetFileNameWithoutExtension(scenePath) + "-sweep");
                 string text;
@@ -147,14 +149,21 @@ internal static class SweepCommand
                 else Console.Out.Write(text);
                 return ExitCodes.Ok;
             }
-            foreach (SweepPoint each in points) RenderPoint(settings, each, points.Count, silent);
+            foreach (SweepPoint each in points) RenderPoint(settings, each, points.Count, silent, parse.GetValue(force));
             return ExitCodes.Ok;
         }));
         return command;
     }
 
-    private static void RenderPoint(SweepSettings settings, SweepPoint p, int count, bool quiet)
+    private static void RenderPoint(SweepSettings settings, SweepPoint p, int count, bool quiet, bool force)
     {
+        if (!force && SweepPlan.IsRendered(p))
+        {
+            if (!quiet)
+                Console.Error.WriteLine(string.Create(CultureInfo.InvariantCulture,
+                    $"point {p.Index + 1}/{count} ({SweepPlan.Describe(settings.Axes, p.Values)}): kept {p.Request.OutputPng} (already rendered with config {p.ConfigHash}; --force renders it again)"));
+            return;
+        }
         RenderOutcome o = HeadlessRenderer.Run(p.Request);
         if (quiet) return;
         Console.Error.WriteLine(string.Create(CultureInfo.InvariantCulture,

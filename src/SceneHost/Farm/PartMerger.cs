@@ -49,7 +49,7 @@ public static class PartMerger
         var tone = new ToneMapSettings(reference.Exposure, request.ToneCurve);
         byte[] rgb = ToneMapper.Map(film.Radiance, tone, out _);
         var text = reference.PngText.Select(t => new KeyValuePair<string, string>(t[0], t[1])).ToList();
-        set.Add(request.OutputPng, PngEncoder.Encode(rgb, film.Width, film.Height, 3, text));
+        set.Add(request.OutputPng, PngEncoder.Encode(rgb, film.Width, film.Height, 3, Provenance.ForPng(text, request.ToneCurve)));
         if (request.OutputLinear is { } linear)
             set.Add(linear, LayeredImage.IsSupported(linear)
                 ? LayeredImage.Encoder(linear, film, request.Aovs.Keys.Concat(request.EmbeddedAovs).Distinct(StringComparer.Ordinal).OrderBy(a => a, StringComparer.Ordinal).ToList(),

@@ -8,6 +8,7 @@ using System.Text.Json;
 using System.Text.Json.Nodes;
 using XPrimeRay.RendererCore.Config;
 using XPrimeRay.RendererCore.RenderBackends;
+using XPrimeRay.SceneHost.Images;
 using XPrimeRay.SceneHost.Output;
 using XPrimeRay.SceneHost.Rendering;
 
@@ -125,6 +126,20 @@ public static class SweepPlan
         set.Add(Path.Combine(s.OutputFolder, IndexJson), Encoding.UTF8.GetBytes(json.ToJsonString(new JsonSerializerOptions { WriteIndented = true }) + "\n"));
         set.Commit();
         return set.Paths.ToList();
+    }
+
+    /// <summary>
+    /// True when point <paramref name="p"/>'s image is already on disk as this sweep would write it: its PNG states the
+    /// point's configuration hash (which covers the scene's bytes and every setting), every row rendered and the same tone
+    /// curve, and the linear image exists where one is asked for. A re-run sweep keeps such points rather than render them again.
+    /// </summary>
+    public static bool IsRendered(SweepPoint p)
+    {
+        if (PngTextReader.TryRead(p.Request.OutputPng) is not { } text) return false;
+        if (text.GetValueOrDefault("xprimeray.config_hash") != p.ConfigHash) return false;
+        if (text.GetValueOrDefault(Provenance.ToneCurveKey) != p.Request.ToneCurve.ToString()) return false;
+        if (text.GetValueOrDefault("xprimeray.rows") is not { } rows || rows.Split('/') is not [var done, var all] || done != all) return false;
+        return p.Request.OutputLinear is not { } linear || File.Exists(linear);
     }
 
     public static string Describe(IReadOnlyList<SweepAxis> axes, IReadOnlyList<string> values) =>

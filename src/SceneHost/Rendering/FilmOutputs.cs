@@ -24,7 +24,7 @@ public static class FilmOutputs
         var entries = Provenance.Entries(config, request, rowsDone);
         var tone = new ToneMapSettings(config.Scene.Render.Exposure, request.ToneCurve);
         byte[] rgb = ToneMapper.Map(film.Radiance, tone, out nanPixels);
-        byte[] png = PngEncoder.Encode(rgb, film.Width, film.Height, 3, entries);
+        byte[] png = PngEncoder.Encode(rgb, film.Width, film.Height, 3, Provenance.ForPng(entries, request.ToneCurve));
         if (request.OutputPng == RenderRequest.StandardOutput)
             set.AddStream("standard output", png, request.OpenStandardOutput ?? Console.OpenStandardOutput);
         else set.Add(request.OutputPng, png);

@@ -1,6 +1,7 @@
 using System.Collections.Generic;
 using System.IO;
 using XPrimeRay.RendererCore.Config;
+using XPrimeRay.SceneHost.Output;
 
 namespace XPrimeRay.SceneHost.Rendering;
 
@@ -20,6 +21,16 @@ public static class Provenance
 
     /// <summary>The entry holding the frame of an animated scene (<see cref="RenderRequest.Frame"/>), present for a frame of a sequence.</summary>
     public const string FrameKey = "xprimeray.frame";
+
+    /// <summary>
+    /// The PNG's own entry: the tone curve that made its 8-bit pixels. It is not part of the configuration (the linear
+    /// outputs do not depend on it), so a PNG states it beside the configuration hash.
+    /// </summary>
+    public const string ToneCurveKey = "xprimeray.tonemap";
+
+    /// <summary><paramref name="entries"/> and the PNG's tone curve after them: what a PNG's text chunks hold, in order.</summary>
+    public static IReadOnlyList<KeyValuePair<string, string>> ForPng(IEnumerable<KeyValuePair<string, string>> entries, ToneCurve curve) =>
+        [.. entries, new(ToneCurveKey, curve.ToString())];
 
     /// <summary>The entries, in the order PNG writes them.</summary>
     public static IReadOnlyList<KeyValuePair<string, string>> Entries(EffectiveConfig config, RenderRequest r, int rowsDone)

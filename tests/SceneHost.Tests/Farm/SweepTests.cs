@@ -1,9 +1,12 @@
 using System;
+using System.Collections.Generic;
 using System.Globalization;
 using System.IO;
 using System.Linq;
 using System.Text.Json;
 using XPrimeRay.SceneHost.Farm;
+using XPrimeRay.SceneHost.Images;
+using XPrimeRay.SceneHost.Output;
 using XPrimeRay.SceneHost.Tests.TestSupport;
 using Xunit;
 
@@ -44,6 +47,41 @@ public class SweepTests
             Assert.Equal(row[4], p.GetProperty("configHash").GetString());
         }
         Assert.Equal(6, csv.Skip(1).Select(l => l.Split(',')[4]).Distinct().Count());
+    }
+
+    [Fact]
+    public void ARerunKeepsFinishedPointsAndRendersTheRest()
+    {
+        using var dir = new OutputFolder();
+        string scene = BundledScenes.Scene("kerr-disk");
+        string[] sweep = ["sweep", scene, "--vary", "metric.spin=0,0.5,0.9", "--out", dir.File("sweep"), "--width", "12", "--height", "8", "--spp", "1", "--threads", "2"];
+        Assert.Equal(0, CliRunner.Run(sweep).ExitCode);
+        string Png(int i) => Path.Combine(dir.Path, "sweep", $"kerr-disk-{i:D4}.png");
+        // Point 0 as an interrupted render left it (fewer rows), point 1 deleted, point 2 untouched.
+        byte[] untouched = File.ReadAllBytes(Png(2));
+        // (An interrupted render writes its PNG with the rows it finished: the same text, "xprimeray.rows" short of all.)
+        var text = PngTextReader.TryRead(Png(0))!.Select(kv => kv.Key == "xprimeray.rows" ? new KeyValuePair<string, string>(kv.Key, "3/8") : kv).ToList();
+        File.WriteAllBytes(Png(0), PngEncoder.Encode(new byte[12 * 8 * 3], 12, 8, 3, text));
+        File.Delete(Png(1));
+        File.SetLastWriteTimeUtc(Png(2), new DateTime(2001, 1, 1, 0, 0, 0, DateTimeKind.Utc));
+
+        CliResult again = CliRunner.Run(sweep);
+        Assert.True(again.ExitCode == 0, again.ToString());
+        Assert.Contains("point 3/3 (metric.spin=0.9): kept", again.StdErr);
+        Assert.DoesNotContain("point 1/3 (metric.spin=0): kept", again.StdErr);
+        Assert.DoesNotContain("point 2/3 (metric.spin=0.5): kept", again.StdErr);
+        Assert.Equal("8/8", PngText.Read(Png(0))["xprimeray.rows"]);
+        Assert.True(File.Exists(Png(1)));
+        Assert.Equal(untouched, File.ReadAllBytes(Png(2)));
+        Assert.Equal(new DateTime(2001, 1, 1, 0, 0, 0, DateTimeKind.Utc), File.GetLastWriteTimeUtc(Png(2)));
+
+        // Another tone curve is another image, though the configuration hash is the same; --force renders everything.
+        CliResult reinhard = CliRunner.Run([.. sweep, "--tonemap", "Reinhard"]);
+        Assert.DoesNotContain(": kept", reinhard.StdErr);
+        Assert.Equal("Reinhard", PngText.Read(Png(2))["xprimeray.tonemap"]);
+        CliResult forced = CliRunner.Run([.. sweep, "--tonemap", "Reinhard", "--force"]);
+        Assert.True(forced.ExitCode == 0, forced.ToString());
+        Assert.DoesNotContain(": kept", forced.StdErr);
     }
 
     [Fact]
