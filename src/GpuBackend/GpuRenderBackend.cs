@@ -6,6 +6,7 @@ using ILGPU.Runtime;
 using XPrimeRay.GpuBackend.Chains;
 using XPrimeRay.GpuBackend.Devices;
 using XPrimeRay.GpuBackend.Flattening;
+using XPrimeRay.GpuBackend.Gordon;
 using XPrimeRay.GpuBackend.Grin;
 using XPrimeRay.GpuBackend.Kernels;
 using XPrimeRay.GpuBackend.Shading;
@@ -16,6 +17,7 @@ using XPrimeRay.RendererCore.Geometry;
 using XPrimeRay.RendererCore.Integrators;
 using XPrimeRay.RendererCore.Relativity;
 using XPrimeRay.RendererCore.Relativity.Geodesics;
+using XPrimeRay.RendererCore.Relativity.Gordon;
 using XPrimeRay.RendererCore.Relativity.Metrics;
 using XPrimeRay.RendererCore.RenderBackends;
 using XPrimeRay.RendererCore.Scene;
@@ -32,7 +34,8 @@ namespace XPrimeRay.GpuBackend;
 /// camera ray (pixel × sample) traced by <see cref="GeodesicKernel{TMetric, TIntegrator}"/> on the device in batches of
 /// <see cref="BatchRays"/>, and the outcomes shaded on the host in ray order (<see cref="EndShading"/>). Stages: "snapshot",
 /// "trace" (kernel, including upload and download) and "shade". A GRIN (Tier-0) scene runs Pass-1 on the device and the CPU's
-/// own deferred Pass-2 on the host (<see cref="GrinRenderer{TIntegrator}"/>). Scenes outside <see cref="GpuSceneSupport"/> are refused.
+/// own deferred Pass-2 on the host (<see cref="GrinRenderer{TIntegrator}"/>), a Gordon-media scene likewise through
+/// <see cref="GordonRenderer{TIntegrator}"/>. Scenes outside <see cref="GpuSceneSupport"/> are refused.
 /// </summary>
 public sealed class GpuRenderBackend(GpuDevice device) : IRenderBackend
 {
@@ -81,6 +84,11 @@ public sealed class GpuRenderBackend(GpuDevice device) : IRenderBackend
 
         public void Run<TTransport, TStart>(TTransport transport) where TTransport : struct, IRayTransport<TStart> where TStart : struct
         {
+            if (transport is GeodesicTransport<GordonMetric<FieldSystem, MediumVelocityField, FieldVolumes>, DormandPrince5<RayState4>> gordon)
+            {
+                Film = new GordonRenderer<DormandPrince5<RayState4>>(backend.Device, snapshot, gordon, options, stats, backend.GrinBatchRays, backend.GrinSlotsPerRay).Render();
+                return;
+            }
             Type t = typeof(TTransport);
             if (!t.IsGenericType || t.GetGenericTypeDefinition() != typeof(GrinRayTransport<,>) || t.GetGenericArguments()[0] != typeof(FieldSystem)) return;
             // Device buffers need unmanaged integrators, which the selector's struct constraint cannot promise: one reflective call per frame.

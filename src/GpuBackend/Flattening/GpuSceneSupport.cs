@@ -14,8 +14,8 @@ namespace XPrimeRay.GpuBackend.Flattening;
 /// <summary>
 /// What the GPU backend renders, checked before any work: a scene it cannot render exactly as the CPU would is refused
 /// with what is unsupported and what to do instead (a setting that does not apply is an error, never ignored). Metric scenes
-/// without geometry run whole on the device; metric scenes with geometry and GRIN (Tier-0) scenes with analytic fields run
-/// Pass-1 there and the CPU's own Pass-2 (geometry, every material) on the host.
+/// without geometry run whole on the device; metric scenes with geometry, GRIN (Tier-0) scenes with analytic fields and
+/// flat Gordon media (transportModel GordonGeodesic, analytic velocities) run Pass-1 there and the CPU's own Pass-2 (geometry, every material) on the host.
 /// </summary>
 public static class GpuSceneSupport
 {
@@ -59,7 +59,10 @@ public static class GpuSceneSupport
         if (r.Transport == TransportMode.AnalyticBend)
             throw Refuse("render.transport AnalyticBend (the parametric bend preview) has no GPU kernel (the gpu backend integrates the GRIN ray equation)");
         if (r.TransportModel == TransportModel.GordonGeodesic)
-            throw Refuse("render.transportModel GordonGeodesic (light dragged by moving media) has no GPU kernel (the gpu backend integrates the GRIN ray equation)");
+            foreach (FieldSourceDesc f in scene.Fields)
+                if (f.Velocity?.Kind == MediumVelocityKind.Expression && (f.Flags & FieldFlags.Disabled) == 0)
+                    throw Refuse($"field '{f.Path}' has an Expression velocity (velocity.kind Expression), interpreted formulas (classes) that GPU kernels cannot run; " +
+                        "use velocity.kind Uniform, RigidRotation or Vortex");
         if (r.UseFieldGrid)
             throw Refuse("render.useFieldGrid (the cached CachedFieldGrid of n) has no GPU kernel (the gpu backend evaluates the analytic fields); remove useFieldGrid");
         foreach (FieldSourceDesc f in scene.Fields)

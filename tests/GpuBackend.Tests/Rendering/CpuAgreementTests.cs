@@ -32,11 +32,16 @@ public sealed class CpuAgreementTests(SharedDevice shared)
     private static readonly string[] GrinNames = ["box-linear", "box-slab", "default", "eaton", "equirect", "fisheye", "gordon", "luneburg", "luneburg-flythrough", "mesh-lens",
         "optics", "sphere-exponential", "sphere-linear", "sphere-polynomial", "sphere-power"];
 
-    private static readonly string[] SupportedNames = [.. MetricNames, .. GrinNames];
+    /// <summary>Flat Gordon media (transportModel GordonGeodesic): Pass-1 on the device, the CPU's deferred Pass-2 on the host.</summary>
+    private static readonly string[] GordonNames = ["gordon-flow"];
+
+    private static readonly string[] SupportedNames = [.. MetricNames, .. GrinNames, .. GordonNames];
 
     public static TheoryData<string> Supported => new(MetricNames);
 
     public static TheoryData<string> Grin => new(GrinNames);
+
+    public static TheoryData<string> Gordon => new(GordonNames);
 
     [Theory]
     [MemberData(nameof(Supported))]
@@ -54,6 +59,37 @@ public sealed class CpuAgreementTests(SharedDevice shared)
         SceneDescription scene = Scenes.Load(name, 32, 24);
         (FilmBuffer cpu, FilmBuffer gpu) = RenderBoth(scene);
         AssertAgree(cpu, gpu, name);
+    }
+
+    [Theory]
+    [MemberData(nameof(Gordon))]
+    public void BundledGordonSceneMatchesTheCpuBackend(string name)
+    {
+        SceneDescription scene = Scenes.Load(name, 32, 24);
+        (FilmBuffer cpu, FilmBuffer gpu) = RenderBoth(scene);
+        AssertAgree(cpu, gpu, name);
+    }
+
+    /// <summary>
+    /// The other analytic velocity laws through the same kernel (uniform flow, a line vortex along the lens's axis), and the
+    /// lens at rest: each region's law and support are read from the device's flat velocity table.
+    /// </summary>
+    [Theory]
+    [InlineData(MediumVelocityKind.Uniform)]
+    [InlineData(MediumVelocityKind.Vortex)]
+    [InlineData(null)]
+    public void GordonVelocityLawsMatchTheCpuBackend(MediumVelocityKind? kind)
+    {
+        SceneDescription scene = Scenes.Load("gordon-flow", 16, 12);
+        MediumVelocityDesc? velocity = kind switch
+        {
+            MediumVelocityKind.Uniform => new MediumVelocityDesc { Kind = MediumVelocityKind.Uniform, Velocity = new Double3(0.3, 0, -0.2) },
+            MediumVelocityKind.Vortex => new MediumVelocityDesc { Kind = MediumVelocityKind.Vortex, Circulation = 1.5, CoreRadius = 0.4, Axis = Double3.UnitY },
+            _ => null,
+        };
+        scene = scene with { Fields = [scene.Fields[0] with { Velocity = velocity }] };
+        (FilmBuffer cpu, FilmBuffer gpu) = RenderBoth(scene);
+        AssertAgree(cpu, gpu, $"gordon-flow with velocity {kind?.ToString() ?? "at rest"}");
     }
 
     /// <summary>

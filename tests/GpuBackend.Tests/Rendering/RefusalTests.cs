@@ -18,7 +18,6 @@ public sealed class RefusalTests(SharedDevice shared)
     [Theory]
     [InlineData("sphere-expression", "has an Expression curve")]
     [InlineData("analytic-bend", "render.transport AnalyticBend")]
-    [InlineData("gordon-flow", "render.transportModel GordonGeodesic")]
     [InlineData("kerr-lens", "GRIN media on its metric")]
     public void UnsupportedBundledScenesNameWhatIsMissing(string scene, string reason) =>
         Assert.Contains(reason, Refused(Scenes.Load(scene, 8, 8)));
@@ -54,6 +53,18 @@ public sealed class RefusalTests(SharedDevice shared)
     public void TheCachedFieldGridIsRefused()
     {
         SceneDescription s = Scenes.Load("sphere-linear", 8, 8);
+        Assert.Contains("render.useFieldGrid", Refused(s with { Render = s.Render with { UseFieldGrid = true } }));
+    }
+
+    [Fact]
+    public void GordonMediaWithAnExpressionVelocityOrTheFieldGridAreRefused()
+    {
+        SceneDescription s = Scenes.Load("gordon-flow", 8, 8);
+        FieldSourceDesc lens = s.Fields[0];
+        var formula = lens with { Velocity = new MediumVelocityDesc { Kind = MediumVelocityKind.Expression, Components = ["-0.6*z", "0", "0.6*x"] } };
+        string message = Refused(s with { Fields = [formula] });
+        Assert.Contains("velocity.kind Expression", message);
+        Assert.Contains("use velocity.kind Uniform, RigidRotation or Vortex", message);
         Assert.Contains("render.useFieldGrid", Refused(s with { Render = s.Render with { UseFieldGrid = true } }));
     }
 

@@ -127,7 +127,7 @@ public class CurvedGordonMetricTests
         {
             var index = new BumpIndex(0.6, ChartCentre, 1.5);
             var velocity = new MediumVelocityField([VelocityRegion.Everywhere(profile)]);
-            var flat = new GordonMetric<BumpIndex>(index, velocity);
+            var flat = new GordonMetric<BumpIndex, MediumVelocityField, FieldVolumes>(index, velocity);
             var curved = new CurvedGordonMetric<MinkowskiMetric, BumpIndex>(default, index, velocity, CurvedMediaSupport.Everywhere(), Affine3.Identity);
             foreach (Vector4d x in Points)
             {

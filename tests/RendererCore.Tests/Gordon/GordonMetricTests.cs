@@ -3,13 +3,14 @@ using XPrimeRay.RendererCore.Common;
 using XPrimeRay.RendererCore.Relativity;
 using XPrimeRay.RendererCore.Relativity.Gordon;
 using XPrimeRay.RendererCore.Relativity.Tensors;
+using XPrimeRay.RendererCore.Transport;
 using Xunit;
 
 namespace XPrimeRay.RendererCore.Tests.Gordon;
 
 public class GordonMetricTests
 {
-    private static GordonMetric<BumpIndex> Moving(VelocityProfile profile) =>
+    private static GordonMetric<BumpIndex, MediumVelocityField, FieldVolumes> Moving(VelocityProfile profile) =>
         new(new BumpIndex(0.6, new Double3(0.2, -0.1, 0.3), 1.3), new MediumVelocityField([VelocityRegion.Everywhere(profile)]));
 
     private static readonly VelocityProfile[] Profiles =
@@ -27,7 +28,7 @@ public class GordonMetricTests
     {
         foreach (VelocityProfile profile in Profiles)
         {
-            GordonMetric<BumpIndex> m = Moving(profile);
+            GordonMetric<BumpIndex, MediumVelocityField, FieldVolumes> m = Moving(profile);
             foreach (Vector4d x in Points)
             {
                 m.Metric(in x, out Metric4 g);
@@ -45,7 +46,7 @@ public class GordonMetricTests
     [Fact]
     public void MediumAtRestIsDiagonalWithMinusOneOverNSquared()
     {
-        var m = new GordonMetric<BumpIndex>(new BumpIndex(0.6, default, 1), MediumVelocityField.AtRest);
+        var m = new GordonMetric<BumpIndex, MediumVelocityField, FieldVolumes>(new BumpIndex(0.6, default, 1), MediumVelocityField.AtRest);
         var x = new Vector4d(0, 0.3, 0.2, -0.1);
         m.Metric(in x, out Metric4 g);
         double n = 1 + 0.6 * Math.Exp(-(0.09 + 0.04 + 0.01));
@@ -61,7 +62,7 @@ public class GordonMetricTests
         // ĝ(u, u) = −1 + (1 − 1/n²)·1 = −1/n²: the medium's own light cone has speed 1/n.
         foreach (VelocityProfile profile in Profiles)
         {
-            GordonMetric<BumpIndex> m = Moving(profile);
+            GordonMetric<BumpIndex, MediumVelocityField, FieldVolumes> m = Moving(profile);
             foreach (Vector4d x in Points)
             {
                 Vector4d uLow = m.CovariantVelocity(new Double3(x[1], x[2], x[3]), out double n);
@@ -78,7 +79,7 @@ public class GordonMetricTests
         const double h = 1e-5;
         foreach (VelocityProfile profile in Profiles)
         {
-            GordonMetric<BumpIndex> m = Moving(profile);
+            GordonMetric<BumpIndex, MediumVelocityField, FieldVolumes> m = Moving(profile);
             foreach (Vector4d x in Points)
             {
                 m.MetricDerivatives(in x, out _, out _, out MetricDerivative4 dg);

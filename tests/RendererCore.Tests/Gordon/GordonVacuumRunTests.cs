@@ -44,9 +44,9 @@ public class GordonVacuumRunTests(ITestOutputHelper output)
         MediumVelocityField velocity = GordonMedium.From(Media, snap.FieldSystem).Velocity;
         var settings = new GeodesicSettings(tolerance: 1e-11, initialStep: 0.01, minStep: 1e-10, maxStep: 0.2,
             maxStepFractionOfRadius: 0, maxSteps: 200_000, escapeRadius: 40, timeDirection: -1);
-        var fast = new GeodesicTransport<GordonMetric<FieldSystem>, DormandPrince5<RayState4>>(
+        var fast = new GeodesicTransport<GordonMetric<FieldSystem, MediumVelocityField, FieldVolumes>, DormandPrince5<RayState4>>(
             new(snap.FieldSystem, velocity, FieldVolumes.Of(snap)), settings);
-        var slow = new GeodesicTransport<GordonMetric<FieldSystem>, DormandPrince5<RayState4>>(new(snap.FieldSystem, velocity), settings);
+        var slow = new GeodesicTransport<GordonMetric<FieldSystem, MediumVelocityField, FieldVolumes>, DormandPrince5<RayState4>>(new(snap.FieldSystem, velocity), settings);
         var start = new RayState3(new Double3(x0, y0, 6), new Double3(0, 0, -1));
 
         var fastChain = new SegmentRecorder();

@@ -7,6 +7,7 @@ using XPrimeRay.RendererCore.Relativity.Gordon;
 using XPrimeRay.RendererCore.Relativity.Metrics;
 using XPrimeRay.RendererCore.Relativity.Tensors;
 using XPrimeRay.RendererCore.Tests.Relativity;
+using XPrimeRay.RendererCore.Transport;
 using Xunit;
 
 namespace XPrimeRay.RendererCore.Tests.Gordon;
@@ -16,7 +17,7 @@ public class MovingMediumTests
 {
     private const double Tol = 1e-12;
 
-    private static GordonMetric<SlabIndex> Tube(double n, Double3 v) =>
+    private static GordonMetric<SlabIndex, MediumVelocityField, FieldVolumes> Tube(double n, Double3 v) =>
         new(new SlabIndex(n, 1, 11, 0.2), new MediumVelocityField([VelocityRegion.Everywhere(VelocityProfile.Uniform(v))]));
 
     /// <summary>A future-directed null ray from (0, x0, 0, 0) along +x, k^t solved on the light cone (n = 1 there).</summary>
@@ -83,7 +84,7 @@ public class MovingMediumTests
         // Medium moving along y. In its rest frame light crosses along x' at speed 1/n: k' ∝ (1, 1/n, 0, 0);
         // boosting along y gives k ∝ (γ, 1/n, γv, 0), so the lab direction has tan θ = dy/dx = γ n v.
         double gamma = 1 / Math.Sqrt(1 - v * v);
-        GordonMetric<SlabIndex> m = Tube(n, new Double3(0, v, 0));
+        GordonMetric<SlabIndex, MediumVelocityField, FieldVolumes> m = Tube(n, new Double3(0, v, 0));
         var start = new RayState4(new Vector4d(0, 5, 0, 0), new Vector4d(gamma, 1 / n, gamma * v, 0));
         m.Metric(in start.X, out Metric4 g);
         // The boosted vector must lie on ĝ's light cone: an independent check of the tensor (rounding: 1e-14).

@@ -136,6 +136,15 @@ public readonly partial struct GeodesicTransport<TMetric, TIntegrator> : IRayTra
     {
         if (_metric.Chart != MetricChart.Cartesian)
             throw new NotSupportedException($"scene-ray launch needs a Cartesian chart, not {_metric.Chart}; start from a RayState4");
+        return LaunchCartesian(in start);
+    }
+
+    /// <summary>
+    /// <see cref="LaunchFromScene"/> without its chart check (which throws, so GPU kernels cannot compile it): the caller
+    /// guarantees a Cartesian chart and no tetrad launch.
+    /// </summary>
+    public RayState4 LaunchCartesian(in RayState3 start)
+    {
         Double3 p = _placement.PointToMetric(start.Position), d = _placement.VectorToMetric(start.Direction);
         var s = new RayState4(new Vector4d(0, p.X, p.Y, p.Z), new Vector4d(_settings.TimeDirection * d.Length(), d.X, d.Y, d.Z));
         new NullProjector().Project(in _metric, ref s);

@@ -91,7 +91,7 @@ public readonly struct CurvedGordonMetric<TBackground, TIndex> : IMetricField
 
     /// <summary>
     /// Only over an exactly flat background (Minkowski) and between media: the distance to the next medium box along
-    /// k's spatial direction, as <see cref="GordonMetric{TIndex}.FlatRunLength"/>; 0 otherwise.
+    /// k's spatial direction, as <see cref="GordonMetric{TIndex, TVelocity, TVolumes}.FlatRunLength"/>; 0 otherwise.
     /// </summary>
     [MethodImpl(MethodImplOptions.AggressiveInlining)]
     public double FlatRunLength(in Vector4d x, in Vector4d k)

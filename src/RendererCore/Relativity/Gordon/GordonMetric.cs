@@ -12,18 +12,27 @@ namespace XPrimeRay.RendererCore.Relativity.Gordon;
 /// <summary>
 /// Gordon's (1923) optical metric of a moving dielectric on flat spacetime, Cartesian chart (t, x, y, z), c = 1:
 /// ĝ_μν = η_μν + (1 − 1/n²) u_μ u_ν with index n(x) from <typeparamref name="TIndex"/> and 4-velocity
-/// u = γ(1, v(x)) of the medium; light follows null geodesics of ĝ. Closed-form inverse
+/// u = γ(1, v(x)) of the medium (v from <typeparamref name="TVelocity"/>); light follows null geodesics of ĝ. Closed-form inverse
 /// ĝ^μν = η^μν − (n² − 1) u^μ u^ν (from u·u = −1), exact first partials from ∇n and ∂v (static: ∂_t ĝ = 0).
 /// At rest ĝ = diag(−1/n², 1, 1, 1), conformal to −dt² + n²dx², whose null geodesics are Fermat's GRIN rays.
 /// </summary>
-public readonly struct GordonMetric<TIndex> : IMetricField where TIndex : struct, IRefractiveIndexField
+/// <remarks>
+/// One copy for every backend: the CPU instantiates it over the snapshot's <see cref="FieldSystem"/>,
+/// <see cref="MediumVelocityField"/> and <see cref="FieldVolumes"/>; a GPU kernel over device-buffer tables of the same
+/// data (<see cref="TableField{TTable}"/>, <see cref="FlatVelocityField{TRegions}"/>, <see cref="FlatFieldVolumes{TBoxes, TCells}"/>),
+/// which answer bit for bit alike.
+/// </remarks>
+public readonly struct GordonMetric<TIndex, TVelocity, TVolumes> : IMetricField
+    where TIndex : struct, IRefractiveIndexField
+    where TVelocity : struct, IMediumVelocity
+    where TVolumes : struct, IFieldVolumes
 {
     private readonly TIndex _index;
-    private readonly MediumVelocityField _velocity;
-    private readonly FieldVolumes _media;
-    private readonly bool _hasMedia;
+    private readonly TVelocity _velocity;
+    private readonly TVolumes _media;
+    private readonly byte _hasMedia; // a byte, not a bool: kernel arguments take blittable types only
 
-    public GordonMetric(TIndex index, MediumVelocityField velocity) { _index = index; _velocity = velocity; }
+    public GordonMetric(TIndex index, TVelocity velocity) { _index = index; _velocity = velocity; }
 
     /// <param name="index">n(x).</param>
     /// <param name="velocity">v(x) of the medium.</param>
@@ -31,13 +40,17 @@ public readonly struct GordonMetric<TIndex> : IMetricField where TIndex : struct
     /// The fields' support boxes, outside which n ≡ 1 exactly, so ĝ = η there whatever the velocity: rays cross the
     /// space between them in one straight segment (<see cref="FlatRunLength"/>). Without them nothing is assumed flat.
     /// </param>
-    public GordonMetric(TIndex index, MediumVelocityField velocity, FieldVolumes media)
+    public GordonMetric(TIndex index, TVelocity velocity, TVolumes media)
     {
-        _index = index; _velocity = velocity; _media = media; _hasMedia = true;
+        _index = index; _velocity = velocity; _media = media; _hasMedia = 1;
     }
 
     public TIndex Index => _index;
-    public MediumVelocityField Velocity => _velocity;
+    public TVelocity Velocity => _velocity;
+    /// <summary>The media boxes (meaningful only when <see cref="HasMedia"/>).</summary>
+    public TVolumes Media => _media;
+    /// <summary>Whether the metric was given media boxes (so it flies straight between them).</summary>
+    public bool HasMedia => _hasMedia != 0;
 
     public MetricChart Chart => MetricChart.Cartesian;
     public double HorizonRadius => 0;
@@ -65,7 +78,7 @@ public readonly struct GordonMetric<TIndex> : IMetricField where TIndex : struct
     /// </summary>
     public double FlatRunLength(in Vector4d x, in Vector4d k)
     {
-        if (!_hasMedia) return 0;
+        if (_hasMedia == 0) return 0;
         var p = new Double3(x[1], x[2], x[3]);
         var d = new Double3(k[1], k[2], k[3]);
         double len = d.Length();

@@ -20,11 +20,11 @@ public static class GordonTransportSelector
     {
         GeodesicSettings s = SettingsOf(snapshot.Render);
         if (snapshot.FieldGrid is { } grid)
-            consumer.Run<GeodesicTransport<GordonMetric<FieldGridIndex>, DormandPrince5<RayState4>>, GeodesicSegmentStart>(
+            consumer.Run<GeodesicTransport<GordonMetric<FieldGridIndex, MediumVelocityField, FieldVolumes>, DormandPrince5<RayState4>>, GeodesicSegmentStart>(
                 new(new(grid.AsField(), medium.Velocity), s));
         else
             // Exact n lets the media boxes bound where ĝ differs from η (the sampled grid's n is not exactly 1 outside).
-            consumer.Run<GeodesicTransport<GordonMetric<FieldSystem>, DormandPrince5<RayState4>>, GeodesicSegmentStart>(
+            consumer.Run<GeodesicTransport<GordonMetric<FieldSystem, MediumVelocityField, FieldVolumes>, DormandPrince5<RayState4>>, GeodesicSegmentStart>(
                 new(new(snapshot.FieldSystem, medium.Velocity, FieldVolumes.Of(snapshot)), s));
     }
 

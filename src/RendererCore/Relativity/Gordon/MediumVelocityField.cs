@@ -8,41 +8,37 @@ using XPrimeRay.RendererCore.Scene;
 namespace XPrimeRay.RendererCore.Relativity.Gordon;
 
 /// <summary>
-/// Where a velocity profile applies: a field's support (sphere or box of radius ROuter in its local frame),
-/// or all space.
+/// Where a velocity profile applies (a field's support, sphere or box of radius ROuter in its local frame, or all
+/// space) with the profile itself.
 /// </summary>
 public readonly struct VelocityRegion
 {
     public readonly VelocityProfile Profile;
-    public readonly Affine3 LocalFromWorld;
-    public readonly FieldShapeType Shape;
-    public readonly double Radius;
-    public readonly bool Unbounded;
+    public readonly VelocitySupport Support;
     /// <summary>World bounds of the support (Infinite when unbounded).</summary>
     public readonly Aabb3 Bounds;
 
     public VelocityRegion(VelocityProfile profile, Affine3 worldFromLocal, FieldShapeType shape, double radius)
     {
-        Profile = profile; LocalFromWorld = worldFromLocal.Inverse(); Shape = shape; Radius = radius; Unbounded = false;
+        Profile = profile;
+        Support = new VelocitySupport(worldFromLocal.Inverse(), shape, radius, unbounded: false);
         var local = new Aabb3(new Double3(-radius, -radius, -radius), new Double3(radius, radius, radius));
         Bounds = worldFromLocal.TransformBox(in local);
     }
 
     private VelocityRegion(VelocityProfile profile)
     {
-        Profile = profile; LocalFromWorld = Affine3.Identity; Shape = FieldShapeType.SphereRadial; Radius = double.PositiveInfinity;
-        Unbounded = true; Bounds = Aabb3.Infinite;
+        Profile = profile;
+        Support = new VelocitySupport(Affine3.Identity, FieldShapeType.SphereRadial, double.PositiveInfinity, unbounded: true);
+        Bounds = Aabb3.Infinite;
     }
 
     /// <summary>A profile that holds everywhere.</summary>
     public static VelocityRegion Everywhere(VelocityProfile profile) => new(profile);
 
-    public bool Contains(Double3 p)
-    {
-        if (Unbounded) return true;
-        Double3 q = LocalFromWorld.TransformPoint(p);
-        return Shape == FieldShapeType.SphereRadial ? q.Length() <= Radius : q.MaxAbsComponent() <= Radius;
-    }
+    public bool Unbounded => Support.Unbounded;
+
+    public bool Contains(Double3 p) => Support.Contains(p);
 }
 
 /// <summary>
@@ -51,7 +47,7 @@ public readonly struct VelocityRegion
 /// moving field's velocity ending at its own support is harmless; moving supports overlapping other media with
 /// n ≠ 1 make v jump there, a shock the adaptive integrator resolves only by rejecting steps.
 /// </summary>
-public readonly struct MediumVelocityField
+public readonly struct MediumVelocityField : IMediumVelocity
 {
     private readonly VelocityRegion[]? _regions;
 
@@ -81,11 +77,15 @@ public readonly struct MediumVelocityField
     /// <summary>v at <paramref name="p"/> and its Jacobian ∂v_i/∂x_j (zero at rest).</summary>
     public Double3 At(Double3 p, out VelocityGradient jacobian)
     {
-        VelocityRegion[]? regions = _regions;
-        if (regions is not null)
-            for (int i = 0; i < regions.Length; i++)
-                if (regions[i].Contains(p)) return regions[i].Profile.At(p, out jacobian);
+        if (_regions is { } regions) return VelocityLookup.At(new Lookup(regions), p, out jacobian);
         jacobian = default;
         return default;
+    }
+
+    private readonly struct Lookup(VelocityRegion[] regions) : IVelocityRegions
+    {
+        public int Count => regions.Length;
+        public bool Contains(int i, Double3 p) => regions[i].Support.Contains(p);
+        public Double3 At(int i, Double3 p, out VelocityGradient jacobian) => regions[i].Profile.At(p, out jacobian);
     }
 }
