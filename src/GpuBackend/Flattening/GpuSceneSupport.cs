@@ -84,7 +84,15 @@ public static class GpuSceneSupport
             return;
         }
         if (TransportSelector.HasMedia(snapshot))
-            throw Refuse("the scene places GRIN media on its metric (a curved Gordon medium), which the gpu backend does not trace");
+            throw Refuse($"the scene places GRIN media on its metric (fields {string.Join(", ", EnabledFields(snapshot))} on metric.type {snapshot.Metric.Kind} "
+                + "form a curved Gordon medium), which the gpu backend does not trace (it traces flat Gordon media, transportModel GordonGeodesic without a metric); "
+                + "remove the fields or the metric");
+    }
+
+    private static System.Collections.Generic.IEnumerable<string> EnabledFields(SceneSnapshot snapshot)
+    {
+        for (int i = 0; i < snapshot.Fields.Count; i++)
+            if ((snapshot.Fields.Flags[i] & FieldFlags.Disabled) == 0) yield return $"'{snapshot.Fields.Paths[i]}'";
     }
 
     private static bool IsSupported(MetricKind kind) =>

@@ -18,7 +18,7 @@ public sealed class RefusalTests(SharedDevice shared)
     [Theory]
     [InlineData("sphere-expression", "has an Expression curve")]
     [InlineData("analytic-bend", "render.transport AnalyticBend")]
-    [InlineData("kerr-lens", "GRIN media on its metric")]
+    [InlineData("kerr-lens", "on metric.type Kerr form a curved Gordon medium")]
     public void UnsupportedBundledScenesNameWhatIsMissing(string scene, string reason) =>
         Assert.Contains(reason, Refused(Scenes.Load(scene, 8, 8)));
 
