@@ -6,9 +6,9 @@ using XPrimeRay.RendererCore.CameraModel;
 using XPrimeRay.RendererCore.Common;
 using XPrimeRay.RendererCore.Fields;
 using XPrimeRay.RendererCore.Integrators;
-using XPrimeRay.RendererCore.Relativity.Metrics;
 using XPrimeRay.RendererCore.Relativity.Geodesics;
 using XPrimeRay.RendererCore.Relativity.Gordon;
+using XPrimeRay.RendererCore.Relativity.Metrics;
 using XPrimeRay.RendererCore.Snapshot;
 using XPrimeRay.RendererCore.Transport;
 using CpuGordonMetric = XPrimeRay.RendererCore.Relativity.Gordon.GordonMetric<XPrimeRay.RendererCore.Fields.FieldSystem,

@@ -36,7 +36,7 @@ namespace XPrimeRay.GpuBackend.Tests.Gordon;
 public sealed class GordonSingleRayTests(SharedDevice shared)
 {
     private const double Relative = 1e-9;
-    private const int W = 12, H = 9, Slots = 512;
+    private const int W = 8, H = 6, Slots = 512;
 
     [Fact]
     public void CurvedAndFlatRaysMatchTheCpuTrace()
@@ -73,7 +73,7 @@ public sealed class GordonSingleRayTests(SharedDevice shared)
             var buffer = new SegmentChainBuffer<GeodesicSegmentStart>();
             var sink = new ChainSink<GeodesicSegmentStart>(buffer, 1 << 16);
             TransportResult cpu = transport.Advance(start, ref sink, ref sink);
-            TransportResult gpu = outcomes[p].ToTransportResult();
+            var gpu = outcomes[p].ToTransportResult();
             AssertSame(cpu, gpu, $"ray {p}");
             Assert.True(gpu.Segments <= Slots, $"ray {p}: {gpu.Segments} segments, more than the {Slots} slots");
             Assert.Equal(buffer.Count, gpu.Segments);

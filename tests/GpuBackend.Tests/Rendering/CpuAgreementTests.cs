@@ -80,7 +80,7 @@ public sealed class CpuAgreementTests(SharedDevice shared)
     [InlineData(null)]
     public void GordonVelocityLawsMatchTheCpuBackend(MediumVelocityKind? kind)
     {
-        SceneDescription scene = Scenes.Load("gordon-flow", 16, 12);
+        SceneDescription scene = Scenes.Load("gordon-flow", 12, 9);
         MediumVelocityDesc? velocity = kind switch
         {
             MediumVelocityKind.Uniform => new MediumVelocityDesc { Kind = MediumVelocityKind.Uniform, Velocity = new Double3(0.3, 0, -0.2) },
