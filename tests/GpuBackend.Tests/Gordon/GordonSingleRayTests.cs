@@ -87,7 +87,7 @@ public sealed class GordonSingleRayTests(SharedDevice shared)
             double turn = (gpu.Final.Direction - start.Direction).Length();
             if (turn > 1e-6) { bent++; continue; }
             // Missed the medium: the straight line is the oracle. The end lies on it; the final direction is the transport's central
-            // difference of the embedding with ε = 1e-6·(1 + |x|), whose rounding is ~1e-16/1e-6 = 1e-10 (measured ≤ 1.9e-11).
+            // difference of the embedding with ε = 1e-6·(1 + |x|), whose rounding is ~1e-16/1e-6 = 1e-10 (measured 1.8e-11 on ray 0).
             straight++;
             Double3 q = gpu.Final.Position - start.Position;
             Assert.True((q - start.Direction * Double3.Dot(q, start.Direction)).Length() <= 1e-12 * (1 + q.Length()), $"ray {p} ended off its straight line");
