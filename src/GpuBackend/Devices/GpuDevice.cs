@@ -36,8 +36,9 @@ public sealed class GpuDevice : IDisposable
     /// <paramref name="notice"/> with <see cref="CpuFallbackNotice"/> in that case.
     /// </summary>
     /// <remarks>
-    /// CUDA kernels are compiled with NVIDIA's libdevice (<c>LibDevice()</c>, from the CUDA toolkit), which supplies the double
-    /// precision pow the step controller calls: ILGPU's PTX backend has no pow of its own. The CPU accelerator compiles with
+    /// CUDA kernels are compiled with <see cref="DeviceMathIntrinsics"/>: the double-precision exp, log, pow and trigonometry that
+    /// PTX has no instruction for run as RendererCore's <c>DeviceMath</c> routines, so no CUDA toolkit (libdevice) is needed and
+    /// <see cref="PtxCompiler"/> checks the same PTX on machines without a card. The CPU accelerator compiles with
     /// conservative inlining: ILGPU's default inlines the whole transport into one function, which took 115 s to compile
     /// the Kerr kernel on this project's loaded 2-core machine against 0.8 s conservatively, for the same results.
     /// </remarks>
@@ -45,13 +46,7 @@ public sealed class GpuDevice : IDisposable
     {
         if (!forceCpu && HasCudaDevice())
         {
-            Context cuda;
-            try { cuda = Context.Create(builder => builder.Cuda().LibDevice()); }
-            catch (Exception e)
-            {
-                throw new InvalidOperationException("gpu backend: a CUDA device is present but ILGPU could not load NVIDIA libdevice (CUDA toolkit), which " +
-                    "the kernels need for double-precision pow; install the CUDA toolkit, or render with --backend core", e);
-            }
+            Context cuda = Context.Create(builder => DeviceMathIntrinsics.Register(builder.Cuda()));
             try { return new GpuDevice(cuda, cuda.CreateCudaAccelerator(0)); }
             catch { cuda.Dispose(); throw; }
         }
