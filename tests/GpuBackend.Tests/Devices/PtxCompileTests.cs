@@ -7,6 +7,7 @@ using XPrimeRay.GpuBackend.Flattening;
 using XPrimeRay.GpuBackend.Grin;
 using XPrimeRay.GpuBackend.Kernels;
 using XPrimeRay.GpuBackend.Tests.Support;
+using XPrimeRay.GpuBackend.Traversal;
 using XPrimeRay.RendererCore.Fields;
 using XPrimeRay.RendererCore.Integrators;
 using XPrimeRay.RendererCore.Relativity.Geodesics;
@@ -42,6 +43,8 @@ public sealed class PtxCompileTests
         foreach (string name in GrinScenes)
             TransportSelector.Run(SnapshotBuilder.Build(Scenes.Load(name, 8, 6)), new GrinKernels(kernels));
         Assert.True(kernels.Count >= 4, $"expected the geodesic and GRIN kernels, found {kernels.Count}");
+        MethodInfo blas = typeof(BlasHitKernel).GetMethod(nameof(BlasHitKernel.ClosestHits))!;
+        kernels[Key(blas)] = blas;
 
         using var ptx = new PtxCompiler();
         var failures = new List<string>();

@@ -7,7 +7,8 @@ using XPrimeRay.RendererCore.Common;
 namespace XPrimeRay.RendererCore.Accel.Mesh;
 
 /// <summary>
-/// Per-segment set-up of a conservative slab test against the float boxes of <see cref="BlasNode"/>, in double.
+/// Per-segment set-up of a conservative slab test against the float boxes of <see cref="BlasNode"/>, in double: AVX where
+/// the CPU has it, otherwise <see cref="SlabPlanes"/> (the scalar form GPU kernels run), with the same numbers.
 /// </summary>
 /// <remarks>
 /// Every box is grown by <c>pad</c> on each side (folded into per-axis near/far origins, so it costs nothing
@@ -21,35 +22,18 @@ internal readonly struct SlabTest
     /// <summary>Box growth as a fraction of max(|A|∞, |B|∞, mesh scale): ≈ 10⁻⁹, about 4·10⁶ ulps of double.</summary>
     public const double RelativePad = 1.0 / (1L << 30);
 
-    private readonly double _ix, _iy, _iz;
-    private readonly double _nx, _ny, _nz; // origins for the near planes
-    private readonly double _fx, _fy, _fz; // origins for the far planes
-    private readonly int _nearX, _nearY, _nearZ; // float offset of the near plane in a node (0..2 min, 4..6 max)
+    private readonly SlabPlanes _planes;
     // AVX path: lanes x, y, z, and a dead lane whose inverse is 0 (so it yields t = 0, the t ≥ 0 clamp).
     private readonly Vector256<double> _inv, _minOrigin, _maxOrigin;
 
     public SlabTest(Double3 a, Double3 b, double sceneScale)
     {
-        Double3 d = b - a;
-        double pad = RelativePad * Math.Max(sceneScale, Math.Max(a.MaxAbsComponent(), b.MaxAbsComponent()));
-        Axis(a.X, d.X, pad, out _ix, out _nx, out _fx, out _nearX, 0);
-        Axis(a.Y, d.Y, pad, out _iy, out _ny, out _fy, out _nearY, 1);
-        Axis(a.Z, d.Z, pad, out _iz, out _nz, out _fz, out _nearZ, 2);
+        _planes = new SlabPlanes(a, b, sceneScale);
+        double pad = _planes.Pad;
         // Min planes are grown by −pad, max planes by +pad, whatever the direction's sign.
-        _inv = Vector256.Create(_ix, _iy, _iz, 0);
+        _inv = Vector256.Create(_planes.Ix, _planes.Iy, _planes.Iz, 0);
         _minOrigin = Vector256.Create(a.X + pad, a.Y + pad, a.Z + pad, 0);
         _maxOrigin = Vector256.Create(a.X - pad, a.Y - pad, a.Z - pad, 0);
-    }
-
-    private static void Axis(double o, double d, double pad, out double inv, out double near, out double far, out int nearOffset, int axis)
-    {
-        if (d == 0 || double.IsNaN(d)) d = 1e-300;
-        inv = 1.0 / d;
-        bool positive = inv > 0;
-        // Near plane min − pad: (min − pad − o)·inv = (min − (o + pad))·inv; mirror for a negative direction.
-        near = positive ? o + pad : o - pad;
-        far = positive ? o - pad : o + pad;
-        nearOffset = positive ? axis : axis + 4;
     }
 
     /// <summary>Whether the padded box meets the segment within [0, <paramref name="tMax"/>]; entry parameter out.</summary>
@@ -57,21 +41,7 @@ internal readonly struct SlabTest
     public bool Hit(ref BlasNode node, double tMax, out double tNear)
     {
         if (Avx.IsSupported) return HitAvx(ref node, tMax, out tNear);
-        ref float f = ref Unsafe.As<BlasNode, float>(ref node);
-        double tnx = (Unsafe.Add(ref f, _nearX) - _nx) * _ix;
-        double tfx = (Unsafe.Add(ref f, _nearX ^ 4) - _fx) * _ix;
-        double tny = (Unsafe.Add(ref f, _nearY) - _ny) * _iy;
-        double tfy = (Unsafe.Add(ref f, _nearY ^ 4) - _fy) * _iy;
-        double tnz = (Unsafe.Add(ref f, _nearZ) - _nz) * _iz;
-        double tfz = (Unsafe.Add(ref f, _nearZ ^ 4) - _fz) * _iz;
-        double tn = tnx > tny ? tnx : tny;
-        tn = tn > tnz ? tn : tnz;
-        tn = tn > 0 ? tn : 0;
-        double tf = tfx < tfy ? tfx : tfy;
-        tf = tf < tfz ? tf : tfz;
-        tf = tf < tMax ? tf : tMax;
-        tNear = tn;
-        return tn <= tf;
+        return _planes.Hit(in node, tMax, out tNear);
     }
 
     /// <summary>

@@ -109,6 +109,12 @@ public sealed class TriangleBvh
     /// <summary>Mesh triangle index of every leaf slot.</summary>
     public ReadOnlySpan<int> TriangleOrder => _slotTriangle;
 
+    /// <summary>Leaf-slot corners in <see cref="WatertightBatch"/> groups of four slots (with <see cref="Nodes"/> and <see cref="TriangleOrder"/>, the flat arrays device kernels upload).</summary>
+    internal ReadOnlySpan<float> CornerGroups => _corners;
+
+    /// <summary>The mesh scale the slab test's pad is relative to (max |coordinate| of <see cref="Bounds"/>).</summary>
+    internal double Scale => _scale;
+
     /// <summary>The eight-wide tree the straight-segment queries run on (null for an empty mesh).</summary>
     internal WideBvh? Wide => _wide;
 

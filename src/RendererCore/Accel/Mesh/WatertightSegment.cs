@@ -60,6 +60,27 @@ internal readonly struct WatertightSegment
         return Finish(ax, ay, az, bx, by, bz, cx, cy, cz, tMax, out t, out u, out v);
     }
 
+    /// <summary>
+    /// <see cref="Intersect"/> on corners passed by value (no unsafe reads: the form GPU kernels run); the same arithmetic, so
+    /// the same t, u, v and verdict bit for bit.
+    /// </summary>
+    public bool IntersectCorners(float x0, float y0, float z0, float x1, float y1, float z1, float x2, float y2, float z2, double tMax,
+        out double t, out double u, out double v)
+    {
+        double az = Pick(Kz, x0, y0, z0) - Oz;
+        double bz = Pick(Kz, x1, y1, z1) - Oz;
+        double cz = Pick(Kz, x2, y2, z2) - Oz;
+        double ax = (Pick(Kx, x0, y0, z0) - Ox) - Sx * az;
+        double ay = (Pick(Ky, x0, y0, z0) - Oy) - Sy * az;
+        double bx = (Pick(Kx, x1, y1, z1) - Ox) - Sx * bz;
+        double by = (Pick(Ky, x1, y1, z1) - Oy) - Sy * bz;
+        double cx = (Pick(Kx, x2, y2, z2) - Ox) - Sx * cz;
+        double cy = (Pick(Ky, x2, y2, z2) - Oy) - Sy * cz;
+        return Finish(ax, ay, az, bx, by, bz, cx, cy, cz, tMax, out t, out u, out v);
+    }
+
+    private static float Pick(int axis, float x, float y, float z) => axis == 0 ? x : axis == 1 ? y : z;
+
     [MethodImpl(MethodImplOptions.AggressiveInlining)]
     private bool Finish(double ax, double ay, double az, double bx, double by, double bz, double cx, double cy, double cz,
         double tMax, out double t, out double u, out double v)
