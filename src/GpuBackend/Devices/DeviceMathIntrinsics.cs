@@ -30,6 +30,7 @@ public static class DeviceMathIntrinsics
         m.RegisterUnaryArithmetic(UnaryArithmeticKind.SinF, BasicValueType.Float64, Redirect(nameof(DeviceMath.Sin)));
         m.RegisterUnaryArithmetic(UnaryArithmeticKind.CosF, BasicValueType.Float64, Redirect(nameof(DeviceMath.Cos)));
         m.RegisterUnaryArithmetic(UnaryArithmeticKind.AtanF, BasicValueType.Float64, Redirect(nameof(DeviceMath.Atan)));
+        m.RegisterUnaryArithmetic(UnaryArithmeticKind.AsinF, BasicValueType.Float64, Redirect(nameof(DeviceMath.Asin)));
         m.RegisterUnaryArithmetic(UnaryArithmeticKind.AcosF, BasicValueType.Float64, Redirect(nameof(DeviceMath.Acos)));
         m.RegisterBinaryArithmetic(BinaryArithmeticKind.Atan2F, BasicValueType.Float64, Redirect(nameof(DeviceMath.Atan2)));
         return builder;

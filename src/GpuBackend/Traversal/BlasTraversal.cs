@@ -17,9 +17,13 @@ public static class BlasTraversal
     public const int StackSize = TriangleBvh.MaxDepth;
 
     /// <summary>The first hit on a→b; false (and a default hit) when there is none.</summary>
-    public static bool ClosestHit(in DeviceBlas blas, Double3 a, Double3 b, out MeshHit hit)
+    public static bool ClosestHit(in DeviceBlas blas, Double3 a, Double3 b, out MeshHit hit) => ClosestHit(in blas, a, b, out hit, out _);
+
+    /// <summary>As above, also giving the leaf slot of the hit triangle (whose corners <see cref="Corner"/> reads).</summary>
+    public static bool ClosestHit(in DeviceBlas blas, Double3 a, Double3 b, out MeshHit hit, out int hitSlot)
     {
         hit = default;
+        hitSlot = -1;
         if (blas.Nodes.Length == 0) return false;
         var slab = new SlabPlanes(a, b, blas.Scale);
         var seg = new WatertightSegment(a, b);
@@ -38,7 +42,7 @@ public static class BlasTraversal
                 {
                     if (!TestSlot(in blas, in seg, s, best, out double t, out double u, out double v)) continue;
                     int tri = blas.SlotTriangles[s];
-                    if (t < best || bestTri < 0 || tri < bestTri) { best = t; bu = u; bv = v; bestTri = tri; }
+                    if (t < best || bestTri < 0 || tri < bestTri) { best = t; bu = u; bv = v; bestTri = tri; hitSlot = s; }
                 }
             }
             else
@@ -70,6 +74,13 @@ public static class BlasTraversal
         if (bestTri < 0) return false;
         hit = new MeshHit(bestTri, best, bu, bv);
         return true;
+    }
+
+    /// <summary>Corner <paramref name="corner"/> (0‥2) of the triangle in leaf slot <paramref name="slot"/>, exactly as the mesh stores it.</summary>
+    public static Double3 Corner(in DeviceBlas blas, int slot, int corner)
+    {
+        int g = WatertightBatch.IndexOf(slot, 3 * corner);
+        return new Double3(blas.Corners[g], blas.Corners[g + 4], blas.Corners[g + 8]);
     }
 
     /// <summary>The watertight test of leaf slot <paramref name="slot"/>, its nine corner coordinates read from their group.</summary>

@@ -3,7 +3,7 @@ using System;
 namespace XPrimeRay.RendererCore.Common;
 
 /// <summary>
-/// Double-precision exp, log, pow, sin, cos, atan, atan2 and acos from additions, multiplications, one division, FMA and bit moves only: the forms a GPU
+/// Double-precision exp, log, pow, sin, cos, atan, atan2, asin and acos from additions, multiplications, one division, FMA and bit moves only: the forms a GPU
 /// kernel compiler can emit where the device has no such instruction (PTX has none for double exp, log, pow or trigonometry, and ILGPU
 /// would otherwise need NVIDIA libdevice). The physics keeps calling <see cref="Math"/>; the GPU backend redirects those calls
 /// here when it compiles for CUDA, so CPU results are unchanged.
@@ -15,11 +15,11 @@ namespace XPrimeRay.RendererCore.Common;
 /// to s²³ (truncation ≈ 10⁻¹⁹), plus e·ln 2 in two parts. pow: exp(y·log x) with log x kept as a head and a tail, and
 /// y·log x formed with an FMA error term, so the result's error grows with |y| only through log m's own rounding.
 /// sin/cos: x = q·π/2 + r with π/2 in three parts, Taylor polynomials on |r| ≤ π/4 (to r¹⁷ and r¹⁸). atan: 1/x above 1,
-/// π/4 + atan((a − 1)/(a + 1)) above tan(π/8), then the series to t⁴³; atan2 and acos from it.</para>
+/// π/4 + atan((a − 1)/(a + 1)) above tan(π/8), then the series to t⁴³; atan2, asin and acos from it.</para>
 /// <para><b>Accuracy</b> (measured against <see cref="Math"/> by the GPU backend's tests, see docs/VALIDATION.md): exp within
 /// 1 ulp over [−708, 708], log within 1 ulp over [10⁻³⁰⁷, 10³⁰⁷], pow within 2 ulp for x ∈ [10⁻¹², 10¹²], |y| ≤ 8 (the step
 /// controller's err^(−1/(order+1)) and the GRIN Power law's (1 − u)^b); sin and cos within 1 ulp (10⁻¹⁷ absolute near their
-/// zeros) for angles up to 4π, atan within 2 ulp, atan2 and acos within 3 ulp. Subnormal results of exp lose their last bits to a
+/// zeros) for angles up to 4π, atan within 2 ulp, atan2, asin and acos within 3 ulp. Subnormal results of exp lose their last bits to a
 /// second rounding. Special values follow IEEE 754 / <see cref="Math"/> (NaN, ±∞, 0, pow's negative bases with integer y).</para>
 /// </remarks>
 public static class DeviceMath
@@ -120,6 +120,13 @@ public static class DeviceMath
     {
         if (!(Math.Abs(x) <= 1)) return double.NaN;
         return Atan2(Math.Sqrt((1 - x) * (1 + x)), x);
+    }
+
+    /// <summary>asin <paramref name="x"/> ∈ [−π/2, π/2] (NaN outside [−1, 1]).</summary>
+    public static double Asin(double x)
+    {
+        if (!(Math.Abs(x) <= 1)) return double.NaN;
+        return Atan2(x, Math.Sqrt((1 - x) * (1 + x)));
     }
 
     /// <summary>x = q·π/2 + r, |r| ≤ π/4; returns q mod 4.</summary>

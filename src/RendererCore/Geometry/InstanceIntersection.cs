@@ -16,39 +16,51 @@ namespace XPrimeRay.RendererCore.Geometry;
 internal static class InstanceIntersection
 {
     /// <summary>Chord A→B against analytic instance <paramref name="i"/>.</summary>
-    public static bool Analytic(InstanceSOA instances, int i, in RaySeg seg, out GeometryHit hit)
+    public static bool Analytic(InstanceSOA instances, int i, in RaySeg seg, out GeometryHit hit) =>
+        Analytic(instances.Kind[i], instances.ShapeParam[i], in instances.LocalFromWorld[i], i, in seg, out hit);
+
+    /// <summary>As above from the instance's values.</summary>
+    public static bool Analytic(PrimitiveKind kind, double shapeParam, in Affine3 localFromWorld, int i, in RaySeg seg, out GeometryHit hit)
     {
-        ref readonly Affine3 localFromWorld = ref instances.LocalFromWorld[i];
         Double3 o = localFromWorld.TransformPoint(seg.A);
         Double3 d = localFromWorld.TransformVector(seg.B - seg.A);
-        if (!LocalPrimitive.Intersect(instances.Kind[i], instances.ShapeParam[i], o, d, 0, 1, out PrimitiveHit h))
+        if (!LocalPrimitive.Intersect(kind, shapeParam, o, d, 0, 1, out PrimitiveHit h))
         {
             hit = default;
             return false;
         }
-        hit = new GeometryHit
-        {
-            T = h.T,
-            Position = seg.A + (seg.B - seg.A) * h.T,
-            Normal = PrimitiveNormals.LocalToWorld(localFromWorld, h.LocalNormal),
-            InstanceIndex = i,
-            PrimitiveId = -1,
-            U = h.U,
-            V = h.V,
-        };
+        hit = FromPrimitive(in localFromWorld, i, in seg, in h);
         return true;
     }
+
+    /// <summary>The world hit for a local primitive hit on the instance-space chord (what device kernels call after their own dispatch by kind).</summary>
+    public static GeometryHit FromPrimitive(in Affine3 localFromWorld, int i, in RaySeg seg, in PrimitiveHit h) => new()
+    {
+        T = h.T,
+        Position = seg.A + (seg.B - seg.A) * h.T,
+        Normal = PrimitiveNormals.LocalToWorld(localFromWorld, h.LocalNormal),
+        InstanceIndex = i,
+        PrimitiveId = -1,
+        U = h.U,
+        V = h.V,
+    };
 
     /// <summary>The world hit for a triangle hit found on the instance-space chord (affine maps keep the chord parameter).</summary>
     public static GeometryHit FromMesh(InstanceSOA instances, int i, TriangleMesh mesh, in RaySeg seg, in MeshHit h)
     {
         mesh.TryGetTriangle(h.Triangle, out Double3 v0, out Double3 v1, out Double3 v2);
+        return FromMesh(in instances.LocalFromWorld[i], i, v0, v1, v2, in seg, in h);
+    }
+
+    /// <summary>As above from the hit triangle's corners (the form device kernels call, reading them from the BLAS leaf).</summary>
+    public static GeometryHit FromMesh(in Affine3 localFromWorld, int i, Double3 v0, Double3 v1, Double3 v2, in RaySeg seg, in MeshHit h)
+    {
         var localNormal = Double3.Cross(v1 - v0, v2 - v0);
         return new GeometryHit
         {
             T = h.T,
             Position = seg.A + (seg.B - seg.A) * h.T,
-            Normal = PrimitiveNormals.LocalToWorld(instances.LocalFromWorld[i], localNormal),
+            Normal = PrimitiveNormals.LocalToWorld(localFromWorld, localNormal),
             InstanceIndex = i,
             PrimitiveId = h.Triangle,
             U = h.U,

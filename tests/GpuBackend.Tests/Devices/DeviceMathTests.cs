@@ -86,13 +86,13 @@ public sealed class DeviceMathTests
 
     /// <summary>
     /// Bounds: atan 2 ulp (the reduced argument's division and the π/4 or π/2 offset each round once); atan2 3 ulp (the
-    /// quotient's rounding and, for x &lt; 0, π − t's on top); acos 3 ulp (atan2 of a rounded square root). Measured: 2, 3, 3.
+    /// quotient's rounding and, for x &lt; 0, π − t's on top); acos and asin 3 ulp (atan2 of a rounded square root). Measured: 2, 3, 3, 3.
     /// </summary>
     [Fact]
-    public void AtanAtan2AndAcosAreWithinAFewUlpOfMath()
+    public void AtanAtan2AcosAndAsinAreWithinAFewUlpOfMath()
     {
         var rng = new Random(17);
-        long atan = 0, atan2 = 0, acos = 0;
+        long atan = 0, atan2 = 0, acos = 0, asin = 0;
         for (int i = 0; i < Points; i++)
         {
             double x = Math.Pow(10, (rng.NextDouble() * 2 - 1) * 6) * (rng.Next(2) == 0 ? -1 : 1);
@@ -100,8 +100,9 @@ public sealed class DeviceMathTests
             atan = Math.Max(atan, Ulps(DeviceMath.Atan(x), Math.Atan(x)));
             atan2 = Math.Max(atan2, Ulps(DeviceMath.Atan2(y, x), Math.Atan2(y, x)));
             acos = Math.Max(acos, Ulps(DeviceMath.Acos(c), Math.Acos(c)));
+            asin = Math.Max(asin, Ulps(DeviceMath.Asin(c), Math.Asin(c)));
         }
-        Assert.True(atan <= 2 && atan2 <= 3 && acos <= 3, $"atan {atan}, atan2 {atan2}, acos {acos} ulp");
+        Assert.True(atan <= 2 && atan2 <= 3 && acos <= 3 && asin <= 3, $"atan {atan}, atan2 {atan2}, acos {acos}, asin {asin} ulp");
     }
 
     [Theory]

@@ -45,6 +45,8 @@ public sealed class PtxCompileTests
         Assert.True(kernels.Count >= 4, $"expected the geodesic and GRIN kernels, found {kernels.Count}");
         MethodInfo blas = typeof(BlasHitKernel).GetMethod(nameof(BlasHitKernel.ClosestHits))!;
         kernels[Key(blas)] = blas;
+        MethodInfo geometry = typeof(GeometryHitKernel).GetMethod(nameof(GeometryHitKernel.ClosestHits))!;
+        kernels[Key(geometry)] = geometry;
 
         using var ptx = new PtxCompiler();
         var failures = new List<string>();

@@ -26,7 +26,7 @@ public static class Annulus
         if (phi < 0) phi += 2 * Math.PI;
         double u = phi / (2 * Math.PI);
         double v = (Math.Sqrt(r2) - innerRadius) / (1 - innerRadius);
-        hit = new PrimitiveHit(t, Double3.UnitY, u >= 1 ? 0 : u, Math.Clamp(v, 0.0, 1.0));
+        hit = new PrimitiveHit(t, Double3.UnitY, u >= 1 ? 0 : u, ScalarMath.Clamp(v, 0.0, 1.0));
         return true;
     }
 }

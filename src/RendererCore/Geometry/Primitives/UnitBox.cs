@@ -52,9 +52,9 @@ public static class UnitBox
         else return false;
 
         Double3 p = origin + delta * t;
-        double px = faceAxis == 0 ? outward * HalfExtent : Math.Clamp(p.X, -HalfExtent, HalfExtent);
-        double py = faceAxis == 1 ? outward * HalfExtent : Math.Clamp(p.Y, -HalfExtent, HalfExtent);
-        double pz = faceAxis == 2 ? outward * HalfExtent : Math.Clamp(p.Z, -HalfExtent, HalfExtent);
+        double px = faceAxis == 0 ? outward * HalfExtent : ScalarMath.Clamp(p.X, -HalfExtent, HalfExtent);
+        double py = faceAxis == 1 ? outward * HalfExtent : ScalarMath.Clamp(p.Y, -HalfExtent, HalfExtent);
+        double pz = faceAxis == 2 ? outward * HalfExtent : ScalarMath.Clamp(p.Z, -HalfExtent, HalfExtent);
         var onFace = new Double3(px, py, pz);
         Double3 n = faceAxis == 0 ? new Double3(outward, 0, 0) : faceAxis == 1 ? new Double3(0, outward, 0) : new Double3(0, 0, outward);
         hit = new PrimitiveHit(t, n, onFace[(faceAxis + 1) % 3] + HalfExtent, onFace[(faceAxis + 2) % 3] + HalfExtent);

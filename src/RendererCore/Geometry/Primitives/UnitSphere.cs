@@ -51,7 +51,7 @@ public static class UnitSphere
         double phi = Math.Atan2(n.Z, n.X);
         if (phi < 0) phi += 2 * Math.PI;
         double u = phi / (2 * Math.PI);
-        double v = 0.5 + Math.Asin(Math.Clamp(n.Y, -1.0, 1.0)) / Math.PI;
+        double v = 0.5 + Math.Asin(ScalarMath.Clamp(n.Y, -1.0, 1.0)) / Math.PI;
         hit = new PrimitiveHit(t, n, u >= 1 ? 0 : u, v);
         return true;
     }
