@@ -1,3 +1,4 @@
+using System;
 using ILGPU;
 using XPrimeRay.RendererCore.Accel.Mesh;
 using XPrimeRay.RendererCore.Common;
@@ -74,6 +75,49 @@ public static class BlasTraversal
         if (bestTri < 0) return false;
         hit = new MeshHit(bestTri, best, bu, bv);
         return true;
+    }
+
+    /// <summary>
+    /// Whether some triangle's exact float box, grown by <paramref name="radius"/>, meets a→b (<see cref="Aabb3.OverlapsSegment"/>):
+    /// <see cref="TriangleBvh.QueryCapsule{TVisitor}"/> stopped at its first triangle, the mesh half of the capsule-touches test.
+    /// </summary>
+    public static bool AnyCapsule(in DeviceBlas blas, Double3 a, Double3 b, double radius)
+    {
+        if (blas.Nodes.Length == 0 || !blas.Nodes[0].Bounds.OverlapsSegment(a, b, radius)) return false;
+        ArrayView<int> stack = LocalMemory.Allocate<int>(StackSize);
+        int sp = 0, current = 0;
+        while (true)
+        {
+            BlasNode node = blas.Nodes[current];
+            bool descended = false;
+            if (node.Count > 0)
+            {
+                int end = node.LeftOrFirst + node.Count;
+                for (int s = node.LeftOrFirst; s < end; s++)
+                    if (SlotBox(in blas, s).OverlapsSegment(a, b, radius)) return true;
+            }
+            else
+            {
+                int left = node.LeftOrFirst;
+                bool hitL = blas.Nodes[left].Bounds.OverlapsSegment(a, b, radius), hitR = blas.Nodes[left + 1].Bounds.OverlapsSegment(a, b, radius);
+                if (hitL && hitR) { stack[sp++] = left + 1; current = left; descended = true; }
+                else if (hitL) { current = left; descended = true; }
+                else if (hitR) { current = left + 1; descended = true; }
+            }
+            if (descended) continue;
+            if (sp == 0) return false;
+            current = stack[--sp];
+        }
+    }
+
+    /// <summary>The exact float box of the triangle in leaf slot <paramref name="slot"/> (as the CPU BLAS forms it).</summary>
+    private static Aabb3 SlotBox(in DeviceBlas blas, int slot)
+    {
+        ArrayView<float> c = blas.Corners;
+        int g = WatertightBatch.IndexOf(slot, 0);
+        return new Aabb3(
+            new Double3(MathF.Min(c[g], MathF.Min(c[g + 12], c[g + 24])), MathF.Min(c[g + 4], MathF.Min(c[g + 16], c[g + 28])), MathF.Min(c[g + 8], MathF.Min(c[g + 20], c[g + 32]))),
+            new Double3(MathF.Max(c[g], MathF.Max(c[g + 12], c[g + 24])), MathF.Max(c[g + 4], MathF.Max(c[g + 16], c[g + 28])), MathF.Max(c[g + 8], MathF.Max(c[g + 20], c[g + 32]))));
     }
 
     /// <summary>Corner <paramref name="corner"/> (0‥2) of the triangle in leaf slot <paramref name="slot"/>, exactly as the mesh stores it.</summary>

@@ -57,6 +57,53 @@ public static class DeviceGeometryQuery
         }
     }
 
+    /// <summary>
+    /// <see cref="BVHGeometryQueryProvider.CapsuleTouchesSurface"/> on the device: conservative, false only if no surface lies
+    /// within <see cref="RaySeg.RadiusBound"/> of the chord; the same candidates and the same per-instance tests as the CPU.
+    /// </summary>
+    public static bool CapsuleTouchesSurface(in DeviceGeometry g, in RaySeg segment)
+    {
+        if (g.HasTlas == 0) return false;
+        Double3 a = segment.A, b = segment.B;
+        double radius = segment.RadiusBound;
+        for (int k = 0; k < g.UnboundedBoxes.Length; k++)
+            if (g.UnboundedBoxes[k].OverlapsSegment(a, b, radius) && Touches(in g, g.InstanceOfEntity[g.UnboundedItems[k]], in segment)) return true;
+        if (g.TlasNodes.Length == 0 || !g.TlasNodes[0].Bounds.OverlapsSegment(a, b, radius)) return false;
+        ArrayView<int> stack = LocalMemory.Allocate<int>(AabbBvh.MaxDepth);
+        int sp = 0, current = 0;
+        while (true)
+        {
+            BvhNode node = g.TlasNodes[current];
+            bool descended = false;
+            if (node.Count > 0)
+            {
+                int end = node.LeftOrFirst + node.Count;
+                for (int s = node.LeftOrFirst; s < end; s++)
+                    if (g.SlotBoxes[s].OverlapsSegment(a, b, radius) && Touches(in g, g.InstanceOfEntity[g.SlotItems[s]], in segment)) return true;
+            }
+            else
+            {
+                int left = node.LeftOrFirst;
+                bool hitL = g.TlasNodes[left].Bounds.OverlapsSegment(a, b, radius), hitR = g.TlasNodes[left + 1].Bounds.OverlapsSegment(a, b, radius);
+                if (hitL && hitR) { stack[sp++] = left + 1; current = left; descended = true; }
+                else if (hitL) { current = left; descended = true; }
+                else if (hitR) { current = left + 1; descended = true; }
+            }
+            if (descended) continue;
+            if (sp == 0) return false;
+            current = stack[--sp];
+        }
+    }
+
+    private static bool Touches(in DeviceGeometry g, int i, in RaySeg seg)
+    {
+        Affine3 l = g.LocalFromWorld[i];
+        if (g.Kind[i] != PrimitiveKind.Mesh) return InstanceIntersection.AnalyticCapsuleTouches(g.Kind[i], in l, seg.A, seg.B, seg.RadiusBound);
+        Double3 la = l.TransformPoint(seg.A), lb = l.TransformPoint(seg.B);
+        DeviceBlas blas = g.Blas(g.MeshId[i]);
+        return BlasTraversal.AnyCapsule(in blas, la, lb, InstanceIntersection.CapsuleRadius(in l, la, lb, seg.RadiusBound));
+    }
+
     /// <summary><see cref="LocalPrimitive.Intersect"/>'s dispatch on t ∈ [0, 1] without its throwing default arm (kernels cannot throw; kinds come from the snapshot).</summary>
     private static bool IntersectPrimitive(PrimitiveKind kind, double shapeParam, Double3 o, Double3 d, out PrimitiveHit hit)
     {

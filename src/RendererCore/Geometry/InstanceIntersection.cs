@@ -77,35 +77,36 @@ internal static class InstanceIntersection
     /// <paramref name="radius"/> of the world chord a→b. Tested in local space with the radius grown by the
     /// inverse transform's largest stretch.
     /// </summary>
-    public static bool AnalyticCapsuleTouches(InstanceSOA instances, int i, Double3 a, Double3 b, double radius)
+    public static bool AnalyticCapsuleTouches(InstanceSOA instances, int i, Double3 a, Double3 b, double radius) =>
+        AnalyticCapsuleTouches(instances.Kind[i], in instances.LocalFromWorld[i], a, b, radius);
+
+    /// <summary>As above from the instance's kind and inverse transform (the form device kernels call).</summary>
+    public static bool AnalyticCapsuleTouches(PrimitiveKind kind, in Affine3 l, Double3 a, Double3 b, double radius)
     {
-        ref readonly Affine3 l = ref instances.LocalFromWorld[i];
         Double3 la = l.TransformPoint(a), lb = l.TransformPoint(b);
-        double r = radius * l.MaxStretchBound() * (1 + 1e-12) + 1e-12 * (1 + la.MaxAbsComponent() + lb.MaxAbsComponent());
-        switch (instances.Kind[i])
+        double r = CapsuleRadius(in l, la, lb, radius);
+        if (kind == PrimitiveKind.Sphere)
         {
-            case PrimitiveKind.Sphere:
-            {
-                // Surface |x| = 1 within r of the chord iff the chord's nearest point is inside 1 + r and its
-                // farthest point (an endpoint: |x| is convex) outside 1 − r.
-                double near = DistanceToOrigin(la, lb), far = Math.Max(la.Length(), lb.Length());
-                return near <= 1 + r && far >= 1 - r;
-            }
-            case PrimitiveKind.Plane:
-                return PlaneWithin(la.Y, lb.Y, r);
-            case PrimitiveKind.Disk:
-                return PlaneWithin(la.Y, lb.Y, r) && Annulus.LocalBounds.OverlapsSegment(la, lb, r);
-            default:
-                return LocalPrimitive.LocalBounds(instances.Kind[i]).OverlapsSegment(la, lb, r);
+            // Surface |x| = 1 within r of the chord iff the chord's nearest point is inside 1 + r and its
+            // farthest point (an endpoint: |x| is convex) outside 1 − r.
+            double near = DistanceToOrigin(la, lb), far = Math.Max(la.Length(), lb.Length());
+            return near <= 1 + r && far >= 1 - r;
         }
+        if (kind == PrimitiveKind.Plane) return PlaneWithin(la.Y, lb.Y, r);
+        if (kind == PrimitiveKind.Disk) return PlaneWithin(la.Y, lb.Y, r) && Annulus.LocalBounds.OverlapsSegment(la, lb, r);
+        return UnitBox.LocalBounds.OverlapsSegment(la, lb, r); // the box: LocalPrimitive.LocalBounds's remaining kind
     }
+
+    /// <summary>The capsule radius in instance space: grown by the inverse map's largest stretch, plus a relative 10⁻¹² for rounding.</summary>
+    public static double CapsuleRadius(in Affine3 l, Double3 la, Double3 lb, double radius) =>
+        radius * l.MaxStretchBound() * (1 + 1e-12) + 1e-12 * (1 + la.MaxAbsComponent() + lb.MaxAbsComponent());
 
     /// <summary>Mesh instance: a triangle box (exact float box) of the BLAS overlaps the local capsule.</summary>
     public static bool MeshCapsuleTouches(InstanceSOA instances, int i, TriangleBvh blas, Double3 a, Double3 b, double radius)
     {
         ref readonly Affine3 l = ref instances.LocalFromWorld[i];
         Double3 la = l.TransformPoint(a), lb = l.TransformPoint(b);
-        double r = radius * l.MaxStretchBound() * (1 + 1e-12) + 1e-12 * (1 + la.MaxAbsComponent() + lb.MaxAbsComponent());
+        double r = CapsuleRadius(in l, la, lb, radius);
         var first = new FirstVisitor();
         blas.QueryCapsule(la, lb, r, ref first);
         return first.Found;
@@ -134,7 +135,7 @@ internal static class InstanceIntersection
     {
         Double3 d = b - a;
         double dd = Double3.Dot(d, d);
-        double t = dd > 0 ? Math.Clamp(-Double3.Dot(a, d) / dd, 0, 1) : 0;
+        double t = dd > 0 ? ScalarMath.Clamp(-Double3.Dot(a, d) / dd, 0, 1) : 0;
         return (a + d * t).Length();
     }
 

@@ -19,7 +19,7 @@ namespace XPrimeRay.GpuBackend.Tests.Traversal;
 /// The device Pass-2 chord test (<see cref="DeviceGeometryQuery"/> over <see cref="DeviceGeometryBuilder"/>'s flattened
 /// snapshot, run as <see cref="GeometryHitKernel"/>) against the CPU's <see cref="BVHGeometryQueryProvider"/> on the bundled
 /// scenes with geometry (primitives, the mesh-lens torus, a plane) and a Kerr scene given spheres and a box: 2 000 random
-/// segments each, with and without a capsule radius. Tolerance: none. The candidates are the same predicate's, the tests the
+/// segments each, with and without a capsule radius, for the closest chord hit and the capsule-touches-surface test. Tolerance: none. The candidates are the same predicate's, the tests the
 /// same code (mesh BLAS walk: see <see cref="BlasTraversalTests"/>), so hit, T, position, normal, U, V and the broadphase
 /// count must be equal bit for bit on ILGPU's CPU accelerator (measured: 0 differences).
 /// </summary>
@@ -56,16 +56,19 @@ public sealed class DeviceGeometryTests(SharedDevice shared)
         DeviceGeometry geometry = DeviceGeometryBuilder.Upload(accelerator, snapshot, owner);
         using MemoryBuffer1D<RaySeg, Stride1D.Dense> segs = accelerator.Allocate1D(segments);
         using MemoryBuffer1D<GeometryHit, Stride1D.Dense> hitBuffer = accelerator.Allocate1D<GeometryHit>(segments.Length);
-        using MemoryBuffer1D<int, Stride1D.Dense> countBuffer = accelerator.Allocate1D<int>(segments.Length);
-        var kernel = accelerator.LoadAutoGroupedStreamKernel<Index1D, DeviceGeometry, ArrayView<RaySeg>, ArrayView<GeometryHit>, ArrayView<int>>(GeometryHitKernel.ClosestHits);
-        kernel(segments.Length, geometry, segs.View, hitBuffer.View, countBuffer.View);
+        using MemoryBuffer1D<int, Stride1D.Dense> countBuffer = accelerator.Allocate1D<int>(segments.Length), touchBuffer = accelerator.Allocate1D<int>(segments.Length);
+        var kernel = accelerator.LoadAutoGroupedStreamKernel<Index1D, DeviceGeometry, ArrayView<RaySeg>, ArrayView<GeometryHit>, ArrayView<int>, ArrayView<int>>(GeometryHitKernel.ClosestHits);
+        kernel(segments.Length, geometry, segs.View, hitBuffer.View, countBuffer.View, touchBuffer.View);
         accelerator.Synchronize();
         GeometryHit[] hits = hitBuffer.GetAsArray1D();
-        int[] counts = countBuffer.GetAsArray1D();
+        int[] counts = countBuffer.GetAsArray1D(), touches = touchBuffer.GetAsArray1D();
 
-        int found = 0;
+        int found = 0, touching = 0;
         for (int i = 0; i < segments.Length; i++)
         {
+            bool cpuTouches = cpu.CapsuleTouchesSurface(segments[i]);
+            Assert.Equal(cpuTouches, touches[i] == 1);
+            if (cpuTouches) touching++;
             bool cpuFound = cpu.ClosestHit(segments[i], out GeometryHit expected, out int cpuCandidates);
             Assert.Equal(cpuFound, counts[i] >= 0);
             Assert.Equal(cpuCandidates, counts[i] >= 0 ? counts[i] : -1 - counts[i]);
@@ -77,6 +80,7 @@ public sealed class DeviceGeometryTests(SharedDevice shared)
             Assert.Equal(expected.Normal, h.Normal);
         }
         Assert.True(found >= segments.Length / 50, $"{name}: only {found} of {segments.Length} segments hit anything");
+        Assert.True(touching > found / 2 && touching < segments.Length, $"{name}: {touching} capsules touch, {found} chords hit"); // both answers exercised
     }
 
     /// <summary>Segments in the finite part of the scene (the bounded instance boxes' union, grown by half), every third with a capsule radius.</summary>
