@@ -79,6 +79,8 @@ public sealed class PtxCompileTests
                 MethodInfo m = kernel.GetMethod(name)!;
                 found[Key(m)] = m;
             }
+            MethodInfo hits = typeof(GeodesicHitKernel<,>).MakeGenericType(typeof(TMetric), typeof(TIntegrator)).GetMethod(nameof(GeodesicHitKernel<KerrSchildMetric, RungeKutta4<RayState4>>.Trace))!;
+            found[Key(hits)] = hits;
         }
     }
 
