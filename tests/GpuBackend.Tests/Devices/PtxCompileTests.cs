@@ -92,6 +92,8 @@ public sealed class PtxCompileTests
             Assert.True(t.IsGenericType && t.GetGenericTypeDefinition() == typeof(GrinRayTransport<,>) && t.GetGenericArguments()[0] == typeof(FieldSystem), t.Name);
             MethodInfo m = typeof(GrinKernel<>).MakeGenericType(t.GetGenericArguments()[1]).GetMethod(nameof(GrinKernel<RungeKutta4<GrinState>>.Trace))!;
             found[Key(m)] = m;
+            MethodInfo hits = typeof(GrinHitKernel<>).MakeGenericType(t.GetGenericArguments()[1]).GetMethod(nameof(GrinHitKernel<RungeKutta4<GrinState>>.Trace))!;
+            found[Key(hits)] = hits;
         }
     }
 }
