@@ -17,8 +17,8 @@ namespace XPrimeRay.GpuBackend.Tests.Rendering;
 /// Tolerances: on ILGPU's CPU accelerator the kernel's IL, once ILGPU's compiler has accepted it, runs through the .NET JIT
 /// (no fused multiply-add contraction, the same libm), and the kernel integrates <c>ScalarRayState4</c>, whose sums are the
 /// same IEEE operations as the CPU's 256-bit lanes: the films must be equal bit for bit (measured: max |Δ| = 0, 0 mask
-/// mismatches on all six supported bundled scenes and every variant). On a CUDA device, PTX contracts a·b + c into FMA and uses NVIDIA's
-/// libdevice for sqrt/sin/pow (within 1–2 ulp), which perturbs step sizes by ~1e-16 relative; chaotic rays near the
+/// mismatches on all six supported bundled scenes and every variant). On a CUDA device, PTX contracts a·b + c into FMA and runs
+/// RendererCore's DeviceMath for exp/pow/sin (within 1–3 ulp of Math, DeviceMathTests), which perturbs step sizes by ~1e-16 relative; chaotic rays near the
 /// photon ring can then end differently, so there the bound is the issue's: ≥ 99.9 % of termination masks agree and a
 /// per-pixel radiance difference ≤ 1e-3 (absolute, linear radiance of order 1) outside the disagreeing pixels — a bound
 /// that could only be checked on a CUDA card, which these tests then use.
