@@ -46,7 +46,7 @@ public sealed class GpuDevice : IDisposable
     {
         if (!forceCpu && HasCudaDevice())
         {
-            Context cuda = Context.Create(builder => DeviceMathIntrinsics.Register(builder.Cuda()));
+            var cuda = Context.Create(builder => DeviceMathIntrinsics.Register(builder.Cuda()));
             try { return new GpuDevice(cuda, cuda.CreateCudaAccelerator(0)); }
             catch { cuda.Dispose(); throw; }
         }

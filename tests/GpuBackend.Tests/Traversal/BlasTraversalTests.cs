@@ -28,7 +28,7 @@ public sealed class BlasTraversalTests(SharedDevice shared)
     {
         var rng = new Random(1313);
         TriangleMesh mesh = RandomMesh(rng);
-        TriangleBvh bvh = TriangleBvh.Build(mesh);
+        var bvh = TriangleBvh.Build(mesh);
         const int rays = 3000;
         var starts = new Double3[rays];
         var ends = new Double3[rays];
@@ -58,7 +58,7 @@ public sealed class BlasTraversalTests(SharedDevice shared)
     [Fact]
     public void AnEmptyMeshIsMissedByEverySegment()
     {
-        TriangleBvh bvh = TriangleBvh.Build(new TriangleMesh([0f, 0, 0, 1, 0, 0, 2, 0, 0], [0, 1, 2])); // one degenerate triangle: no valid one
+        var bvh = TriangleBvh.Build(new TriangleMesh([0f, 0, 0, 1, 0, 0, 2, 0, 0], [0, 1, 2])); // one degenerate triangle: no valid one
         MeshHit[] device = RunKernel(bvh, [new Double3(0.5, -1, 0)], [new Double3(0.5, 1, 0)]);
         Assert.Equal(-1, device[0].Triangle);
     }

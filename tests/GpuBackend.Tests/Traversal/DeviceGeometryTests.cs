@@ -86,7 +86,7 @@ public sealed class DeviceGeometryTests(SharedDevice shared)
     /// <summary>Segments in the finite part of the scene (the bounded instance boxes' union, grown by half), every third with a capsule radius.</summary>
     private static RaySeg[] RandomSegments(SceneSnapshot snapshot, Random rng, int n)
     {
-        FlatTlas tlas = FlatTlas.Of(snapshot.GeometryTLAS!.Bvh);
+        var tlas = FlatTlas.Of(snapshot.GeometryTLAS!.Bvh);
         Aabb3 box = tlas.SlotBoxes.Length > 0 ? tlas.SlotBoxes[0] : new Aabb3(new Double3(-1, -1, -1), new Double3(1, 1, 1));
         foreach (Aabb3 b in tlas.SlotBoxes) box = Aabb3.Union(box, b);
         Double3 c = (box.Min + box.Max) * 0.5, half = (box.Max - box.Min) * 0.75 + new Double3(1, 1, 1);

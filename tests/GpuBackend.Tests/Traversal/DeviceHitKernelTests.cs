@@ -75,7 +75,7 @@ public sealed class DeviceHitKernelTests(SharedDevice shared)
         where TMetric : unmanaged, IMetricField where TIntegrator : unmanaged, IIntegrator<RayState4>
     {
         int rays = frame.Width * snapshot.Camera.Height * frame.Samples;
-        RefinePolicy policy = RefinePolicy.Of(snapshot, frame.Transport.CanRetrace);
+        var policy = RefinePolicy.Of(snapshot, frame.Transport.CanRetrace);
         using var owner = new DeviceBuffers();
         DeviceGeometry geometry = DeviceGeometryBuilder.Upload(accelerator, snapshot, owner);
         using MemoryBuffer1D<GeodesicFrame<TMetric, TIntegrator>, Stride1D.Dense> frames = accelerator.Allocate1D(new[] { frame });

@@ -41,7 +41,7 @@ public sealed class GrinHitKernelTests(SharedDevice shared)
         SceneDescription scene = Scenes.Load(name, 20, 14);
         scene = scene with { Render = scene.Render with { RefineRelativeTolerance = refine ? scene.Render.RefineRelativeTolerance : 0 } };
         SceneSnapshot snapshot = SnapshotBuilder.Build(scene);
-        var counts = new int[3];
+        int[] counts = new int[3];
         TransportSelector.Run(snapshot, new Pick(shared.Device.Accelerator, snapshot, counts));
         Assert.True(counts[0] > 0, $"{name}: not a GRIN scene over analytic fields");
         Assert.True(counts[1] > 0, $"{name}: no device hit ({counts[0]} rays, {counts[2]} routed)");
@@ -68,7 +68,7 @@ public sealed class GrinHitKernelTests(SharedDevice shared)
         frame.Samples = frame.SamplesPerPixel;
         frame.Row0 = 0;
         int rays = frame.Width * snapshot.Camera.Height * frame.Samples;
-        RefinePolicy policy = RefinePolicy.Of(snapshot, transport.CanRetrace);
+        var policy = RefinePolicy.Of(snapshot, transport.CanRetrace);
         DeviceGeometry geometry = DeviceGeometryBuilder.Upload(accelerator, snapshot, owner);
         using MemoryBuffer1D<GrinOutcome, Stride1D.Dense> outcomeBuffer = accelerator.Allocate1D<GrinOutcome>(rays);
         using MemoryBuffer1D<DeviceHit<RayState3>, Stride1D.Dense> hitBuffer = accelerator.Allocate1D<DeviceHit<RayState3>>(rays);
@@ -96,7 +96,7 @@ public sealed class GrinHitKernelTests(SharedDevice shared)
             if (cpuRefined) { counts[2]++; continue; }
             Assert.Equal(s.Hit, d.Hit == 1);
             Assert.Equal(s.Candidates, d.Candidates);
-            TransportResult device = outcomes[ray].ToTransportResult();
+            var device = outcomes[ray].ToTransportResult();
             Assert.Equal((cpu.Steps, cpu.Segments, cpu.Termination), (device.Steps, device.Segments, device.Termination));
             Assert.Equal(cpu.Final.Position, device.Final.Position);
             if (!s.Hit) continue;
