@@ -12,18 +12,19 @@ namespace XPrimeRay.RendererCore.Integrators;
 /// </summary>
 public struct DormandPrince5<TState> : IIntegrator<TState> where TState : struct, IStateVector<TState>
 {
-    private const double A21 = 1.0 / 5.0;
-    private const double A31 = 3.0 / 40.0, A32 = 9.0 / 40.0;
-    private const double A41 = 44.0 / 45.0, A42 = -56.0 / 15.0, A43 = 32.0 / 9.0;
-    private const double A51 = 19372.0 / 6561.0, A52 = -25360.0 / 2187.0, A53 = 64448.0 / 6561.0, A54 = -212.0 / 729.0;
-    private const double A61 = 9017.0 / 3168.0, A62 = -355.0 / 33.0, A63 = 46732.0 / 5247.0, A64 = 49.0 / 176.0,
+    // internal: the lane-parallel geodesic stepper uses the same tableau.
+    internal const double A21 = 1.0 / 5.0;
+    internal const double A31 = 3.0 / 40.0, A32 = 9.0 / 40.0;
+    internal const double A41 = 44.0 / 45.0, A42 = -56.0 / 15.0, A43 = 32.0 / 9.0;
+    internal const double A51 = 19372.0 / 6561.0, A52 = -25360.0 / 2187.0, A53 = 64448.0 / 6561.0, A54 = -212.0 / 729.0;
+    internal const double A61 = 9017.0 / 3168.0, A62 = -355.0 / 33.0, A63 = 46732.0 / 5247.0, A64 = 49.0 / 176.0,
         A65 = -5103.0 / 18656.0;
 
     // Fifth-order weights (= row 7 of A, hence FSAL); b2 = b7 = 0.
-    private const double B1 = 35.0 / 384.0, B3 = 500.0 / 1113.0, B4 = 125.0 / 192.0, B5 = -2187.0 / 6784.0, B6 = 11.0 / 84.0;
+    internal const double B1 = 35.0 / 384.0, B3 = 500.0 / 1113.0, B4 = 125.0 / 192.0, B5 = -2187.0 / 6784.0, B6 = 11.0 / 84.0;
 
     // e = b(5th) − b(4th); used as E1·(k1 + Σ (Ei/E1)·ki) because ErrorNorm is homogeneous in the error.
-    private const double E1 = 71.0 / 57600.0, E3 = -71.0 / 16695.0, E4 = 71.0 / 1920.0, E5 = -17253.0 / 339200.0,
+    internal const double E1 = 71.0 / 57600.0, E3 = -71.0 / 16695.0, E4 = 71.0 / 1920.0, E5 = -17253.0 / 339200.0,
         E6 = 22.0 / 525.0, E7 = -1.0 / 40.0;
 
     // Weights of the θ²(1−θ)² term of the continuous extension, stored likewise relative to D1.
@@ -97,6 +98,17 @@ public struct DormandPrince5<TState> : IIntegrator<TState> where TState : struct
             .AddScaled(in _k6, D6 / D1).AddScaled(in _k7, D7 / D1);
         _r5 = default(TState).AddScaled(in direction, _h * D1);
         _denseReady = true;
+    }
+
+    /// <summary>
+    /// Adopts a step computed elsewhere (the lane-parallel geodesic stepper, which evaluates this method's stages for
+    /// several rays at once): from then on <see cref="Interpolate"/> and the first-same-as-last reuse act as if
+    /// <see cref="Step{TSystem}"/> had computed these stages.
+    /// </summary>
+    internal void Adopt(in TState y0, in TState y1, in TState k1, in TState k3, in TState k4, in TState k5, in TState k6, in TState k7, double h)
+    {
+        _y0 = y0; _y1 = y1; _k1 = k1; _k3 = k3; _k4 = k4; _k5 = k5; _k6 = k6; _k7 = k7; _h = h;
+        _hasStep = true; _denseReady = false;
     }
 
     public void Reset() => this = default;
