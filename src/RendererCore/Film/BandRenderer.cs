@@ -8,6 +8,7 @@ using XPrimeRay.RendererCore.Common;
 using XPrimeRay.RendererCore.Film.Footprints;
 using XPrimeRay.RendererCore.Film.Relativistic;
 using XPrimeRay.RendererCore.Geometry;
+using XPrimeRay.RendererCore.Relativity.Geodesics;
 using XPrimeRay.RendererCore.Sampling;
 using XPrimeRay.RendererCore.Scene;
 using XPrimeRay.RendererCore.Snapshot;
@@ -140,12 +141,14 @@ public sealed class BandRenderer<TTransport, TStart, TGeometry> : IBandRenderer
     public void Pass1(int slot, int y0, int rows, int sample0, int samples, int threads, RenderStats stats)
     {
         rows = Math.Min(rows, _film.Height - y0);
-        BandSlot b = Slot(slot, rows, _deferPass2 ? _film.Width * samples : 0);
+        bool lanes = LanesApply;
+        BandSlot b = Slot(slot, rows, _deferPass2 || lanes ? _film.Width * samples : 0);
         b.Y0 = y0; b.Rows = rows; b.Sample0 = sample0; b.Samples = samples;
         // Stage names say what ran: "trace" is integration and geometry fused, "pass1"/"pass2" the deferred passes.
         using (new PerfScope(stats, _deferPass2 ? "pass1" : TraceStage))
         {
             if (_deferPass2) ForRows(rows, threads, r => BufferRow(y0 + r, sample0, samples, b.Buffers[r], b.Records[r]));
+            else if (lanes) ForRows(rows, threads, r => LaneRow(y0 + r, sample0, samples, b.Buffers[r], b.Records[r], ref b.Counters[r]));
             else ForRows(rows, threads, r => StreamRow(y0 + r, sample0, samples, ref b.Counters[r]));
         }
     }
@@ -301,6 +304,41 @@ public sealed class BandRenderer<TTransport, TStart, TGeometry> : IBandRenderer
             _film.RefinedSegments[pixel] += (int)(tally.Refined - refinedBefore);
         }
         EndRow(py, in tally);
+    }
+
+    /// <summary>
+    /// Whether rows go through the lane-parallel geodesic transport (<see cref="GeodesicLanes"/>: Kerr–Schild with DOPRI5 on
+    /// a CPU with 256- or 512-bit vectors): only where a whole ray is needed anyway, with nothing to hit (no surfaces, so no
+    /// ray would stop early), no adaptive sampling and no overlay recording. The image is the streaming path's, byte for byte.
+    /// </summary>
+    private bool LanesApply => GeodesicLanes.Runs<TTransport>() && !_adaptive.Enabled && Overlay is null && Composite is null
+        && _snapshot.Atlas is null && _snapshot.Instances.Count == 0;
+
+    /// <summary>
+    /// A row through the lane-parallel transport: its chains traced several rays at a time into the row's buffer, then
+    /// shaded in pixel and sample order as a deferred row is, which gives what <see cref="StreamRow"/> gives.
+    /// </summary>
+    private void LaneRow(int py, int sample0, int samples, SegmentChainBuffer<TStart> buffer, RayRecord[] records, ref RowCounters counters)
+    {
+        buffer.Clear();
+        LaneRowScratch scratch = LaneRowScratch.ForThread();
+        scratch.Ensure(_film.Width * samples);
+        int count = 0;
+        for (int px = 0; px < _film.Width; px++)
+        for (int k = 0; k < samples; k++)
+        {
+            int slot = px * samples + k;
+            if (!CameraRay(px, py, sample0 + k, out RayState3 ray, out double weight))
+            {
+                records[slot] = new RayRecord { Start = buffer.Count, Count = 0, Result = new TransportResult { Termination = TerminationCode.NoRay } };
+                continue;
+            }
+            scratch.Rays[count] = ray; scratch.Slot[count] = slot; scratch.Weight[count] = weight;
+            count++;
+        }
+        var feed = new LaneRowFeed(scratch, count, (SegmentChainBuffer<GeodesicSegmentStart>)(object)buffer, records, _maxSegmentsPerRay);
+        GeodesicLanes.Advance(in _transport, ref feed);
+        ShadeBufferedRow(py, sample0, samples, buffer, records, ref counters);
     }
 
     /// <summary>Pass-1 of a deferred row: chains, their start states and step counts into the row's buffer.</summary>

@@ -73,6 +73,7 @@ public readonly partial struct GeodesicTransport<TMetric, TIntegrator>
     private void RunLanes<T, TFeed>(ref TFeed feed) where T : struct, IDoubleLanes<T> where TFeed : struct, IGeodesicRayFeed
     {
         var field = new KerrSchildLaneField(in Unsafe.As<TMetric, KerrSchildMetric>(ref Unsafe.AsRef(in _metric)));
+        var system = new GeodesicSystem<TMetric>(_metric);
         var controller = AdaptiveStepController.Prevalidated(_settings.MinStep, _settings.MaxStep, _settings.Tolerance, _settings.Tolerance);
         int n = T.Count;
         LaneRays rays = default;
@@ -86,14 +87,11 @@ public readonly partial struct GeodesicTransport<TMetric, TIntegrator>
             if (Refill(lane, ref rays[lane], ref feed, ref y, ref h)) active++;
         while (active > 0)
         {
-            bool slopes = false;
-            for (int lane = 0; lane < n; lane++) slopes |= rays[lane].Active && rays[lane].NeedsSlope;
-            if (slopes)
-            {
-                RayLanes<T> f = GeodesicLaneStepper<T>.Derivative(in field, in y);
-                for (int lane = 0; lane < n; lane++)
-                    if (rays[lane].Active && rays[lane].NeedsSlope) { k1.Set(lane, f.Get(lane, 0)); rays[lane].NeedsSlope = false; }
-            }
+            // A new ray or a null-projected state needs f(y): the scalar system's, which is the lane form's bit for bit and
+            // costs one lane's share instead of a whole vector evaluation (projection every 8 steps would need one nearly
+            // every iteration somewhere among 8 lanes).
+            for (int lane = 0; lane < n; lane++)
+                if (rays[lane].Active && rays[lane].NeedsSlope) { k1.Set(lane, system.Derivative(in rays[lane].Y)); rays[lane].NeedsSlope = false; }
             stepper.Step(in field, in y, in k1, h, _settings.Tolerance, _settings.Tolerance, out T error);
             for (int lane = 0; lane < n; lane++)
             {
