@@ -1,4 +1,5 @@
 using System.Runtime.CompilerServices;
+using System.Runtime.InteropServices;
 using XPrimeRay.RendererCore.Integrators;
 using XPrimeRay.RendererCore.Relativity.Tensors;
 
@@ -9,6 +10,8 @@ namespace XPrimeRay.RendererCore.Relativity.Geodesics;
 /// (the null-drift diagnostic is not integrated and stays with each ray). <see cref="AddScaled"/> is
 /// <see cref="RayState4.AddScaled"/>'s arithmetic lane by lane, so every lane keeps the bits of its scalar ray.
 /// </summary>
+/// <remarks>Sequential: the lane stepper walks the nine components as one run.</remarks>
+[StructLayout(LayoutKind.Sequential)]
 public struct RayLanes<T> where T : struct, IDoubleLanes<T>
 {
     public T X0, X1, X2, X3, K0, K1, K2, K3, Lambda;
@@ -25,14 +28,23 @@ public struct RayLanes<T> where T : struct, IDoubleLanes<T>
     }
 
     /// <summary>Lane <paramref name="lane"/> as a ray state with drift <paramref name="drift"/>.</summary>
-    public readonly RayState4 Get(int lane, double drift) =>
-        new(new Vector4d(X0[lane], X1[lane], X2[lane], X3[lane]), new Vector4d(K0[lane], K1[lane], K2[lane], K3[lane]), Lambda[lane], drift);
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    public readonly RayState4 Get(int lane, double drift)
+    {
+        ref double p = ref Unsafe.Add(ref Unsafe.As<T, double>(ref Unsafe.AsRef(in X0)), lane);
+        int n = T.Count;
+        return new RayState4(new Vector4d(p, Unsafe.Add(ref p, n), Unsafe.Add(ref p, 2 * n), Unsafe.Add(ref p, 3 * n)),
+            new Vector4d(Unsafe.Add(ref p, 4 * n), Unsafe.Add(ref p, 5 * n), Unsafe.Add(ref p, 6 * n), Unsafe.Add(ref p, 7 * n)), Unsafe.Add(ref p, 8 * n), drift);
+    }
 
     /// <summary>Writes <paramref name="s"/> (without its drift) into lane <paramref name="lane"/>.</summary>
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
     public void Set(int lane, in RayState4 s)
     {
-        X0[lane] = s.X[0]; X1[lane] = s.X[1]; X2[lane] = s.X[2]; X3[lane] = s.X[3];
-        K0[lane] = s.K[0]; K1[lane] = s.K[1]; K2[lane] = s.K[2]; K3[lane] = s.K[3];
-        Lambda[lane] = s.Lambda;
+        ref double p = ref Unsafe.Add(ref Unsafe.As<T, double>(ref X0), lane);
+        int n = T.Count;
+        p = s.X[0]; Unsafe.Add(ref p, n) = s.X[1]; Unsafe.Add(ref p, 2 * n) = s.X[2]; Unsafe.Add(ref p, 3 * n) = s.X[3];
+        Unsafe.Add(ref p, 4 * n) = s.K[0]; Unsafe.Add(ref p, 5 * n) = s.K[1]; Unsafe.Add(ref p, 6 * n) = s.K[2]; Unsafe.Add(ref p, 7 * n) = s.K[3];
+        Unsafe.Add(ref p, 8 * n) = s.Lambda;
     }
 }
