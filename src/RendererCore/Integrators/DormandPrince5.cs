@@ -28,7 +28,7 @@ public struct DormandPrince5<TState> : IIntegrator<TState> where TState : struct
         E6 = 22.0 / 525.0, E7 = -1.0 / 40.0;
 
     // Weights of the θ²(1−θ)² term of the continuous extension, stored likewise relative to D1.
-    private const double D1 = -12715105075.0 / 11282082432.0, D3 = 87487479700.0 / 32700410799.0,
+    internal const double D1 = -12715105075.0 / 11282082432.0, D3 = 87487479700.0 / 32700410799.0,
         D4 = -10690763975.0 / 1880347072.0, D5 = 701980252875.0 / 199316789632.0, D6 = -1453857185.0 / 822651844.0,
         D7 = 69997945.0 / 29380423.0;
 

@@ -30,6 +30,12 @@ public interface IDoubleLanes<TSelf> where TSelf : struct, IDoubleLanes<TSelf>
     /// <summary><see cref="System.Math.Max(double, double)"/> per lane for non-negative or NaN inputs: NaN when either is NaN.</summary>
     static abstract TSelf MaxOrNaN(TSelf a, TSelf b);
 
+    /// <summary>Per lane <c>value &lt; 0 ? 0 : value &gt; 1 ? 1 : value</c> (NaN stays NaN), as <c>ScalarMath.Clamp(value, 0, 1)</c>.</summary>
+    static abstract TSelf Clamp01(TSelf value);
+
+    /// <summary>Per lane <c>condition &gt; 0 ? ifPositive : otherwise</c>.</summary>
+    static abstract TSelf IfPositive(TSelf condition, TSelf ifPositive, TSelf otherwise);
+
     /// <summary>Lane <paramref name="lane"/>'s value.</summary>
     double this[int lane] { get; set; }
 }

@@ -52,6 +52,17 @@ public struct Lanes256 : IDoubleLanes<Lanes256>
         return new(Vector256.ConditionalSelect(ordered, Vector256.Max(a.Value, b.Value), a.Value + b.Value));
     }
 
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    public static Lanes256 Clamp01(Lanes256 value)
+    {
+        Vector256<double> v = value.Value, zero = Vector256<double>.Zero, one = Vector256<double>.One;
+        return new(Vector256.ConditionalSelect(Vector256.LessThan(v, zero), zero, Vector256.ConditionalSelect(Vector256.GreaterThan(v, one), one, v)));
+    }
+
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    public static Lanes256 IfPositive(Lanes256 condition, Lanes256 ifPositive, Lanes256 otherwise) =>
+        new(Vector256.ConditionalSelect(Vector256.GreaterThan(condition.Value, Vector256<double>.Zero), ifPositive.Value, otherwise.Value));
+
     public double this[int lane]
     {
         readonly get => Unsafe.Add(ref Unsafe.As<Vector256<double>, double>(ref Unsafe.AsRef(in Value)), lane);

@@ -52,6 +52,17 @@ public struct Lanes512 : IDoubleLanes<Lanes512>
         return new(Vector512.ConditionalSelect(ordered, Vector512.Max(a.Value, b.Value), a.Value + b.Value));
     }
 
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    public static Lanes512 Clamp01(Lanes512 value)
+    {
+        Vector512<double> v = value.Value, zero = Vector512<double>.Zero, one = Vector512<double>.One;
+        return new(Vector512.ConditionalSelect(Vector512.LessThan(v, zero), zero, Vector512.ConditionalSelect(Vector512.GreaterThan(v, one), one, v)));
+    }
+
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    public static Lanes512 IfPositive(Lanes512 condition, Lanes512 ifPositive, Lanes512 otherwise) =>
+        new(Vector512.ConditionalSelect(Vector512.GreaterThan(condition.Value, Vector512<double>.Zero), ifPositive.Value, otherwise.Value));
+
     public double this[int lane]
     {
         readonly get => Unsafe.Add(ref Unsafe.As<Vector512<double>, double>(ref Unsafe.AsRef(in Value)), lane);

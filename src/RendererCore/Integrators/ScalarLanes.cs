@@ -40,6 +40,13 @@ public struct ScalarLanes : IDoubleLanes<ScalarLanes>
     [MethodImpl(MethodImplOptions.AggressiveInlining)]
     public static ScalarLanes MaxOrNaN(ScalarLanes a, ScalarLanes b) => new(Math.Max(a.Value, b.Value));
 
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    public static ScalarLanes Clamp01(ScalarLanes value) => new(value.Value < 0 ? 0 : value.Value > 1 ? 1 : value.Value);
+
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    public static ScalarLanes IfPositive(ScalarLanes condition, ScalarLanes ifPositive, ScalarLanes otherwise) =>
+        condition.Value > 0 ? ifPositive : otherwise;
+
     public double this[int lane]
     {
         readonly get => Value;

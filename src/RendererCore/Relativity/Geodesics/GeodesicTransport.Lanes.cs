@@ -81,10 +81,12 @@ public readonly partial struct GeodesicTransport<TMetric, TIntegrator>
         RayLanes<T> y = default, k1 = default;
         T h = T.Broadcast(_settings.InitialStep);
         TIntegrator integrator = default;
-        ref DormandPrince5<RayState4> scalar = ref Unsafe.As<TIntegrator, DormandPrince5<RayState4>>(ref integrator);
+        ref readonly KerrSchildMetric kerr = ref Unsafe.As<TMetric, KerrSchildMetric>(ref Unsafe.AsRef(in _metric));
+        double horizon = HorizonStop.Radius(kerr.HorizonRadius, kerr.PhotonOrbitRadius, _settings.HorizonMargin);
+        T ax = default, ay = default, az = default; // each lane's scene point, where its next segment starts
         int active = 0;
         for (int lane = 0; lane < n; lane++)
-            if (Refill(lane, ref rays[lane], ref feed, ref y, ref h)) active++;
+            if (Refill(lane, ref rays[lane], ref feed, ref y, ref h)) { active++; ax[lane] = rays[lane].A.X; ay[lane] = rays[lane].A.Y; az[lane] = rays[lane].A.Z; }
         while (active > 0)
         {
             // A new ray or a null-projected state needs f(y): the scalar system's, which is the lane form's bit for bit and
@@ -93,23 +95,30 @@ public readonly partial struct GeodesicTransport<TMetric, TIntegrator>
             for (int lane = 0; lane < n; lane++)
                 if (rays[lane].Active && rays[lane].NeedsSlope) { k1.Set(lane, system.Derivative(in rays[lane].Y)); rays[lane].NeedsSlope = false; }
             stepper.Step(in field, in y, in k1, h, _settings.Tolerance, _settings.Tolerance, out T error);
+            // Every lane's segment, null violation and radius as if its step were taken (a rejected lane's are not used).
+            stepper.Segment(ax, ay, az, _settings.Tolerance, out LaneSegment<T> segment);
+            field.NullViolation(stepper.Y1.X1, stepper.Y1.X2, stepper.Y1.X3, stepper.Y1.K0, stepper.Y1.K1, stepper.Y1.K2, stepper.Y1.K3,
+                out T violation, out T radius);
             for (int lane = 0; lane < n; lane++)
             {
                 ref LaneRay r = ref rays[lane];
                 if (!r.Active) continue;
                 if (!Control(ref r, in controller, error[lane], out double taken, out double nextStep)) { h[lane] = r.Trial; continue; }
-                stepper.AdoptLane(lane, r.Y.ConstraintDrift, ref scalar);
                 RayState4 next = stepper.Y1.Get(lane, r.Y.ConstraintDrift);
-                if (Continue(ref r, ref integrator, ref feed, lane, next, taken, nextStep, out bool projected))
+                var done = new LaneStepDone(taken, nextStep, new Double3(segment.Q3X[lane], segment.Q3Y[lane], segment.Q3Z[lane]), segment.Polyline[lane],
+                    segment.Radius[lane], violation[lane], radius[lane]);
+                if (Continue(ref r, ref integrator, ref stepper, ref feed, lane, next, in done, horizon, out bool projected))
                 {
                     y.Set(lane, in r.Y);
                     h[lane] = r.Trial;
+                    ax[lane] = r.A.X; ay[lane] = r.A.Y; az[lane] = r.A.Z;
                     if (projected) r.NeedsSlope = true;
                     else k1.Set(lane, stepper.K7.Get(lane, 0));
                     continue;
                 }
                 feed.Finished(lane, in r.Result);
                 if (!Refill(lane, ref r, ref feed, ref y, ref h)) active--;
+                else { ax[lane] = r.A.X; ay[lane] = r.A.Y; az[lane] = r.A.Z; }
             }
         }
     }
@@ -220,6 +229,13 @@ public readonly partial struct GeodesicTransport<TMetric, TIntegrator>
         return false;
     }
 
+    /// <summary>Hands the lane's step to the scalar integrator (for the disk search); always true.</summary>
+    private static bool Adopted<T>(ref TIntegrator integrator, ref GeodesicLaneStepper<T> stepper, int lane, double drift) where T : struct, IDoubleLanes<T>
+    {
+        stepper.AdoptLane(lane, drift, ref Unsafe.As<TIntegrator, DormandPrince5<RayState4>>(ref integrator));
+        return true;
+    }
+
     /// <summary>The controller's exponent −1/(order + 1) for DOPRI5.</summary>
     private const double Exponent = -1.0 / (5 + 1);
 
@@ -228,17 +244,21 @@ public readonly partial struct GeodesicTransport<TMetric, TIntegrator>
     /// (its next trial prepared; <paramref name="projected"/> when the state was null-projected, so its slope is new),
     /// false when it ended (result finished).
     /// </summary>
-    private bool Continue<TFeed>(ref LaneRay r, ref TIntegrator integrator, ref TFeed feed, int lane, RayState4 next, double taken, double nextStep,
-        out bool projected) where TFeed : struct, IGeodesicRayFeed
+    private bool Continue<T, TFeed>(ref LaneRay r, ref TIntegrator integrator, ref GeodesicLaneStepper<T> stepper, ref TFeed feed, int lane, RayState4 next,
+        in LaneStepDone done, double horizon, out bool projected) where T : struct, IDoubleLanes<T> where TFeed : struct, IGeodesicRayFeed
     {
         projected = false;
+        double taken = done.Taken, nextStep = done.NextStep;
         r.Steps++;
         r.H = nextStep;
         TerminationCode code;
         if (!next.IsFinite()) { code = TerminationCode.NumericalFailure; goto end; }
         double startTraveled = r.Traveled;
         int startSide = r.Side;
-        if (_disk.Enabled && DiskCrossing(ref integrator, r.A, in next, out double theta, out RayState4 at, out double radius))
+        // Only a step that changes the side of the disk plane needs the lane's dense output in scalar form (DiskCrossing's own first test).
+        if (_disk.Enabled && ((r.A.Z > 0 && next.X[3] <= 0) || (r.A.Z < 0 && next.X[3] >= 0))
+            && Adopted(ref integrator, ref stepper, lane, r.Y.ConstraintDrift)
+            && DiskCrossing(ref integrator, r.A, in next, out double theta, out RayState4 at, out double radius))
         {
             RaySeg last = SampleSegment(ref integrator, in at, theta, r.A, r.Traveled, out _, out r.Side);
             r.Segments++;
@@ -251,10 +271,12 @@ public readonly partial struct GeodesicTransport<TMetric, TIntegrator>
             RecordDiskHit(ref r.Result, in at, radius, at.X[0] - r.StartTime, r.ObserverFrequency);
             goto end;
         }
-        RaySeg segment = SampleSegment(ref integrator, in next, 1, r.A, r.Traveled, out Double3 beforeEnd, out r.Side);
+        // SampleSegment of the whole step, computed in lanes (GeodesicLaneStepper.Segment), and NullDrift (KerrSchildLaneField.NullViolation).
+        var segment = new RaySeg(r.A, _metric.ToScene(in next.X, out r.Side), r.Traveled + done.Polyline, done.Radius);
+        Double3 beforeEnd = done.BeforeEnd;
         r.Traveled = segment.TraveledB;
         if (taken > 0) r.Speed = (r.Traveled - startTraveled) / taken;
-        double violation = NullDrift(in next);
+        double violation = done.Violation;
         r.Drift = Math.Max(r.Drift, violation);
         if (!(violation <= BlownUpNullViolation)) { code = TerminationCode.NumericalFailure; goto end; }
         if (_settings.ProjectEverySteps > 0 && r.Steps % _settings.ProjectEverySteps == 0)
@@ -274,7 +296,8 @@ public readonly partial struct GeodesicTransport<TMetric, TIntegrator>
         r.Segments++;
         feed.SegmentStart(lane, new GeodesicSegmentStart(in segmentStart, startTraveled, taken), r.Steps);
         if (!feed.Accept(lane, Placed(in segment, startSide))) { code = TerminationCode.Stopped; goto end; }
-        if (_metric.IsInsideHorizon(in r.Y.X, _settings.HorizonMargin)) { code = TerminationCode.Horizon; goto end; }
+        // IsInsideHorizon of the state, whose position the null projection leaves alone: the radius came from the lanes.
+        if (done.EndRadius <= horizon) { code = TerminationCode.Horizon; goto end; }
         double radiusB = segment.B.Length();
         if (radiusB >= _settings.EscapeRadius && radiusB > beforeEnd.Length()) { code = TerminationCode.Escaped; goto end; }
         if (r.Steps < _settings.MaxSteps) { BeginStep(ref r); return true; }

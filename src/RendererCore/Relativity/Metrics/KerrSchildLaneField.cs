@@ -56,4 +56,26 @@ public readonly struct KerrSchildLaneField : IGeodesicLaneField
         T la = -at + l1 * ax + l2 * ay + l3 * az;
         a0 = at - f * la; a1 = f * l1 * la - ax; a2 = f * l2 * la - ay; a3 = f * l3 * la - az;
     }
+
+    /// <summary>
+    /// <see cref="KerrSchildMetric.Metric"/> (its <c>Fields</c> and the packed g) and <see cref="Tensors.Metric4.Norm"/> of k, over
+    /// (k^t)², in their operation order; the radius is <see cref="KerrSchildMetric.RadiusAt"/>.
+    /// </summary>
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    public void NullViolation<T>(T x, T y, T z, T k0, T k1, T k2, T k3, out T violation, out T orbitalRadius) where T : struct, IDoubleLanes<T>
+    {
+        double a = _spin, sa2 = _spin * _spin;
+        T one = T.Broadcast(1), A = T.Broadcast(a), A2 = T.Broadcast(sa2), AA = T.Broadcast(a * a);
+        T w = x * x + y * y + z * z - A2;
+        T r = T.Sqrt(T.Broadcast(0.5) * (w + T.Sqrt(w * w + T.Broadcast(4 * sa2) * z * z)));
+        T invS = one / (r * r + AA);
+        T f = T.Broadcast(2 * _mass) * r * r * r / (r * r * r * r + AA * z * z);
+        T l1 = (r * x + A * y) * invS, l2 = (r * y - A * x) * invS, l3 = z / r;
+        T c0 = T.Broadcast(-1) + f, c1 = f * l1, c2 = f * l2, c3 = f * l3;
+        T c4 = one + f * l1 * l1, c5 = f * l1 * l2, c6 = f * l1 * l3, c7 = one + f * l2 * l2, c8 = f * l2 * l3, c9 = one + f * l3 * l3;
+        T norm = c0 * k0 * k0 + c4 * k1 * k1 + c7 * k2 * k2 + c9 * k3 * k3
+            + T.Broadcast(2) * (c1 * k0 * k1 + c2 * k0 * k2 + c3 * k0 * k3 + c5 * k1 * k2 + c6 * k1 * k3 + c8 * k2 * k3);
+        violation = T.Abs(norm) / (k0 * k0);
+        orbitalRadius = r;
+    }
 }
