@@ -158,7 +158,11 @@ public struct GeodesicLaneStepper<T> where T : struct, IDoubleLanes<T>
     }
 
     /// <summary>One spatial component of <see cref="DormandPrince5{TState}"/>'s continuous extension at θ = ¼, ½, ¾.</summary>
-    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    /// <remarks>
+    /// Not inlined, nor is <see cref="ChordDeviationBound"/>: in one body the JIT runs out of locals for inlining and leaves
+    /// the lane operators as calls.
+    /// </remarks>
+    [MethodImpl(MethodImplOptions.NoInlining)]
     private static void DenseX(in T y0, in T y1, in T k1, in T k3, in T k4, in T k5, in T k6, in T k7, T h, out T at1, out T at2, out T at3)
     {
         T minusOne = T.Broadcast(-1.0);
@@ -187,7 +191,7 @@ public struct GeodesicLaneStepper<T> where T : struct, IDoubleLanes<T>
     private static T Length(T x, T y, T z) => T.Sqrt(x * x + y * y + z * z);
 
     /// <summary><see cref="Common.BernsteinQuartic.ChordDeviationBound"/> from the differences d1…d4 = v1…v4 − v0.</summary>
-    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    [MethodImpl(MethodImplOptions.NoInlining)]
     private static T ChordDeviationBound(T d1x, T d1y, T d1z, T d2x, T d2y, T d2z, T d3x, T d3y, T d3z, T d4x, T d4y, T d4z)
     {
         T len2 = d4x * d4x + d4y * d4y + d4z * d4z, inv = T.IfPositive(len2, T.Broadcast(1) / len2, T.Broadcast(0));

@@ -61,7 +61,7 @@ public readonly struct KerrSchildLaneField : IGeodesicLaneField
     /// <see cref="KerrSchildMetric.Metric"/> (its <c>Fields</c> and the packed g) and <see cref="Tensors.Metric4.Norm"/> of k, over
     /// (k^t)², in their operation order; the radius is <see cref="KerrSchildMetric.RadiusAt"/>.
     /// </summary>
-    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    [MethodImpl(MethodImplOptions.NoInlining)] // a body of its own, so the lane operators inside are inlined (see the stepper's DenseX)
     public void NullViolation<T>(T x, T y, T z, T k0, T k1, T k2, T k3, out T violation, out T orbitalRadius) where T : struct, IDoubleLanes<T>
     {
         double a = _spin, sa2 = _spin * _spin;
