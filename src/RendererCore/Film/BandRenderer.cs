@@ -142,13 +142,13 @@ public sealed class BandRenderer<TTransport, TStart, TGeometry> : IBandRenderer
     {
         rows = Math.Min(rows, _film.Height - y0);
         bool lanes = LanesApply;
-        BandSlot b = Slot(slot, rows, _deferPass2 || lanes ? _film.Width * samples : 0);
+        BandSlot b = Slot(slot, rows, _deferPass2 ? _film.Width * samples : 0);
         b.Y0 = y0; b.Rows = rows; b.Sample0 = sample0; b.Samples = samples;
         // Stage names say what ran: "trace" is integration and geometry fused, "pass1"/"pass2" the deferred passes.
         using (new PerfScope(stats, _deferPass2 ? "pass1" : TraceStage))
         {
             if (_deferPass2) ForRows(rows, threads, r => BufferRow(y0 + r, sample0, samples, b.Buffers[r], b.Records[r]));
-            else if (lanes) ForRows(rows, threads, r => LaneRow(y0 + r, sample0, samples, b.Buffers[r], b.Records[r], ref b.Counters[r]));
+            else if (lanes) ForRows(rows, threads, r => LaneRow(y0 + r, sample0, samples, ref b.Counters[r]));
             else ForRows(rows, threads, r => StreamRow(y0 + r, sample0, samples, ref b.Counters[r]));
         }
     }
@@ -318,11 +318,14 @@ public sealed class BandRenderer<TTransport, TStart, TGeometry> : IBandRenderer
     /// A row through the lane-parallel transport: its chains traced several rays at a time into the row's buffer, then
     /// shaded in pixel and sample order as a deferred row is, which gives what <see cref="StreamRow"/> gives.
     /// </summary>
-    private void LaneRow(int py, int sample0, int samples, SegmentChainBuffer<TStart> buffer, RayRecord[] records, ref RowCounters counters)
+    private void LaneRow(int py, int sample0, int samples, ref RowCounters counters)
     {
-        buffer.Clear();
+        // The row is shaded as soon as it is traced, so its chains live in the worker's scratch, not in the band's slot.
         LaneRowScratch scratch = LaneRowScratch.ForThread();
         scratch.Ensure(_film.Width * samples);
+        SegmentChainBuffer<GeodesicSegmentStart> row = scratch.Row;
+        RayRecord[] records = scratch.Records;
+        row.Clear();
         int count = 0;
         for (int px = 0; px < _film.Width; px++)
         for (int k = 0; k < samples; k++)
@@ -330,15 +333,15 @@ public sealed class BandRenderer<TTransport, TStart, TGeometry> : IBandRenderer
             int slot = px * samples + k;
             if (!CameraRay(px, py, sample0 + k, out RayState3 ray, out double weight))
             {
-                records[slot] = new RayRecord { Start = buffer.Count, Count = 0, Result = new TransportResult { Termination = TerminationCode.NoRay } };
+                records[slot] = new RayRecord { Start = row.Count, Count = 0, Result = new TransportResult { Termination = TerminationCode.NoRay } };
                 continue;
             }
             scratch.Rays[count] = ray; scratch.Slot[count] = slot; scratch.Weight[count] = weight;
             count++;
         }
-        var feed = new LaneRowFeed(scratch, count, (SegmentChainBuffer<GeodesicSegmentStart>)(object)buffer, records, _maxSegmentsPerRay);
+        var feed = new LaneRowFeed(scratch, count, row, records, _maxSegmentsPerRay);
         GeodesicLanes.Advance(in _transport, ref feed);
-        ShadeBufferedRow(py, sample0, samples, buffer, records, ref counters);
+        ShadeBufferedRow(py, sample0, samples, (SegmentChainBuffer<TStart>)(object)row, records, ref counters);
     }
 
     /// <summary>Pass-1 of a deferred row: chains, their start states and step counts into the row's buffer.</summary>

@@ -61,9 +61,11 @@ internal struct LaneRowFeed : IGeodesicRayFeed
     }
 }
 
-/// <summary>One worker's reusable buffers for <see cref="LaneRowFeed"/>: the row's rays, their record slots and weights, and each lane's chain.</summary>
+/// <summary>One worker's reusable buffers for <see cref="LaneRowFeed"/>: the row's rays, their record slots and weights, each lane's chain, the row's chains and records.</summary>
 internal sealed class LaneRowScratch
 {
+    public readonly SegmentChainBuffer<GeodesicSegmentStart> Row = new();
+    public RayRecord[] Records = [];
     public RayState3[] Rays = [];
     public int[] Slot = [];
     public double[] Weight = [];
@@ -80,7 +82,7 @@ internal sealed class LaneRowScratch
     public void Ensure(int rays)
     {
         if (Rays.Length >= rays) return;
-        Rays = new RayState3[rays]; Slot = new int[rays]; Weight = new double[rays];
+        Rays = new RayState3[rays]; Slot = new int[rays]; Weight = new double[rays]; Records = new RayRecord[rays];
     }
 
     [ThreadStatic] private static LaneRowScratch? _perThread;
