@@ -321,7 +321,7 @@ public sealed class BandRenderer<TTransport, TStart, TGeometry> : IBandRenderer
     private void LaneRow(int py, int sample0, int samples, ref RowCounters counters)
     {
         // The row is shaded as soon as it is traced, so its chains live in the worker's scratch, not in the band's slot.
-        LaneRowScratch scratch = LaneRowScratch.ForThread();
+        var scratch = LaneRowScratch.ForThread();
         scratch.Ensure(_film.Width * samples);
         SegmentChainBuffer<GeodesicSegmentStart> row = scratch.Row;
         RayRecord[] records = scratch.Records;

@@ -73,7 +73,7 @@ public class GeodesicLanesTests
             var y = new RayLanes<T>();
             T h = default;
             var states = new RayState4[T.Count];
-            var steps = new double[T.Count];
+            double[] steps = new double[T.Count];
             for (int i = 0; i < T.Count; i++)
             {
                 states[i] = RandomState(rng);
