@@ -10,7 +10,8 @@ namespace XPrimeRay.RendererCore.Relativity.Metrics;
 /// </summary>
 /// <remarks>
 /// A second text of the scalar formulas rather than the scalar metric calling this one: GPU kernels compile
-/// <see cref="KerrSchildMetric"/> with ILGPU, which does not translate static abstract interface calls or vector types.
+/// <see cref="KerrSchildMetric"/> with ILGPU, and routing their hot path through generic static abstract operators is
+/// untried there; the tests hold this text to the scalar one bit for bit instead.
 /// </remarks>
 public readonly struct KerrSchildLaneField : IGeodesicLaneField
 {
