@@ -166,11 +166,12 @@ public readonly partial struct GeodesicTransport<TMetric, TIntegrator>
         r.Result.InfinityFrequencyRatio = observerFrequency / infinityFrequency;
         r.Result.DiskFrequencyRatio = double.NaN;
         r.A = _metric.ToScene(in s.X, out r.Side);
+        r.ARadius = r.A.Length();
         r.H = _settings.InitialStep;
         if (_settings.MaxStepFractionOfRadius > 0)
         {
             r.Speed = SceneSpeed(in s);
-            if (r.Speed > 0) r.H = Math.Min(_settings.MaxStep, Math.Max(r.H, InitialStepFractionOfRadius * Math.Max(r.A.Length(), 1) / r.Speed));
+            if (r.Speed > 0) r.H = Math.Min(_settings.MaxStep, Math.Max(r.H, InitialStepFractionOfRadius * Math.Max(r.ARadius, 1) / r.Speed));
         }
         TerminationCode code;
         if (!s.IsFinite()) code = TerminationCode.NumericalFailure;
@@ -190,7 +191,7 @@ public readonly partial struct GeodesicTransport<TMetric, TIntegrator>
     private void BeginStep(ref LaneRay r)
     {
         if (_settings.MaxStepFractionOfRadius > 0 && r.Speed > 0)
-            r.H = Math.Min(r.H, Math.Max(_settings.MinStep, _settings.MaxStepFractionOfRadius * Math.Max(r.A.Length(), 1) / r.Speed));
+            r.H = Math.Min(r.H, Math.Max(_settings.MinStep, _settings.MaxStepFractionOfRadius * Math.Max(r.ARadius, 1) / r.Speed));
         r.Trial = Clamp(r.H);
         r.Rejections = 0;
         r.Forced = false;
@@ -286,19 +287,20 @@ public readonly partial struct GeodesicTransport<TMetric, TIntegrator>
         }
         RayState4 segmentStart = r.Y;
         r.Y = next;
+        double radiusB = segment.B.Length(); // |a| of the next step: the loop's r1, escape radius and radius cap read it
         if (_settings.MaxStepFractionOfRadius > 0)
         {
-            double r0 = Math.Max(r.A.Length(), 1), r1 = Math.Max(segment.B.Length(), 1);
+            double r0 = Math.Max(r.ARadius, 1), r1 = Math.Max(radiusB, 1);
             if (r1 < r0) { double q = r1 / r0; r.H = Math.Max(_settings.MinStep, r.H * q * Math.Sqrt(Math.Sqrt(q))); }
         }
         r.A = segment.B;
+        r.ARadius = radiusB;
         if (!double.IsFinite(segment.RadiusBound)) { code = TerminationCode.NumericalFailure; goto end; }
         r.Segments++;
         feed.SegmentStart(lane, new GeodesicSegmentStart(in segmentStart, startTraveled, taken), r.Steps);
         if (!feed.Accept(lane, Placed(in segment, startSide))) { code = TerminationCode.Stopped; goto end; }
         // IsInsideHorizon of the state, whose position the null projection leaves alone: the radius came from the lanes.
         if (done.EndRadius <= horizon) { code = TerminationCode.Horizon; goto end; }
-        double radiusB = segment.B.Length();
         if (radiusB >= _settings.EscapeRadius && radiusB > beforeEnd.Length()) { code = TerminationCode.Escaped; goto end; }
         if (r.Steps < _settings.MaxSteps) { BeginStep(ref r); return true; }
         code = TerminationCode.MaxSteps;

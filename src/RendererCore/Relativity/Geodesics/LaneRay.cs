@@ -13,6 +13,8 @@ internal struct LaneRay
     public GeodesicResult Result;
     public RayState4 Y;
     public Double3 A;
+    /// <summary>|A|, read by the radius cap, the inward-step prediction and the escape test (one square root per step instead of three).</summary>
+    public double ARadius;
     public double Traveled, H, Trial, Speed, Drift, ObserverFrequency, StartTime;
     public int Steps, Segments, Rejected, Rejections, Side;
     /// <summary>Active: the lane holds a ray; Forced: the trial is the controller's last-resort minimum step; NeedsSlope: f(y) is not in the lane's first stage.</summary>
