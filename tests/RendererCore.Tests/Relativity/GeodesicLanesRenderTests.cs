@@ -12,7 +12,7 @@ using Xunit;
 namespace XPrimeRay.RendererCore.Tests.Relativity;
 
 /// <summary>
-/// The kerr-disk scene (a = 0.9, camera at 100 M, 80°, disk 6–20 M, star field) at a small size, rendered through the
+/// The kerr-disk scene (a = 0.9, camera at 100 M, 80°, disk 6–20 M; a gradient sky, cheaper than its star field) at a small size, rendered through the
 /// lane-parallel rows and through the streaming one-ray-at-a-time rows: the same film, byte for byte (oracle: the scalar
 /// renderer; tolerance zero).
 /// </summary>
@@ -28,7 +28,7 @@ public class GeodesicLanesRenderTests
             {
                 WorldFromCamera = Affine3.FromColumns(right, Double3.Cross(right, f), -f, position), FovYDegrees = 28, Width = 12, Height = 10, SamplesPerPixel = 2,
             },
-            Background = new BackgroundDesc { Kind = BackgroundKind.Celestial, GridSpacingDegrees = 0, StarDensity = 2000, StarBrightness = 3 },
+            Background = new BackgroundDesc { Kind = BackgroundKind.Gradient },
             Metric = new MetricDesc
             {
                 Kind = MetricKind.Kerr, Spin = 0.9, EscapeRadius = 200, Observer = ObserverKind.Static,

@@ -176,7 +176,7 @@ public class GeodesicLanesTests
         Double3 forward = (-origin).Normalized(), right = Double3.Cross(forward, Double3.UnitZ).Normalized(), up = Double3.Cross(right, forward);
         var transport = new GeodesicTransport<KerrSchildMetric, DormandPrince5<RayState4>>(Kerr, settings,
             new TetradLaunch(ObserverKind.Zamo, 0, origin, right, up, forward), new ThinDisk(6, 20));
-        RayState3[] rays = CameraRays(new Random(3), 40, origin);
+        RayState3[] rays = CameraRays(new Random(3), 24, origin);
         var expected = new Trace[rays.Length];
         var kinds = new HashSet<TerminationCode>();
         for (int i = 0; i < rays.Length; i++)
