@@ -51,9 +51,12 @@ public class MetricMediaSceneTests(ITestOutputHelper output)
     /// The flat limit at scene level: a Luneburg lens in a Minkowski metric scene (geodesics of ĝ = η + (1 − 1/n²)uu) and the
     /// same lens in a GRIN scene (the ray equation), both DOPRI5 at 1e-9, see the same picture of a checkered wall: Gordon's
     /// equivalence is exact for a medium at rest, so only integration error (≲ 1e-8) and pixels whose ray grazes a checker
-    /// edge may differ. Bound: 0.5 % of the channels beyond 2/255. Measured: none differ at all in the float32 film.
-    /// Both render without ray footprints: this compares the transports' centre rays (with footprints the two scenes'
-    /// filtered checkers differ at cell edges by up to 0.076, an open discrepancy between the two transports' bundles).
+    /// edge may differ. Both render with ray footprints (the default), so each scene's checker is filtered over its own
+    /// transport's bundle: the filtered checker is a continuous function of the footprint box, and the two bundles agree to
+    /// their integration error divided by the neighbour offset. Bounds: 0.5 % of the channels beyond 2/255 and no channel
+    /// beyond 0.01 (a sixth of a checker step's contrast at this light). Measured: none beyond 2/255, worst 7.5e-4. Before
+    /// the checker filter cut its box at every jump, the choice of which edge it summed exactly flipped on a 1e-15
+    /// difference of the two bundles and edges differed by 0.076.
     /// </summary>
     [Fact]
     public void ALensInMinkowskiSpacetimeRendersAsTheGrinLens()
@@ -70,10 +73,10 @@ public class MetricMediaSceneTests(ITestOutputHelper output)
             }
             """);
         string grin = Scene("""
-            "render": { "integrator": "DOPRI5", "tolerance": 1e-9, "footprints": false }
+            "render": { "integrator": "DOPRI5", "tolerance": 1e-9 }
             """);
         string gordon = Scene("""
-            "metric": { "type": "Minkowski", "tolerance": 1e-9, "escapeRadius": 50 }, "render": { "footprints": false }
+            "metric": { "type": "Minkowski", "tolerance": 1e-9, "escapeRadius": 50 }
             """);
         FilmBuffer a = Render(SceneLoading.Load(grin)), b = Render(SceneLoading.Load(gordon));
         int over = 0;
@@ -86,6 +89,7 @@ public class MetricMediaSceneTests(ITestOutputHelper output)
         }
         output.WriteLine($"{over} of {a.Radiance.Length} channels differ by > 2/255; worst {worst:E2}");
         Assert.True(over <= 0.005 * a.Radiance.Length, $"{over} channels differ");
+        Assert.True(worst < 0.01, $"worst channel differs by {worst:E2}");
         Assert.Equal(a.Termination, b.Termination);
         // Scenario check: the lens shows (the Minkowski scene without it differs), so the agreement is the medium's.
         FilmBuffer bare = Render(SceneLoading.Load(gordon) with { Fields = [] });

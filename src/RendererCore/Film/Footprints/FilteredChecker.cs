@@ -8,10 +8,15 @@ namespace XPrimeRay.RendererCore.Film.Footprints;
 /// footprint box p + α·a + β·b (α, β ∈ [−½, ½], a and b the box's edges). The checker is ½(1 + q(x)q(y)q(z)) of the
 /// base colour and ½(1 − q q q) of the checker colour, q(t) = ±1 the square wave of ⌊t/s⌋'s parity. Along a line of
 /// the box the product q q q is piecewise constant between the cell boundaries each coordinate crosses, so its mean along
-/// the edge that crosses more cells is summed exactly (three merged sequences of crossings); the other edge is sampled
-/// at 4 points per cell it crosses (midpoint rule, at least one point). A box crossing more cells than
-/// <see cref="MaxCrossings"/> allows uses the closed form over the box's axis-aligned bounding box instead (per-axis means
-/// of q multiply there: a triangle wave's differences), which is blurrier for skewed boxes but is then near grey anyway.
+/// the edge that crosses more cells is summed exactly (three merged sequences of crossings). As the line slides across
+/// the other edge its mean jumps only where one of its two ends crosses a cell boundary and is continuous and piecewise
+/// linear in between (its crossings move linearly), with kinks where an end crosses a boundary or two axes' crossings
+/// swap order along it. The box is cut at all those events and each piece, where the mean is linear, is integrated
+/// exactly by its midpoint: the box mean is exact to rounding for any parallelogram. The cuts make
+/// the mean a continuous function of the box, the same to rounding whichever edge is summed exactly, so two transports
+/// whose bundles agree to rounding filter alike. A box crossing more cells than <see cref="MaxCrossings"/> allows uses
+/// the closed form over the box's axis-aligned bounding box instead (per-axis means of q multiply there: a triangle
+/// wave's differences), which is blurrier for skewed boxes but is then near grey anyway.
 /// </summary>
 public static class FilteredChecker
 {
@@ -29,11 +34,51 @@ public static class FilteredChecker
         Double3 a = f.DpDx * f.Scale, b = f.DpDy * f.Scale;
         double ca = Cells(a, scale), cb = Cells(b, scale);
         if (cb > ca) { (a, b) = (b, a); (ca, cb) = (cb, ca); }
-        int lines = Math.Clamp((int)Math.Ceiling(4 * cb), 1, 64);
-        if (!double.IsFinite(ca) || (ca + 3) * lines > MaxCrossings) return OddWeight(position, (Double3.Abs(a) + Double3.Abs(b)) * 0.5, scale);
+        Span<double> cuts = stackalloc double[MaxCuts];
+        int n = 0;
+        cuts[n++] = -0.5;
+        if (!double.IsFinite(ca) || !double.IsFinite(cb) || !EndCrossings(position, a, b, scale, cuts, ref n) || !Swaps(position, a, b, scale, cuts, ref n))
+            return OddWeight(position, (Double3.Abs(a) + Double3.Abs(b)) * 0.5, scale);
+        cuts[n++] = 0.5;
+        Span<double> sorted = cuts[..n];
+        sorted.Sort();
+        if ((ca + 3) * (n - 1) > MaxCrossings) return OddWeight(position, (Double3.Abs(a) + Double3.Abs(b)) * 0.5, scale);
         double sum = 0;
-        for (int j = 0; j < lines; j++) sum += LineMean(position + b * ((j + 0.5) / lines - 0.5), a, scale);
-        return 0.5 * (1 - sum / lines);
+        for (int j = 0; j + 1 < n; j++)
+        {
+            double width = sorted[j + 1] - sorted[j];
+            if (width > 0) sum += width * LineMean(position + b * (sorted[j] + 0.5 * width), a, scale);
+        }
+        return 0.5 * (1 - sum);
+    }
+
+    /// <summary>Most cuts across a box (its two sides and the events between) before the bounding-box form is used.</summary>
+    private const int MaxCuts = 256;
+
+    /// <summary>
+    /// Appends to <paramref name="cuts"/> each β ∈ (−½, ½) where an end p ± ½a of the line p + β·b + α·a crosses a cell
+    /// boundary (there its mean over α jumps, or where a moves along that axis, has a kink); false when there are more than fit.
+    /// </summary>
+    private static bool EndCrossings(Double3 p, Double3 a, Double3 b, double scale, Span<double> cuts, ref int n)
+    {
+        for (int i = 0; i < 3; i++)
+        {
+            double rate = b[i] / scale;
+            if (rate == 0) continue;
+            for (int end = -1; end <= 1; end += 2)
+            {
+                if (end == 1 && a[i] == 0) break; // both ends cross together
+                double u = (p[i] + 0.5 * end * a[i]) / scale + CellOffset, reach = 0.5 * Math.Abs(rate);
+                double first = Math.Ceiling(u - reach), last = Math.Floor(u + reach);
+                if (last - first + 1 > cuts.Length - 1 - n) return false;
+                for (double k = first; k <= last; k++)
+                {
+                    double beta = (k - u) / rate;
+                    if (beta > -0.5 && beta < 0.5) cuts[n++] = beta;
+                }
+            }
+        }
+        return true;
     }
 
     /// <summary>
@@ -45,6 +90,33 @@ public static class FilteredChecker
         double q = Wave(position.X / scale + CellOffset, halfWidth.X / scale) * Wave(position.Y / scale + CellOffset, halfWidth.Y / scale)
             * Wave(position.Z / scale + CellOffset, halfWidth.Z / scale);
         return 0.5 * (1 - q);
+    }
+
+    /// <summary>
+    /// Appends each β ∈ (−½, ½) where, on the line p + β·b + α·a (α ∈ (−½, ½)), a boundary crossing of one axis meets one
+    /// of another (the two swap order there and the line's mean has a kink); false when there are more than fit.
+    /// </summary>
+    private static bool Swaps(Double3 p, Double3 a, Double3 b, double scale, Span<double> cuts, ref int n)
+    {
+        for (int i = 0; i < 3; i++)
+        for (int j = i + 1; j < 3; j++)
+        {
+            double ai = a[i] / scale, aj = a[j] / scale, bi = b[i] / scale, bj = b[j] / scale, det = aj * bi - ai * bj;
+            if (ai == 0 || aj == 0 || det == 0) continue;
+            // Line coordinates u(α, β) = u0 + a·α + b·β over the box: the integers each axis passes there.
+            double ui = p[i] / scale + CellOffset, uj = p[j] / scale + CellOffset;
+            double ri = 0.5 * (Math.Abs(ai) + Math.Abs(bi)), rj = 0.5 * (Math.Abs(aj) + Math.Abs(bj));
+            double ki0 = Math.Ceiling(ui - ri), ki1 = Math.Floor(ui + ri), kj0 = Math.Ceiling(uj - rj), kj1 = Math.Floor(uj + rj);
+            if ((ki1 - ki0 + 1) * (kj1 - kj0 + 1) > cuts.Length - 1 - n) return false;
+            for (double k = ki0; k <= ki1; k++)
+            for (double m = kj0; m <= kj1; m++)
+            {
+                // ui + ai·α + bi·β = k and uj + aj·α + bj·β = m.
+                double beta = (aj * (k - ui) - ai * (m - uj)) / det, alpha = (k - ui - bi * beta) / ai;
+                if (beta > -0.5 && beta < 0.5 && alpha > -0.5 && alpha < 0.5) cuts[n++] = beta;
+            }
+        }
+        return true;
     }
 
     /// <summary>Cell boundaries an edge crosses, summed over the axes.</summary>

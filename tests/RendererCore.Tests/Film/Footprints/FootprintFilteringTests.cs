@@ -46,13 +46,14 @@ public class FootprintFilteringTests(ITestOutputHelper output)
 
     /// <summary>
     /// A checkered floor (cells 0.25 wide, albedos 0.9 and 0.1) seen from 1 unit up out to the horizon: near the camera a
-    /// cell spans many pixels, far away many cells share a pixel. Bound 0.045 RMS (radiance of order 0.5): the checker's
+    /// cell spans many pixels, far away many cells share a pixel. Bound 0.025 RMS (radiance of order 0.5): the checker's
     /// mean over the footprint box is exact (<see cref="RendererCore.Film.Footprints.FilteredChecker"/>), so the residual
     /// is the footprint's: the bundle's box is the first-order (parallelogram) image of the pixel, from forward
     /// differences, while perspective makes the pixel's floor patch a trapezoid whose far half is longer (±17 % in depth
     /// across a pixel 10° below the horizon); where cells are about a pixel wide that shifts single pixels by up to 0.05
     /// (measured against a 64 × 64 brute-force average of one pixel: 0.305 vs 0.287, 0.674 vs 0.627). The
-    /// reference's own error (256 R₂ points per pixel) is part of that residual. Measured: 0.0351 filtered against 0.2456 unfiltered.
+    /// reference's own error (256 R₂ points per pixel) is part of that residual. Measured: 0.0141 filtered against 0.2456
+    /// unfiltered (0.0351 while the box's second edge was sampled at 4 lines per cell instead of cut at its jumps).
     /// </summary>
     [Fact]
     public void FilteredCheckerFloorMatchesTheSupersampledReference()
@@ -67,7 +68,7 @@ public class FootprintFilteringTests(ITestOutputHelper output)
             Render = new RenderSettingsDesc { Shadows = false },
         };
         (double filtered, double unfiltered) = Errors(scene, "checker floor");
-        Assert.True(filtered < 0.045, $"filtered checker RMS {filtered:F4} ≥ 0.045");
+        Assert.True(filtered < 0.025, $"filtered checker RMS {filtered:F4} ≥ 0.025");
         Assert.True(unfiltered > 4 * filtered, $"filtering gained too little: {unfiltered:F4} unfiltered vs {filtered:F4}");
     }
 
