@@ -241,19 +241,21 @@ public sealed class BandRenderer<TTransport, TStart, TGeometry> : IBandRenderer
     /// </summary>
     private SurfaceFootprint SurfaceFootprintOf(int px, int py, int s, in GeometryHit h)
     {
-        if (!_footprints) return default;
-        int instance = h.InstanceIndex, material = _snapshot.Instances.MaterialIndex[instance];
-        MaterialTable m = _snapshot.Materials;
-        // Mirrors and dielectrics read no texture at their own surface (what they show comes through spawned rays).
-        if (m.Kind.Length > material && m.Kind[material] is MaterialKind.Mirror or MaterialKind.Dielectric) return default;
-        bool textured = h.PrimitiveId >= 0 && ((m.BaseColorTexture.Length > material && m.BaseColorTexture[material] is not null)
-            || (m.EmissiveTexture.Length > material && m.EmissiveTexture[material] is not null));
-        if (!textured && !m.HasChecker[material]) return default;
+        if (!_footprints || !SurfaceFootprint.IsUsedAt(_snapshot, in h, out bool textured)) return default;
+        int instance = h.InstanceIndex;
         FilmPoint(px, py, s, out double x, out double y, out double lu, out double lv, out _);
         if (!RayBundle.TrySurface(_transport, _camera, x, y, lu, lv, h.Position, h.Normal, _footprintScale, out SurfaceFootprint f)) return default;
         if (!textured) return f;
         var mesh = _snapshot.Meshes[_snapshot.Instances.MeshId[instance]].Mesh;
         return f.WithMeshUv(mesh, _snapshot.Instances.LocalFromWorld[instance], h.PrimitiveId);
+    }
+
+    /// <summary>The start of a camera sample's path for its bundle to follow through spawned rays (none with footprints off).</summary>
+    private PathTrail Trail(int px, int py, int s)
+    {
+        if (!_footprints) return default;
+        FilmPoint(px, py, s, out double x, out double y, out double lu, out double lv, out _);
+        return new PathTrail(x, y, lu, lv, _footprintScale);
     }
 
     /// <summary>Sky radiance for an escaped camera sample: over its ray bundle's footprint where the sky uses one.</summary>
@@ -413,7 +415,7 @@ public sealed class BandRenderer<TTransport, TStart, TGeometry> : IBandRenderer
         Double3 radiance = result.Throughput * (search.Hit
             ? _snapshot.Atlas is null
                 ? _paths.Shade(in search.HitInfo, search.HitDirection, 1, result.Throughput, ref search.Tally, ref c, out normal,
-                    SurfaceFootprintOf(px, py, s, in search.HitInfo))
+                    SurfaceFootprintOf(px, py, s, in search.HitInfo), Trail(px, py, s))
                 : ShadeAtlasHit(ref search.HitInfo, search.HitDirection, search.HitUniverse, out normal)
             : ShadeEnd(px, py, s, in result, ref c));
         if (search.Hit) c.Hits++;

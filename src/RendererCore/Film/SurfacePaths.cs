@@ -17,7 +17,7 @@ namespace XPrimeRay.RendererCore.Film;
 /// limit, except branches whose weight falls below <see cref="MinBranchWeight"/>. Recursion depth is bounded by the
 /// limit; nothing is allocated per ray.
 /// </summary>
-public sealed class SurfacePaths<TTransport, TStart, TGeometry>
+public sealed partial class SurfacePaths<TTransport, TStart, TGeometry>
     where TTransport : struct, IRayTransport<TStart>
     where TStart : struct
     where TGeometry : struct, IGeometryQueryProvider
@@ -37,6 +37,8 @@ public sealed class SurfacePaths<TTransport, TStart, TGeometry>
     private readonly PointLightDesc[] _points;
     /// <summary>Per material: the transport inside a dielectric filled by a field, or null.</summary>
     private readonly InteriorTracer<TGeometry>?[] _interiors;
+    /// <summary>The scene camera, whose bundle neighbours follow spawned paths (<see cref="Footprints.PathTrail"/>).</summary>
+    private readonly CameraModel.FilmCamera _camera;
 
     public SurfacePaths(SceneSnapshot snapshot, TTransport transport, TGeometry geometry, Background sky, RefinePolicy refine, int maxSegmentsPerRay)
     {
@@ -47,6 +49,7 @@ public sealed class SurfacePaths<TTransport, TStart, TGeometry>
         _toLight = -snapshot.Light.Direction.Normalized();
         _light = snapshot.Light;
         _points = [.. snapshot.Light.Points];
+        _camera = new CameraModel.FilmCamera(snapshot.Camera);
         _interiors = new InteriorTracer<TGeometry>?[snapshot.Materials.Count];
         for (int m = 0; m < _interiors.Length; m++)
             if (snapshot.InteriorOf(m) is { } medium) _interiors[m] = InteriorTracer<TGeometry>.For(medium, geometry);
@@ -63,10 +66,19 @@ public sealed class SurfacePaths<TTransport, TStart, TGeometry>
     /// Radiance leaving hit <paramref name="h"/> back along <paramref name="direction"/> (the arriving chord), the hit being
     /// the <paramref name="depth"/>-th surface of the path (1 for a camera ray's hit); <paramref name="weight"/> is the
     /// power fraction the path carries there. <paramref name="facingNormal"/> is the shading normal facing the ray.
-    /// Textures and checkers are averaged over <paramref name="footprint"/> when it is given (a camera ray's first hit).
+    /// Textures and checkers are averaged over <paramref name="footprint"/> when it is given (a camera ray's first hit);
+    /// with <paramref name="origin"/> (the camera sample's trail, no turns yet) those seen through spawned rays are
+    /// averaged over the footprint of the sample's bundle followed along the same path.
     /// </summary>
     public Double3 Shade(in GeometryHit h, Double3 direction, int depth, double weight, ref RefineTally tally, ref RowCounters c,
-        out Double3 facingNormal, in Footprints.SurfaceFootprint footprint = default)
+        out Double3 facingNormal, in Footprints.SurfaceFootprint footprint = default, in Footprints.PathTrail origin = default)
+    {
+        Footprints.PathTrail trail = origin;
+        return ShadeOnPath(in h, direction, depth, weight, ref tally, ref c, out facingNormal, in footprint, ref trail);
+    }
+
+    private Double3 ShadeOnPath(in GeometryHit h, Double3 direction, int depth, double weight, ref RefineTally tally, ref RowCounters c,
+        out Double3 facingNormal, in Footprints.SurfaceFootprint cameraFootprint, ref Footprints.PathTrail trail)
     {
         Double3 d = direction.Normalized();
         facingNormal = Double3.Dot(h.Normal, d) > 0 ? -h.Normal : h.Normal;
@@ -83,6 +95,9 @@ public sealed class SurfacePaths<TTransport, TStart, TGeometry>
             facingNormal = surface.Normal; hasUv = surface.HasUv; uv = surface.Uv;
         }
         MaterialKind kind = m.Kind.Length > material ? m.Kind[material] : MaterialKind.Diffuse;
+        Footprints.SurfaceFootprint footprint = cameraFootprint;
+        if (!footprint.IsValid && trail.Count > 0 && Footprints.SurfaceFootprint.IsUsedAt(_snapshot, in h, out _))
+            footprint = SpawnedSurfaceFootprint(in trail, in h);
         switch (kind)
         {
             case MaterialKind.Emissive:
@@ -94,10 +109,13 @@ public sealed class SurfacePaths<TTransport, TStart, TGeometry>
                 double w = weight * Math.Max(tint.X, Math.Max(tint.Y, tint.Z));
                 if (w < MinBranchWeight) return default;
                 Double3 r = Interface.Reflect(d, facingNormal);
-                return Double3.Mul(tint, Trace(Spawn(h.Position, geometric), r, depth, w, null, ref tally, ref c));
+                trail.Push(instance, false);
+                Double3 seen = Trace(Spawn(h.Position, geometric), r, depth, w, null, ref tally, ref c, ref trail);
+                trail.Pop();
+                return Double3.Mul(tint, seen);
             }
             case MaterialKind.Dielectric:
-                return Dielectric(in h, d, facingNormal, material, depth, weight, ref tally, ref c);
+                return Dielectric(in h, d, facingNormal, material, depth, weight, ref tally, ref c, ref trail);
             default:
                 return SurfaceShading.Shade(m, material, h.Position, hasUv, uv, Direct(h.Position, facingNormal, geometric, ref tally, ref c), _light.Ambient, in footprint);
         }
@@ -130,7 +148,8 @@ public sealed class SurfacePaths<TTransport, TStart, TGeometry>
     /// by that field's transport); the side is told by the geometric normal (outward for primitives, counter-clockwise for
     /// meshes); directions and weights use <see cref="DielectricSurface.Normal"/>.
     /// </summary>
-    private Double3 Dielectric(in GeometryHit h, Double3 d, Double3 shading, int material, int depth, double weight, ref RefineTally tally, ref RowCounters c)
+    private Double3 Dielectric(in GeometryHit h, Double3 d, Double3 shading, int material, int depth, double weight, ref RefineTally tally, ref RowCounters c,
+        ref Footprints.PathTrail trail)
     {
         if (depth >= _maxDepth) { c.PathDepthLimited++; return default; }
         bool entering = Double3.Dot(d, h.Normal) < 0;
@@ -145,9 +164,17 @@ public sealed class SurfacePaths<TTransport, TStart, TGeometry>
         Double3 radiance = default;
         // The refracted ray goes in when entering, the reflected one stays in when leaving.
         if (refracts && weight * (1 - reflectance) >= MinBranchWeight)
-            radiance += (1 - reflectance) * Trace(Spawn(h.Position, -geometric), t, depth, weight * (1 - reflectance), entering ? inside : null, ref tally, ref c);
+        {
+            trail.Push(h.InstanceIndex, true);
+            radiance += (1 - reflectance) * Trace(Spawn(h.Position, -geometric), t, depth, weight * (1 - reflectance), entering ? inside : null, ref tally, ref c, ref trail);
+            trail.Pop();
+        }
         if (weight * reflectance >= MinBranchWeight)
-            radiance += reflectance * Trace(Spawn(h.Position, geometric), r, depth, weight * reflectance, entering ? null : inside, ref tally, ref c);
+        {
+            trail.Push(h.InstanceIndex, false);
+            radiance += reflectance * Trace(Spawn(h.Position, geometric), r, depth, weight * reflectance, entering ? null : inside, ref tally, ref c, ref trail);
+            trail.Pop();
+        }
         return radiance;
     }
 
@@ -155,31 +182,34 @@ public sealed class SurfacePaths<TTransport, TStart, TGeometry>
     /// Radiance arriving at <paramref name="from"/> against <paramref name="direction"/>: a spawned ray through the transport
     /// (or, inside a dielectric filled by a field, <paramref name="inside"/>'s) and Pass-2.
     /// </summary>
-    private Double3 Trace(Double3 from, Double3 direction, int depth, double weight, InteriorTracer<TGeometry>? inside, ref RefineTally tally, ref RowCounters c)
+    private Double3 Trace(Double3 from, Double3 direction, int depth, double weight, InteriorTracer<TGeometry>? inside, ref RefineTally tally, ref RowCounters c,
+        ref Footprints.PathTrail trail)
     {
         if (inside is not null)
         {
             TransportResult ri = inside.Advance(new RayState3(from, direction), _maxSegmentsPerRay, ref tally, out bool hit, out GeometryHit info,
                 out Double3 hitDirection, out long candidates);
-            return Arrived(in ri, hit, in info, hitDirection, candidates, depth, weight, ref tally, ref c);
+            return Arrived(in ri, hit, in info, hitDirection, candidates, depth, weight, ref tally, ref c, ref trail);
         }
         var sink = new RefinedFirstHitSink<TTransport, TStart, TGeometry, SegmentCap>(
             new RayHitSearch<TTransport, TStart, TGeometry>(_transport, _geometry, _refine, tally), new SegmentCap(_maxSegmentsPerRay));
         TransportResult r = _transport.Advance(new RayState3(from, direction), ref sink, ref sink);
         tally = sink.Search.Tally;
-        return Arrived(in r, sink.Search.Hit, in sink.Search.HitInfo, sink.Search.HitDirection, sink.Search.Candidates, depth, weight, ref tally, ref c);
+        return Arrived(in r, sink.Search.Hit, in sink.Search.HitInfo, sink.Search.HitDirection, sink.Search.Candidates, depth, weight, ref tally, ref c, ref trail);
     }
 
     /// <summary>What a spawned ray brings back: the shaded surface it hit, the sky it escaped to, or nothing.</summary>
     private Double3 Arrived(in TransportResult r, bool hit, in GeometryHit info, Double3 hitDirection, long candidates, int depth, double weight,
-        ref RefineTally tally, ref RowCounters c)
+        ref RefineTally tally, ref RowCounters c, ref Footprints.PathTrail trail)
     {
         c.SecondaryRays++;
         c.Steps += r.Steps; c.SecondarySteps += r.Steps; c.Segments += r.Segments; c.Candidates += candidates;
         double throughput = r.Throughput;
         if (hit)
-            return throughput * Shade(in info, hitDirection, depth + 1, weight * throughput, ref tally, ref c, out _);
-        return r.Termination == TerminationCode.Escaped && r.Universe == 0 ? throughput * _sky.Radiance(r.Final.Direction) : default;
+            return throughput * ShadeOnPath(in info, hitDirection, depth + 1, weight * throughput, ref tally, ref c, out _, default, ref trail);
+        if (r.Termination != TerminationCode.Escaped || r.Universe != 0) return default;
+        if (trail.Count == 0 || !_sky.UsesFootprint) return throughput * _sky.Radiance(r.Final.Direction);
+        return throughput * _sky.Radiance(r.Final.Direction, SpawnedSkyFootprint(in trail, r.Final.Direction));
     }
 
     /// <summary>The light's shadow ray from <paramref name="from"/>: true when it escapes without meeting a surface.</summary>

@@ -91,14 +91,22 @@ public static class RayBundle
         {
             double h = side * Offset;
             if (!camera.TryGenerateRay(x + h * ax, y + h * ay, lu, lv, out RayState3 ray)) continue;
-            var sink = new PlaneCrossing(hit, normal);
-            transport.Advance(ray, ref sink);
-            if (!sink.Found) continue;
-            rate = (sink.Crossing - hit) / h;
+            if (!TryPlaneCrossing(transport, ray, hit, normal, out Double3 crossing)) continue;
+            rate = (crossing - hit) / h;
             return true;
         }
         rate = default;
         return false;
+    }
+
+    /// <summary>Where <paramref name="ray"/>'s chain through <paramref name="transport"/> first crosses the plane through <paramref name="point"/> with normal <paramref name="normal"/>.</summary>
+    public static bool TryPlaneCrossing<TTransport>(in TTransport transport, RayState3 ray, Double3 point, Double3 normal, out Double3 crossing)
+        where TTransport : struct, IRayTransport
+    {
+        var sink = new PlaneCrossing(point, normal);
+        transport.Advance(ray, ref sink);
+        crossing = sink.Crossing;
+        return sink.Found;
     }
 
     /// <summary>Takes every segment and keeps none: only the ray's end matters.</summary>

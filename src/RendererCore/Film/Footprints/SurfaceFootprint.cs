@@ -33,6 +33,21 @@ public readonly struct SurfaceFootprint
     public bool IsValid => Scale > 0;
 
     /// <summary>
+    /// Whether the material at hit <paramref name="h"/> reads a lookup a footprint filters (a texture on a mesh with
+    /// UVs, or a checker) at its own surface: mirrors and dielectrics do not (what they show comes through spawned rays).
+    /// </summary>
+    public static bool IsUsedAt(Snapshot.SceneSnapshot snapshot, in Geometry.GeometryHit h, out bool textured)
+    {
+        int material = snapshot.Instances.MaterialIndex[h.InstanceIndex];
+        Snapshot.MaterialTable m = snapshot.Materials;
+        textured = false;
+        if (m.Kind.Length > material && m.Kind[material] is Scene.MaterialKind.Mirror or Scene.MaterialKind.Dielectric) return false;
+        textured = h.PrimitiveId >= 0 && ((m.BaseColorTexture.Length > material && m.BaseColorTexture[material] is not null)
+            || (m.EmissiveTexture.Length > material && m.EmissiveTexture[material] is not null));
+        return textured || m.HasChecker[material];
+    }
+
+    /// <summary>
     /// This footprint with its UV change on triangle <paramref name="triangle"/> of <paramref name="mesh"/>: the point
     /// changes are taken into the mesh's frame and written in the triangle's edge vectors, whose UV changes are known
     /// (the triangle's own linear UV map, continued past its edges as a ray differential is).

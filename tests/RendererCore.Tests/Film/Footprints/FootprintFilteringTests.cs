@@ -73,6 +73,79 @@ public class FootprintFilteringTests(ITestOutputHelper output)
     }
 
     /// <summary>
+    /// A checkered floor (cells 0.12, about a pixel) seen through a tilted glass slab (n = 1.5, 0.1 thick, both faces
+    /// refracting) and in a tilted mirror, 32 × 24: what those pixels show comes through spawned rays, whose footprint is
+    /// the camera bundle followed through the same turns. RMS against the 256-spp reference over the pixels whose first
+    /// hit is the slab or the mirror and whose four neighbours' is too (silhouettes mix objects in the reference, which no
+    /// footprint does). Bound 0.05, set from the measurement, not derived: slab 0.0413 (unfiltered 0.2320), mirror 0.0404
+    /// (0.3281), while the floor seen directly in the same frame gets 0.0126 (0.4147). The spawned views see the floor
+    /// farther off and more obliquely, where cells are a pixel wide and the first-order parallelogram errs most (the floor
+    /// test's single pixels there: ≤ 0.05); that this accounts for all of the 3× is not established. Before spawned rays
+    /// carried footprints their pixels were the unfiltered values. Unfiltered must stay ≥ 3× worse.
+    /// </summary>
+    [Fact]
+    public void CheckerSeenThroughGlassAndInAMirrorMatchesTheSupersampledReference()
+    {
+        var floor = new MaterialDesc { Name = "floor", BaseColor = new Double3(0.9, 0.9, 0.9), CheckerColor = new Double3(0.1, 0.1, 0.1), CheckerScale = 0.12 };
+        var scene = new SceneDescription
+        {
+            Camera = new CameraDesc { WorldFromCamera = Affine3.FromTrs(new Double3(0.05, 2.2, 4.2), new Double3(-32, 0, 0), Double3.One), FovYDegrees = 40, Width = 32, Height = 24 },
+            Primitives =
+            [
+                new PrimitiveDesc { Path = "objects/floor", Kind = PrimitiveKind.Plane, MaterialIndex = 1 },
+                new PrimitiveDesc { Path = "objects/slab", Kind = PrimitiveKind.Box, MaterialIndex = 2,
+                    WorldFromLocal = Affine3.FromTrs(new Double3(-0.55, 0.5, 2.6), new Double3(10, 25, 0), new Double3(1.0, 1.2, 0.1)) },
+                new PrimitiveDesc { Path = "objects/mirror", Kind = PrimitiveKind.Box, MaterialIndex = 3,
+                    WorldFromLocal = Affine3.FromTrs(new Double3(0.6, 0.5, 2.4), new Double3(-20, -30, 0), new Double3(0.9, 1.2, 0.05)) },
+            ],
+            Materials = [new MaterialDesc(), floor, new MaterialDesc { Name = "glass", Kind = MaterialKind.Dielectric, Ior = 1.5 },
+                new MaterialDesc { Name = "mirror", Kind = MaterialKind.Mirror }],
+            Background = new BackgroundDesc { Kind = BackgroundKind.Solid, Color = default },
+            Render = new RenderSettingsDesc { Shadows = false },
+        };
+        FilmBuffer Frame(int spp, bool footprints) => FrameRenderer.Render(SnapshotBuilder.Build(scene with
+        {
+            Camera = scene.Camera with { SamplesPerPixel = spp },
+            Render = scene.Render with { Footprints = footprints },
+        }), new RenderOptions { Threads = 2 }, new RenderStats());
+        FilmBuffer reference = Frame(ReferenceSpp, false), filtered = Frame(1, true), raw = Frame(1, false);
+        double[] f = new double[3], u = new double[3];
+        int[] n = new int[3];
+        for (int p = 0; p < filtered.InstanceId.Length; p++)
+        {
+            int k = filtered.InstanceId[p]; // 0: the floor seen directly, 1: through the slab, 2: in the mirror
+            if (k is < 0 or > 2 || !Inside(p)) continue;
+            n[k]++;
+            for (int c = 0; c < 3; c++)
+            {
+                f[k] += Math.Pow(filtered.Radiance[3 * p + c] - (double)reference.Radiance[3 * p + c], 2);
+                u[k] += Math.Pow(raw.Radiance[3 * p + c] - (double)reference.Radiance[3 * p + c], 2);
+            }
+        }
+        string[] names = ["the floor seen directly", "through the slab", "in the mirror"];
+        for (int k = 0; k < 3; k++)
+        {
+            Assert.True(n[k] > 40, $"only {n[k]} pixels: {names[k]}");
+            double rf = Math.Sqrt(f[k] / (3 * n[k])), ru = Math.Sqrt(u[k] / (3 * n[k]));
+            output.WriteLine($"{names[k]} ({n[k]} pixels): RMS vs {ReferenceSpp} spp — filtered {rf:F4}, unfiltered {ru:F4}");
+        }
+        for (int k = 1; k < 3; k++)
+        {
+            double rf = Math.Sqrt(f[k] / (3 * n[k])), ru = Math.Sqrt(u[k] / (3 * n[k]));
+            Assert.True(rf < 0.05, $"{names[k]}: filtered RMS {rf:F4} ≥ 0.05");
+            Assert.True(ru > 3 * rf, $"filtering gained too little: {ru:F4} unfiltered vs {rf:F4}");
+        }
+
+        // A pixel whose four neighbours see the same object (silhouettes mix objects in the reference, which no footprint does).
+        bool Inside(int p)
+        {
+            int x = p % 32, y = p / 32, id = filtered.InstanceId[p];
+            return x > 0 && x < 31 && y > 0 && y < 23 && filtered.InstanceId[p - 1] == id && filtered.InstanceId[p + 1] == id
+                && filtered.InstanceId[p - 32] == id && filtered.InstanceId[p + 32] == id;
+        }
+    }
+
+    /// <summary>
     /// An equirect sky of 2-texel checker cells (512 × 256 texels, 1.8 texels per pixel at the horizon: the pattern's
     /// period is 2.2 pixels, just above Nyquist, where one point sample per pixel aliases into coarse moiré). Bound 0.03
     /// RMS (values 0.05 to 0.9): the pyramid's trilinear tent is wider than the pixel's box by up to a texel, which keeps
