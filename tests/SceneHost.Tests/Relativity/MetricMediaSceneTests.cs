@@ -49,12 +49,12 @@ public class MetricMediaSceneTests(ITestOutputHelper output)
 
     /// <summary>
     /// The flat limit at scene level: a Luneburg lens in a Minkowski metric scene (geodesics of ĝ = η + (1 − 1/n²)uu) and the
-    /// same lens in a GRIN scene (the ray equation), both DOPRI5 at 1e-9, see the same picture of a checkered wall: Gordon's
+    /// same lens in a GRIN scene (the ray equation), both DOPRI5 at 1e-9, see the same picture of a checkered wall (48², which with footprints costs what 64² did without): Gordon's
     /// equivalence is exact for a medium at rest, so only integration error (≲ 1e-8) and pixels whose ray grazes a checker
     /// edge may differ. Both render with ray footprints (the default), so each scene's checker is filtered over its own
     /// transport's bundle: the filtered checker is a continuous function of the footprint box, and the two bundles agree to
     /// their integration error divided by the neighbour offset. Bounds: 0.5 % of the channels beyond 2/255 and no channel
-    /// beyond 0.01 (a sixth of a checker step's contrast at this light). Measured: none beyond 2/255, worst 7.5e-4. Before
+    /// beyond 0.01 (a sixth of a checker step's contrast at this light). Measured: none beyond 2/255, worst 6.1e-4. Before
     /// the checker filter cut its box at every jump, the choice of which edge it summed exactly flipped on a 1e-15
     /// difference of the two bundles and edges differed by 0.076.
     /// </summary>
@@ -64,7 +64,7 @@ public class MetricMediaSceneTests(ITestOutputHelper output)
         using var dir = new OutputFolder();
         string Scene(string metric) => dir.WriteScene($"s{metric.Length}.json", $$"""
             { "format": "xprimeray-scene/1",
-              "camera": { "position": [0, 0, 6], "lookAt": [0, 0, 0], "fovY": 30, "resolution": [64, 64] },
+              "camera": { "position": [0, 0, 6], "lookAt": [0, 0, 0], "fovY": 30, "resolution": [48, 48] },
               "fields": [ { "name": "lens", "profile": "Luneburg", "rOuter": 1 } ],
               "materials": { "wall": { "baseColor": [0.9, 0.9, 0.9], "checker": { "color": [0.1, 0.1, 0.1], "scale": 0.25 } } },
               "objects": [ { "type": "box", "name": "wall", "center": [0, 0, -3], "size": [8, 8, 0.2], "material": "wall" } ],

@@ -5,7 +5,7 @@ namespace XPrimeRay.RendererCore.Film.Footprints;
 /// <summary>
 /// Where a camera sample's path came from and how it turned at each surface since (which instance, reflected or
 /// refracted), so that the sample's ray bundle can follow the same path to a surface or the sky its spawned rays reach
-/// (<see cref="SurfacePaths{TTransport, TStart, TGeometry}"/>). The default value carries no origin: lookups read centres.
+/// (the film's surface paths push and pop turns as they spawn rays). The default value carries no origin: lookups read centres.
 /// </summary>
 public struct PathTrail
 {
@@ -16,7 +16,7 @@ public struct PathTrail
     public readonly double FilmX, FilmY, LensU, LensV, Scale;
     private Turns _turns;
 
-    /// <summary>Turns recorded so far (the path's surfaces before the current one), or −1 once it ran past <see cref="Capacity"/>.</summary>
+    /// <summary>Turns recorded so far (the path's surfaces before the current one), or minus the turns beyond <see cref="Capacity"/> once the path ran past it.</summary>
     public int Count { get; private set; }
 
     public PathTrail(double filmX, double filmY, double lensU, double lensV, double scale)
