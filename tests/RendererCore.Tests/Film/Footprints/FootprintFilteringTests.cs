@@ -146,6 +146,61 @@ public class FootprintFilteringTests(ITestOutputHelper output)
     }
 
     /// <summary>
+    /// The equirect checker sky of the test below seen in a tilted mirror filling most of a 32 × 24 frame: the sky's
+    /// footprint at the end of a spawned ray is the camera bundle reflected at each neighbour's own hit. RMS over the
+    /// pixels whose first hit and four neighbours' are the mirror, against the 256-spp reference. Bound 0.03, the direct
+    /// view's (a flat mirror shows the same sky as a turned camera); unfiltered ≥ 3× worse. Measured: 0.0146 over 488
+    /// pixels, unfiltered 0.2184 (before spawned rays carried footprints, the filtered frame's mirror read the unfiltered sky).
+    /// </summary>
+    [Fact]
+    public void SkySeenInAMirrorMatchesTheSupersampledReference()
+    {
+        const int w = 512, h = 256;
+        float[] pixels = new float[3 * w * h];
+        for (int y = 0; y < h; y++)
+        for (int x = 0; x < w; x++)
+        {
+            float v = ((x / 2 + y / 2) & 1) == 0 ? 0.9f : 0.1f;
+            pixels[3 * (y * w + x)] = v; pixels[3 * (y * w + x) + 1] = v; pixels[3 * (y * w + x) + 2] = 0.5f * v;
+        }
+        var scene = new SceneDescription
+        {
+            Camera = new CameraDesc { WorldFromCamera = Affine3.FromTrs(new Double3(0, 0, 3), default, Double3.One), FovYDegrees = 50, Width = 32, Height = 24 },
+            Primitives = [new PrimitiveDesc { Path = "objects/mirror", Kind = PrimitiveKind.Box, MaterialIndex = 1,
+                WorldFromLocal = Affine3.FromTrs(default, new Double3(-15, 25, 0), new Double3(3, 3, 0.05)) }],
+            Materials = [new MaterialDesc(), new MaterialDesc { Name = "mirror", Kind = MaterialKind.Mirror, BaseColor = Double3.One }],
+            Background = new BackgroundDesc { Kind = BackgroundKind.Equirect, ImagePixels = pixels, ImageWidth = w, ImageHeight = h },
+            Render = new RenderSettingsDesc { Shadows = false },
+        };
+        FilmBuffer Frame(int spp, bool footprints) => FrameRenderer.Render(SnapshotBuilder.Build(scene with
+        {
+            Camera = scene.Camera with { SamplesPerPixel = spp },
+            Render = scene.Render with { Footprints = footprints },
+        }), new RenderOptions { Threads = 2 }, new RenderStats());
+        FilmBuffer reference = Frame(ReferenceSpp, false), filtered = Frame(1, true), raw = Frame(1, false);
+        double f = 0, u = 0;
+        int n = 0;
+        for (int p = 0; p < filtered.InstanceId.Length; p++)
+        {
+            int x = p % 32, y = p / 32;
+            if (x == 0 || x == 31 || y == 0 || y == 23) continue;
+            if (filtered.InstanceId[p] != 0 || filtered.InstanceId[p - 1] != 0 || filtered.InstanceId[p + 1] != 0
+                || filtered.InstanceId[p - 32] != 0 || filtered.InstanceId[p + 32] != 0) continue;
+            n++;
+            for (int c = 0; c < 3; c++)
+            {
+                f += Math.Pow(filtered.Radiance[3 * p + c] - (double)reference.Radiance[3 * p + c], 2);
+                u += Math.Pow(raw.Radiance[3 * p + c] - (double)reference.Radiance[3 * p + c], 2);
+            }
+        }
+        Assert.True(n > 200, $"only {n} pixels see the mirror");
+        double rf = Math.Sqrt(f / (3 * n)), ru = Math.Sqrt(u / (3 * n));
+        output.WriteLine($"sky in the mirror ({n} pixels): RMS vs {ReferenceSpp} spp — filtered {rf:F4}, unfiltered {ru:F4}");
+        Assert.True(rf < 0.03, $"filtered RMS {rf:F4} ≥ 0.03");
+        Assert.True(ru > 3 * rf, $"filtering gained too little: {ru:F4} unfiltered vs {rf:F4}");
+    }
+
+    /// <summary>
     /// An equirect sky of 2-texel checker cells (512 × 256 texels, 1.8 texels per pixel at the horizon: the pattern's
     /// period is 2.2 pixels, just above Nyquist, where one point sample per pixel aliases into coarse moiré). Bound 0.03
     /// RMS (values 0.05 to 0.9): the pyramid's trilinear tent is wider than the pixel's box by up to a texel, which keeps
