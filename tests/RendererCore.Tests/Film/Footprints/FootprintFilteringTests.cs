@@ -46,13 +46,14 @@ public class FootprintFilteringTests(ITestOutputHelper output)
 
     /// <summary>
     /// A checkered floor (cells 0.25 wide, albedos 0.9 and 0.1) seen from 1 unit up out to the horizon: near the camera a
-    /// cell spans many pixels, far away many cells share a pixel. Bound 0.045 RMS (radiance of order 0.5): the checker's
+    /// cell spans many pixels, far away many cells share a pixel. Bound 0.025 RMS (radiance of order 0.5): the checker's
     /// mean over the footprint box is exact (<see cref="RendererCore.Film.Footprints.FilteredChecker"/>), so the residual
     /// is the footprint's: the bundle's box is the first-order (parallelogram) image of the pixel, from forward
     /// differences, while perspective makes the pixel's floor patch a trapezoid whose far half is longer (±17 % in depth
     /// across a pixel 10° below the horizon); where cells are about a pixel wide that shifts single pixels by up to 0.05
     /// (measured against a 64 × 64 brute-force average of one pixel: 0.305 vs 0.287, 0.674 vs 0.627). The
-    /// reference's own error (256 R₂ points per pixel) is part of that residual. Measured: 0.0351 filtered against 0.2456 unfiltered.
+    /// reference's own error (256 R₂ points per pixel) is part of that residual. Measured: 0.0141 filtered against 0.2456
+    /// unfiltered (0.0351 while the box's second edge was sampled at 4 lines per cell instead of cut at its jumps).
     /// </summary>
     [Fact]
     public void FilteredCheckerFloorMatchesTheSupersampledReference()
@@ -67,8 +68,136 @@ public class FootprintFilteringTests(ITestOutputHelper output)
             Render = new RenderSettingsDesc { Shadows = false },
         };
         (double filtered, double unfiltered) = Errors(scene, "checker floor");
-        Assert.True(filtered < 0.045, $"filtered checker RMS {filtered:F4} ≥ 0.045");
+        Assert.True(filtered < 0.025, $"filtered checker RMS {filtered:F4} ≥ 0.025");
         Assert.True(unfiltered > 4 * filtered, $"filtering gained too little: {unfiltered:F4} unfiltered vs {filtered:F4}");
+    }
+
+    /// <summary>
+    /// A checkered floor (cells 0.12, about a pixel) seen through a tilted glass slab (n = 1.5, 0.1 thick, both faces
+    /// refracting) and in a tilted mirror, 32 × 24: what those pixels show comes through spawned rays, whose footprint is
+    /// the camera bundle followed through the same turns. RMS against the 256-spp reference over the pixels whose first
+    /// hit is the slab or the mirror and whose four neighbours' is too (silhouettes mix objects in the reference, which no
+    /// footprint does). Bound 0.05, set from the measurement, not derived: slab 0.0413 (unfiltered 0.2320), mirror 0.0404
+    /// (0.3281), while the floor seen directly in the same frame gets 0.0126 (0.4147). The spawned views see the floor
+    /// farther off and more obliquely, where cells are a pixel wide and the first-order parallelogram errs most (the floor
+    /// test's single pixels there: ≤ 0.05); that this accounts for all of the 3× is not established. Before spawned rays
+    /// carried footprints their pixels were the unfiltered values. Unfiltered must stay ≥ 3× worse.
+    /// </summary>
+    [Fact]
+    public void CheckerSeenThroughGlassAndInAMirrorMatchesTheSupersampledReference()
+    {
+        var floor = new MaterialDesc { Name = "floor", BaseColor = new Double3(0.9, 0.9, 0.9), CheckerColor = new Double3(0.1, 0.1, 0.1), CheckerScale = 0.12 };
+        var scene = new SceneDescription
+        {
+            Camera = new CameraDesc { WorldFromCamera = Affine3.FromTrs(new Double3(0.05, 2.2, 4.2), new Double3(-32, 0, 0), Double3.One), FovYDegrees = 40, Width = 32, Height = 24 },
+            Primitives =
+            [
+                new PrimitiveDesc { Path = "objects/floor", Kind = PrimitiveKind.Plane, MaterialIndex = 1 },
+                new PrimitiveDesc { Path = "objects/slab", Kind = PrimitiveKind.Box, MaterialIndex = 2,
+                    WorldFromLocal = Affine3.FromTrs(new Double3(-0.55, 0.5, 2.6), new Double3(10, 25, 0), new Double3(1.0, 1.2, 0.1)) },
+                new PrimitiveDesc { Path = "objects/mirror", Kind = PrimitiveKind.Box, MaterialIndex = 3,
+                    WorldFromLocal = Affine3.FromTrs(new Double3(0.6, 0.5, 2.4), new Double3(-20, -30, 0), new Double3(0.9, 1.2, 0.05)) },
+            ],
+            Materials = [new MaterialDesc(), floor, new MaterialDesc { Name = "glass", Kind = MaterialKind.Dielectric, Ior = 1.5 },
+                new MaterialDesc { Name = "mirror", Kind = MaterialKind.Mirror }],
+            Background = new BackgroundDesc { Kind = BackgroundKind.Solid, Color = default },
+            Render = new RenderSettingsDesc { Shadows = false },
+        };
+        FilmBuffer Frame(int spp, bool footprints) => FrameRenderer.Render(SnapshotBuilder.Build(scene with
+        {
+            Camera = scene.Camera with { SamplesPerPixel = spp },
+            Render = scene.Render with { Footprints = footprints },
+        }), new RenderOptions { Threads = 2 }, new RenderStats());
+        FilmBuffer reference = Frame(ReferenceSpp, false), filtered = Frame(1, true), raw = Frame(1, false);
+        double[] f = new double[3], u = new double[3];
+        int[] n = new int[3];
+        for (int p = 0; p < filtered.InstanceId.Length; p++)
+        {
+            int k = filtered.InstanceId[p]; // 0: the floor seen directly, 1: through the slab, 2: in the mirror
+            if (k is < 0 or > 2 || !Inside(p)) continue;
+            n[k]++;
+            for (int c = 0; c < 3; c++)
+            {
+                f[k] += Math.Pow(filtered.Radiance[3 * p + c] - (double)reference.Radiance[3 * p + c], 2);
+                u[k] += Math.Pow(raw.Radiance[3 * p + c] - (double)reference.Radiance[3 * p + c], 2);
+            }
+        }
+        string[] names = ["the floor seen directly", "through the slab", "in the mirror"];
+        for (int k = 0; k < 3; k++)
+        {
+            Assert.True(n[k] > 40, $"only {n[k]} pixels: {names[k]}");
+            double rf = Math.Sqrt(f[k] / (3 * n[k])), ru = Math.Sqrt(u[k] / (3 * n[k]));
+            output.WriteLine($"{names[k]} ({n[k]} pixels): RMS vs {ReferenceSpp} spp — filtered {rf:F4}, unfiltered {ru:F4}");
+        }
+        for (int k = 1; k < 3; k++)
+        {
+            double rf = Math.Sqrt(f[k] / (3 * n[k])), ru = Math.Sqrt(u[k] / (3 * n[k]));
+            Assert.True(rf < 0.05, $"{names[k]}: filtered RMS {rf:F4} ≥ 0.05");
+            Assert.True(ru > 3 * rf, $"filtering gained too little: {ru:F4} unfiltered vs {rf:F4}");
+        }
+
+        // A pixel whose four neighbours see the same object (silhouettes mix objects in the reference, which no footprint does).
+        bool Inside(int p)
+        {
+            int x = p % 32, y = p / 32, id = filtered.InstanceId[p];
+            return x > 0 && x < 31 && y > 0 && y < 23 && filtered.InstanceId[p - 1] == id && filtered.InstanceId[p + 1] == id
+                && filtered.InstanceId[p - 32] == id && filtered.InstanceId[p + 32] == id;
+        }
+    }
+
+    /// <summary>
+    /// The equirect checker sky of the test below seen in a tilted mirror filling most of a 32 × 24 frame: the sky's
+    /// footprint at the end of a spawned ray is the camera bundle reflected at each neighbour's own hit. RMS over the
+    /// pixels whose first hit and four neighbours' are the mirror, against the 256-spp reference. Bound 0.03, the direct
+    /// view's (a flat mirror shows the same sky as a turned camera); unfiltered ≥ 3× worse. Measured: 0.0146 over 488
+    /// pixels, unfiltered 0.2184 (before spawned rays carried footprints, the filtered frame's mirror read the unfiltered sky).
+    /// </summary>
+    [Fact]
+    public void SkySeenInAMirrorMatchesTheSupersampledReference()
+    {
+        const int w = 512, h = 256;
+        float[] pixels = new float[3 * w * h];
+        for (int y = 0; y < h; y++)
+        for (int x = 0; x < w; x++)
+        {
+            float v = ((x / 2 + y / 2) & 1) == 0 ? 0.9f : 0.1f;
+            pixels[3 * (y * w + x)] = v; pixels[3 * (y * w + x) + 1] = v; pixels[3 * (y * w + x) + 2] = 0.5f * v;
+        }
+        var scene = new SceneDescription
+        {
+            Camera = new CameraDesc { WorldFromCamera = Affine3.FromTrs(new Double3(0, 0, 3), default, Double3.One), FovYDegrees = 50, Width = 32, Height = 24 },
+            Primitives = [new PrimitiveDesc { Path = "objects/mirror", Kind = PrimitiveKind.Box, MaterialIndex = 1,
+                WorldFromLocal = Affine3.FromTrs(default, new Double3(-15, 25, 0), new Double3(3, 3, 0.05)) }],
+            Materials = [new MaterialDesc(), new MaterialDesc { Name = "mirror", Kind = MaterialKind.Mirror, BaseColor = Double3.One }],
+            Background = new BackgroundDesc { Kind = BackgroundKind.Equirect, ImagePixels = pixels, ImageWidth = w, ImageHeight = h },
+            Render = new RenderSettingsDesc { Shadows = false },
+        };
+        FilmBuffer Frame(int spp, bool footprints) => FrameRenderer.Render(SnapshotBuilder.Build(scene with
+        {
+            Camera = scene.Camera with { SamplesPerPixel = spp },
+            Render = scene.Render with { Footprints = footprints },
+        }), new RenderOptions { Threads = 2 }, new RenderStats());
+        FilmBuffer reference = Frame(ReferenceSpp, false), filtered = Frame(1, true), raw = Frame(1, false);
+        double f = 0, u = 0;
+        int n = 0;
+        for (int p = 0; p < filtered.InstanceId.Length; p++)
+        {
+            int x = p % 32, y = p / 32;
+            if (x == 0 || x == 31 || y == 0 || y == 23) continue;
+            if (filtered.InstanceId[p] != 0 || filtered.InstanceId[p - 1] != 0 || filtered.InstanceId[p + 1] != 0
+                || filtered.InstanceId[p - 32] != 0 || filtered.InstanceId[p + 32] != 0) continue;
+            n++;
+            for (int c = 0; c < 3; c++)
+            {
+                f += Math.Pow(filtered.Radiance[3 * p + c] - (double)reference.Radiance[3 * p + c], 2);
+                u += Math.Pow(raw.Radiance[3 * p + c] - (double)reference.Radiance[3 * p + c], 2);
+            }
+        }
+        Assert.True(n > 200, $"only {n} pixels see the mirror");
+        double rf = Math.Sqrt(f / (3 * n)), ru = Math.Sqrt(u / (3 * n));
+        output.WriteLine($"sky in the mirror ({n} pixels): RMS vs {ReferenceSpp} spp — filtered {rf:F4}, unfiltered {ru:F4}");
+        Assert.True(rf < 0.03, $"filtered RMS {rf:F4} ≥ 0.03");
+        Assert.True(ru > 3 * rf, $"filtering gained too little: {ru:F4} unfiltered vs {rf:F4}");
     }
 
     /// <summary>
