@@ -20,6 +20,7 @@ internal static class Program
     {
         if (args.Length < 1) { Console.Error.WriteLine("usage: BlasCompare <workdir> [--write | --import FILE]"); return 2; }
         if (args.Length > 2 && args[1] == "--import") return ImportTiming.Run(args[2]);
+        if (args.Length > 2 && args[1] == "--pass2") return Pass2Timing.Run(args[2]);
         string dir = args[0];
         Directory.CreateDirectory(dir);
         string scenePath = Path.Combine(dir, "scene.bin"), ourMask = Path.Combine(dir, "ours.mask");

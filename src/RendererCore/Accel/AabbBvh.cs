@@ -193,8 +193,16 @@ public sealed class AabbBvh
             if (node.Count > 0)
             {
                 int end = node.LeftOrFirst + node.Count;
-                for (int s = node.LeftOrFirst; s < end; s++)
-                    if (test.Hit(in slotBoxes[s]) && !visitor.Visit(order[s])) return false;
+                // A leaf of one item whose box is the leaf's own (a scene of one instance): the node's test, which passed, was the item's.
+                if (node.Count == 1 && slotBoxes[node.LeftOrFirst].Min == node.Bounds.Min && slotBoxes[node.LeftOrFirst].Max == node.Bounds.Max)
+                {
+                    if (!visitor.Visit(order[node.LeftOrFirst])) return false;
+                }
+                else
+                {
+                    for (int s = node.LeftOrFirst; s < end; s++)
+                        if (test.Hit(in slotBoxes[s]) && !visitor.Visit(order[s])) return false;
+                }
             }
             else
             {
