@@ -172,6 +172,8 @@ public sealed class AabbBvh
         }
     }
 
+    // SkipLocalsInit: the stack is read only below sp, where it was written; zeroing it cost every TLAS query.
+    [SkipLocalsInit]
     private bool Traverse<TTest, TVisitor>(ref TTest test, ref TVisitor visitor)
         where TTest : struct, IBoxTest where TVisitor : struct, IBvhVisitor
     {

@@ -84,7 +84,7 @@ public readonly struct BVHGeometryQueryProvider : IGeometryQueryProvider
             TriangleBvh blas = _meshes[_instances.MeshId[i]];
             ref readonly var localFromWorld = ref _instances.LocalFromWorld[i];
             if (!blas.ClosestHit(localFromWorld.TransformPoint(seg.A), localFromWorld.TransformPoint(seg.B), out MeshHit mh)) return;
-            h = InstanceIntersection.FromMesh(_instances, i, blas.Mesh, seg, mh);
+            h = InstanceIntersection.FromMesh(_instances, i, blas, seg, mh);
         }
         else if (!InstanceIntersection.Analytic(_instances, i, seg, out h)) return;
         if (!InstanceIntersection.Better(h, any, best)) return;

@@ -43,6 +43,18 @@ internal static class InstanceIntersection
     public static GeometryHit FromMesh(InstanceSOA instances, int i, TriangleMesh mesh, in RaySeg seg, in MeshHit h)
     {
         mesh.TryGetTriangle(h.Triangle, out Double3 v0, out Double3 v1, out Double3 v2);
+        return FromCorners(instances, i, v0, v1, v2, seg, h);
+    }
+
+    /// <summary>As the mesh overload, with the corners read from the BLAS leaf the hit was found in (the same values, in cache).</summary>
+    public static GeometryHit FromMesh(InstanceSOA instances, int i, TriangleBvh blas, in RaySeg seg, in MeshHit h)
+    {
+        blas.Corners(h, out Double3 v0, out Double3 v1, out Double3 v2);
+        return FromCorners(instances, i, v0, v1, v2, seg, h);
+    }
+
+    private static GeometryHit FromCorners(InstanceSOA instances, int i, Double3 v0, Double3 v1, Double3 v2, in RaySeg seg, in MeshHit h)
+    {
         var localNormal = Double3.Cross(v1 - v0, v2 - v0);
         return new GeometryHit
         {

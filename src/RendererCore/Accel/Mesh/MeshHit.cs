@@ -17,7 +17,12 @@ public readonly struct MeshHit
     /// <summary>Barycentric weight of the triangle's third corner (v2).</summary>
     public readonly double V;
 
-    public MeshHit(int triangle, double t, double u, double v) { Triangle = triangle; T = t; U = u; V = v; }
+    /// <summary>The BLAS leaf slot the hit was found in, plus one (0: not known); see <see cref="TriangleBvh.Corners"/>.</summary>
+    internal readonly int SlotPlusOne;
+
+    public MeshHit(int triangle, double t, double u, double v) { Triangle = triangle; T = t; U = u; V = v; SlotPlusOne = 0; }
+
+    internal MeshHit(int triangle, double t, double u, double v, int slot) : this(triangle, t, u, v) { SlotPlusOne = slot + 1; }
 
     /// <summary>The hit point on the segment a→b it was found on.</summary>
     public Double3 PointOn(Double3 a, Double3 b) => a + (b - a) * T;

@@ -122,6 +122,22 @@ public sealed class TriangleBvh
         return ClosestHitBinary(a, b, out hit);
     }
 
+    /// <summary>
+    /// The corners of <paramref name="hit"/>'s triangle, the values <see cref="TriangleMesh.TryGetTriangle"/> gives: read from
+    /// the leaf slot the hit was found in where the hit knows it (those corners were just tested, so they are in cache;
+    /// the mesh's index and position arrays are not), from the mesh otherwise. False (and zeros) for an index out of range.
+    /// </summary>
+    public bool Corners(in MeshHit hit, out Double3 v0, out Double3 v1, out Double3 v2)
+    {
+        int slot = hit.SlotPlusOne - 1;
+        if ((uint)slot >= (uint)_slotTriangle.Length || _slotTriangle[slot] != hit.Triangle) return Mesh.TryGetTriangle(hit.Triangle, out v0, out v1, out v2);
+        float[] g = _corners;
+        v0 = new Double3(g[WatertightBatch.IndexOf(slot, 0)], g[WatertightBatch.IndexOf(slot, 1)], g[WatertightBatch.IndexOf(slot, 2)]);
+        v1 = new Double3(g[WatertightBatch.IndexOf(slot, 3)], g[WatertightBatch.IndexOf(slot, 4)], g[WatertightBatch.IndexOf(slot, 5)]);
+        v2 = new Double3(g[WatertightBatch.IndexOf(slot, 6)], g[WatertightBatch.IndexOf(slot, 7)], g[WatertightBatch.IndexOf(slot, 8)]);
+        return true;
+    }
+
     /// <summary>Whether the segment a→b hits any triangle (t ∈ [0, 1]); stops at the first one found.</summary>
     public bool AnyHit(Double3 a, Double3 b) => _wide is not null ? _wide.AnyHit(a, b) : AnyHitBinary(a, b);
 

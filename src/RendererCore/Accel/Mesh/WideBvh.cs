@@ -103,7 +103,7 @@ internal sealed class WideBvh
         ref double sT = ref MemoryMarshal.GetReference(stackT);
         int sp = 0, current = 0;
         double best = 1.0, bu = 0, bv = 0;
-        int bestTri = -1;
+        int bestTri = -1, bestSlot = -1;
         while (true)
         {
             if (current >= 0)
@@ -156,7 +156,7 @@ internal sealed class WideBvh
                             double t = Unsafe.Add(ref t4, lane);
                             if (t > best) continue;
                             int tri = _slotTriangle[4 * g + lane];
-                            if (t < best || bestTri < 0 || tri < bestTri) { best = t; bu = Unsafe.Add(ref u4, lane); bv = Unsafe.Add(ref v4, lane); bestTri = tri; }
+                            if (t < best || bestTri < 0 || tri < bestTri) { best = t; bu = Unsafe.Add(ref u4, lane); bv = Unsafe.Add(ref v4, lane); bestTri = tri; bestSlot = 4 * g + lane; }
                         }
                     }
                 }
@@ -166,7 +166,7 @@ internal sealed class WideBvh
                     {
                         if (!seg.Intersect(ref Unsafe.Add(ref groups, WatertightBatch.IndexOf(s, 0)), 4, best, out double t, out double u, out double v)) continue;
                         int tri = _slotTriangle[s];
-                        if (t < best || bestTri < 0 || tri < bestTri) { best = t; bu = u; bv = v; bestTri = tri; }
+                        if (t < best || bestTri < 0 || tri < bestTri) { best = t; bu = u; bv = v; bestTri = tri; bestSlot = s; }
                     }
                 }
             }
@@ -175,7 +175,7 @@ internal sealed class WideBvh
                 if (sp == 0)
                 {
                     if (bestTri < 0) return false;
-                    hit = new MeshHit(bestTri, best, bu, bv);
+                    hit = new MeshHit(bestTri, best, bu, bv, bestSlot);
                     return true;
                 }
                 --sp;

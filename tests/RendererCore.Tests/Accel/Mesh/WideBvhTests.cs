@@ -47,6 +47,10 @@ public class WideBvhTests
             if (!wide) continue;
             hits++;
             AssertSame(h, w);
+            // The corners a hit reads from its leaf slot are the mesh's own (exactly: the leaf holds copies of the floats).
+            Assert.True(mesh.TryGetTriangle(w.Triangle, out Double3 m0, out Double3 m1, out Double3 m2));
+            Assert.True(bvh.Corners(w, out Double3 c0, out Double3 c1, out Double3 c2));
+            Assert.True(m0 == c0 && m1 == c1 && m2 == c2, $"segment {i}: slot corners differ from triangle {w.Triangle}'s");
         }
         Assert.True(hits > 1000 && hits < 3900, $"{hits} hits of 4000"); // both outcomes well represented
         Assert.True(checkedBrute == 400);
