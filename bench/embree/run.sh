@@ -5,7 +5,8 @@
 # closest-hit queries (best of 7) after one warm-up; the summary gives per-round ratios (median, min–max), the whole
 # process times, hit-mask agreement, and our wide tree against the binary tree it is collapsed from (cost and hits). Installs Embree (Debian libembree-dev) when run as root with apt-get;
 # otherwise, where its header or library is missing, it says so and exits 0 (skip).
-# Then the CLI's whole per-ray cost on the same mesh and camera, and mesh-import speed (OBJ and .glb of the mesh).
+# Then the CLI's whole per-ray cost on the same mesh and camera, the renderer's frame beside the kernel in one process
+# (BlasCompare --pass2), and mesh-import speed (OBJ and .glb of the mesh).
 # Usage: bench/embree/run.sh [workdir]      (env: CPU=core to pin to, default 0; ROUNDS, default 5)
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
@@ -31,13 +32,16 @@ ours="$here/bin/Release/net10.0/XPrimeRay.BlasCompare"
 "$ours" "$work" --write
 
 echo "machine: $(uname -m), $(grep -m1 'model name' /proc/cpuinfo 2>/dev/null | cut -d: -f2- | xargs), $(nproc) cores; $(date -u +%Y-%m-%dT%H:%MZ); load $(cut -d' ' -f1-3 /proc/loadavg); pinned to CPU $cpu; $rounds rounds"
-: > "$work/rounds.txt"; : > "$work/import.txt"
+: > "$work/rounds.txt"; : > "$work/import.txt"; : > "$work/pass2.txt"
 for r in $(seq "$rounds"); do
   run_ours() { s=$EPOCHREALTIME; line=$(taskset -c "$cpu" "$ours" "$work"); e=$EPOCHREALTIME; echo "$line  process_s=$(awk "BEGIN{print $e - $s}")" >> "$work/rounds.txt"; }
   run_embree() { s=$EPOCHREALTIME; line=$(taskset -c "$cpu" "$work/embree_bench" "$work/scene.bin" "$work/embree.mask"); e=$EPOCHREALTIME; echo "$line  process_s=$(awk "BEGIN{print $e - $s}")" >> "$work/rounds.txt"; }
   if [ $((r % 2)) = 1 ]; then run_ours; run_embree; else run_embree; run_ours; fi
   # Mesh import, the same mesh as OBJ and as binary glTF, a fresh pinned process each (first import = what the CLI pays).
   for f in obj glb; do taskset -c "$cpu" "$ours" "$work" --import "$work/terrain.$f" >> "$work/import.txt"; done
+  # The renderer's frame (Pass-2 fused with Pass-1: camera rays, transport, TLAS, BLAS, shadow rays, shading, film; no
+  # image encoding) in one process beside the kernel on the same camera rays and on the frame's shadow rays.
+  taskset -c "$cpu" "$ours" "$work" --pass2 "$work/straight.json" >> "$work/pass2.txt"
 done
 # The renderer's whole per-ray cost on the same mesh and camera: the CLI (as shipped, one thread, pinned) at 512² and
 # at 1 pixel, interleaved; the difference of their CPU times is what the 262,144 rays cost (camera, TLAS, BLAS, shadow
@@ -98,6 +102,13 @@ print("CLI, one thread, same mesh and camera (512², %d rays, %d hits, %d shadow
 print("  per ray: CPU(512²) − CPU(1 px) = %.0f ns (min %.0f, max %.0f); 'trace' stage (wall) %.0f ns (min %.0f, max %.0f); BLAS kernel alone (ClosestHit, CPU) %.0f ns" % (
     statistics.median(per_ray), per_ray[0], per_ray[-1], statistics.median(trace_ns), trace_ns[0], trace_ns[-1], kernel_ns))
 print("  ratios to the kernel: whole per-ray CPU %.2f×, trace stage %.2f×" % (statistics.median(per_ray) / kernel_ns, statistics.median(trace_ns) / kernel_ns))
+p2 = [{k: float(v) for k, v in (x.split("=") for x in line.split()[1:])} for line in open(work + "/pass2.txt")]
+def p2med(key): v = sorted(r[key] for r in p2); return "%.2f (min %.2f, max %.2f)" % (statistics.median(v), v[0], v[-1])
+print("Pass-2 in one process (one thread, CPU time, best of 5 frames; %d camera rays, %d shadow rays): frame %s ns per camera ray, %s without shadow rays; kernel %s ns per camera ray, its shadow rays %.4f s" % (
+    p2[0]["camera_rays"], p2[0]["shadow_rays"], p2med("frame_ns_per_ray"), p2med("frame_no_shadows_ns_per_ray"), p2med("kernel_ns_per_ray"),
+    statistics.median(r["kernel_shadow_cpu_s"] for r in p2)))
+print("  frame / kernel on the camera rays %s; without shadow rays %s; like for like (frame / kernel on camera and shadow rays) %s" % (
+    p2med("ratio"), p2med("ratio_no_shadows"), p2med("ratio_like_for_like")))
 imports = {}
 for line in open(work + "/import.txt"):
     f = dict(x.split("=") for x in line.split()[1:])
