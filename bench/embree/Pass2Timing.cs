@@ -15,8 +15,9 @@ namespace XPrimeRay.BlasCompare;
 /// benchmark mesh and camera) is loaded and snapshotted once, then whole frames are rendered on one thread
 /// (<see cref="FrameRenderer"/>: camera rays, transport, TLAS, BLAS, shadow rays, shading, film; no image encoding) and
 /// timed by process CPU time, best of five after a warm-up, beside the kernel's closest-hit queries of the same
-/// camera's rays on the same tree. Both are divided by the camera rays (262,144); the frame also traces one shadow ray
-/// per hit, which the line reports.
+/// camera's rays on the same tree, and on the frame's shadow rays (one per lit hit, rebuilt here from the kernel's hits),
+/// so the ratio can be taken like for like; a second snapshot with <c>render.shadows</c> off gives the frame without
+/// them. Everything is divided by the camera rays (262,144).
 /// </summary>
 internal static class Pass2Timing
 {

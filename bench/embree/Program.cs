@@ -11,6 +11,7 @@ namespace XPrimeRay.BlasCompare;
 /// Our side of the BLAS comparison with Embree, one measuring round per process (run.sh interleaves the rounds with
 /// Embree's on one pinned CPU and compares). <c>BlasCompare &lt;workdir&gt; --write</c> writes the shared scene file;
 /// <c>BlasCompare &lt;workdir&gt; --import FILE</c> times one mesh import (<see cref="ImportTiming"/>);
+/// <c>BlasCompare &lt;workdir&gt; --pass2 SCENE</c> times the renderer's frame beside the kernel (<see cref="Pass2Timing"/>);
 /// <c>BlasCompare &lt;workdir&gt;</c> times our build (1 thread and all cores) and single-threaded closest-hit queries of
 /// the scene's primary rays, prints one line of <c>key=value</c> fields and writes our hit mask.
 /// </summary>
@@ -18,7 +19,7 @@ internal static class Program
 {
     private static int Main(string[] args)
     {
-        if (args.Length < 1) { Console.Error.WriteLine("usage: BlasCompare <workdir> [--write | --import FILE]"); return 2; }
+        if (args.Length < 1) { Console.Error.WriteLine("usage: BlasCompare <workdir> [--write | --import FILE | --pass2 SCENE.json]"); return 2; }
         if (args.Length > 2 && args[1] == "--import") return ImportTiming.Run(args[2]);
         if (args.Length > 2 && args[1] == "--pass2") return Pass2Timing.Run(args[2]);
         string dir = args[0];
