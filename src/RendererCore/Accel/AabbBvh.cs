@@ -172,6 +172,8 @@ public sealed class AabbBvh
         }
     }
 
+    // SkipLocalsInit: the stack is read only below sp, where it was written; zeroing it cost every TLAS query.
+    [SkipLocalsInit]
     private bool Traverse<TTest, TVisitor>(ref TTest test, ref TVisitor visitor)
         where TTest : struct, IBoxTest where TVisitor : struct, IBvhVisitor
     {
@@ -193,8 +195,16 @@ public sealed class AabbBvh
             if (node.Count > 0)
             {
                 int end = node.LeftOrFirst + node.Count;
-                for (int s = node.LeftOrFirst; s < end; s++)
-                    if (test.Hit(in slotBoxes[s]) && !visitor.Visit(order[s])) return false;
+                // A leaf of one item whose box is the leaf's own (a scene of one instance): the node's test, which passed, was the item's.
+                if (node.Count == 1 && slotBoxes[node.LeftOrFirst].Min == node.Bounds.Min && slotBoxes[node.LeftOrFirst].Max == node.Bounds.Max)
+                {
+                    if (!visitor.Visit(order[node.LeftOrFirst])) return false;
+                }
+                else
+                {
+                    for (int s = node.LeftOrFirst; s < end; s++)
+                        if (test.Hit(in slotBoxes[s]) && !visitor.Visit(order[s])) return false;
+                }
             }
             else
             {

@@ -52,6 +52,13 @@ internal static class InstanceIntersection
         return FromMesh(in instances.LocalFromWorld[i], i, v0, v1, v2, in seg, in h);
     }
 
+    /// <summary>As the mesh overload, with the corners read from the BLAS leaf the hit was found in (the same values, in cache).</summary>
+    public static GeometryHit FromMesh(InstanceSOA instances, int i, TriangleBvh blas, in RaySeg seg, in MeshHit h)
+    {
+        blas.Corners(h, out Double3 v0, out Double3 v1, out Double3 v2);
+        return FromMesh(in instances.LocalFromWorld[i], i, v0, v1, v2, in seg, in h);
+    }
+
     /// <summary>As above from the hit triangle's corners (the form device kernels call, reading them from the BLAS leaf).</summary>
     public static GeometryHit FromMesh(in Affine3 localFromWorld, int i, Double3 v0, Double3 v1, Double3 v2, in RaySeg seg, in MeshHit h)
     {
