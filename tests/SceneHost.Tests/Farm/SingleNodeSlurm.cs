@@ -7,6 +7,7 @@ using System.Net;
 using System.Net.Sockets;
 using System.Runtime.InteropServices;
 using System.Threading;
+using Xunit;
 
 namespace XPrimeRay.SceneHost.Tests.Farm;
 
@@ -123,6 +124,25 @@ internal sealed class SingleNodeSlurm : IDisposable
             Thread.Sleep(500);
         }
         return "still " + state + " after " + timeout.TotalSeconds + " s";
+    }
+
+    /// <summary>The <c>--program</c> options that make a generated job run this build's <c>xprimeray</c>.</summary>
+    public static string[] ProgramOptions =>
+        ["--program", Environment.GetEnvironmentVariable("DOTNET_HOST_PATH") ?? "dotnet", "--program", Path.Combine(AppContext.BaseDirectory, "xprimeray.dll")];
+
+    /// <summary>
+    /// Runs a generated submit script and waits for the job whose id <paramref name="jobId"/> picks from the words it
+    /// printed; fails, with the daemon's and the jobs' logs (the <c>*.log</c> files in <paramref name="logFolder"/>), unless
+    /// the job completed.
+    /// </summary>
+    public void SubmitAndAwait(string script, Func<string[], string> jobId, string logFolder)
+    {
+        var (code, output) = Run("/bin/bash", script);
+        Assert.True(code == 0, output);
+        string id = jobId(output.Trim().Split(' '));
+        string state = WaitForJob(id, TimeSpan.FromMinutes(4));
+        Assert.True(state == "COMPLETED", $"job {id}: {state}\n{output}{Tail("slurmd.log")}\n" +
+            string.Join("\n", Directory.GetFiles(logFolder, "*.log").Select(f => $"--- {f} ---\n{File.ReadAllText(f)}")));
     }
 
     public string Tail(string log)

@@ -10,25 +10,23 @@ namespace XPrimeRay.SceneHost.Tests.Farm;
 /// <c>farm slurm</c> end to end on a real Slurm: a single-node cluster started inside the test runs the generated script's
 /// 4-task array of a Kerr scene and its dependent merge; the merged PNG and PFM must equal a local render's bytes; a
 /// frames array of the turning-disk shot must give the local sequence's frames byte for byte.
-/// Skips, saying why, where Slurm is not installed or cannot start (not root, no munge).
+/// Skips, saying why, where Slurm is not installed or cannot start (not root, no munge). The three share one cluster.
 /// </summary>
 [Collection(ConsoleCollection.Name)]
-public class SlurmClusterTests
+public class SlurmClusterTests(SlurmFixture slurm) : IClassFixture<SlurmFixture>
 {
     private static readonly string[] Settings = ["--width", "32", "--height", "20", "--spp", "2"];
 
     [SkippableFact]
     public void AFourTaskArrayAndItsMergeGiveTheLocalRenderBytes()
     {
-        using var cluster = SingleNodeSlurm.Start(out string whyNot);
-        Skip.If(cluster is null, "no Slurm cluster could be started here: " + whyNot);
+        SingleNodeSlurm? cluster = slurm.Cluster;
+        Skip.If(cluster is null, "no Slurm cluster could be started here: " + slurm.WhyNot);
         using var dir = new OutputFolder();
         string scene = BundledScenes.Scene("kerr-disk");
-        string dotnet = Environment.GetEnvironmentVariable("DOTNET_HOST_PATH") ?? "dotnet";
-        string dll = Path.Combine(AppContext.BaseDirectory, "xprimeray.dll");
         string script = dir.File("submit.sh");
         CliResult farm = CliRunner.Run(["farm", "slurm", scene, "--tasks", "4", "-o", Path.Combine(dir.Path, "out", "film.png"), "--linear", Path.Combine(dir.Path, "out", "film.pfm"),
-            "--script", script, "--program", dotnet, "--program", dll, .. Settings]);
+            "--script", script, .. SingleNodeSlurm.ProgramOptions, .. Settings]);
         Assert.True(farm.ExitCode == 0, farm.ToString());
 
         // The one-machine render of the command each task runs (SLURM_CPUS_PER_TASK = 1): the PNG records that command line.
@@ -38,12 +36,7 @@ public class SlurmClusterTests
         byte[] expectedPng = File.ReadAllBytes(Path.Combine(dir.Path, "out", "film.png"));
         File.Delete(Path.Combine(dir.Path, "out", "film.png"));
 
-        var (code, output) = cluster!.Run("/bin/bash", script);
-        Assert.True(code == 0, output);
-        string mergeId = output.Trim().Split(' ').Last();
-        string state = cluster.WaitForJob(mergeId, TimeSpan.FromMinutes(4));
-        Assert.True(state == "COMPLETED", $"merge job {mergeId}: {state}\n{output}{cluster.Tail("slurmd.log")}\n" +
-            string.Join("\n", Directory.GetFiles(Path.Combine(dir.Path, "out"), "*.log").Select(f => $"--- {f} ---\n{File.ReadAllText(f)}")));
+        cluster!.SubmitAndAwait(script, words => words.Last(), Path.Combine(dir.Path, "out")); // the merge job's id is the last word
         Assert.Equal(4, Directory.GetFiles(Path.Combine(dir.Path, "out"), "film.part*of0004.json").Length);
 
         CliResult one = CliRunner.Run(["render", scene, "-o", dir.File("one.png"), "--linear", dir.File("one.pfm"), .. Settings, "-q"]);
@@ -55,16 +48,14 @@ public class SlurmClusterTests
     [SkippableFact]
     public void AFramesArrayAndItsMergeGiveTheLocalSequenceBytes()
     {
-        using var cluster = SingleNodeSlurm.Start(out string whyNot);
-        Skip.If(cluster is null, "no Slurm cluster could be started here: " + whyNot);
+        SingleNodeSlurm? cluster = slurm.Cluster;
+        Skip.If(cluster is null, "no Slurm cluster could be started here: " + slurm.WhyNot);
         using var dir = new OutputFolder();
         string scene = BundledScenes.Scene("kerr-spiral-shot");
-        string dotnet = Environment.GetEnvironmentVariable("DOTNET_HOST_PATH") ?? "dotnet";
-        string dll = Path.Combine(AppContext.BaseDirectory, "xprimeray.dll");
         string script = dir.File("submit.sh"), output = Path.Combine(dir.Path, "out", "film.png");
         string[] film = ["--width", "16", "--height", "12"];
         CliResult farm = CliRunner.Run(["farm", "slurm", scene, "--tasks", "3", "--split", "frames", "--frames", "1..5", "-o", output,
-            "--script", script, "--program", dotnet, "--program", dll, .. film]);
+            "--script", script, .. SingleNodeSlurm.ProgramOptions, .. film]);
         Assert.True(farm.ExitCode == 0, farm.ToString());
 
         // The one-machine sequence of the command each task runs (SLURM_CPUS_PER_TASK = 1), less its split options.
@@ -74,12 +65,7 @@ public class SlurmClusterTests
         Assert.True(single.ExitCode == 0, single.ToString());
         foreach (string f in Directory.GetFiles(Path.Combine(dir.Path, "out"), "film.*.png")) File.Move(f, Path.Combine(one, Path.GetFileName(f)));
 
-        var (code, log) = cluster!.Run("/bin/bash", script);
-        Assert.True(code == 0, log);
-        string mergeId = log.Trim().Split(' ').Last();
-        string state = cluster.WaitForJob(mergeId, TimeSpan.FromMinutes(4));
-        Assert.True(state == "COMPLETED", $"merge job {mergeId}: {state}\n{log}{cluster.Tail("slurmd.log")}\n" +
-            string.Join("\n", Directory.GetFiles(Path.Combine(dir.Path, "out"), "*.log").Select(f => $"--- {f} ---\n{File.ReadAllText(f)}")));
+        cluster!.SubmitAndAwait(script, words => words.Last(), Path.Combine(dir.Path, "out")); // the merge job's id is the last word
         Assert.Equal(3, Directory.GetFiles(Path.Combine(dir.Path, "out"), "film.part*of0003.json").Length);
         Assert.Equal(5, Directory.GetFiles(one).Length);
         foreach (string f in Directory.GetFiles(one))
@@ -89,21 +75,15 @@ public class SlurmClusterTests
     [SkippableFact]
     public void AnEmittedSweepRendersOnePointPerArrayTask()
     {
-        using var cluster = SingleNodeSlurm.Start(out string whyNot);
-        Skip.If(cluster is null, "no Slurm cluster could be started here: " + whyNot);
+        SingleNodeSlurm? cluster = slurm.Cluster;
+        Skip.If(cluster is null, "no Slurm cluster could be started here: " + slurm.WhyNot);
         using var dir = new OutputFolder();
         string scene = BundledScenes.Scene("kerr-disk");
-        string dotnet = Environment.GetEnvironmentVariable("DOTNET_HOST_PATH") ?? "dotnet";
-        string dll = Path.Combine(AppContext.BaseDirectory, "xprimeray.dll");
         string sweep = Path.Combine(dir.Path, "sweep");
         CliResult emit = CliRunner.Run(["sweep", scene, "--vary", "metric.spin=0,0.9", "--vary", "camera.inclination=40,80", "--out", sweep, "--width", "16", "--height", "12",
-            "--emit", "slurm", "--job-file", dir.File("sweep.sh"), "--program", dotnet, "--program", dll, "-q"]);
+            "--emit", "slurm", "--job-file", dir.File("sweep.sh"), .. SingleNodeSlurm.ProgramOptions, "-q"]);
         Assert.True(emit.ExitCode == 0, emit.ToString());
-        var (code, output) = cluster!.Run("/bin/bash", dir.File("sweep.sh"));
-        Assert.True(code == 0, output);
-        string arrayId = output.Trim().Split(' ')[2];
-        string state = cluster.WaitForJob(arrayId, TimeSpan.FromMinutes(4));
-        Assert.True(state == "COMPLETED", $"array {arrayId}: {state}\n" + string.Join("\n", Directory.GetFiles(sweep, "*.log").Select(f => $"--- {f} ---\n{File.ReadAllText(f)}")));
+        cluster!.SubmitAndAwait(dir.File("sweep.sh"), words => words[2], sweep); // sbatch prints "Submitted batch job ID"
         string[] lines = File.ReadAllLines(Path.Combine(sweep, "index.csv"));
         int hash = Array.IndexOf(lines[0].Split(','), "config_hash");
         Assert.Equal(5, lines.Length);
