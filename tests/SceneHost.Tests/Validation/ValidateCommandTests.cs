@@ -1,6 +1,7 @@
 using System;
 using System.Diagnostics;
 using System.IO;
+using System.Linq;
 using System.Text.RegularExpressions;
 using XPrimeRay.Cli.Commands;
 using XPrimeRay.SceneHost.Tests.Output;
@@ -17,12 +18,35 @@ public sealed class ValidationRunFixture : IDisposable
     {
         Directory = new TempDirectory();
         Result = CliRunner.Run("validate", "--report", Directory.Path);
+        _tampered = new Lazy<(string, CliResult)>(RerunTampered);
     }
 
     internal TempDirectory Directory { get; }
     internal CliResult Result { get; }
     public string ReportJson => System.IO.Path.Combine(Directory.Path, "report.json");
     public string ReportHtml => System.IO.Path.Combine(Directory.Path, "report.html");
+
+    /// <summary>
+    /// The report with its first measured value replaced by 12345 (the tampered case's key), and one full rerun against
+    /// it: a rerun runs every suite again (most of the harness's cost), so the two rerun tests share this one. A rerun
+    /// lists every case and image that differs, so the one against a report changed in a single value shows both that the
+    /// change is caught and that everything else reproduced bit for bit.
+    /// </summary>
+    internal (string Case, CliResult Rerun) TamperedRerun => _tampered.Value;
+
+    private readonly Lazy<(string, CliResult)> _tampered;
+
+    private (string, CliResult) RerunTampered()
+    {
+        string tampered = System.IO.Path.Combine(Directory.Path, "tampered", "report.json");
+        System.IO.Directory.CreateDirectory(System.IO.Path.GetDirectoryName(tampered)!);
+        string text = File.ReadAllText(ReportJson);
+        var match = Regex.Match(text, "\"measured\": ([-0-9.eE+]+)");
+        File.WriteAllText(tampered, text.Remove(match.Groups[1].Index, match.Groups[1].Length).Insert(match.Groups[1].Index, "12345"));
+        ValidationCase changed = XPrimeRay.SceneHost.Validation.ReportJson.Read(tampered).Cases.Single(c => c.Measured == 12345);
+        return ($"{changed.Suite}/{changed.Name}", CliRunner.Run("validate", "--rerun", tampered));
+    }
+
     public void Dispose() => Directory.Dispose();
 }
 
@@ -49,24 +73,34 @@ public class ValidateCommandTests : IClassFixture<ValidationRunFixture>
     [Fact]
     public void RerunReproducesTheReportBitForBit()
     {
-        CliResult rerun = CliRunner.Run("validate", "--rerun", _run.ReportJson);
-        Assert.True(rerun.ExitCode == 0, rerun.StdOut + rerun.StdErr);
-        Assert.Contains("rerun identical", rerun.StdOut);
+        // Every suite: the one rerun of the whole harness differs from the report only where the report was changed
+        // (its measured value, and the pass/fail that value implies), so every other value and every image is identical.
+        var (tamperedCase, rerun) = _run.TamperedRerun;
+        string[] places = rerun.StdOut.Split('\n').SkipWhile(l => !l.StartsWith("rerun differs", StringComparison.Ordinal)).Skip(1)
+            .Where(l => l.StartsWith("  ", StringComparison.Ordinal)).ToArray();
+        Assert.True(places.Length > 0, rerun.ToString());
+        Assert.All(places, p => Assert.StartsWith($"  {tamperedCase}: ", p));
+        // …and the changed case itself reran to the value the untouched report holds, to the bit (both printed "R").
+        double original = XPrimeRay.SceneHost.Validation.ReportJson.Read(_run.ReportJson).Cases.Single(c => $"{c.Suite}/{c.Name}" == tamperedCase).Measured;
+        Assert.Contains($"  {tamperedCase}: measured 12345 → {original.ToString("R", System.Globalization.CultureInfo.InvariantCulture)}", places);
+
+        // The identical verdict and its exit code, on a rerun of one suite's report (the suites to rerun come from the report).
+        using var dir = new TempDirectory();
+        CliResult one = CliRunner.Run("validate", "--suite", "numerical", "--report", dir.Path);
+        Assert.True(one.ExitCode == 0, one.ToString());
+        CliResult again = CliRunner.Run("validate", "--rerun", System.IO.Path.Combine(dir.Path, "report.json"));
+        Assert.True(again.ExitCode == 0, again.StdOut + again.StdErr);
+        Assert.Contains("rerun identical", again.StdOut);
     }
 
     [Fact]
     public void RerunAgainstATamperedReportSaysWhatDiffers()
     {
-        using var dir = new TempDirectory();
-        string tampered = System.IO.Path.Combine(dir.Path, "report.json");
-        string text = File.ReadAllText(_run.ReportJson);
-        // Change the first measured value: the rerun must notice and name the case.
-        var match = Regex.Match(text, "\"measured\": ([-0-9.eE+]+)");
-        File.WriteAllText(tampered, text.Remove(match.Groups[1].Index, match.Groups[1].Length).Insert(match.Groups[1].Index, "12345"));
-        CliResult rerun = CliRunner.Run("validate", "--rerun", tampered);
+        // The first measured value was changed: the rerun must notice and name the case.
+        var (tamperedCase, rerun) = _run.TamperedRerun;
         Assert.Equal(5, rerun.ExitCode);
         Assert.Contains("rerun differs", rerun.StdOut);
-        Assert.Contains("12345", rerun.StdOut);
+        Assert.Contains($"{tamperedCase}: measured 12345", rerun.StdOut);
     }
 
     private sealed class BrokenSuite : IValidationSuite
