@@ -29,10 +29,12 @@ public class SplitMergeIdentityTests
     {
         using var dir = new OutputFolder();
         string path = BundledScenes.Scene(scene);
+        // One render's PFM and AOVs serve every split (they record no command line); each split gets its own PNG.
+        var film = SplitRenderHarness.OneMachineFilm(dir, path, "all", Settings);
         foreach (int n in new[] { 1, 2, 5 })
-            SplitRenderHarness.AssertSameBytes(SplitRenderHarness.OneMachine(dir, path, "tiles", n, Settings), SplitRenderHarness.Split(dir, path, "tiles", n, Settings), $"{scene} tiles × {n}");
+            SplitRenderHarness.AssertSameBytes(SplitRenderHarness.OneMachine(dir, path, "tiles", n, film, Settings), SplitRenderHarness.Split(dir, path, "tiles", n, Settings), $"{scene} tiles × {n}");
         foreach (int n in new[] { 2, 3 })
-            SplitRenderHarness.AssertSameBytes(SplitRenderHarness.OneMachine(dir, path, "samples", n, Settings), SplitRenderHarness.Split(dir, path, "samples", n, Settings), $"{scene} samples × {n}");
+            SplitRenderHarness.AssertSameBytes(SplitRenderHarness.OneMachine(dir, path, "samples", n, film, Settings), SplitRenderHarness.Split(dir, path, "samples", n, Settings), $"{scene} samples × {n}");
     }
 
     [Fact]
@@ -43,10 +45,11 @@ public class SplitMergeIdentityTests
         // The command line the parts record says --backend legacy, so the PNG is compared with a one-machine Legacy render;
         // its PFM and AOVs, which record nothing, equal Core's as well.
         string[] legacy = [.. Settings, "--backend", "legacy"];
-        var core = SplitRenderHarness.OneMachine(dir, path, "core", 1, Settings);
+        var core = SplitRenderHarness.OneMachineFilm(dir, path, "core", Settings);
+        var film = SplitRenderHarness.OneMachineFilm(dir, path, "legacy", legacy);
         foreach (string mode in new[] { "tiles", "samples" })
         {
-            var one = SplitRenderHarness.OneMachine(dir, path, mode, 3, legacy);
+            var one = SplitRenderHarness.OneMachine(dir, path, mode, 3, film, legacy);
             var merged = SplitRenderHarness.Split(dir, path, mode, 3, legacy);
             SplitRenderHarness.AssertSameBytes(one, merged, $"legacy {mode} × 3");
             Assert.Equal(core["image.pfm"], merged["image.pfm"]);

@@ -19,12 +19,25 @@ internal static class SplitRenderHarness
     /// (Provenance), and a part records its own less the split options, so the one-machine PNG comes from the command the
     /// parts run (same -o, no --linear/--aov); the PFM and NPY files, which carry no provenance, from a second render.
     /// </summary>
-    public static Dictionary<string, byte[]> OneMachine(OutputFolder dir, string scene, string mode, int count, params string[] settings)
+    public static Dictionary<string, byte[]> OneMachine(OutputFolder dir, string scene, string mode, int count, params string[] settings) =>
+        OneMachine(dir, scene, mode, count, OneMachineFilm(dir, scene, $"{mode}-{count}", settings), settings);
+
+    /// <summary>
+    /// The PFM and AOVs of one <c>render</c> (and its PNG, which a caller comparing with parts replaces): they carry no
+    /// provenance, so one such render serves every split of the same settings.
+    /// </summary>
+    public static Dictionary<string, byte[]> OneMachineFilm(OutputFolder dir, string scene, string tag, params string[] settings)
     {
-        string sub = Directory.CreateDirectory(Path.Combine(dir.Path, $"one-{mode}-{count}")).FullName;
+        string sub = Directory.CreateDirectory(Path.Combine(dir.Path, $"one-{tag}")).FullName;
         CliResult r = CliRunner.Run(["render", scene, .. Outputs(sub), .. settings, "-q"]);
         Assert.True(r.ExitCode == 0, r.ToString());
-        var files = Read(sub);
+        return Read(sub);
+    }
+
+    /// <summary><paramref name="film"/> (from <see cref="OneMachineFilm"/> of the same settings) with the PNG of the command the parts of this split record.</summary>
+    public static Dictionary<string, byte[]> OneMachine(OutputFolder dir, string scene, string mode, int count, IReadOnlyDictionary<string, byte[]> film, params string[] settings)
+    {
+        var files = new Dictionary<string, byte[]>(film);
         string parts = Directory.CreateDirectory(Path.Combine(dir.Path, $"parts-{mode}-{count}")).FullName;
         string png = Path.Combine(parts, "shot.png");
         CliResult p = CliRunner.Run(["render", scene, "-o", png, .. settings, "-q"]);

@@ -29,7 +29,9 @@ public class MetricMediaSceneTests(ITestOutputHelper output)
     public void TheLensInKerrLensBendsLightAroundTheHole()
     {
         SceneDescription s = SceneLoading.Load(BundledScenes.Scene("kerr-lens"));
-        s = s with { Camera = s.Camera with { Width = 64, Height = 64 } };
+        // Without ray footprints (a third of the rays): the test asks whether and where the medium bends the centre rays;
+        // footprints only filter each pixel's lookup over its neighbourhood and decide neither.
+        s = s with { Camera = s.Camera with { Width = 64, Height = 64 }, Render = s.Render with { Footprints = false } };
         FilmBuffer with = Render(s), without = Render(s with { Fields = [] });
         int changed = 0, changedLeftHalf = 0;
         for (int p = 0; p < 64 * 64; p++)

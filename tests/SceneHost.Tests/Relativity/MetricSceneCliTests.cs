@@ -185,7 +185,8 @@ public class MetricSceneCliTests(ITestOutputHelper output)
     public void UniverseAovMarksTheWormholesFarSide()
     {
         using var dir = new OutputFolder();
-        Render("wormhole", dir, "w", "--width", "48", "--height", "36", "--aov", $"universe={dir.File("u.npy")}");
+        // The universe AOV is the centre ray's: ray footprints (which only filter lookups) are off, a third of the rays.
+        Render("wormhole", dir, "w", "--width", "48", "--height", "36", "--aov", $"universe={dir.File("u.npy")}", "--set", "film.footprints=false");
         byte[] u = Npy<byte>(dir, "u");
         int far = u.Count(v => v == 1);
         output.WriteLine($"{far} of {u.Length} pixels end on the far side");
@@ -202,12 +203,13 @@ public class MetricSceneCliTests(ITestOutputHelper output)
     public void DebugPixelsRecordGeodesicChainsInSceneSpace()
     {
         using var dir = new OutputFolder();
-        Render("kerr-disk", dir, "plain", "--width", "64", "--height", "64", "--aov", $"termination={dir.File("t.npy")}");
+        // Debug rays and terminations are the centre rays': ray footprints (which only filter lookups) are off in both renders.
+        Render("kerr-disk", dir, "plain", "--width", "64", "--height", "64", "--aov", $"termination={dir.File("t.npy")}", "--set", "film.footprints=false");
         byte[] term = Npy<byte>(dir, "t");
         int disk = Enumerable.Range(0, term.Length).First(p => term[p] == 1);
         (int x, int y) = (disk % 64, disk / 64);
         Render("kerr-disk", dir, "dbg", "--width", "64", "--height", "64", "--debug-pixel", $"{x},{y}", "--debug-pixel", "0,0",
-            "--polylines", dir.File("rays.json"), "--overlay", dir.File("overlay.png"));
+            "--polylines", dir.File("rays.json"), "--overlay", dir.File("overlay.png"), "--set", "film.footprints=false");
         Assert.NotEqual(PngImage.Load(dir.File("plain.png")).Rgb, PngImage.Load(dir.File("overlay.png")).Rgb);
         using var doc = JsonDocument.Parse(File.ReadAllBytes(dir.File("rays.json")));
         JsonElement[] rays = doc.RootElement.GetProperty("rays").EnumerateArray().ToArray();
