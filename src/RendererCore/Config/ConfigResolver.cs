@@ -170,7 +170,10 @@ public static class ConfigResolver
         if (atlas is not null)
         {
             values["atlas.compositing"] = atlas.Compositing == AtlasCompositing.Film ? I(atlas.FilmWidth) + "x" + I(atlas.FilmHeight) + " film" : "perRay";
-            values["atlas.passage"] = atlas.EffectivePassage == AtlasPassage.Tabled ? "tabled" : "integrated";
+            // Unset, the passage is chosen here from the scene's geometry, so the banner, stats and hash name what runs.
+            (AtlasPassage passage, string why) = Snapshot.AtlasPassageChoice.Choose(scene with { Atlas = atlas });
+            atlas = atlas with { Passage = passage };
+            values["atlas.passage"] = (passage == AtlasPassage.Tabled ? "tabled" : "integrated") + (why == "set" ? "" : $" ({why})");
         }
         return new EffectiveConfig
         {

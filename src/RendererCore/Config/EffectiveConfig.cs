@@ -43,7 +43,7 @@ public sealed record EffectiveConfig
     /// <summary>One-line banner for logs: what actually ran.</summary>
     public string Banner => $"xPRIMEray effective config {Hash}: preset={Values["research.preset"]} tier={Tier} deterministic={(DeterministicMode ? "on" : "off")} " +
         $"{(Values.TryGetValue("metric.type", out string? metric) ? $"metric={metric} " : "")}" +
-        $"{(Values.TryGetValue("atlas.compositing", out string? throats) ? $"throats={throats.Replace(' ', '-')}/{Values["atlas.passage"]} " : "")}integrator={Integrator} tol={Tolerance} spp={Values["film.spp"]} seed={Values["film.seed"]}";
+        $"{(Values.TryGetValue("atlas.compositing", out string? throats) ? $"throats={throats.Replace(' ', '-')}/{Values["atlas.passage"].Split(' ')[0]} " : "")}integrator={Integrator} tol={Tolerance} spp={Values["film.spp"]} seed={Values["film.seed"]}";
 
     public static string Canonical(IReadOnlyDictionary<string, string> values)
     {

@@ -16,15 +16,17 @@ public static class BandRenderers
     /// Pass-1's workers (host physics engines). The image is the same either way.
     /// </summary>
     /// <exception cref="XPrimeRay.RendererCore.Relativity.Metrics.MetricSetupException">The metric's observer cannot exist at the camera, or the camera has no chart point.</exception>
+    /// <remarks><c>threads</c>: threads of the stages run here, before the frame's own rays (an atlas's far-mouth films); 0: every core.</remarks>
     public static IBandRenderer Create<TGeometry>(SceneSnapshot snapshot, TGeometry geometry, FilmBuffer film,
-        int maxSegmentsPerRay, DebugOverlayBus? overlay = null, bool deferPass2 = false) where TGeometry : struct, IGeometryQueryProvider
+        int maxSegmentsPerRay, DebugOverlayBus? overlay = null, bool deferPass2 = false, int threads = 0) where TGeometry : struct, IGeometryQueryProvider
     {
         // Each universe of an atlas has geometry of its own, which only the internal per-universe BVHs know.
         if (snapshot.Atlas is not null && typeof(TGeometry) != typeof(AtlasGeometryQueryProvider))
             throw new ArgumentException($"a scene with wormhole universes is rendered with the internal geometry (the Core backend), not {typeof(TGeometry).Name}: choose the Core backend", nameof(geometry));
-        // Throat compositing renders the far mouths' films once, before the frame's own rays (they do not depend on threads).
+        // Throat compositing renders the far mouths' films once, before the frame's own rays, on the render's threads
+        // (the films do not depend on how many).
         ThroatComposite? composite = snapshot.Atlas?.Desc.Compositing == Scene.AtlasCompositing.Film
-            ? ThroatComposite.Render(snapshot, Environment.ProcessorCount, maxSegmentsPerRay) : null;
+            ? ThroatComposite.Render(snapshot, threads > 0 ? threads : Environment.ProcessorCount, maxSegmentsPerRay) : null;
         var factory = new Factory<TGeometry>(snapshot, geometry, film, maxSegmentsPerRay, overlay, deferPass2, composite);
         TransportSelector.Run(snapshot, factory);
         return factory.Created!;
@@ -32,9 +34,9 @@ public static class BandRenderers
 
     /// <summary>The internal geometry of the snapshot (analytic primitives and meshes, two-level BVH).</summary>
     public static IBandRenderer Create(SceneSnapshot snapshot, FilmBuffer film, int maxSegmentsPerRay, DebugOverlayBus? overlay = null,
-        bool deferPass2 = false) =>
-        snapshot.Atlas is null ? Create(snapshot, new BVHGeometryQueryProvider(snapshot), film, maxSegmentsPerRay, overlay, deferPass2)
-            : Create(snapshot, new AtlasGeometryQueryProvider(snapshot), film, maxSegmentsPerRay, overlay, deferPass2);
+        bool deferPass2 = false, int threads = 0) =>
+        snapshot.Atlas is null ? Create(snapshot, new BVHGeometryQueryProvider(snapshot), film, maxSegmentsPerRay, overlay, deferPass2, threads)
+            : Create(snapshot, new AtlasGeometryQueryProvider(snapshot), film, maxSegmentsPerRay, overlay, deferPass2, threads);
 
     private sealed class Factory<TGeometry>(SceneSnapshot snapshot, TGeometry geometry, FilmBuffer film, int maxSegments,
         DebugOverlayBus? overlay, bool deferPass2, ThroatComposite? composite) : ITransportConsumer where TGeometry : struct, IGeometryQueryProvider

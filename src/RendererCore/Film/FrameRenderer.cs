@@ -13,7 +13,7 @@ public static class FrameRenderer
     public static FilmBuffer Render(SceneSnapshot snapshot, RenderOptions options, RenderStats stats)
     {
         var film = new FilmBuffer(snapshot.Camera.Width, snapshot.Camera.Height);
-        Render(BandRenderers.Create(snapshot, film, options.MaxSegmentsPerRay, options.Overlay), snapshot, options, stats);
+        Render(BandRenderers.Create(snapshot, film, options.MaxSegmentsPerRay, options.Overlay, threads: options.Threads), snapshot, options, stats);
         return film;
     }
 

@@ -21,7 +21,7 @@ public sealed class LegacyBackend : IRenderBackend
     {
         SceneSnapshot snapshot = SnapshotBuilder.Build(scene, stats, Math.Max(1, options.Threads));
         var film = new FilmBuffer(snapshot.Camera.Width, snapshot.Camera.Height);
-        IBandRenderer bands = BandRenderers.Create(snapshot, film, options.MaxSegmentsPerRay, options.Overlay, deferPass2: true);
+        IBandRenderer bands = BandRenderers.Create(snapshot, film, options.MaxSegmentsPerRay, options.Overlay, deferPass2: true, threads: options.Threads);
         FrameRenderer.Render(bands, snapshot, options with { SerialPass2 = true }, stats);
         return film;
     }

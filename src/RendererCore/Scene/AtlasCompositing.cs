@@ -20,7 +20,8 @@ public enum AtlasPassage
     Integrated,
     /// <summary>
     /// From a table of the passage by impact parameter, built once per wormhole by integrating a few hundred rays (the
-    /// wormhole is spherically symmetric): O(1) per visit, exit directions within ~3e-4 rad; no geometry is tested inside the ball.
+    /// wormhole is spherically symmetric) and refined until its check rays agree with the integrated passage to 1e-6 of
+    /// the swept azimuth: O(1) per visit; no geometry is tested inside the ball.
     /// </summary>
     Tabled,
 }

@@ -24,9 +24,15 @@ public sealed record AtlasDesc
 
     /// <summary>How light that passes a throat is coloured: followed ray by ray (exact), or from a film of the far side (a preview).</summary>
     public AtlasCompositing Compositing { get; init; } = AtlasCompositing.PerRay;
-    /// <summary>How a ray crosses a mouth's ball; null: tabled under film compositing, integrated otherwise (<see cref="EffectivePassage"/>).</summary>
+    /// <summary>
+    /// How a ray crosses a mouth's ball; null: chosen from the scene when its config is resolved or its snapshot built
+    /// (<c>Snapshot.AtlasPassageChoice</c>: tabled under film compositing or where no object reaches into a ball, else integrated).
+    /// </summary>
     public AtlasPassage? Passage { get; init; }
-    /// <summary>The passage that runs: <see cref="Passage"/>, else the compositing mode's default.</summary>
+    /// <summary>
+    /// <see cref="Passage"/>, else the compositing mode's own (tabled for film, integrated per ray): what runs where the scene's
+    /// geometry is unknown; a resolved config or built snapshot has <see cref="Passage"/> set from the geometry.
+    /// </summary>
     public AtlasPassage EffectivePassage => Passage ?? (Compositing == AtlasCompositing.Film ? AtlasPassage.Tabled : AtlasPassage.Integrated);
     /// <summary>Width and height of each far-mouth film (equirectangular) when <see cref="Compositing"/> is <see cref="AtlasCompositing.Film"/>.</summary>
     public int FilmWidth { get; init; } = 512;

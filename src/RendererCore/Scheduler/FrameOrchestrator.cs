@@ -46,7 +46,7 @@ public sealed class FrameOrchestrator
         _threads = Math.Max(1, threads);
         _spp = Math.Max(1, snapshot.Camera.SamplesPerPixel);
         _bands = bands ?? BandRenderers.Create(snapshot, new FilmBuffer(snapshot.Camera.Width, snapshot.Camera.Height), maxSegmentsPerRay,
-            deferPass2: serialPass2);
+            deferPass2: serialPass2, threads: _threads);
         _rowsPerBand = Math.Max(1, budgets.RowsPerFrame);
     }
 

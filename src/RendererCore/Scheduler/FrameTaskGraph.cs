@@ -42,7 +42,7 @@ public static class FrameTaskGraph
             SceneSnapshot snapshot = stages!.Assemble();
             result.Snapshot = snapshot;
             result.Film = new FilmBuffer(snapshot.Camera.Width, snapshot.Camera.Height);
-            bands = BandRenderers.Create(snapshot, result.Film, options.MaxSegmentsPerRay, options.Overlay, deferPass2: options.SerialPass2);
+            bands = BandRenderers.Create(snapshot, result.Film, options.MaxSegmentsPerRay, options.Overlay, deferPass2: options.SerialPass2, threads: options.Threads);
         }, assembleDeps.ToArray());
 
         int height = scene.Camera.Height, rowsPerBand = Math.Max(1, options.RowsPerBand);

@@ -17,8 +17,21 @@ public sealed class AtlasSnapshot
     /// <summary>Universe <paramref name="universe"/>'s snapshot: <paramref name="root"/> for 0, else the child scene's.</summary>
     public SceneSnapshot Universe(SceneSnapshot root, int universe) => universe == 0 ? root : _children[universe - 1];
 
+    /// <summary>
+    /// The atlas of <paramref name="root"/>, its ball passage resolved (<see cref="AtlasPassageChoice"/>) where the scene
+    /// leaves it unset, so the transport runs what the effective config names.
+    /// </summary>
+    /// <param name="root">The scene holding the atlas (universe 0).</param>
+    /// <param name="maxThreads">Threads each universe's BLAS builds may use (−1: every core), as the root's.</param>
+    /// <exception cref="ArgumentException">The scene has no atlas, or as <see cref="Build(AtlasDesc, int)"/>.</exception>
+    public static AtlasSnapshot Build(SceneDescription root, int maxThreads = -1)
+    {
+        AtlasDesc desc = root.Atlas ?? throw new ArgumentException("the scene has no atlas", nameof(root));
+        return Build(desc with { Passage = AtlasPassageChoice.Choose(root).Passage }, maxThreads);
+    }
+
     /// <exception cref="ArgumentException">A universe holds an atlas of its own or a metric (all universes are declared by the root, and are flat).</exception>
-    public static AtlasSnapshot Build(AtlasDesc desc)
+    public static AtlasSnapshot Build(AtlasDesc desc, int maxThreads = -1)
     {
         for (int i = 0; i < desc.Universes.Count; i++)
         {
@@ -27,6 +40,6 @@ public sealed class AtlasSnapshot
             if (desc.Universes[i].Metric is not null)
                 throw new ArgumentException($"universe {i + 1} ('{desc.Universes[i].Name}') has a metric: universes of an atlas are flat; remove its 'metric'");
         }
-        return new AtlasSnapshot(desc, desc.Universes.Select(u => SnapshotBuilder.Build(u)).ToArray());
+        return new AtlasSnapshot(desc, desc.Universes.Select(u => SnapshotBuilder.Build(u, null, maxThreads)).ToArray());
     }
 }

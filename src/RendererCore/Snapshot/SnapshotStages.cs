@@ -125,6 +125,6 @@ public sealed class SnapshotStages
         Metric = _scene.Metric,
         FieldSources = _scene.Fields,
         // A medium snapshot only carries rays inside a glass object of this universe.
-        Atlas = primary && _scene.Atlas is { } atlas ? AtlasSnapshot.Build(atlas) : null,
+        Atlas = primary && _scene.Atlas is not null ? AtlasSnapshot.Build(_scene, MaxThreads) : null,
     };
 }

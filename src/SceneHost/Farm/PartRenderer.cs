@@ -198,7 +198,7 @@ public static class PartRenderer
 
         private void Bands(FilmBuffer film, int sample0, int samples, int y0, int y1, Func<int, int> shownRows)
         {
-            IBandRenderer bands = BandRenderers.Create(snapshot, film, config.MaxSegmentsPerRay, null, deferPass2: _legacy);
+            IBandRenderer bands = BandRenderers.Create(snapshot, film, config.MaxSegmentsPerRay, null, deferPass2: _legacy, threads: request.Threads);
             for (int y = y0; y < y1 && !cancellation.IsCancellationRequested; y += _rowsPerBand)
             {
                 bands.RenderBand(y, Math.Min(_rowsPerBand, y1 - y), sample0, samples, request.Threads, _legacy, stats);

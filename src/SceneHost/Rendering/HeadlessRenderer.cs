@@ -179,7 +179,7 @@ public static class HeadlessRenderer
             SceneSnapshot snapshot = SnapshotBuilder.Build(scene, stats);
             bool legacy = backend == BackendMode.Legacy;
             var bands = BandRenderers.Create(snapshot, new FilmBuffer(scene.Camera.Width, scene.Camera.Height), options.MaxSegmentsPerRay, overlay,
-                deferPass2: legacy);
+                deferPass2: legacy, threads: threads);
             // The deadline is checked between steps, so no step may plan for more than the whole budget.
             var budgets = new FrameBudgets { UpdateEveryFrameBudgetMs = Math.Min(100, seconds * 1000), UpdateEveryFrameMaxRowsPerStep = 1 << 20 };
             var orchestrator = new FrameOrchestrator(snapshot, budgets, threads, bands, serialPass2: legacy);

@@ -1,3 +1,4 @@
+using XPrimeRay.RendererCore.Common;
 using XPrimeRay.RendererCore.Config;
 using XPrimeRay.RendererCore.Scene;
 using Xunit;
@@ -18,7 +19,7 @@ public class AtlasConfigTests
     [Fact]
     public void CompositingOverrideReachesTheSceneAndTheBanner()
     {
-        EffectiveConfig perRay = Resolve(AtlasScene, new AtlasOverrides());
+        EffectiveConfig perRay = Resolve(AtlasScene, new AtlasOverrides { Passage = AtlasPassage.Integrated });
         Assert.Equal(("perRay", "integrated"), (perRay.Values["atlas.compositing"], perRay.Values["atlas.passage"]));
         Assert.Contains("throats=perRay/integrated", perRay.Banner);
         EffectiveConfig film = Resolve(AtlasScene, new AtlasOverrides { Compositing = AtlasCompositing.Film });
@@ -27,6 +28,32 @@ public class AtlasConfigTests
         Assert.NotEqual(perRay.Hash, film.Hash);
         EffectiveConfig integratedFilm = Resolve(AtlasScene, new AtlasOverrides { Compositing = AtlasCompositing.Film, Passage = AtlasPassage.Integrated });
         Assert.Equal("integrated", integratedFilm.Values["atlas.passage"]);
+    }
+
+    /// <summary>Unset, the passage is tabled unless an object reaches into a mouth's ball (radius ρ + w/2 = 1.5 here, at the origin).</summary>
+    [Fact]
+    public void UnsetPassageIsChosenFromTheGeometryAndNamed()
+    {
+        EffectiveConfig empty = Resolve(AtlasScene, new AtlasOverrides());
+        Assert.Equal("tabled (auto: no object reaches into a mouth's ball)", empty.Values["atlas.passage"]);
+        Assert.Equal(AtlasPassage.Tabled, empty.Scene.Atlas!.Passage);
+        Assert.Contains("throats=perRay/tabled ", empty.Banner);
+        // A unit sphere 2.4 from the mouth's centre reaches 1.4 < 1.5 from it; at 2.6 it stays out.
+        SceneDescription Near(double x) => AtlasScene with
+        {
+            Primitives = [new PrimitiveDesc { Path = "ball", Kind = PrimitiveKind.Sphere, WorldFromLocal = Affine3.Translation(new Double3(x, 0, 0)) }],
+        };
+        EffectiveConfig inside = Resolve(Near(2.4), new AtlasOverrides());
+        Assert.Equal("integrated (auto: ball reaches into a mouth's ball)", inside.Values["atlas.passage"]);
+        Assert.Equal(AtlasPassage.Integrated, inside.Scene.Atlas!.Passage);
+        Assert.StartsWith("tabled", Resolve(Near(2.6), new AtlasOverrides()).Values["atlas.passage"]);
+        // A floor plane 1.6 below the centre stays out; 1.4 below it reaches in.
+        SceneDescription Floor(double y) => AtlasScene with
+        {
+            Primitives = [new PrimitiveDesc { Path = "floor", Kind = PrimitiveKind.Plane, WorldFromLocal = Affine3.Translation(new Double3(0, -y, 0)) }],
+        };
+        Assert.StartsWith("tabled", Resolve(Floor(1.6), new AtlasOverrides()).Values["atlas.passage"]);
+        Assert.StartsWith("integrated", Resolve(Floor(1.4), new AtlasOverrides()).Values["atlas.passage"]);
     }
 
     [Fact]

@@ -76,4 +76,26 @@ public class AtlasCompositingTests
         Assert.True(through > 100, $"only {through} pixels looked through the throat");
         Assert.True(worst < 2e-3, $"composited radiance off by {worst:E2}");
     }
+
+    /// <summary>
+    /// Every stage of an atlas render (universe snapshots, far-mouth films, throat tables, the frame) honours the render's
+    /// thread count, and none depends on it: one thread and three give the same bytes, composited and per ray.
+    /// </summary>
+    [Theory]
+    [InlineData(AtlasCompositing.Film)]
+    [InlineData(AtlasCompositing.PerRay)]
+    public void OneThreadRenderIsByteIdenticalToThreeThreads(AtlasCompositing compositing)
+    {
+        var near = new BackgroundDesc { Kind = BackgroundKind.Solid, Color = new Double3(0.1, 0.1, 0.1) };
+        var far = new BackgroundDesc { Kind = BackgroundKind.Gradient, Top = new Double3(0.9, 0.6, 0.1), Color = new Double3(0.4, 0.4, 0.4), Bottom = new Double3(0.05, 0.2, 0.9) };
+        SceneDescription scene = Scene(near, far, compositing);
+        // Something on the far side for the film to see, and a small film so the test stays cheap.
+        var ball = new PrimitiveDesc { Path = "farBall", Kind = PrimitiveKind.Sphere, WorldFromLocal = Affine3.FromTrs(new Double3(3, 1, -6), default, new Double3(1.5, 1.5, 1.5)) };
+        scene = scene with { Atlas = scene.Atlas! with { Universes = [scene.Atlas.Universes[0] with { Primitives = [ball] }], FilmWidth = compositing == AtlasCompositing.Film ? 96 : 512, FilmHeight = compositing == AtlasCompositing.Film ? 48 : 256 } };
+        FilmBuffer Render(int threads) => FrameRenderer.Render(SnapshotBuilder.Build(scene, null, threads), new RenderOptions { Threads = threads }, new RenderStats());
+        FilmBuffer one = Render(1), three = Render(3);
+        Assert.Equal(one.Radiance, three.Radiance);
+        Assert.Equal(one.Termination, three.Termination);
+        Assert.Equal(one.Universe, three.Universe);
+    }
 }

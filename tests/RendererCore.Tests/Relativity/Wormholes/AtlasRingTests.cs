@@ -110,7 +110,7 @@ public class AtlasRingTests
     /// a polynomial in t and t_t evaluated without cancellation; dφ/ds = 2s·b/(r√((r − b)(r + b))) = 2b/(r√(D(r + b)))
     /// is then smooth down to the turning point.
     /// </summary>
-    private static double TurningSweepToInfinity(double b)
+    internal static double TurningSweepToInfinity(double b)
     {
         double lo = A0, hi = A0 + W;
         for (int i = 0; i < 200 && hi - lo > 1e-15; i++) { double mid = 0.5 * (lo + hi); if (CompactFlareProfileTests.ClosedRadius(mid) < b) lo = mid; else hi = mid; }

@@ -76,6 +76,37 @@ public class ThroatDeflectionTests
         Assert.True(worstPoint < 3e-3, $"exit point off by {worstPoint}");
     }
 
+    /// <summary>
+    /// The table itself against orbit quadrature (<see cref="CompactFlareProfileTests.FastCrossingSweepToInfinity"/>,
+    /// <see cref="AtlasRingTests.TurningSweepToInfinity"/>, less the flat run from infinity to the ball, 2 asin(b/R)), at
+    /// impact parameters off the table's points on both branches, built at the renderer's default atlas settings (DOPRI5,
+    /// tol 1e-9): what a tabled passage costs in accuracy against the exact geodesic.
+    /// </summary>
+    [Fact]
+    public void TableSweepMatchesOrbitQuadrature()
+    {
+        var chart = new WormholeChart<CompactFlareProfile>(AtlasTestKit.Flare, double.NaN, MouthPlacement.At(0, Double3.Zero), MouthPlacement.At(1, Double3.Zero));
+        var clock = System.Diagnostics.Stopwatch.StartNew();
+        ThroatDeflection table = ThroatDeflection.Build<CompactFlareProfile, DormandPrince5<RayState4>>(in chart,
+            new GeodesicSettings(1e-9, initialStep: 1e-3, minStep: 1e-10, maxStep: 1e3, maxStepFractionOfRadius: 0.1, maxSteps: 100_000));
+        double ms = clock.Elapsed.TotalMilliseconds;
+        double r = chart.MouthRadius, worstCross = 0, worstTurn = 0;
+        for (int i = 0; i < 97; i++)
+        {
+            // Irrational spacing, so no sample sits on a table point; down to 1e-5 of each branch from b_c.
+            double u = (i + 0.5 * Math.Sqrt(2)) / 97.7, gap = Math.Pow(1e-5, u);
+            double bc = 1 - gap, bt = 1 + (r - 1) * gap;
+            table.Passage(bc, out double sc, out _);
+            table.Passage(bt, out double st, out _);
+            worstCross = Math.Max(worstCross, Math.Abs(sc - (CompactFlareProfileTests.FastCrossingSweepToInfinity(bc) - 2 * Math.Asin(bc / r))) / Math.Max(1, sc));
+            worstTurn = Math.Max(worstTurn, Math.Abs(st - (AtlasRingTests.TurningSweepToInfinity(bt) - 2 * Math.Asin(bt / r))) / Math.Max(1, st));
+        }
+        _out.WriteLine($"table: {table.Points} points, {table.TracedRays} rays, {ms:F0} ms; check rays: sweep {table.MaxSweepError:E2} rad, length {table.MaxLengthError:E2}, meets {table.MeetsTolerance}");
+        _out.WriteLine($"against quadrature (relative to max(1, Δψ)): crossing {worstCross:E2}, turning back {worstTurn:E2}");
+        Assert.True(table.MeetsTolerance);
+        Assert.True(worstCross < 1e-6 && worstTurn < 1e-6, $"crossing {worstCross:E2}, turning {worstTurn:E2}");
+    }
+
     /// <summary>Where the line through <paramref name="p"/> along unit <paramref name="d"/> last entered the sphere before p (going back).</summary>
     private static Double3 OnSphere(Double3 p, Double3 d, Double3 centre, double radius)
     {
