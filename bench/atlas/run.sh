@@ -4,8 +4,9 @@
 # shared machine's load hits every variant alike:
 #   one       one-universe.json — 26 objects, no mouths
 #   behind    mouth-behind.json — the same objects and a mouth no camera ray approaches
-#   two       two-universe.json — 26 objects split over two universes, a mouth in view, per-ray continuation
-#   two-tab   two-universe.json with --set atlas.passage=tabled (per-ray continuation, ball passages from the table)
+#   two       two-universe.json — 26 objects split over two universes, a mouth in view, per-ray continuation, at the
+#             defaults (the passage is chosen from the geometry: tabled here, as no object reaches into the mouth's ball)
+#   two-int   two-universe.json with --set atlas.passage=integrated (every ball visit integrated: the exact reference)
 #   two-film  two-universe.json with --set atlas.compositing=film (far-mouth film and tabled ball passages)
 # Run it at two sizes to separate the per-ray cost from start-up: (CPU at 1280x720 − CPU at 640x360) / 691200 rays.
 # Usage: bench/atlas/run.sh [--rounds N] [--threads T] [--size WxH] [--spp S]
@@ -26,12 +27,12 @@ work="$(mktemp -d)"; trap 'rm -rf "$work"' EXIT
 "$root/xprimeray" --version >/dev/null   # build once, outside the timings
 echo "machine: $(nproc) cores; $(date -u +%FT%H:%MZ); load before $(cut -d' ' -f1-3 /proc/loadavg); $size, $spp spp, --threads $threads"
 for ((i = 0; i < rounds; i++)); do
-  for variant in one behind two two-tab two-film; do
+  for variant in one behind two two-int two-film; do
     case "$variant" in
       one) scene=one-universe.json; extra=() ;;
       behind) scene=mouth-behind.json; extra=() ;;
       two) scene=two-universe.json; extra=() ;;
-      two-tab) scene=two-universe.json; extra=(--set atlas.passage=tabled) ;;
+      two-int) scene=two-universe.json; extra=(--set atlas.passage=integrated) ;;
       two-film) scene=two-universe.json; extra=(--set atlas.compositing=film) ;;
     esac
     /usr/bin/time -f "%U %S" -o "$work/time" "$root/xprimeray" render "$here/$scene" "${extra[@]}" -o "$work/out.png" -q \
@@ -47,7 +48,7 @@ for line in open(sys.argv[1]):
     variant, cpu, trace, steps = line.split()
     runs[variant].append((float(cpu), float(trace), int(steps)))
 base = runs.get("one")
-for variant in ("one", "behind", "two", "two-tab", "two-film"):
+for variant in ("one", "behind", "two", "two-int", "two-film"):
     v = runs.get(variant)
     if not v: continue
     cpus, traces = sorted(x[0] for x in v), sorted(x[1] for x in v)
