@@ -26,7 +26,8 @@ namespace XPrimeRay.RendererCore.Relativity.Wormholes;
 /// <see cref="Tolerance"/>·max(1, value) the midpoint joins the table, for at most <see cref="RefineRounds"/> rounds; the
 /// largest miss over all midpoints, against the final table, is <see cref="MaxSweepError"/> / <see cref="MaxLengthError"/>.
 /// Closer to b_c than the grid (|b − b_c| below 1e-6 of the branch) the last two points' power law is used, unchecked.
-/// Built on the calling thread: a few hundred rays, deterministic whatever the render's thread count.
+/// Built on the calling thread (the transport builds it at its first ball visit): a few hundred rays, deterministic
+/// whatever the render's thread count.
 /// </remarks>
 public sealed class ThroatDeflection
 {

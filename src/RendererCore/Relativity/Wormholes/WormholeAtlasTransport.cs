@@ -31,8 +31,11 @@ public readonly struct WormholeAtlasTransport<TProfile, TIntegrator> : IRayTrans
     private readonly GeodesicTransport<MorrisThorneMetric<TProfile>, TIntegrator>[] _charts;
     private readonly int _timeDirection;
     private readonly bool _composite;
-    /// <summary>Per wormhole, its passage by impact parameter (compositing only: a ball visit costs a table look-up).</summary>
-    private readonly ThroatDeflection[]? _deflections;
+    /// <summary>
+    /// Per wormhole, its passage by impact parameter (tabled passage only: a ball visit costs a table look-up), built at the
+    /// first visit, so a render whose rays never reach a mouth pays nothing for its table.
+    /// </summary>
+    private readonly Lazy<ThroatDeflection>[]? _deflections;
 
     /// <param name="graph">The universes and mouths.</param>
     /// <param name="settings">Integration inside the balls (its escape radius is replaced by each mouth's radius).</param>
@@ -70,8 +73,12 @@ public readonly struct WormholeAtlasTransport<TProfile, TIntegrator> : IRayTrans
         }
         if (tabled)
         {
-            _deflections = new ThroatDeflection[_charts.Length];
-            for (int w = 0; w < _charts.Length; w++) _deflections[w] = ThroatDeflection.Of<TProfile, TIntegrator>(in graph.Wormhole(w), settings);
+            _deflections = new Lazy<ThroatDeflection>[_charts.Length];
+            for (int w = 0; w < _charts.Length; w++)
+            {
+                int wormhole = w;
+                _deflections[w] = new Lazy<ThroatDeflection>(() => ThroatDeflection.Of<TProfile, TIntegrator>(in graph.Wormhole(wormhole), settings));
+            }
         }
     }
 
@@ -184,7 +191,7 @@ public readonly struct WormholeAtlasTransport<TProfile, TIntegrator> : IRayTrans
         MouthPlacement entry = w.Mouth(side);
         Double3 local = entry.PointToLocal(p), momentum = Double3.Cross(local, entry.DirectionToLocal(d));
         double b = momentum.Length();
-        bool crosses = _deflections![wormhole].Passage(b, out double sweep, out double length);
+        bool crosses = _deflections![wormhole].Value.Passage(b, out double sweep, out double length);
         if (crosses && result.Crossings >= CrossingBudget) return Finish(ref result, TerminationCode.CrossingBudget, p, d, traveled, universe);
         Double3 e1 = local.Normalized();
         // A radial ray's plane is any plane through it; it sweeps nothing.
@@ -203,8 +210,14 @@ public readonly struct WormholeAtlasTransport<TProfile, TIntegrator> : IRayTrans
             // Half the path in each mouth's units (the throat is the middle of a symmetric passage).
             traveled += 0.5 * length * (entry.Scale + exit.Scale);
             universe = exit.Universe;
-            p = q;
-            return _composite ? Finish(ref result, TerminationCode.Composited, q, d, traveled, universe) : null;
+            if (_composite) return Finish(ref result, TerminationCode.Composited, q, d, traveled, universe);
+            // A hit's path length is interpolated from the previous segment's end (FirstHitSink), so the ball's length must
+            // end a segment before the far side's run starts: a step of 1e-9 mouth radii out of the far mouth carries it.
+            double hair = 1e-9 * w.WorldRadius(-side);
+            p = q + d * hair;
+            traveled += hair;
+            result.Transport.Segments++;
+            return sink.Accept(new RaySeg(q, p, traveled, 0, universe)) ? null : Finish(ref result, TerminationCode.Stopped, p, d, traveled, universe);
         }
         traveled += length * entry.Scale;
         result.Transport.Segments++;
