@@ -87,10 +87,11 @@ public class ThroatDeflectionTests
     {
         var chart = new WormholeChart<CompactFlareProfile>(AtlasTestKit.Flare, double.NaN, MouthPlacement.At(0, Double3.Zero), MouthPlacement.At(1, Double3.Zero));
         var clock = System.Diagnostics.Stopwatch.StartNew();
-        var table = ThroatDeflection.Build<CompactFlareProfile, DormandPrince5<RayState4>>(in chart,
+        // Of, not Build: the atlas render tests at the default settings share this cached table (built once per test process).
+        var table = ThroatDeflection.Of<CompactFlareProfile, DormandPrince5<RayState4>>(in chart,
             new GeodesicSettings(1e-9, initialStep: 1e-3, minStep: 1e-10, maxStep: 1e3, maxStepFractionOfRadius: 0.1, maxSteps: 100_000));
         double ms = clock.Elapsed.TotalMilliseconds;
-        _out.WriteLine($"table: {table.Points} points, {table.TracedRays} rays, {ms:F0} ms; check rays: sweep {table.MaxSweepError:E2} rad, length {table.MaxLengthError:E2}, meets {table.MeetsTolerance}");
+        _out.WriteLine($"table: {table.Points} points, {table.TracedRays} rays, {ms:F0} ms (0 when cached); check rays: sweep {table.MaxSweepError:E2} rad, length {table.MaxLengthError:E2}, meets {table.MeetsTolerance}");
         double r = chart.MouthRadius, worstCross = 0, worstTurn = 0;
         for (int i = 0; i < 23; i++)
         {
