@@ -55,12 +55,6 @@ public sealed record PartManifest
     /// <summary>Frames split: the frames this part wrote, each with its output files (it has no part file).</summary>
     public List<FrameOutputs>? Frames { get; init; }
 
-    private static readonly JsonSerializerOptions Json = new()
-    {
-        PropertyNamingPolicy = JsonNamingPolicy.CamelCase, WriteIndented = true,
-        DefaultIgnoreCondition = JsonIgnoreCondition.WhenWritingNull,
-    };
-
     /// <summary>The fields two parts of one render must share, named as the merge's messages name them.</summary>
     public IEnumerable<(string Field, string Value)> Shared()
     {
@@ -90,7 +84,7 @@ public sealed record PartManifest
         return null;
     }
 
-    public void Write(string path) => AtomicFileWriter.Write(path, s => JsonSerializer.Serialize(s, this, Json));
+    public void Write(string path) => AtomicFileWriter.Write(path, s => JsonSerializer.Serialize(s, this, PartManifestJson.Default.PartManifest));
 
     /// <summary>Reads a manifest; a file that is not one is refused with its path.</summary>
     /// <exception cref="UsageException">Missing, unreadable or not a part manifest.</exception>
@@ -100,7 +94,7 @@ public sealed record PartManifest
         try { text = File.ReadAllText(path); }
         catch (Exception e) when (e is IOException or UnauthorizedAccessException) { throw new UsageException($"cannot read part manifest '{path}': {e.Message}"); }
         PartManifest? m;
-        try { m = JsonSerializer.Deserialize<PartManifest>(text, Json); }
+        try { m = JsonSerializer.Deserialize(text, PartManifestJson.Default.PartManifest); }
         catch (JsonException e) { throw new UsageException($"'{path}' is not a part manifest ({e.Message}); pass the .json files that `render --task-index` wrote."); }
         if (m is null || m.Format != FormatName)
             throw new UsageException($"'{path}' is not a part manifest of format {FormatName} (its format is '{m?.Format}').");
