@@ -176,16 +176,7 @@ public sealed class GpuRenderBackend(GpuDevice device) : IRenderBackend
             using var launcher = new GeodesicChainLauncher<TMetric, TIntegrator>(backend.Device, frame);
             var chains = new DeviceChainSource<GeodesicSegmentStart, RayOutcome, GeodesicChainLauncher<TMetric, TIntegrator>>(launcher, film.Width,
                 frame.Samples, Math.Min(backend.GrinSlotsPerRay, options.MaxSegmentsPerRay), options.MaxSegmentsPerRay);
-            for (int y0 = 0; y0 < film.Height; y0 += rowsPerBand)
-            {
-                if (options.Cancellation.IsCancellationRequested) break;
-                int rows = Math.Min(rowsPerBand, film.Height - y0);
-                launcher.FirstRay = (long)y0 * raysPerRow;
-                using (new PerfScope(stats, "trace")) chains.Trace(y0, rows * raysPerRow);
-                bands.Pass1From(0, y0, rows, frame.Sample0, frame.Samples, ref chains);
-                bands.Pass2(0, options.Threads, false, stats);
-                options.Progress?.Report(new RenderProgress(film.RowsDone, film.Height));
-            }
+            DeviceBandLoop.Run(bands, chains, y0 => launcher.FirstRay = (long)y0 * raysPerRow, film, frame.Sample0, frame.Samples, rowsPerBand, options, stats);
         }
     }
 }

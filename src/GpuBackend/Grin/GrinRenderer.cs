@@ -37,16 +37,7 @@ internal sealed class GrinRenderer<TIntegrator>(GpuDevice device, SceneSnapshot 
         var launcher = new Launcher(device, frame);
         var chains = new DeviceChainSource<RayState3, GrinOutcome, Launcher>(launcher, film.Width, spp,
             Math.Min(slotsPerRay, options.MaxSegmentsPerRay), options.MaxSegmentsPerRay);
-        for (int y0 = 0; y0 < film.Height; y0 += rowsPerBand)
-        {
-            if (options.Cancellation.IsCancellationRequested) break;
-            int rows = Math.Min(rowsPerBand, film.Height - y0);
-            launcher.Row0 = y0;
-            using (new PerfScope(stats, "trace")) chains.Trace(y0, rows * raysPerRow);
-            bands.Pass1From(0, y0, rows, 0, spp, ref chains);
-            bands.Pass2(0, options.Threads, false, stats);
-            options.Progress?.Report(new RenderProgress(film.RowsDone, film.Height));
-        }
+        DeviceBandLoop.Run(bands, chains, y0 => launcher.Row0 = y0, film, 0, spp, rowsPerBand, options, stats);
         return film;
     }
 
