@@ -457,7 +457,7 @@ public sealed class BandRenderer<TTransport, TStart, TGeometry> : IBandRenderer
             ? _snapshot.Atlas is null
                 ? _paths.Shade(in search.HitInfo, search.HitDirection, 1, result.Throughput, ref search.Tally, ref c, out normal,
                     SurfaceFootprintOf(px, py, s, in search.HitInfo), Trail(px, py, s))
-                : ShadeAtlasHit(ref search.HitInfo, search.HitDirection, search.HitUniverse, out normal)
+                : ShadeAtlasHit(ref search.HitInfo, search.HitDirection, search.HitUniverse, out normal, px, py, s)
             : ShadeEnd(px, py, s, in result, ref c));
         if (search.Hit) c.Hits++;
         _film.AddSample(pixel, radiance, weight);
@@ -496,19 +496,35 @@ public sealed class BandRenderer<TTransport, TStart, TGeometry> : IBandRenderer
         }
     }
 
-    /// <summary>Shades a hit with the materials, meshes and light of the universe it lies in.</summary>
-    private Double3 ShadeAtlasHit(ref GeometryHit h, Double3 direction, int universe, out Double3 facingNormal)
+    /// <summary>
+    /// Shades a hit with the materials, meshes and light of the universe it lies in, its checker or texture filtered over
+    /// the ray bundle's footprint there (the neighbours follow the same atlas transport and cross the hit's tangent plane
+    /// in the same universe).
+    /// </summary>
+    private Double3 ShadeAtlasHit(ref GeometryHit h, Double3 direction, int universe, out Double3 facingNormal, int px, int py, int s)
     {
         SceneSnapshot scene = _snapshot.Atlas is { } atlas ? atlas.Universe(_snapshot, universe) : _snapshot;
         facingNormal = Double3.Dot(h.Normal, direction) > 0 ? -h.Normal : h.Normal;
         int instance = h.InstanceIndex;
         int material = scene.Instances.MaterialIndex[instance];
+        SurfaceFootprint footprint = AtlasFootprintOf(scene, px, py, s, in h, universe);
         if (h.PrimitiveId < 0)
-            return SurfaceShading.Shade(scene.Materials, material, scene.Light, h.Position, facingNormal);
+            return SurfaceShading.Shade(scene.Materials, material, scene.Light, h.Position, facingNormal, false, default, 1, in footprint);
         var mesh = scene.Meshes[scene.Instances.MeshId[instance]].Mesh;
         var surface = MeshSurface.At(mesh, scene.Instances.LocalFromWorld[instance], h.PrimitiveId, h.U, h.V, facingNormal);
         facingNormal = surface.Normal;
-        return SurfaceShading.Shade(scene.Materials, material, scene.Light, h.Position, surface.Normal, surface.HasUv, surface.Uv);
+        return SurfaceShading.Shade(scene.Materials, material, scene.Light, h.Position, surface.Normal, surface.HasUv, surface.Uv, 1, in footprint);
+    }
+
+    /// <summary>As <see cref="SurfaceFootprintOf"/> for a hit in universe <paramref name="universe"/> of an atlas scene.</summary>
+    private SurfaceFootprint AtlasFootprintOf(SceneSnapshot scene, int px, int py, int s, in GeometryHit h, int universe)
+    {
+        if (!_footprints || !SurfaceFootprint.IsUsedAt(scene, in h, out bool textured)) return default;
+        FilmPoint(px, py, s, out double x, out double y, out double lu, out double lv, out _);
+        if (!RayBundle.TrySurface(_transport, _camera, x, y, lu, lv, h.Position, h.Normal, _footprintScale, out SurfaceFootprint f, universe)) return default;
+        if (!textured) return f;
+        var mesh = scene.Meshes[scene.Instances.MeshId[h.InstanceIndex]].Mesh;
+        return f.WithMeshUv(mesh, scene.Instances.LocalFromWorld[h.InstanceIndex], h.PrimitiveId);
     }
 
     /// <summary>The disk plane's normal (the metric's placed spin axis) facing the arriving ray.</summary>

@@ -52,12 +52,12 @@ public static class RayBundle
     /// False (no footprint) when neither neighbour of an axis crosses it.
     /// </summary>
     public static bool TrySurface<TTransport, TCamera>(in TTransport transport, in TCamera camera, double filmX, double filmY, double lensU, double lensV,
-        Double3 hit, Double3 normal, double scale, out SurfaceFootprint footprint)
+        Double3 hit, Double3 normal, double scale, out SurfaceFootprint footprint, int universe = 0)
         where TTransport : struct, IRayTransport where TCamera : struct, ICameraModelProvider
     {
         footprint = default;
-        if (!SurfaceAxis(transport, camera, filmX, filmY, 1, 0, lensU, lensV, hit, normal, out Double3 dx)
-            || !SurfaceAxis(transport, camera, filmX, filmY, 0, 1, lensU, lensV, hit, normal, out Double3 dy))
+        if (!SurfaceAxis(transport, camera, filmX, filmY, 1, 0, lensU, lensV, hit, normal, universe, out Double3 dx)
+            || !SurfaceAxis(transport, camera, filmX, filmY, 0, 1, lensU, lensV, hit, normal, universe, out Double3 dy))
             return false;
         footprint = new SurfaceFootprint(dx, dy, scale);
         return true;
@@ -84,14 +84,14 @@ public static class RayBundle
     }
 
     private static bool SurfaceAxis<TTransport, TCamera>(in TTransport transport, in TCamera camera, double x, double y, int ax, int ay, double lu, double lv,
-        Double3 hit, Double3 normal, out Double3 rate)
+        Double3 hit, Double3 normal, int universe, out Double3 rate)
         where TTransport : struct, IRayTransport where TCamera : struct, ICameraModelProvider
     {
         for (int side = 1; side >= -1; side -= 2)
         {
             double h = side * Offset;
             if (!camera.TryGenerateRay(x + h * ax, y + h * ay, lu, lv, out RayState3 ray)) continue;
-            if (!TryPlaneCrossing(transport, ray, hit, normal, out Double3 crossing)) continue;
+            if (!TryPlaneCrossing(transport, ray, hit, normal, out Double3 crossing, universe)) continue;
             rate = (crossing - hit) / h;
             return true;
         }
@@ -99,11 +99,15 @@ public static class RayBundle
         return false;
     }
 
-    /// <summary>Where <paramref name="ray"/>'s chain through <paramref name="transport"/> first crosses the plane through <paramref name="point"/> with normal <paramref name="normal"/>.</summary>
-    public static bool TryPlaneCrossing<TTransport>(in TTransport transport, RayState3 ray, Double3 point, Double3 normal, out Double3 crossing)
+    /// <summary>
+    /// Where <paramref name="ray"/>'s chain through <paramref name="transport"/> first crosses the plane through
+    /// <paramref name="point"/> with normal <paramref name="normal"/> in universe <paramref name="universe"/> (an atlas
+    /// scene's segments in other universes lie in other spaces, so they never count).
+    /// </summary>
+    public static bool TryPlaneCrossing<TTransport>(in TTransport transport, RayState3 ray, Double3 point, Double3 normal, out Double3 crossing, int universe = 0)
         where TTransport : struct, IRayTransport
     {
-        var sink = new PlaneCrossing(point, normal);
+        var sink = new PlaneCrossing(point, normal, universe);
         transport.Advance(ray, ref sink);
         crossing = sink.Crossing;
         return sink.Found;
@@ -116,13 +120,14 @@ public static class RayBundle
     }
 
     /// <summary>Stops the ray where its chain first crosses the plane through <c>point</c> with normal <c>normal</c>.</summary>
-    private struct PlaneCrossing(Double3 point, Double3 normal) : ISegmentSink
+    private struct PlaneCrossing(Double3 point, Double3 normal, int universe) : ISegmentSink
     {
         public bool Found;
         public Double3 Crossing;
 
         public bool Accept(in RaySeg segment)
         {
+            if (segment.Universe != universe) return true;
             double a = Double3.Dot(segment.A - point, normal), b = Double3.Dot(segment.B - point, normal);
             if (a * b > 0 || (a == 0 && b == 0)) return true;
             double t = a / (a - b);
