@@ -62,7 +62,8 @@ internal static class GodotAddonMapping
     {
         if (cameras.Count == 0)
         {
-            warn("no Camera3D in the scene; using the default camera at the origin looking down -Z");
+            // A wormhole's far scene is seen through the main scene's camera: it needs none of its own.
+            if (!GodotWormholeMapping.ReadingFarScene) warn("no Camera3D in the scene; using the default camera at the origin looking down -Z");
             return (CameraDefaults, RenderDefaults);
         }
         int pick = cameras.FindIndex(c => c.Film);

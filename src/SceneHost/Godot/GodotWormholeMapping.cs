@@ -57,7 +57,7 @@ public static class GodotWormholeMapping
                 error(owner, node.Line, $"{FarTransform} {farProblem}", "give the far mouth a uniform scale, without shear or mirroring");
                 continue;
             }
-            if (FarSceneOf(p, owner, node.Line, error) is not { } farScene) continue;
+            if (FarSceneOf(p, owner, node.Line, warn, error) is not { } farScene) continue;
             universes.Add(farScene);
             wormholes.Add(new WormholeDesc
             {
@@ -80,7 +80,8 @@ public static class GodotWormholeMapping
         return fallback;
     }
 
-    private static SceneDescription? FarSceneOf(IReadOnlyDictionary<string, object?> p, string owner, int line, Action<string, int, string, string> error)
+    private static SceneDescription? FarSceneOf(IReadOnlyDictionary<string, object?> p, string owner, int line, Action<string> warn,
+        Action<string, int, string, string> error)
     {
         if (p.GetValueOrDefault(FarScene) is not GodotResource scene || (scene.ResolvedPath ?? scene.Path) is not { } path)
         {
@@ -95,7 +96,9 @@ public static class GodotWormholeMapping
         _readingFar = true;
         try
         {
-            SceneDescription far = TscnSceneLoader.Load(path, out _);
+            SceneDescription far = TscnSceneLoader.Load(path, out IReadOnlyList<string> farWarnings);
+            // What the far scene's own mapping skipped or defaulted is reported too, named by the far scene.
+            foreach (string w in farWarnings) warn($"{owner}: {FarScene} '{path}': {w}");
             if (far.Metric is not null || far.Fields.Count > 0)
             {
                 error(owner, line, $"the far scene '{path}' has a MetricSource3D or FieldSource3D nodes, but the universes of a wormhole scene are flat", "remove them from the far scene");

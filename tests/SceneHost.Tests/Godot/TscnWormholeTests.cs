@@ -1,3 +1,4 @@
+using System.Collections.Generic;
 using System.IO;
 using XPrimeRay.RendererCore.Common;
 using XPrimeRay.RendererCore.Scene;
@@ -31,6 +32,20 @@ public class TscnWormholeTests
         Assert.Equal(new Double3(0, 1.8, 0), w.B.Placement.T);
         Assert.Equal(-1, w.B.Placement.M00);
         Assert.Equal(-1, w.B.Placement.M22);
+    }
+
+    [Fact]
+    public void WhatTheFarSceneSkipsIsReportedByTheMouth()
+    {
+        using var dir = new TempDirectory();
+        // The far scene's OmniLight3D cannot light an atlas universe (no shadow ray starts at its surfaces); its warning
+        // reaches the main scene's list, named by the mouth and the far scene. A far scene needs no camera of its own.
+        File.WriteAllText(dir.File("far.tscn"), "[gd_scene format=3]\n\n[node name=\"Far\" type=\"Node3D\"]\n\n[node name=\"Lamp\" type=\"OmniLight3D\" parent=\".\"]\n");
+        SceneDescription d = TscnSceneLoader.LoadFromString(Head + "[node name=\"M\" type=\"Node3D\" parent=\".\"]\nscript = ExtResource(\"1_m\")\nFarScene = ExtResource(\"2_far\")\n",
+            dir.File("main.tscn"), out IReadOnlyList<string> warnings);
+        Assert.Empty(d.Atlas!.Universes[0].Light.Points);
+        Assert.Contains(warnings, w => w.Contains("FarScene") && w.Contains("Far/Lamp (OmniLight3D)") && w.Contains("skipped"));
+        Assert.DoesNotContain(warnings, w => w.Contains("FarScene") && w.Contains("no Camera3D"));
     }
 
     [Fact]
