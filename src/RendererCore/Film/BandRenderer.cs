@@ -242,15 +242,21 @@ public sealed class BandRenderer<TTransport, TStart, TGeometry> : IBandRenderer
     /// The ray bundle's footprint on the first surface a camera sample hit, where its material reads a texture or a
     /// checker (none otherwise, or with footprints off).
     /// </summary>
-    private SurfaceFootprint SurfaceFootprintOf(int px, int py, int s, in GeometryHit h)
+    private SurfaceFootprint SurfaceFootprintOf(int px, int py, int s, in GeometryHit h) => SurfaceFootprintOf(_snapshot, 0, px, py, s, in h);
+
+    /// <summary>
+    /// As above for a hit in universe <paramref name="universe"/> (whose snapshot is <paramref name="scene"/>): the
+    /// neighbours cross the hit's tangent plane in that universe only.
+    /// </summary>
+    private SurfaceFootprint SurfaceFootprintOf(SceneSnapshot scene, int universe, int px, int py, int s, in GeometryHit h)
     {
-        if (!_footprints || !SurfaceFootprint.IsUsedAt(_snapshot, in h, out bool textured)) return default;
+        if (!_footprints || !SurfaceFootprint.IsUsedAt(scene, in h, out bool textured)) return default;
         int instance = h.InstanceIndex;
         FilmPoint(px, py, s, out double x, out double y, out double lu, out double lv, out _);
-        if (!RayBundle.TrySurface(_transport, _camera, x, y, lu, lv, h.Position, h.Normal, _footprintScale, out SurfaceFootprint f)) return default;
+        if (!RayBundle.TrySurface(_transport, _camera, x, y, lu, lv, h.Position, h.Normal, _footprintScale, out SurfaceFootprint f, universe)) return default;
         if (!textured) return f;
-        var mesh = _snapshot.Meshes[_snapshot.Instances.MeshId[instance]].Mesh;
-        return f.WithMeshUv(mesh, _snapshot.Instances.LocalFromWorld[instance], h.PrimitiveId);
+        var mesh = scene.Meshes[scene.Instances.MeshId[instance]].Mesh;
+        return f.WithMeshUv(mesh, scene.Instances.LocalFromWorld[instance], h.PrimitiveId);
     }
 
     /// <summary>The start of a camera sample's path for its bundle to follow through spawned rays (none with footprints off).</summary>
@@ -507,24 +513,13 @@ public sealed class BandRenderer<TTransport, TStart, TGeometry> : IBandRenderer
         facingNormal = Double3.Dot(h.Normal, direction) > 0 ? -h.Normal : h.Normal;
         int instance = h.InstanceIndex;
         int material = scene.Instances.MaterialIndex[instance];
-        SurfaceFootprint footprint = AtlasFootprintOf(scene, px, py, s, in h, universe);
+        SurfaceFootprint footprint = SurfaceFootprintOf(scene, universe, px, py, s, in h);
         if (h.PrimitiveId < 0)
             return SurfaceShading.Shade(scene.Materials, material, scene.Light, h.Position, facingNormal, false, default, 1, in footprint);
         var mesh = scene.Meshes[scene.Instances.MeshId[instance]].Mesh;
         var surface = MeshSurface.At(mesh, scene.Instances.LocalFromWorld[instance], h.PrimitiveId, h.U, h.V, facingNormal);
         facingNormal = surface.Normal;
         return SurfaceShading.Shade(scene.Materials, material, scene.Light, h.Position, surface.Normal, surface.HasUv, surface.Uv, 1, in footprint);
-    }
-
-    /// <summary>As <see cref="SurfaceFootprintOf"/> for a hit in universe <paramref name="universe"/> of an atlas scene.</summary>
-    private SurfaceFootprint AtlasFootprintOf(SceneSnapshot scene, int px, int py, int s, in GeometryHit h, int universe)
-    {
-        if (!_footprints || !SurfaceFootprint.IsUsedAt(scene, in h, out bool textured)) return default;
-        FilmPoint(px, py, s, out double x, out double y, out double lu, out double lv, out _);
-        if (!RayBundle.TrySurface(_transport, _camera, x, y, lu, lv, h.Position, h.Normal, _footprintScale, out SurfaceFootprint f, universe)) return default;
-        if (!textured) return f;
-        var mesh = scene.Meshes[scene.Instances.MeshId[h.InstanceIndex]].Mesh;
-        return f.WithMeshUv(mesh, scene.Instances.LocalFromWorld[h.InstanceIndex], h.PrimitiveId);
     }
 
     /// <summary>The disk plane's normal (the metric's placed spin axis) facing the arriving ray.</summary>
