@@ -461,7 +461,7 @@ public sealed class BandRenderer<TTransport, TStart, TGeometry> : IBandRenderer
         // surfaces only: specular materials need the GRIN transport) shade a hit with the materials of its own universe.
         Double3 radiance = result.Throughput * (search.Hit
             ? _snapshot.Atlas is null
-                ? _paths.Shade(in search.HitInfo, search.HitDirection, 1, result.Throughput, ref search.Tally, ref c, out normal,
+                ? _paths.Shade(in search.HitInfo, _paths.Arriving(ref search), 1, result.Throughput, ref search.Tally, ref c, out normal,
                     SurfaceFootprintOf(px, py, s, in search.HitInfo), Trail(px, py, s))
                 : ShadeAtlasHit(ref search.HitInfo, search.HitDirection, search.HitUniverse, out normal, px, py, s)
             : ShadeEnd(px, py, s, in result, ref c));

@@ -107,7 +107,7 @@ public sealed partial class SurfacePaths<TTransport, TStart, TGeometry>
             new RayHitSearch<TTransport, TStart, TGeometry>(_transport, _geometry, _refine, tally), new SegmentCap(_maxSegmentsPerRay));
         _transport.Advance(start, ref sink, ref sink);
         tally = sink.Search.Tally;
-        info = sink.Search.HitInfo; direction = sink.Search.HitDirection;
+        info = sink.Search.HitInfo; direction = sink.Search.Hit ? Arriving(ref sink.Search) : default;
         return sink.Search.Hit;
     }
 

@@ -39,6 +39,8 @@ public sealed partial class SurfacePaths<TTransport, TStart, TGeometry>
     private readonly InteriorTracer<TGeometry>?[] _interiors;
     /// <summary>The scene camera, whose bundle neighbours follow spawned paths (<see cref="Footprints.PathTrail"/>).</summary>
     private readonly CameraModel.FilmCamera _camera;
+    /// <summary>Whether paths bend in the scene's fields (<see cref="ArrivingDirection.BendsInFields{TTransport}"/>).</summary>
+    private readonly bool _bends;
 
     public SurfacePaths(SceneSnapshot snapshot, TTransport transport, TGeometry geometry, Background sky, RefinePolicy refine, int maxSegmentsPerRay)
     {
@@ -50,10 +52,15 @@ public sealed partial class SurfacePaths<TTransport, TStart, TGeometry>
         _light = snapshot.Light;
         _points = [.. snapshot.Light.Points];
         _camera = new CameraModel.FilmCamera(snapshot.Camera);
+        _bends = ArrivingDirection.BendsInFields<TTransport>(snapshot);
         _interiors = new InteriorTracer<TGeometry>?[snapshot.Materials.Count];
         for (int m = 0; m < _interiors.Length; m++)
             if (snapshot.InteriorOf(m) is { } medium) _interiors[m] = InteriorTracer<TGeometry>.For(medium, geometry);
     }
+
+    /// <summary>The direction the hit <paramref name="search"/> found arrives in, as its material needs it (<see cref="ArrivingDirection"/>).</summary>
+    public Double3 Arriving(ref RayHitSearch<TTransport, TStart, TGeometry> search)
+        => ArrivingDirection.Of(_snapshot, _bends, in search.HitInfo, search.HitDirection, ref search.HitPieceState);
 
     /// <summary>
     /// Whether diffuse hits trace a shadow ray: in Tier-0 GRIN scenes with shadows on. A metric's, the analytic bend's
@@ -195,7 +202,8 @@ public sealed partial class SurfacePaths<TTransport, TStart, TGeometry>
             new RayHitSearch<TTransport, TStart, TGeometry>(_transport, _geometry, _refine, tally), new SegmentCap(_maxSegmentsPerRay));
         TransportResult r = _transport.Advance(new RayState3(from, direction), ref sink, ref sink);
         tally = sink.Search.Tally;
-        return Arrived(in r, sink.Search.Hit, in sink.Search.HitInfo, sink.Search.HitDirection, sink.Search.Candidates, depth, weight, ref tally, ref c, ref trail);
+        return Arrived(in r, sink.Search.Hit, in sink.Search.HitInfo, sink.Search.Hit ? Arriving(ref sink.Search) : default, sink.Search.Candidates, depth, weight,
+            ref tally, ref c, ref trail);
     }
 
     /// <summary>What a spawned ray brings back: the shaded surface it hit, the sky it escaped to, or nothing.</summary>

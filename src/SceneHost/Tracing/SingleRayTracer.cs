@@ -142,6 +142,10 @@ public static class SingleRayTracer
                 // Inside a field-filled glass the surface refracts the path's tangent, as the renderer's interior tracer does.
                 if (_interior && sink.Inner.Search.HitPieceState is RayState3 pieceStart)
                     HitDirection = RendererCore.Film.DielectricSurface.ArrivingTangent(_snapshot.FieldSystem, pieceStart, Hit.Value.Position);
+                // Outside, a mirror or glass in the scene's own fields turns the tangent too, as in the renderer.
+                else if (!_interior)
+                    HitDirection = RendererCore.Film.ArrivingDirection.Of(_snapshot, RendererCore.Film.ArrivingDirection.BendsInFields<TTransport>(_snapshot),
+                        Hit.Value, HitDirection, ref sink.Inner.Search.HitPieceState);
             }
             Interfaces = sink.Events(Segments, Result.InterfaceLoss);
         }

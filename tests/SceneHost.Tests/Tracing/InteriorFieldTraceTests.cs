@@ -14,19 +14,7 @@ namespace XPrimeRay.SceneHost.Tests.Tracing;
 /// </summary>
 public class InteriorFieldTraceTests
 {
-    private static TraceReport TraceIn(string scene, Double3 from, Double3 direction, string? obj = null)
-    {
-        string dir = Path.Combine(Path.GetTempPath(), $"xprimeray-interior-{Environment.ProcessId}-{Guid.NewGuid():N}");
-        Directory.CreateDirectory(dir);
-        try
-        {
-            if (obj is not null) File.WriteAllText(Path.Combine(dir, "rod.obj"), obj);
-            string path = Path.Combine(dir, "scene.json");
-            File.WriteAllText(path, scene);
-            return SingleRayTracer.Trace(new TraceRequest { ScenePath = path, From = from, Direction = direction });
-        }
-        finally { Directory.Delete(dir, true); }
-    }
+    private static TraceReport TraceIn(string scene, Double3 from, Double3 direction, string? obj = null) => TraceScenes.TraceIn(scene, from, direction, obj);
 
     [Theory]
     [InlineData(0.3, 0.0)]
