@@ -68,7 +68,9 @@ public static class PngEncoder
     private static byte[] Compress(ReadOnlySpan<byte> pixels, int rowBytes, int height, int channels)
     {
         using var compressed = new MemoryStream();
-        using (var zlib = new ZLibStream(compressed, CompressionLevel.SmallestSize, leaveOpen: true))
+        // zlib's default level, not its smallest: on the bundled scenes' renders level 9 cost 2.4–4× the CPU time
+        // (kerr-disk 1024²: 181 vs 61 ms) for files 3–10 % smaller.
+        using (var zlib = new ZLibStream(compressed, CompressionLevel.Optimal, leaveOpen: true))
         {
             byte[] filtered = new byte[rowBytes + 1];
             byte[] previous = new byte[rowBytes]; // the row above the first row is defined as zeros

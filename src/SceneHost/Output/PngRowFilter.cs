@@ -34,21 +34,33 @@ internal static class PngRowFilter
     /// <summary>Applies one filter type to <paramref name="row"/>, given the unfiltered previous row.</summary>
     public static void Apply(byte type, ReadOnlySpan<byte> row, ReadOnlySpan<byte> above, int bpp, Span<byte> output)
     {
-        for (int i = 0; i < row.Length; i++)
+        // One loop per type (the first pixel, whose left and up-left are 0, apart): a switch per byte cost more than the filters.
+        int n = row.Length, head = Math.Min(bpp, n);
+        output = output[..n];
+        above = above[..n];
+        switch (type)
         {
-            int left = i >= bpp ? row[i - bpp] : 0;
-            int up = above[i];
-            int upLeft = i >= bpp ? above[i - bpp] : 0;
-            int predictor = type switch
-            {
-                None => 0,
-                Sub => left,
-                Up => up,
-                Average => (left + up) >> 1,
-                Paeth => PaethPredictor(left, up, upLeft),
-                _ => throw new ArgumentOutOfRangeException(nameof(type)),
-            };
-            output[i] = unchecked((byte)(row[i] - predictor));
+            case None:
+                row.CopyTo(output);
+                break;
+            case Sub:
+                row[..head].CopyTo(output);
+                for (int i = head; i < n; i++) output[i] = unchecked((byte)(row[i] - row[i - bpp]));
+                break;
+            case Up:
+                for (int i = 0; i < n; i++) output[i] = unchecked((byte)(row[i] - above[i]));
+                break;
+            case Average:
+                for (int i = 0; i < head; i++) output[i] = unchecked((byte)(row[i] - (above[i] >> 1)));
+                for (int i = head; i < n; i++) output[i] = unchecked((byte)(row[i] - ((row[i - bpp] + above[i]) >> 1)));
+                break;
+            case Paeth:
+                // With left = up-left = 0 the predictor is always up.
+                for (int i = 0; i < head; i++) output[i] = unchecked((byte)(row[i] - above[i]));
+                for (int i = head; i < n; i++) output[i] = unchecked((byte)(row[i] - PaethPredictor(row[i - bpp], above[i], above[i - bpp])));
+                break;
+            default:
+                throw new ArgumentOutOfRangeException(nameof(type));
         }
     }
 
