@@ -58,6 +58,11 @@ public sealed class BandRenderer<TTransport, TStart, TGeometry> : IBandRenderer
     /// <summary>Whether camera rays trace their ray bundle where a lookup uses it (render.footprints, on by default), and the box side a sample stands for.</summary>
     private readonly bool _footprints;
     private readonly double _footprintScale;
+    /// <summary>
+    /// Whether sky bundles take their first neighbours from the rays of the pixel on the left and the pixel below (one
+    /// sample per pixel and no lens sample: <see cref="SkyNeighbour"/>); rows are then shaded in runs, bottom row first.
+    /// </summary>
+    private readonly bool _skyNeighbours;
     private readonly object _slotGate = new();
     private readonly Dictionary<int, BandSlot> _slots = new();
 
@@ -105,6 +110,7 @@ public sealed class BandRenderer<TTransport, TStart, TGeometry> : IBandRenderer
         // Above one sample a sample stands for a half-pixel box (a quarter of the pixel, as at 4 spp) whatever the count,
         // so a pixel's samples do not depend on the frame's spp (progressive passes add the samples of a larger frame).
         _footprintScale = snapshot.Camera.SamplesPerPixel > 1 ? 0.5 : 1;
+        _skyNeighbours = _footprints && snapshot.Camera.SamplesPerPixel == 1 && !_camera.UsesLens;
     }
 
     /// <summary>Stats stage of a streaming renderer's Pass-1, which runs Pass-2 on each segment as it is produced.</summary>
@@ -137,6 +143,35 @@ public sealed class BandRenderer<TTransport, TStart, TGeometry> : IBandRenderer
         else Parallel.For(0, rows, new ParallelOptions { MaxDegreeOfParallelism = threads }, row);
     }
 
+    /// <summary>Rows one worker shades in turn, bottom row first, each reading the escaped rays of the row below it (<see cref="SkyNeighbour"/>).</summary>
+    private const int RunRows = 8;
+
+    /// <summary>Shades row <c>r</c> of a band; <c>below</c> holds the escaped rays of the row under it (null: not shaded in this run), <c>here</c> receives the row's own.</summary>
+    private delegate void RowWork(int r, SkyNeighbour[]? below, SkyNeighbour[]? here);
+
+    [ThreadStatic] private static SkyNeighbour[]? t_runRowA, t_runRowB;
+
+    /// <summary>
+    /// As <see cref="ForRows"/>; with sky neighbours in runs of <see cref="RunRows"/> rows, each run on one worker from its
+    /// last row up. A run's bottom row traces the neighbours below it, so what a row shows never depends on the runs.
+    /// </summary>
+    private void ForRowRuns(int rows, int threads, RowWork work)
+    {
+        if (!_skyNeighbours) { ForRows(rows, threads, r => work(r, null, null)); return; }
+        int width = _film.Width;
+        ForRows((rows + RunRows - 1) / RunRows, threads, u =>
+        {
+            if (t_runRowA is null || t_runRowA.Length < width) { t_runRowA = new SkyNeighbour[width]; t_runRowB = new SkyNeighbour[width]; }
+            SkyNeighbour[]? below = null;
+            for (int r = Math.Min(rows, (u + 1) * RunRows) - 1; r >= u * RunRows; r--)
+            {
+                SkyNeighbour[] here = ReferenceEquals(below, t_runRowA) ? t_runRowB! : t_runRowA;
+                work(r, below, here);
+                below = here;
+            }
+        });
+    }
+
     /// <summary>Pass-1 of a band into buffer slot <paramref name="slot"/> (one slot per band in flight).</summary>
     public void Pass1(int slot, int y0, int rows, int sample0, int samples, int threads, RenderStats stats)
     {
@@ -148,8 +183,8 @@ public sealed class BandRenderer<TTransport, TStart, TGeometry> : IBandRenderer
         using (new PerfScope(stats, _deferPass2 ? "pass1" : TraceStage))
         {
             if (_deferPass2) ForRows(rows, threads, r => BufferRow(y0 + r, sample0, samples, b.Buffers[r], b.Records[r]));
-            else if (lanes) ForRows(rows, threads, r => LaneRow(y0 + r, sample0, samples, ref b.Counters[r]));
-            else ForRows(rows, threads, r => StreamRow(y0 + r, sample0, samples, ref b.Counters[r]));
+            else if (lanes) ForRowRuns(rows, threads, (r, below, here) => LaneRow(y0 + r, sample0, samples, ref b.Counters[r], below, here));
+            else ForRowRuns(rows, threads, (r, below, here) => StreamRow(y0 + r, sample0, samples, ref b.Counters[r], below, here));
         }
     }
 
@@ -165,7 +200,8 @@ public sealed class BandRenderer<TTransport, TStart, TGeometry> : IBandRenderer
         if (_deferPass2)
         {
             using (new PerfScope(stats, "pass2"))
-                ForRows(b.Rows, serialPass2 ? 1 : threads, r => ShadeBufferedRow(b.Y0 + r, b.Sample0, b.Samples, b.Buffers[r], b.Records[r], ref b.Counters[r]));
+                ForRowRuns(b.Rows, serialPass2 ? 1 : threads,
+                    (r, below, here) => ShadeBufferedRow(b.Y0 + r, b.Sample0, b.Samples, b.Buffers[r], b.Records[r], ref b.Counters[r], below, here));
         }
         long rays = 0, segments = 0, candidates = 0, hits = 0;
         for (int r = 0; r < b.Rows; r++)
@@ -268,11 +304,12 @@ public sealed class BandRenderer<TTransport, TStart, TGeometry> : IBandRenderer
     }
 
     /// <summary>Sky radiance for an escaped camera sample: over its ray bundle's footprint where the sky uses one.</summary>
-    private Double3 SkyRadiance(Background sky, int px, int py, int s, in TransportResult r)
+    private Double3 SkyRadiance(Background sky, int px, int py, int s, in TransportResult r, SkyNeighbour[]? below, SkyNeighbour[]? here)
     {
         if (!_footprints || !sky.UsesFootprint) return sky.Radiance(r.Final.Direction);
         FilmPoint(px, py, s, out double x, out double y, out double lu, out double lv, out _);
-        RayBundle.TrySky(_transport, _camera, x, y, lu, lv, r.Final.Direction.Normalized(), r.Universe, _footprintScale, out SkyFootprint f);
+        SkyNeighbour left = here is not null && px > 0 ? here[px - 1] : default, under = below is not null ? below[px] : default;
+        RayBundle.TrySky(_transport, _camera, x, y, lu, lv, r.Final.Direction.Normalized(), r.Universe, _footprintScale, out SkyFootprint f, in left, in under, py, px);
         return sky.Radiance(r.Final.Direction, in f);
     }
 
@@ -289,7 +326,7 @@ public sealed class BandRenderer<TTransport, TStart, TGeometry> : IBandRenderer
     }
 
     /// <summary>Pass-1 and Pass-2 of a row together: each segment is tested as the transport produces it.</summary>
-    private void StreamRow(int py, int sample0, int samples, ref RowCounters counters)
+    private void StreamRow(int py, int sample0, int samples, ref RowCounters counters, SkyNeighbour[]? below, SkyNeighbour[]? here)
     {
         RefineTally tally = BeginRow(py, sample0);
         int width = _film.Width;
@@ -306,7 +343,7 @@ public sealed class BandRenderer<TTransport, TStart, TGeometry> : IBandRenderer
                 var sink = new RefinedFirstHitSink<TTransport, TStart, TGeometry, CappedRecorder>(
                     new RayHitSearch<TTransport, TStart, TGeometry>(_transport, _geometry, _refine, tally), new CappedRecorder(_maxSegmentsPerRay, recorded));
                 TransportResult result = _transport.Advance(ray, ref sink, ref sink);
-                Finish(px, py, s, weight, in result, ref sink.Search, recorded is null ? default : CollectionsMarshal.AsSpan(recorded), ref counters);
+                Finish(px, py, s, weight, in result, ref sink.Search, recorded is null ? default : CollectionsMarshal.AsSpan(recorded), ref counters, below, here);
                 tally = sink.Search.Tally;
             }
             _film.RefinedSegments[pixel] += (int)(tally.Refined - refinedBefore);
@@ -326,7 +363,7 @@ public sealed class BandRenderer<TTransport, TStart, TGeometry> : IBandRenderer
     /// A row through the lane-parallel transport: its chains traced several rays at a time into the row's buffer, then
     /// shaded in pixel and sample order as a deferred row is, which gives what <see cref="StreamRow"/> gives.
     /// </summary>
-    private void LaneRow(int py, int sample0, int samples, ref RowCounters counters)
+    private void LaneRow(int py, int sample0, int samples, ref RowCounters counters, SkyNeighbour[]? below, SkyNeighbour[]? here)
     {
         // The row is shaded as soon as it is traced, so its chains live in the worker's scratch, not in the band's slot.
         var scratch = LaneRowScratch.ForThread();
@@ -349,7 +386,7 @@ public sealed class BandRenderer<TTransport, TStart, TGeometry> : IBandRenderer
         }
         var feed = new LaneRowFeed(scratch, count, row, records, _maxSegmentsPerRay);
         GeodesicLanes.Advance(in _transport, ref feed);
-        ShadeBufferedRow(py, sample0, samples, (SegmentChainBuffer<TStart>)(object)row, records, ref counters);
+        ShadeBufferedRow(py, sample0, samples, (SegmentChainBuffer<TStart>)(object)row, records, ref counters, below, here);
     }
 
     /// <summary>Pass-1 of a deferred row: chains, their start states and step counts into the row's buffer.</summary>
@@ -401,7 +438,8 @@ public sealed class BandRenderer<TTransport, TStart, TGeometry> : IBandRenderer
     }
 
     /// <summary>Pass-2 of a deferred row over its buffered chains, in the same order and with the same search as <see cref="StreamRow"/>.</summary>
-    private void ShadeBufferedRow(int py, int sample0, int samples, SegmentChainBuffer<TStart> buffer, RayRecord[] records, ref RowCounters counters)
+    private void ShadeBufferedRow(int py, int sample0, int samples, SegmentChainBuffer<TStart> buffer, RayRecord[] records, ref RowCounters counters,
+        SkyNeighbour[]? below, SkyNeighbour[]? here)
     {
         RefineTally tally = BeginRow(py, sample0);
         int width = _film.Width;
@@ -427,7 +465,7 @@ public sealed class BandRenderer<TTransport, TStart, TGeometry> : IBandRenderer
                     if (typeof(TStart) == typeof(RayState3))
                         result.InterfaceLoss = Unsafe.As<TStart, RayState3>(ref Unsafe.AsRef(in starts[search.HitSegment])).InterfaceLoss;
                 }
-                Finish(px, py, sample0 + k, rec.Weight, in result, ref search, search.Hit ? chain[..(search.HitSegment + 1)] : chain, ref counters);
+                Finish(px, py, sample0 + k, rec.Weight, in result, ref search, search.Hit ? chain[..(search.HitSegment + 1)] : chain, ref counters, below, here);
                 tally = search.Tally;
             }
             _film.RefinedSegments[pixel] += (int)(tally.Refined - refinedBefore);
@@ -452,8 +490,12 @@ public sealed class BandRenderer<TTransport, TStart, TGeometry> : IBandRenderer
     }
 
     /// <summary>Shades one sample, adds it to the film, writes AOVs for sample 0 and counts it.</summary>
+    /// <remarks>
+    /// <paramref name="below"/> and <paramref name="here"/> hold the escaped camera rays of the row below and of this row
+    /// (null without sky neighbours); the sample's own is recorded in <paramref name="here"/> once it is shaded.
+    /// </remarks>
     private void Finish(int px, int py, int s, double weight, in TransportResult result, ref RayHitSearch<TTransport, TStart, TGeometry> search,
-        ReadOnlySpan<RaySeg> chain, ref RowCounters c)
+        ReadOnlySpan<RaySeg> chain, ref RowCounters c, SkyNeighbour[]? below, SkyNeighbour[]? here)
     {
         int pixel = py * _film.Width + px;
         Double3 normal = default;
@@ -464,7 +506,11 @@ public sealed class BandRenderer<TTransport, TStart, TGeometry> : IBandRenderer
                 ? _paths.Shade(in search.HitInfo, search.HitDirection, 1, result.Throughput, ref search.Tally, ref c, out normal,
                     SurfaceFootprintOf(px, py, s, in search.HitInfo), Trail(px, py, s))
                 : ShadeAtlasHit(ref search.HitInfo, search.HitDirection, search.HitUniverse, out normal, px, py, s)
-            : ShadeEnd(px, py, s, in result, ref c));
+            : ShadeEnd(px, py, s, in result, ref c, below, here));
+        // What a sky bundle's neighbour from this pixel would report: its end where it escaped (with no geometry met, as a
+        // neighbour traced without geometry would), nothing otherwise (that bundle then traces it).
+        if (here is not null)
+            here[px] = !search.Hit && result.Termination == TerminationCode.Escaped ? SkyNeighbour.Escaped(py, px, result.Final.Direction, result.Universe) : default;
         if (search.Hit) c.Hits++;
         _film.AddSample(pixel, radiance, weight);
         c.Rays++;
@@ -486,14 +532,14 @@ public sealed class BandRenderer<TTransport, TStart, TGeometry> : IBandRenderer
     }
 
     /// <summary>Radiance of a ray that hit no geometry: the disk, the sky of its universe (both shifted by g), or black.</summary>
-    private Double3 ShadeEnd(int px, int py, int s, in TransportResult r, ref RowCounters c)
+    private Double3 ShadeEnd(int px, int py, int s, in TransportResult r, ref RowCounters c, SkyNeighbour[]? below, SkyNeighbour[]? here)
     {
         if (r.HitDisk) { c.Hits++; return _shading.DiskRadiance(in r); }
         switch (r.Termination)
         {
             case TerminationCode.Escaped:
                 c.Escaped++;
-                return _shading.Sky(SkyRadiance(_skies is not null ? _skies[r.Universe] : r.Universe == 0 ? _sky : _farSky, px, py, s, in r), r.FrequencyRatio);
+                return _shading.Sky(SkyRadiance(_skies is not null ? _skies[r.Universe] : r.Universe == 0 ? _sky : _farSky, px, py, s, in r, below, here), r.FrequencyRatio);
             case TerminationCode.Composited:
                 return Composite?.Radiance(r.Universe, r.Final.Position, r.Final.Direction) ?? default;
             case TerminationCode.MaxSteps: c.MaxSteps++; return default;

@@ -59,9 +59,11 @@ public sealed partial class SurfacePaths<TTransport, TStart, TGeometry>
 
     private bool SkyAxis(in PathTrail trail, int ax, int ay, Double3 launch, Double3 end, out Double3 launchRate, out Double3 endRate)
     {
-        for (int side = 1; side >= -1; side -= 2)
+        // The camera's sky bundles' offset and order (RayBundle.SkyOffsetFor), so a sky seen in a mirror is filtered alike.
+        double offset = RayBundle.SkyOffsetFor(trail.Scale);
+        for (int k = 0, side = RayBundle.FirstSkySide(ax); k < 2; k++, side = -side)
         {
-            double step = side * RayBundle.Offset;
+            double step = side * offset;
             if (!Follow(in trail, step * ax, step * ay, out RayState3 ray, out InteriorTracer<TGeometry>? inside, out Double3 launched) || inside is not null) continue;
             var sink = new RefinedFirstHitSink<TTransport, TStart, TGeometry, SegmentCap>(
                 new RayHitSearch<TTransport, TStart, TGeometry>(_transport, _geometry, _refine, _refine.SingleRay), new SegmentCap(_maxSegmentsPerRay));

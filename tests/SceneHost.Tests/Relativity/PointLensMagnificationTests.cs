@@ -126,12 +126,14 @@ public class PointLensMagnificationTests(ITestOutputHelper output)
             output.WriteLine($"θ = {theta * 180 / Math.PI:F3}° (θ/θ_E {theta / thetaE:F3}): μ bundle {mu:G8}, exact {exact:G8} (rel {mu / exact - 1:E2}), weak field {weak:G6}");
             Assert.True(Math.Abs(mu / exact - 1) < 1e-3, $"θ = {theta}: μ {mu} vs exact {exact}");
             if (theta >= 3 * thetaE) Assert.True(Math.Abs(mu / weak - 1) < 5e-3, $"θ = {theta}: μ {mu} vs weak field {weak}");
-            // The renderer's forward bundle measures μ half an offset along film x (radially) from the sample: its
-            // error is (h/2)·∂ln μ/∂x to first order, ∂ln μ/∂x from the exact oracle by central differences over a tenth of
-            // a pixel. Bound: 1.5 times that plus 1e-3 (the bundle's second-order terms and the integrator, as above).
+            // The renderer's one-sided bundle (at one sample per pixel, as the probe's scale 1 asks: h = 1 px, the x
+            // neighbour on the left) measures μ half an offset along film x (radially) from the sample: its error is
+            // (h/2)·∂ln μ/∂x to first order, ∂ln μ/∂x from the exact oracle by central differences over a tenth of a
+            // pixel. Bound: 1.5 times that plus 1e-3 (the bundle's second-order terms and the integrator, as above).
+            double h = RayBundle.OffsetFor(1);
             double pixel = FovY * Math.PI / 180 / Size, slope = (Math.Log(ExactMagnification(theta + pixel / 20)) - Math.Log(ExactMagnification(theta - pixel / 20))) / (pixel / 10) * pixel;
-            double bound = 1.5 * RayBundle.Offset / 2 * Math.Abs(slope) + 1e-3, rendered = probe.Rendered[i];
-            output.WriteLine($"   renderer's bundle (h = {RayBundle.Offset} px): μ {rendered:G8} (rel {rendered / exact - 1:E2}, bound {bound:E2})");
+            double bound = 1.5 * h / 2 * Math.Abs(slope) + 1e-3, rendered = probe.Rendered[i];
+            output.WriteLine($"   renderer's bundle (h = {h} px): μ {rendered:G8} (rel {rendered / exact - 1:E2}, bound {bound:E2})");
             Assert.True(Math.Abs(rendered / exact - 1) < bound, $"θ = {theta}: renderer's μ {rendered} vs exact {exact} (bound {bound:E2})");
         }
     }

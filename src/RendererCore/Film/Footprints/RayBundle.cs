@@ -26,25 +26,43 @@ public static class RayBundle
     public const double Offset = 0.25;
 
     /// <summary>
+    /// The sky bundle's neighbour offset for a sample standing for a box of side <paramref name="scale"/> pixels: one
+    /// pixel at one sample per pixel (scale 1), where the neighbours are the adjacent pixels' own camera rays (the x
+    /// neighbour on the left and the y neighbour below, tried first, are rays the render traces anyway:
+    /// <see cref="SkyNeighbour"/>), so its differences are the secants between pixel centres, the grid the stars' tents
+    /// and the sky box are laid on; <see cref="Offset"/> above. Surfaces keep <see cref="Offset"/>: a floor's perspective
+    /// bends the map within a pixel along y, where a one-pixel secant filters visibly worse (docs/PERFORMANCE.md).
+    /// </summary>
+    public static double SkyOffsetFor(double scale) => scale >= 1 ? 1 : Offset;
+
+    /// <summary>
     /// The sky footprint of the sample at film point (<paramref name="filmX"/>, <paramref name="filmY"/>) and lens point
     /// (<paramref name="lensU"/>, <paramref name="lensV"/>), whose ray escaped along unit <paramref name="end"/> into
     /// universe <paramref name="universe"/>; <paramref name="scale"/> is the box side the sample stands for. False
-    /// (and no footprint) when neither neighbour of an axis escapes into the same universe.
+    /// (and no footprint) when neither neighbour of an axis escapes into the same universe. The x axis tries −h first,
+    /// the y axis +h; at one sample per pixel those are pixel (<paramref name="column"/> − 1, <paramref name="row"/>) and
+    /// (<paramref name="column"/>, <paramref name="row"/> + 1), whose escaped rays <paramref name="left"/> and
+    /// <paramref name="below"/> stand in for tracing them when they are those pixels' (a default value never does).
     /// </summary>
     public static bool TrySky<TTransport, TCamera>(in TTransport transport, in TCamera camera, double filmX, double filmY, double lensU, double lensV,
-        Double3 end, int universe, double scale, out SkyFootprint footprint)
+        Double3 end, int universe, double scale, out SkyFootprint footprint,
+        in SkyNeighbour left = default, in SkyNeighbour below = default, int row = -1, int column = -1)
         where TTransport : struct, IRayTransport where TCamera : struct, ICameraModelProvider
     {
         footprint = default;
         if (!camera.TryGenerateRay(filmX, filmY, lensU, lensV, out RayState3 centre)) return false;
-        if (!SkyAxis(transport, camera, filmX, filmY, 1, 0, lensU, lensV, centre.Direction, end, universe, out Double3 lx, out Double3 dx)
-            || !SkyAxis(transport, camera, filmX, filmY, 0, 1, lensU, lensV, centre.Direction, end, universe, out Double3 ly, out Double3 dy))
+        double h = SkyOffsetFor(scale);
+        if (!SkyAxis(transport, camera, filmX, filmY, 1, 0, h, lensU, lensV, centre.Direction, end, universe, in left, row, column - 1, out Double3 lx, out Double3 dx)
+            || !SkyAxis(transport, camera, filmX, filmY, 0, 1, h, lensU, lensV, centre.Direction, end, universe, in below, row + 1, column, out Double3 ly, out Double3 dy))
             return false;
         double launch = Double3.Cross(lx, ly).Length(), sky = Double3.Cross(dx, dy).Length();
         if (!(launch > 0) || !(sky > 0)) return false;
         footprint = new SkyFootprint(dx, dy, sky, launch / sky, scale);
         return true;
     }
+
+    /// <summary>The side a sky axis tries first: −h along x (the row's previous pixel), +h along y (the pixel below).</summary>
+    public static int FirstSkySide(int ax) => ax != 0 ? -1 : 1;
 
     /// <summary>
     /// The footprint on the surface hit at <paramref name="hit"/> (geometric normal <paramref name="normal"/>) by the
@@ -63,20 +81,31 @@ public static class RayBundle
         return true;
     }
 
-    private static bool SkyAxis<TTransport, TCamera>(in TTransport transport, in TCamera camera, double x, double y, int ax, int ay, double lu, double lv,
-        Double3 launch, Double3 end, int universe, out Double3 launchRate, out Double3 endRate)
+    /// <remarks>
+    /// <paramref name="traced"/> stands in for the first side's neighbour where it is pixel (<paramref name="tracedColumn"/>,
+    /// <paramref name="tracedRow"/>)'s escaped ray and that pixel is the neighbour's start (offset one pixel).
+    /// </remarks>
+    private static bool SkyAxis<TTransport, TCamera>(in TTransport transport, in TCamera camera, double x, double y, int ax, int ay, double offset,
+        double lu, double lv, Double3 launch, Double3 end, int universe, in SkyNeighbour traced, int tracedRow, int tracedColumn,
+        out Double3 launchRate, out Double3 endRate)
         where TTransport : struct, IRayTransport where TCamera : struct, ICameraModelProvider
     {
         launch = launch.Normalized();
-        for (int side = 1; side >= -1; side -= 2)
+        for (int k = 0, side = FirstSkySide(ax); k < 2; k++, side = -side)
         {
-            double h = side * Offset;
+            double h = side * offset;
             if (!camera.TryGenerateRay(x + h * ax, y + h * ay, lu, lv, out RayState3 ray)) continue;
-            var sink = new Discard();
-            TransportResult r = transport.Advance(ray, ref sink);
-            if (r.Termination != TerminationCode.Escaped || r.Universe != universe) continue;
+            if (k == 0 && offset == 1 && traced.IsPixel(tracedRow, tracedColumn, out Double3 neighbourEnd, out int neighbourUniverse)) { }
+            else
+            {
+                var sink = new Discard();
+                TransportResult r = transport.Advance(ray, ref sink);
+                if (r.Termination != TerminationCode.Escaped) continue;
+                neighbourEnd = r.Final.Direction.Normalized(); neighbourUniverse = r.Universe;
+            }
+            if (neighbourUniverse != universe) continue;
             launchRate = (ray.Direction.Normalized() - launch) / h;
-            endRate = (r.Final.Direction.Normalized() - end) / h;
+            endRate = (neighbourEnd - end) / h;
             return true;
         }
         launchRate = endRate = default;

@@ -268,4 +268,30 @@ public class FootprintFilteringTests(ITestOutputHelper output)
         float[] three = FrameRenderer.Render(snapshot, new RenderOptions { Threads = 3, RowsPerBand = 4 }, new RenderStats()).Radiance;
         Assert.Equal(one, three);
     }
+    /// <summary>
+    /// At one sample per pixel a sky bundle takes its first neighbours from the rays of the pixel on the left and the pixel
+    /// below where those escaped (SkyNeighbour), instead of tracing them; a band's rows are shaded in runs, and a run's
+    /// bottom row traces the neighbours below it. Oracle: the same frame with one row per band (every y neighbour traced,
+    /// none taken from a row) and at 1 and 3 threads, bit for bit — through a Luneburg lens (curved, integrated rays), past
+    /// a ball (neighbours whose pixel hit it are traced) and under a starry sky.
+    /// </summary>
+    [Fact]
+    public void SkyNeighboursTakenFromAdjacentPixelsGiveTheTracedNeighboursImage()
+    {
+        var scene = new SceneDescription
+        {
+            Camera = new CameraDesc { WorldFromCamera = Affine3.Translation(new Double3(0.2, 0.1, 4)), FovYDegrees = 40, Width = 36, Height = 27 },
+            Fields = [new FieldSourceDesc { Path = "fields/lens", Curve = RendererCore.Fields.FieldCurveType.Luneburg, ROuter = 1 }],
+            Primitives = [new PrimitiveDesc { Path = "objects/ball", Kind = PrimitiveKind.Sphere, MaterialIndex = 0, WorldFromLocal = Affine3.FromTrs(new Double3(1.3, -0.6, 0), Double3.Zero, new Double3(0.4, 0.4, 0.4)) }],
+            Materials = [new MaterialDesc()],
+            Background = new BackgroundDesc { Kind = BackgroundKind.Celestial, StarDensity = 20000, GridSpacingDegrees = 10 },
+            Render = new RenderSettingsDesc { Integrator = RendererCore.Integrators.IntegratorKind.DOPRI5, Tolerance = 1e-8 },
+        };
+        SceneSnapshot snapshot = SnapshotBuilder.Build(scene);
+        float[] runs = FrameRenderer.Render(snapshot, new RenderOptions { Threads = 1, RowsPerBand = 27 }, new RenderStats()).Radiance;
+        float[] traced = FrameRenderer.Render(snapshot, new RenderOptions { Threads = 1, RowsPerBand = 1 }, new RenderStats()).Radiance;
+        float[] three = FrameRenderer.Render(snapshot, new RenderOptions { Threads = 3, RowsPerBand = 5 }, new RenderStats()).Radiance;
+        Assert.Equal(traced, runs);
+        Assert.Equal(traced, three);
+    }
 }
