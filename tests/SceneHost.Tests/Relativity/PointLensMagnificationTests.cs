@@ -130,7 +130,7 @@ public class PointLensMagnificationTests(ITestOutputHelper output)
             // neighbour on the left) measures μ half an offset along film x (radially) from the sample: its error is
             // (h/2)·∂ln μ/∂x to first order, ∂ln μ/∂x from the exact oracle by central differences over a tenth of a
             // pixel. Bound: 1.5 times that plus 1e-3 (the bundle's second-order terms and the integrator, as above).
-            double h = RayBundle.OffsetFor(1);
+            double h = RayBundle.SkyOffsetFor(1);
             double pixel = FovY * Math.PI / 180 / Size, slope = (Math.Log(ExactMagnification(theta + pixel / 20)) - Math.Log(ExactMagnification(theta - pixel / 20))) / (pixel / 10) * pixel;
             double bound = 1.5 * h / 2 * Math.Abs(slope) + 1e-3, rendered = probe.Rendered[i];
             output.WriteLine($"   renderer's bundle (h = {h} px): μ {rendered:G8} (rel {rendered / exact - 1:E2}, bound {bound:E2})");
