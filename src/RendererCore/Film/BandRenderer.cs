@@ -149,7 +149,7 @@ public sealed class BandRenderer<TTransport, TStart, TGeometry> : IBandRenderer
     /// <summary>Shades row <c>r</c> of a band; <c>below</c> holds the escaped rays of the row under it (null: not shaded in this run), <c>here</c> receives the row's own.</summary>
     private delegate void RowWork(int r, SkyNeighbour[]? below, SkyNeighbour[]? here);
 
-    [ThreadStatic] private static SkyNeighbour[]? t_runRowA, t_runRowB;
+    [ThreadStatic] private static SkyNeighbour[]? _runRowA, _runRowB;
 
     /// <summary>
     /// As <see cref="ForRows"/>; with sky neighbours in runs of <see cref="RunRows"/> rows, each run on one worker from its
@@ -161,11 +161,11 @@ public sealed class BandRenderer<TTransport, TStart, TGeometry> : IBandRenderer
         int width = _film.Width;
         ForRows((rows + RunRows - 1) / RunRows, threads, u =>
         {
-            if (t_runRowA is null || t_runRowA.Length < width) { t_runRowA = new SkyNeighbour[width]; t_runRowB = new SkyNeighbour[width]; }
+            if (_runRowA is null || _runRowA.Length < width) { _runRowA = new SkyNeighbour[width]; _runRowB = new SkyNeighbour[width]; }
             SkyNeighbour[]? below = null;
             for (int r = Math.Min(rows, (u + 1) * RunRows) - 1; r >= u * RunRows; r--)
             {
-                SkyNeighbour[] here = ReferenceEquals(below, t_runRowA) ? t_runRowB! : t_runRowA;
+                SkyNeighbour[] here = ReferenceEquals(below, _runRowA) ? _runRowB! : _runRowA;
                 work(r, below, here);
                 below = here;
             }
