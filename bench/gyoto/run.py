@@ -77,7 +77,7 @@ print("machine: %d cores, %s; %s; load %s; pinned to CPU %s; %d interleaved roun
     os.cpu_count(), model, time.strftime("%Y-%m-%d", time.gmtime()), " ".join(load), cpu, rounds))
 label = {"gyoto": "gyoto %s (KerrBL, RKF78, defaults)" % version,
          "ours-bench": "xprimeray (DOPRI5 tol 1e-5, step <= 1.0 r)",
-         "ours-defaults": "xprimeray (defaults: tol 1e-8, step <= 0.1 r)",
+         "ours-defaults": "xprimeray (defaults: tol 1e-8, step <= 0.3 r)",
          "native-bench": "xprimeray native AOT (tol 1e-5, step <= 1.0 r)",
          "native-defaults": "xprimeray native AOT (defaults)"}
 print("%-48s %22s %10s %18s %10s" % ("", "whole process s", "cpu s", "render stage s", "steps"))

@@ -103,7 +103,11 @@ public sealed record MetricDesc
     public double HorizonRadius { get; init; }
 
     public IntegratorKind Integrator { get; init; } = IntegratorKind.DOPRI5;
-    /// <summary>Absolute and relative local-error tolerance (adaptive integrators).</summary>
+    /// <summary>
+    /// Absolute and relative local-error tolerance (adaptive integrators). Not looser: at 1e-7 the Kerr shadow edges of
+    /// a = 0.999 seen from r = 6.03 M move 0.06–0.09 px of a 1024² film off the prediction (the kerr-observers suite's bound
+    /// is 0.02 px; 0.005 px at 1e-8).
+    /// </summary>
     public double Tolerance { get; init; } = 1e-8;
     /// <summary>Affine step of fixed-step integrators (RK4); adaptive ones start from it.</summary>
     public double Step { get; init; } = 0.5;
@@ -111,8 +115,12 @@ public sealed record MetricDesc
     public double EscapeRadius { get; init; } = 1000;
     /// <summary>Relative horizon safety margin: rays stop at r ≤ r₊(1 + margin), capped inside the prograde photon orbit (<see cref="XPrimeRay.RendererCore.Relativity.Metrics.HorizonStop"/>).</summary>
     public double HorizonMargin { get; init; } = 1e-2;
-    /// <summary>Largest step as a fraction of the current radius (caps steps far from the hole; the error controller acts below it).</summary>
-    public double MaxStepFraction { get; init; } = 0.1;
+    /// <summary>
+    /// Largest step as a fraction of the current radius (caps steps far from the hole; the error controller acts below it).
+    /// 0.3 (was 0.1): at 0.1 the cap, not the error controller, set most steps far from the hole; above 0.3 the controller
+    /// sets them anyway (docs/RELATIVITY.md, "Step policy").
+    /// </summary>
+    public double MaxStepFraction { get; init; } = 0.3;
     /// <summary>Null projection every this many steps (0: never).</summary>
     public int ProjectEverySteps { get; init; } = 8;
 

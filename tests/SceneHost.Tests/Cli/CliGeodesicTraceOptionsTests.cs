@@ -147,7 +147,7 @@ public class CliGeodesicTraceOptionsTests(ITestOutputHelper output)
 
     /// <summary>
     /// Each geodesic integrator runs, says so, and reaches the quadrature's azimuth for the Ellis fly-by (a = 1, b = 1.5).
-    /// RK4 is fixed-step (no error estimate, hence never a rejected step). Measured errors: RK4 at h = 0.25 1.0e-8,
+    /// RK4 is fixed-step (no error estimate, hence never a rejected step). Measured errors: RK4 at h = 0.05 2.9e-9,
     /// RKF45 1.6e-8 and DOPRI5 3.5e-10 at tol 1e-10. Bound 1e-7 (see the throat test).
     /// </summary>
     [Theory]
@@ -157,10 +157,11 @@ public class CliGeodesicTraceOptionsTests(ITestOutputHelper output)
     public void EveryGeodesicIntegratorRunsAndReportsItself(string integrator)
     {
         const double sinPsi = 0.15, b = 1.5;
-        // RK4 has no tolerance (--tol is refused with it): its accuracy is its step.
-        string[] accuracy = integrator == "RK4" ? [] : ["--tol", "1e-10"];
+        // RK4 has no tolerance (--tol is refused with it): its accuracy is its step, 0.05 (the radius cap
+        // 0.3·max(r, 1) never shortens it); the adaptive methods start from 0.25.
+        string[] accuracy = integrator == "RK4" ? ["--step", "0.05"] : ["--tol", "1e-10", "--step", "0.25"];
         JsonElement t = Trace(["--metric", "Ellis", "--from", "10,0,0", "--dir", Dir(-Math.Sqrt(1 - sinPsi * sinPsi), sinPsi, 0),
-            "--integrator", integrator, .. accuracy, "--step", "0.25", "--escape-radius", "200"]);
+            "--integrator", integrator, .. accuracy, "--escape-radius", "200"]);
         Assert.Equal(integrator, t.GetProperty("integrator").GetString());
         Assert.Equal("escaped", t.GetProperty("termination").GetString());
         if (integrator == "RK4") Assert.Equal(0, t.GetProperty("rejected_steps").GetInt32());

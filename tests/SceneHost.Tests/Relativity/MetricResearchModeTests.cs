@@ -37,7 +37,7 @@ public class MetricResearchModeTests(ITestOutputHelper output)
         ["mass"] = "1.1", ["spin"] = "0.5", ["integrator"] = "RKF45", ["tolerance"] = "1e-5",
         // The adaptive first trial is the larger of step and a tenth of the radius (10 M at the camera), capped at
         // maxStepFraction of the radius: step acts once that cap is above it (see Context).
-        ["step"] = "50", ["maxSteps"] = "60", ["escapeRadius"] = "150", ["horizonMargin"] = "0.3", ["maxStepFraction"] = "0.3",
+        ["step"] = "50", ["maxSteps"] = "60", ["escapeRadius"] = "150", ["horizonMargin"] = "0.3", ["maxStepFraction"] = "0.1",
         ["projectEvery"] = "3", ["observer.kind"] = "zamo", ["redshift"] = "false", ["disk.innerRadius"] = "8",
         ["disk.outerRadius"] = "15", ["disk.coloring"] = "Radius", ["disk.temperature"] = "4000", ["disk.intensity"] = "2",
         ["disk.pattern"] = "Spiral",
