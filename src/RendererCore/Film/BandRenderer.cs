@@ -347,7 +347,8 @@ public sealed class BandRenderer<TTransport, TStart, TGeometry> : IBandRenderer
             scratch.Rays[count] = ray; scratch.Slot[count] = slot; scratch.Weight[count] = weight;
             count++;
         }
-        var feed = new LaneRowFeed(scratch, count, row, records, _maxSegmentsPerRay);
+        // Pass-2 reads a chain only to test it against geometry or record it for the overlay; LanesApply rules out both.
+        var feed = new LaneRowFeed(scratch, count, row, records, _maxSegmentsPerRay, keepChains: _refine.AnyGeometry || Overlay is not null);
         GeodesicLanes.Advance(in _transport, ref feed);
         ShadeBufferedRow(py, sample0, samples, (SegmentChainBuffer<TStart>)(object)row, records, ref counters);
     }

@@ -51,4 +51,23 @@ public class GeodesicLanesRenderTests
         Assert.Equal(streamed.Termination, lanes.Termination);
         Assert.Contains((byte)XPrimeRay.RendererCore.Transport.TerminationCode.Hit, lanes.Termination);
     }
+
+    /// <summary>
+    /// The segment cap stops a lane ray where it stops a streamed one, although the lane rows (nothing to hit) only count
+    /// their segments instead of storing them. 50 segments stop some escaping rays (the disk's rays end after 16–28) but
+    /// not all: the film must hold both stopped and escaped rays, byte for byte the streaming path's.
+    /// </summary>
+    [Fact]
+    public void TheSegmentCapStopsLaneRaysAsItStopsStreamedOnes()
+    {
+        SceneSnapshot s = KerrDisk();
+        const int cap = 50;
+        FilmBuffer lanes = FrameRenderer.Render(s, new RenderOptions { Threads = 1, MaxSegmentsPerRay = cap }, new RenderStats());
+        FilmBuffer streamed = FrameRenderer.Render(s, new RenderOptions { Threads = 1, MaxSegmentsPerRay = cap, Overlay = new DebugOverlayBus([]) }, new RenderStats());
+        Assert.Equal(streamed.Radiance, lanes.Radiance);
+        Assert.Equal(streamed.StepCount, lanes.StepCount);
+        Assert.Equal(streamed.Termination, lanes.Termination);
+        Assert.Contains((byte)XPrimeRay.RendererCore.Transport.TerminationCode.Stopped, lanes.Termination);
+        Assert.Contains((byte)XPrimeRay.RendererCore.Transport.TerminationCode.Escaped, lanes.Termination);
+    }
 }
