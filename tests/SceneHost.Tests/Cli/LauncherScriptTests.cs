@@ -10,8 +10,10 @@ namespace XPrimeRay.SceneHost.Tests.Cli;
 /// <summary>
 /// The <c>./xprimeray</c> launcher in a copy of the repository layout with a fake <c>dotnet</c> that records its calls:
 /// it rebuilds after a source change, not after <c>dotnet test</c> wrote Debug builds (whose .json files under bin/
-/// and obj/ are newer than the last Release build), and says in one line when dotnet is missing; with
-/// <c>XPRIMERAY_NATIVE=1</c> it publishes a Native AOT build instead and runs that, and refuses clearly without a linker.
+/// and obj/ are newer than the last Release build), and says in one line when dotnet is missing; by default it
+/// publishes a Native AOT build where a C toolchain exists and runs that, and falls back to the JIT build (with one line)
+/// without a toolchain, after a failed publish (not retried until a source changes) and for <c>--backend gpu</c>;
+/// <c>XPRIMERAY_NATIVE=0</c> always runs the JIT build, <c>XPRIMERAY_NATIVE=1</c> refuses clearly without a linker.
 /// </summary>
 public class LauncherScriptTests
 {
@@ -43,13 +45,16 @@ public class LauncherScriptTests
             File.SetLastWriteTimeUtc(path, time);
         }
 
-        public (int Code, string StdErr) Run(string path, bool native = false)
+        /// <summary>Runs <c>xprimeray ARGS</c> (default <c>--version</c>) with XPRIMERAY_NATIVE set to <paramref name="mode"/> (null: unset).</summary>
+        public (int Code, string StdErr) Run(string path, bool native = false, string? mode = "0", params string[] args)
         {
             var start = new ProcessStartInfo("/bin/bash") { RedirectStandardError = true, RedirectStandardOutput = true, UseShellExecute = false };
             start.ArgumentList.Add(Path.Combine(Root, "xprimeray"));
-            start.ArgumentList.Add("--version");
+            foreach (string a in args.Length == 0 ? ["--version"] : args) start.ArgumentList.Add(a);
             start.Environment["PATH"] = path;
-            if (native) start.Environment["XPRIMERAY_NATIVE"] = "1";
+            start.Environment.Remove("XPRIMERAY_NATIVE");
+            if (native) mode = "1";
+            if (mode is not null) start.Environment["XPRIMERAY_NATIVE"] = mode;
             using var p = Process.Start(start)!;
             string err = p.StandardError.ReadToEnd();
             p.StandardOutput.ReadToEnd();
@@ -59,10 +64,80 @@ public class LauncherScriptTests
 
         public string[] Logged() => File.Exists(Calls) ? File.ReadAllLines(Calls) : [];
 
+        /// <summary>A fake dotnet that "publishes" by leaving an executable recording that it ran, or fails to publish.</summary>
+        public void FakePublish(bool succeeds)
+        {
+            string dotnet = Path.Combine(Tools, "dotnet"), exe = Path.Combine(Root, "src/Cli/bin/native/xprimeray");
+            File.WriteAllText(dotnet, $"#!/bin/sh\necho \"$*\" >> '{Calls}'\n" + (succeeds
+                ? $"[ \"$1\" = publish ] || exit 0\nmkdir -p '{Path.GetDirectoryName(exe)}'\nprintf '#!/bin/sh\\necho \"native $*\" >> {Calls}\\n' > '{exe}'\nchmod +x '{exe}'\n"
+                : "[ \"$1\" = publish ] && exit 1\nexit 0\n"));
+        }
+
         public void Dispose() => _dir.Dispose();
     }
 
     private static string WithFakeDotnet(FakeRepo repo) => repo.Tools + ":/usr/bin:/bin";
+
+    private static bool HasToolchain => File.Exists("/usr/bin/gcc") || File.Exists("/usr/bin/clang");
+
+    [SkippableFact]
+    public void ByDefaultItPublishesTheNativeBuildWhereAToolchainExists()
+    {
+        Skip.IfNot(File.Exists("/bin/bash") && !OperatingSystem.IsWindows(), "needs bash");
+        Skip.IfNot(HasToolchain, "needs a C toolchain on /usr/bin");
+        using var repo = new FakeRepo();
+        repo.FakePublish(succeeds: true);
+
+        var (code, err) = repo.Run(WithFakeDotnet(repo), mode: null);
+
+        Assert.True(code == 0, err);
+        string[] calls = repo.Logged();
+        Assert.StartsWith("publish ", calls[0]);
+        Assert.Equal("native --version", calls[1]);
+    }
+
+    [SkippableFact]
+    public void AFailedNativeBuildFallsBackToTheJitBuildOnceUntilASourceChanges()
+    {
+        Skip.IfNot(File.Exists("/bin/bash") && !OperatingSystem.IsWindows(), "needs bash");
+        Skip.IfNot(HasToolchain, "needs a C toolchain on /usr/bin");
+        using var repo = new FakeRepo();
+        repo.FakePublish(succeeds: false);
+
+        var (code, err) = repo.Run(WithFakeDotnet(repo), mode: null);
+
+        Assert.True(code == 0, err);
+        Assert.Contains("the native build failed", err);
+        string[] calls = repo.Logged();
+        Assert.StartsWith("publish ", calls[0]);
+        Assert.EndsWith("xprimeray.dll --version", calls[^1]);
+
+        // No retry while no source changed: straight to the JIT build, silently.
+        File.Delete(repo.Calls);
+        (code, err) = repo.Run(WithFakeDotnet(repo), mode: null);
+        Assert.True(code == 0, err);
+        Assert.Equal("", err);
+        Assert.EndsWith("xprimeray.dll --version", Assert.Single(repo.Logged()));
+
+        // A source change retries the native build.
+        File.Delete(repo.Calls);
+        repo.Write("src/Cli/Program.cs", DateTime.UtcNow.AddSeconds(2));
+        repo.Run(WithFakeDotnet(repo), mode: null);
+        Assert.StartsWith("publish ", repo.Logged()[0]);
+    }
+
+    [SkippableFact]
+    public void TheGpuBackendRunsTheJitBuild()
+    {
+        Skip.IfNot(File.Exists("/bin/bash") && !OperatingSystem.IsWindows(), "needs bash");
+        using var repo = new FakeRepo();
+        repo.FakePublish(succeeds: true);
+
+        var (code, err) = repo.Run(WithFakeDotnet(repo), false, null, "render", "--backend", "gpu");
+
+        Assert.True(code == 0, err);
+        Assert.EndsWith("xprimeray.dll render --backend gpu", Assert.Single(repo.Logged()));
+    }
 
     [SkippableFact]
     public void DebugBuildOutputDoesNotTriggerARebuild()
@@ -152,5 +227,12 @@ public class LauncherScriptTests
         Assert.Equal(1, code);
         Assert.Contains("needs a C toolchain", err);
         Assert.Empty(repo.Logged());
+
+        // Unset, the same PATH falls back to the JIT build and says why in one line when it builds it.
+        repo.Write("src/Cli/Program.cs", DateTime.UtcNow);
+        (code, err) = repo.Run(repo.Tools + ":" + bare, mode: null);
+        Assert.True(code == 0, err);
+        Assert.StartsWith("xprimeray: the native build needs a C toolchain", err);
+        Assert.StartsWith("build ", repo.Logged()[0]);
     }
 }
