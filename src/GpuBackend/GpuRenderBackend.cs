@@ -10,6 +10,7 @@ using XPrimeRay.GpuBackend.Gordon;
 using XPrimeRay.GpuBackend.Grin;
 using XPrimeRay.GpuBackend.Kernels;
 using XPrimeRay.GpuBackend.Shading;
+using XPrimeRay.GpuBackend.Traversal;
 using XPrimeRay.RendererCore.Config;
 using XPrimeRay.RendererCore.Fields;
 using XPrimeRay.RendererCore.Film;
@@ -163,8 +164,10 @@ public sealed class GpuRenderBackend(GpuDevice device) : IRenderBackend
         }
 
         /// <summary>
-        /// A metric scene with geometry: Pass-1 on the device recording each ray's chain, band by band, and the CPU's own
-        /// deferred band renderer over the same (scalar-state, bit-identical) transport for Pass-2 and shading on the host.
+        /// A metric scene with geometry, band by band: Pass-1 and Pass-2 on the device (<see cref="GeodesicHitKernel{TMetric, TIntegrator}"/>:
+        /// each segment tested as it is produced, the ray stopped at its first hit), the rays it routes to the host (curved-hit
+        /// refinement) traced again recording their chains for the CPU's own deferred Pass-2 over the same (scalar-state,
+        /// bit-identical) transport, and every ray shaded on the host by the CPU's band renderer.
         /// </summary>
         private void WithGeometry<TMetric, TIntegrator>(GeodesicFrame<TMetric, TIntegrator> frame)
             where TMetric : unmanaged, IMetricField where TIntegrator : unmanaged, IIntegrator<RayState4>
@@ -173,10 +176,17 @@ public sealed class GpuRenderBackend(GpuDevice device) : IRenderBackend
                 snapshot, frame.Transport, new BVHGeometryQueryProvider(snapshot), film, options.MaxSegmentsPerRay, deferPass2: true);
             int raysPerRow = film.Width * frame.Samples;
             int rowsPerBand = Math.Max(1, backend.GrinBatchRays / raysPerRow);
+            using var geometryBuffers = new DeviceBuffers();
+            DeviceGeometry geometry = DeviceGeometryBuilder.Upload(backend.Device.Accelerator, snapshot, geometryBuffers);
+            var policy = DeviceRefinePolicy.Of(RefinePolicy.Of(snapshot, frame.Transport.CanRetrace));
+            using var hitLauncher = new GeodesicHitLauncher<TMetric, TIntegrator>(backend.Device, frame, geometry, policy);
             using var launcher = new GeodesicChainLauncher<TMetric, TIntegrator>(backend.Device, frame);
             var chains = new DeviceChainSource<GeodesicSegmentStart, RayOutcome, GeodesicChainLauncher<TMetric, TIntegrator>>(launcher, film.Width,
                 frame.Samples, Math.Min(backend.GrinSlotsPerRay, options.MaxSegmentsPerRay), options.MaxSegmentsPerRay);
-            DeviceBandLoop.Run(bands, chains, y0 => launcher.FirstRay = (long)y0 * raysPerRow, film, frame.Sample0, frame.Samples, rowsPerBand, options, stats);
+            var source = new DeviceHitSource<GeodesicSegmentStart, RayOutcome, GeodesicHitLauncher<TMetric, TIntegrator>, GeodesicChainLauncher<TMetric, TIntegrator>>(
+                hitLauncher, chains, film.Width, frame.Samples);
+            DeviceBandLoop.RunSearched(bands, source, y0 => hitLauncher.FirstRay = launcher.FirstRay = (long)y0 * raysPerRow, film, frame.Sample0, frame.Samples,
+                rowsPerBand, options, stats);
         }
     }
 }

@@ -7,44 +7,59 @@ namespace XPrimeRay.GpuBackend.Chains;
 
 /// <summary>
 /// One band's chains, traced on the device and handed to the CPU's deferred band renderer (<see cref="IChainSource{TStart}"/>):
-/// every ray traced with <c>slots</c> segment slots, then the rays that needed more traced again with as many as the longest
-/// of them (each ray's transport is deterministic, so the second trace is the same ray).
+/// every ray asked for traced with <c>slots</c> segment slots, then the rays that needed more traced again with as many as
+/// the longest of them (each ray's transport is deterministic, so the second trace is the same ray).
 /// </summary>
 public sealed class DeviceChainSource<TStart, TOutcome, TLauncher>(TLauncher launcher, int width, int samples, int slots, int maxSegmentsPerRay)
     : IChainSource<TStart>
     where TStart : unmanaged where TOutcome : unmanaged, IChainOutcome where TLauncher : IChainLauncher<TStart, TOutcome>
 {
     private readonly Downloaded _main = new(), _overflow = new();
-    private int[] _overflowIndex = [];
+    /// <summary>Per band ray: its slot in the main launch (−1: not traced) and in the overflow launch (−1: none).</summary>
+    private int[] _mainSlot = [], _overflowSlot = [];
     private int _row0;
 
     /// <summary>Traces the <paramref name="rays"/> rays of the band starting at row <paramref name="row0"/> (ray = row·width·samples + px·samples + sample).</summary>
     public void Trace(int row0, int rays)
     {
-        _row0 = row0;
         int[] all = new int[rays];
         for (int i = 0; i < rays; i++) all[i] = i;
-        _main.Run(launcher, all, slots);
-        if (_overflowIndex.Length < rays) _overflowIndex = new int[rays];
+        Trace(row0, rays, all);
+    }
+
+    /// <summary>
+    /// Traces the band rays listed in <paramref name="only"/> (of the <paramref name="bandRays"/> of the band starting at row
+    /// <paramref name="row0"/>); <see cref="Append"/> then serves those rays only.
+    /// </summary>
+    public void Trace(int row0, int bandRays, int[] only)
+    {
+        _row0 = row0;
+        if (_mainSlot.Length < bandRays) { _mainSlot = new int[bandRays]; _overflowSlot = new int[bandRays]; }
+        Array.Fill(_mainSlot, -1, 0, bandRays);
+        Array.Fill(_overflowSlot, -1, 0, bandRays);
+        if (only.Length == 0) return;
+        _main.Run(launcher, only, slots);
         int longest = 0, n = 0;
-        for (int i = 0; i < rays; i++)
+        for (int i = 0; i < only.Length; i++)
         {
+            _mainSlot[only[i]] = i;
             int segments = _main.Outcomes[i].SegmentCount;
-            _overflowIndex[i] = segments > slots ? n++ : -1;
+            if (segments > slots) _overflowSlot[only[i]] = n++;
             longest = Math.Max(longest, segments);
         }
         if (n == 0) return;
         int[] again = new int[n];
-        for (int i = 0; i < rays; i++) if (_overflowIndex[i] >= 0) again[_overflowIndex[i]] = i;
+        foreach (int ray in only) if (_overflowSlot[ray] >= 0) again[_overflowSlot[ray]] = ray;
         _overflow.Run(launcher, again, Math.Min(longest, maxSegmentsPerRay));
     }
 
     public bool Append(int px, int py, int sample, SegmentChainBuffer<TStart> buffer, out TransportResult result, out double weight)
     {
         int ray = ((py - _row0) * width + px) * samples + sample;
-        int again = _overflowIndex[ray];
+        int again = _overflowSlot[ray];
+        if (_mainSlot[ray] < 0) throw new InvalidOperationException($"band ray {ray} was not traced into a chain");
         Downloaded from = again >= 0 ? _overflow : _main;
-        int slot = again >= 0 ? again : ray;
+        int slot = again >= 0 ? again : _mainSlot[ray];
         result = from.Outcomes[slot].ToTransportResult();
         long first = (long)slot * from.Slots;
         for (int j = 0; j < result.Segments; j++) buffer.Add(in from.Segments[first + j], in from.Starts[first + j], from.Steps[first + j]);

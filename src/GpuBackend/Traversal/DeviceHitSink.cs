@@ -1,4 +1,5 @@
 using XPrimeRay.RendererCore.Common;
+using XPrimeRay.RendererCore.Film;
 using XPrimeRay.RendererCore.Geometry;
 using XPrimeRay.RendererCore.Transport;
 
@@ -19,9 +20,16 @@ public struct DeviceHit<TStart> where TStart : unmanaged
     public Double3 HitDirection, HitPieceStart;
     public TStart HitPieceState;
     public double PathToHit;
-    public int HitSegment, HitSteps;
+    public int HitSegment, HitSteps, HitUniverse;
     /// <summary>Broadphase candidates over the ray's tested segments.</summary>
     public long Candidates;
+
+    /// <summary>The host's form of the search's outcome (for a ray the device kept: <see cref="NeedsHost"/> 0).</summary>
+    public readonly SearchedHit ToSearchedHit() => new()
+    {
+        Hit = Hit != 0, HitInfo = HitInfo, HitDirection = HitDirection, HitPieceStart = HitPieceStart, PathToHit = PathToHit,
+        HitSegment = HitSegment, HitSteps = HitSteps, HitUniverse = HitUniverse, Candidates = Candidates,
+    };
 }
 
 /// <summary>
@@ -39,7 +47,7 @@ public struct DeviceHitSink<TStart> : ISegmentSink, ISegmentStartSink<TStart> wh
     private readonly bool _refine, _anyGeometry;
     private readonly int _geometryUniverses, _cap;
     private double _traveledA, _pathToHit;
-    private int _index, _count, _pendingSteps, _hitSegment, _hitSteps;
+    private int _index, _count, _pendingSteps, _hitSegment, _hitSteps, _hitUniverse;
     private bool _hit, _needsHost;
     private long _candidates;
     private TStart _pending, _hitState;
@@ -50,7 +58,7 @@ public struct DeviceHitSink<TStart> : ISegmentSink, ISegmentStartSink<TStart> wh
     {
         _geometry = geometry; _tau = policy.Tau; _refine = policy.Refine != 0; _anyGeometry = policy.AnyGeometry != 0;
         _geometryUniverses = policy.GeometryUniverses; _cap = maxSegmentsPerRay;
-        _traveledA = 0; _pathToHit = -1; _index = 0; _count = 0; _pendingSteps = 0; _hitSegment = -1; _hitSteps = 0;
+        _traveledA = 0; _pathToHit = -1; _index = 0; _count = 0; _pendingSteps = 0; _hitSegment = -1; _hitSteps = 0; _hitUniverse = 0;
         _hit = false; _needsHost = false; _candidates = 0; _pending = default; _hitState = default; _hitInfo = default;
         _hitDirection = default; _hitPieceStart = default;
     }
@@ -60,7 +68,7 @@ public struct DeviceHitSink<TStart> : ISegmentSink, ISegmentStartSink<TStart> wh
     {
         Hit = _hit ? (byte)1 : (byte)0, NeedsHost = _needsHost ? (byte)1 : (byte)0, HitInfo = _hitInfo,
         HitDirection = _hitDirection, HitPieceStart = _hitPieceStart, HitPieceState = _hitState,
-        PathToHit = _pathToHit, HitSegment = _hitSegment, HitSteps = _hitSteps, Candidates = _candidates,
+        PathToHit = _pathToHit, HitSegment = _hitSegment, HitSteps = _hitSteps, HitUniverse = _hitUniverse, Candidates = _candidates,
     };
 
     public void SegmentStart(in TStart start, int steps) { _pending = start; _pendingSteps = steps; }
@@ -90,6 +98,7 @@ public struct DeviceHitSink<TStart> : ISegmentSink, ISegmentStartSink<TStart> wh
         _pathToHit = traveledA + h.T * (seg.TraveledB - traveledA);
         _hitSegment = index;
         _hitSteps = _pendingSteps;
+        _hitUniverse = seg.Universe;
         _hitDirection = seg.B - seg.A;
         _hitPieceStart = seg.A;
         _hitState = _pending;

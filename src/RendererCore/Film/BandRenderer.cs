@@ -33,7 +33,7 @@ public readonly record struct BandResult(int Rows, long Rays, long Segments, lon
 /// lens points (<see cref="SampleSequence"/>) placed by the reconstruction filter (<see cref="FilterSampler"/>); with
 /// adaptive sampling a pixel stops once its own samples meet the noise target.
 /// </summary>
-public sealed class BandRenderer<TTransport, TStart, TGeometry> : IBandRenderer
+public sealed partial class BandRenderer<TTransport, TStart, TGeometry> : IBandRenderer
     where TTransport : struct, IRayTransport<TStart>
     where TStart : struct
     where TGeometry : struct, IGeometryQueryProvider
@@ -165,7 +165,8 @@ public sealed class BandRenderer<TTransport, TStart, TGeometry> : IBandRenderer
         if (_deferPass2)
         {
             using (new PerfScope(stats, "pass2"))
-                ForRows(b.Rows, serialPass2 ? 1 : threads, r => ShadeBufferedRow(b.Y0 + r, b.Sample0, b.Samples, b.Buffers[r], b.Records[r], ref b.Counters[r]));
+                ForRows(b.Rows, serialPass2 ? 1 : threads, r => ShadeBufferedRow(b.Y0 + r, b.Sample0, b.Samples, b.Buffers[r], b.Records[r], ref b.Counters[r],
+                    b.Searching ? b.SearchedRows[r] : null));
         }
         long rays = 0, segments = 0, candidates = 0, hits = 0;
         for (int r = 0; r < b.Rows; r++)
@@ -197,9 +198,21 @@ public sealed class BandRenderer<TTransport, TStart, TGeometry> : IBandRenderer
         public RayRecord[][] Records = [];
         public RowCounters[] Counters = [];
         public int Y0, Rows, Sample0, Samples;
+        /// <summary>Rays searched at their source (<see cref="Pass1FromSearched"/>: null where the slot's Pass-2 searches the chain), used while <see cref="Searching"/>.</summary>
+        public SearchedHit?[][] SearchedRows = [];
+        public bool Searching;
+
+        public void EnsureSearched(int rows, int raysPerRow)
+        {
+            if (SearchedRows.Length < rows) Array.Resize(ref SearchedRows, rows);
+            for (int i = 0; i < rows; i++)
+                if (SearchedRows[i] is null || SearchedRows[i].Length < raysPerRow) SearchedRows[i] = new SearchedHit?[raysPerRow];
+            Searching = true;
+        }
 
         public void Ensure(int rows, int raysPerRow)
         {
+            Searching = false;
             if (Counters.Length < rows) { Array.Resize(ref Buffers, rows); Array.Resize(ref Records, rows); Array.Resize(ref Counters, rows); }
             for (int i = 0; i < rows; i++)
             {
@@ -401,7 +414,8 @@ public sealed class BandRenderer<TTransport, TStart, TGeometry> : IBandRenderer
     }
 
     /// <summary>Pass-2 of a deferred row over its buffered chains, in the same order and with the same search as <see cref="StreamRow"/>.</summary>
-    private void ShadeBufferedRow(int py, int sample0, int samples, SegmentChainBuffer<TStart> buffer, RayRecord[] records, ref RowCounters counters)
+    private void ShadeBufferedRow(int py, int sample0, int samples, SegmentChainBuffer<TStart> buffer, RayRecord[] records, ref RowCounters counters,
+        SearchedHit?[]? searched = null)
     {
         RefineTally tally = BeginRow(py, sample0);
         int width = _film.Width;
@@ -414,6 +428,7 @@ public sealed class BandRenderer<TTransport, TStart, TGeometry> : IBandRenderer
             {
                 ref RayRecord rec = ref records[px * samples + k];
                 if (rec.Result.Termination == TerminationCode.NoRay) { FinishNoRay(px, py, sample0 + k); continue; }
+                if (searched?[px * samples + k] is { } found) { FinishSearched(px, py, sample0 + k, in rec, in found, ref tally, ref counters); continue; }
                 ReadOnlySpan<RaySeg> chain = buffer.Slice(rec.Start, rec.Count);
                 ReadOnlySpan<TStart> starts = buffer.Starts(rec.Start, rec.Count);
                 ReadOnlySpan<int> steps = buffer.Steps(rec.Start, rec.Count);

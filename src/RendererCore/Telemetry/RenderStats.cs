@@ -34,6 +34,26 @@ public sealed class RenderStats
     public long MaxSegmentsPerRay => Interlocked.Read(ref _maxSegments);
     private long _maxSegments;
 
+    /// <summary>
+    /// Camera rays whose Pass-2 (the first-hit search along the chain) ran on a device, and those the device handed to the
+    /// host's Pass-2 (rays that need curved-hit refinement); both 0 unless <see cref="HasDevicePass2"/>.
+    /// </summary>
+    public long DevicePass2Rays => Interlocked.Read(ref _devicePass2);
+    /// <inheritdoc cref="DevicePass2Rays"/>
+    public long HostPass2Rays => Interlocked.Read(ref _hostPass2);
+    /// <summary>Whether a backend split Pass-2 between a device and the host (<see cref="AddPass2Split"/>), even if one side got no ray.</summary>
+    public bool HasDevicePass2 => Volatile.Read(ref _splitReported) != 0;
+    private long _devicePass2, _hostPass2;
+    private int _splitReported;
+
+    /// <summary>Counts a band's rays searched on a device and those handed to the host's Pass-2 (one call per band).</summary>
+    public void AddPass2Split(long deviceRays, long hostRays)
+    {
+        Interlocked.Add(ref _devicePass2, deviceRays);
+        Interlocked.Add(ref _hostPass2, hostRays);
+        Volatile.Write(ref _splitReported, 1);
+    }
+
     /// <summary>Milliseconds per stage, in the order stages first reported.</summary>
     public IReadOnlyList<KeyValuePair<string, double>> StageMilliseconds
     {
@@ -69,6 +89,7 @@ public sealed class RenderStats
             SecondaryRays = other.SecondaryRays, SecondarySteps = other.SecondarySteps, PathDepthLimited = other.PathDepthLimited, MaxConstraintDrift = other.MaxConstraintDrift, MaxSegmentsPerRay = other.MaxSegmentsPerRay,
         });
         foreach (var (stage, ms) in other.StageMilliseconds) AddStage(stage, ms);
+        if (other.HasDevicePass2) AddPass2Split(other.DevicePass2Rays, other.HostPass2Rays);
     }
 
     /// <summary>Merges a worker's local counts (one call per row, never per ray or step).</summary>
