@@ -159,6 +159,8 @@ public sealed class GpuRenderBackend(GpuDevice device) : IRenderBackend
                 options.Progress?.Report(new RenderProgress((int)(done / frame.Samples / film.Width), film.Height));
             }
             stats.Add(counters);
+            // Nothing to hit: the kernel ran each ray to its end, which is the whole of Pass-2 (no segment to test).
+            stats.AddPass2Split(done, 0);
             // Cancelled (Ctrl-C): the rows whose every sample was shaded, as the CPU backends keep the rows they finished.
             shading.Resolve((int)(done / frame.Samples / film.Width));
         }

@@ -100,6 +100,8 @@ internal static class CompareCommand
         foreach (var (key, va, vb) in Differences(ca, cb)) Console.WriteLine($"  {key}: {va} (A) vs {vb} (B)");
         Console.WriteLine(string.Create(inv, $"RMSE {m.Rmse:G6}, PSNR {(double.IsPositiveInfinity(m.Psnr) ? "∞ (identical)" : m.Psnr.ToString("F2", inv) + " dB")}, max |A−B| {m.MaxAbsDifference:G6}, hit-mask mismatches {m.HitMaskMismatches}/{m.Pixels}"));
         foreach (var (k, v) in m.StageTimeRatio) Console.WriteLine(string.Create(inv, $"  {k}: A/B time {v:F2}"));
+        if (r.StatsA.Pass2Summary is { } pass2A) Console.WriteLine($"  A: {pass2A}");
+        if (r.StatsB.Pass2Summary is { } pass2B) Console.WriteLine($"  B: {pass2B}");
         if (diffPath is not null) Console.WriteLine($"wrote {diffPath}");
     }
 }

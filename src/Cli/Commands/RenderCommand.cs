@@ -205,6 +205,7 @@ internal static class RenderCommand
         foreach (var v in o.Violations) Console.Error.WriteLine($"{(o.Config?.StrictInvariants == true ? "error" : "warning")}: invariant '{v.Check}' failed: {v.Detail}");
         Console.Error.WriteLine(string.Create(inv,
             $"rendered {o.Scene.Name}: {o.Film.Width}x{o.Film.Height}, {SamplesText(o)}, rows {o.Film.RowsDone}/{o.Film.Height} in {o.WallSeconds:F2} s — {s.Rays} rays, {s.Steps} steps, {s.Segments} segments, {s.Hits} hits"));
+        if (s.Pass2Summary is { } pass2) Console.Error.WriteLine(pass2);
         if (o.NanPixels > 0) Console.Error.WriteLine($"warning: {o.NanPixels} pixels had NaN radiance and were written black.");
         foreach (string f in o.WrittenFiles) Console.Error.WriteLine($"wrote {f}");
     }

@@ -46,6 +46,11 @@ public sealed class RenderStats
     private long _devicePass2, _hostPass2;
     private int _splitReported;
 
+    /// <summary>Where Pass-2 ran, in words, for a render's summary (null unless <see cref="HasDevicePass2"/>).</summary>
+    public string? Pass2Summary => HasDevicePass2
+        ? $"pass-2 on the device for {DevicePass2Rays} camera rays, on the host for {HostPass2Rays} (the rays the device routed there for curved-hit refinement)"
+        : null;
+
     /// <summary>Counts a band's rays searched on a device and those handed to the host's Pass-2 (one call per band).</summary>
     public void AddPass2Split(long deviceRays, long hostRays)
     {

@@ -71,6 +71,14 @@ public static class StatsReport
             w.WriteNumber("sub_chords", rf.SubChords);
             w.WriteNumber("retrace_steps", rf.RetraceSteps);
             w.WriteEndObject();
+            // Which Pass-2 ran (a device backend's split; absent where all of Pass-2 ran on the host).
+            if (s.HasDevicePass2)
+            {
+                w.WriteStartObject("pass2");
+                w.WriteNumber("device_rays", s.DevicePass2Rays);
+                w.WriteNumber("host_rays", s.HostPass2Rays);
+                w.WriteEndObject();
+            }
             // instance_id AOV values and trace's hit instance index this list (instances are sorted by entity path,
             // not in file order), so without it those numbers cannot be mapped back to objects.
             w.WriteStartArray("instances");

@@ -167,32 +167,5 @@ public sealed class CpuAgreementTests(SharedDevice shared)
         return (cpu, gpu);
     }
 
-    private void AssertAgree(FilmBuffer cpu, FilmBuffer gpu, string what)
-    {
-        var m = CompareMetrics.Of(cpu, gpu);
-        int pixels = cpu.Width * cpu.Height;
-        int terminationMismatches = 0;
-        for (int p = 0; p < pixels; p++) if (cpu.Termination[p] != gpu.Termination[p]) terminationMismatches++;
-        if (!shared.Device.IsCuda)
-        {
-            Assert.True(m.MaxAbsDifference == 0, $"{what}: max |Δ radiance| = {m.MaxAbsDifference:G3} on the CPU accelerator (must be 0)");
-            Assert.Equal(0, terminationMismatches);
-            Assert.Equal(cpu.StepCount, gpu.StepCount);
-            Assert.Equal(cpu.FrequencyRatio, gpu.FrequencyRatio);
-            Assert.Equal(cpu.HitDistance, gpu.HitDistance);
-            Assert.Equal(cpu.Normal, gpu.Normal);
-            Assert.Equal(cpu.Universe, gpu.Universe);
-            Assert.Equal(cpu.InstanceId, gpu.InstanceId);
-            Assert.Equal(cpu.PrimitiveId, gpu.PrimitiveId);
-            Assert.Equal(cpu.Barycentrics, gpu.Barycentrics);
-            return;
-        }
-        Assert.True(terminationMismatches <= pixels / 1000, $"{what}: {terminationMismatches} of {pixels} termination codes differ (> 0.1 %)");
-        for (int p = 0; p < pixels; p++)
-        {
-            if (cpu.Termination[p] != gpu.Termination[p]) continue;
-            for (int c = 0; c < 3; c++)
-                Assert.True(Math.Abs(cpu.Radiance[3 * p + c] - gpu.Radiance[3 * p + c]) <= 1e-3, $"{what}: pixel {p} channel {c} differs by more than 1e-3");
-        }
-    }
+    private void AssertAgree(FilmBuffer cpu, FilmBuffer gpu, string what) => FilmAgreement.Assert(shared.Device, cpu, gpu, what);
 }
