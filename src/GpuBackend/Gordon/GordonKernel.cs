@@ -3,6 +3,7 @@ using ILGPU.Runtime;
 using XPrimeRay.GpuBackend.Chains;
 using XPrimeRay.GpuBackend.Devices;
 using XPrimeRay.GpuBackend.Kernels;
+using XPrimeRay.GpuBackend.Traversal;
 using XPrimeRay.RendererCore.Relativity.Geodesics;
 using XPrimeRay.RendererCore.Transport;
 
@@ -40,6 +41,32 @@ public static class GordonKernel
         int pixel = ray / frame.Samples, sample = ray % frame.Samples;
         var sink = new DeviceChainSink<GeodesicSegmentStart>(in chains, (long)index.X * slots, slots, frame.MaxSegmentsPerRay);
         outcomes[index] = RayOutcome.Of(TraceRay(in frame, pixel % frame.Width, frame.Row0 + pixel / frame.Width, sample, ref sink));
+    }
+
+    /// <summary>A launch of <see cref="TraceHits"/> over <c>index</c> threads (asynchronous: synchronize the accelerator before reading).</summary>
+    public delegate void HitLaunch(Index1D index, GordonFrame frame, DeviceGeometry geometry, DeviceRefinePolicy policy, ArrayView<RayOutcome> outcomes,
+        ArrayView<DeviceHit<GeodesicSegmentStart>> hits);
+
+    /// <summary><see cref="TraceHits"/> compiled for <paramref name="device"/> (once per device).</summary>
+    public static HitLaunch HitsOn(GpuDevice device) => (HitLaunch)device.Kernels.GetOrAdd(typeof(HitLaunch), _ =>
+    {
+        var k = device.Accelerator.LoadAutoGroupedStreamKernel<Index1D, GordonFrame, DeviceGeometry, DeviceRefinePolicy, ArrayView<RayOutcome>,
+            ArrayView<DeviceHit<GeodesicSegmentStart>>>(TraceHits);
+        return new HitLaunch((i, f, g, p, o, h) => k(i, f, g, p, o, h));
+    });
+
+    /// <summary>
+    /// Pass-1 and Pass-2 of band ray <c>index</c> (pixel = index / Samples within the band, sample = index % Samples): the ray of
+    /// <see cref="Trace"/> with each segment tested against <paramref name="geometry"/> as it is produced
+    /// (<see cref="DeviceHitSink{TStart}"/>), stopped at its first hit or where the host must refine. No chain is stored.
+    /// </summary>
+    public static void TraceHits(Index1D index, GordonFrame frame, DeviceGeometry geometry, DeviceRefinePolicy policy, ArrayView<RayOutcome> outcomes,
+        ArrayView<DeviceHit<GeodesicSegmentStart>> hits)
+    {
+        int pixel = index / frame.Samples, sample = index % frame.Samples;
+        var sink = new DeviceHitSink<GeodesicSegmentStart>(in geometry, policy, frame.MaxSegmentsPerRay);
+        outcomes[index] = RayOutcome.Of(TraceRay(in frame, pixel % frame.Width, frame.Row0 + pixel / frame.Width, sample, ref sink));
+        hits[index] = sink.Result;
     }
 
     /// <summary>

@@ -3,7 +3,9 @@ using ILGPU;
 using ILGPU.Runtime;
 using XPrimeRay.GpuBackend.Chains;
 using XPrimeRay.GpuBackend.Devices;
+using XPrimeRay.GpuBackend.Flattening;
 using XPrimeRay.GpuBackend.Kernels;
+using XPrimeRay.GpuBackend.Traversal;
 using XPrimeRay.RendererCore.Film;
 using XPrimeRay.RendererCore.Geometry;
 using XPrimeRay.RendererCore.Integrators;
@@ -18,10 +20,11 @@ using GordonIntegrator = XPrimeRay.RendererCore.Relativity.Geodesics.ScalarState
 namespace XPrimeRay.GpuBackend.Gordon;
 
 /// <summary>
-/// A Gordon-media frame (<c>transportModel GordonGeodesic</c>): Pass-1 of every camera ray on the device
-/// (<see cref="GordonKernel"/>), band by band, and the chains handed to the CPU's own deferred band renderer over the same
-/// transport (its SIMD-free form, whose steps are bit-identical), whose Pass-2 (first hit along the chain with curved-hit
-/// retracing, surface shading, shadows, AOVs) runs on the host exactly as in a deferred CPU render.
+/// A Gordon-media frame (<c>transportModel GordonGeodesic</c>), band by band: Pass-1 and Pass-2 of every camera ray on the
+/// device (<see cref="GordonKernel.TraceHits"/>: each segment tested against the device geometry as it is produced), the rays
+/// it routes to the host (a segment the CPU would refine) traced again by <see cref="GordonKernel.Trace"/> recording their
+/// chains for the CPU's own deferred Pass-2 over the same transport (its SIMD-free form, whose steps are bit-identical;
+/// first hit with curved-hit retracing), and every ray shaded on the host by the CPU's band renderer (surfaces, shadows, AOVs).
 /// </summary>
 internal sealed class GordonRenderer<TIntegrator>(GpuDevice device, SceneSnapshot snapshot, GeodesicTransport<CpuGordonMetric, TIntegrator> transport,
     RenderOptions options, RenderStats stats, int batchRays, int slotsPerRay)
@@ -30,8 +33,9 @@ internal sealed class GordonRenderer<TIntegrator>(GpuDevice device, SceneSnapsho
     public FilmBuffer Render()
     {
         var film = new FilmBuffer(snapshot.Camera.Width, snapshot.Camera.Height);
+        GeodesicTransport<CpuGordonMetric, GordonIntegrator> scalar = GordonFrameBuilder.Scalar(in transport);
         var bands = new BandRenderer<GeodesicTransport<CpuGordonMetric, GordonIntegrator>, GeodesicSegmentStart, BVHGeometryQueryProvider>(
-            snapshot, GordonFrameBuilder.Scalar(in transport), new BVHGeometryQueryProvider(snapshot), film, options.MaxSegmentsPerRay, deferPass2: true);
+            snapshot, scalar, new BVHGeometryQueryProvider(snapshot), film, options.MaxSegmentsPerRay, deferPass2: true);
         using var owner = new DeviceBuffers();
         GordonFrame frame = GordonFrameBuilder.Build(device.Accelerator, snapshot, in transport, options.MaxSegmentsPerRay, owner);
         int spp = frame.SamplesPerPixel, raysPerRow = film.Width * spp;
@@ -40,8 +44,27 @@ internal sealed class GordonRenderer<TIntegrator>(GpuDevice device, SceneSnapsho
         var launcher = new Launcher(device, frame);
         var chains = new DeviceChainSource<GeodesicSegmentStart, RayOutcome, Launcher>(launcher, film.Width, spp,
             Math.Min(slotsPerRay, options.MaxSegmentsPerRay), options.MaxSegmentsPerRay);
-        DeviceBandLoop.Run(bands, chains, y0 => launcher.Row0 = y0, film, 0, spp, rowsPerBand, options, stats);
+        DeviceGeometry geometry = DeviceGeometryBuilder.Upload(device.Accelerator, snapshot, owner);
+        var policy = DeviceRefinePolicy.Of(RefinePolicy.Of(snapshot, scalar.CanRetrace));
+        var hits = new HitLauncher(device, frame, geometry, policy);
+        var source = new DeviceHitSource<GeodesicSegmentStart, RayOutcome, HitLauncher, Launcher>(hits, chains, film.Width, spp);
+        DeviceBandLoop.RunSearched(bands, source, y0 => hits.Row0 = launcher.Row0 = y0, film, 0, spp, rowsPerBand, options, stats);
         return film;
+    }
+
+    /// <summary>The Gordon hit kernel (compiled once per device) over the frame's current band.</summary>
+    private sealed class HitLauncher(GpuDevice device, GordonFrame frame, DeviceGeometry geometry, DeviceRefinePolicy policy)
+        : IHitLauncher<GeodesicSegmentStart, RayOutcome>
+    {
+        public int Row0 { set => frame.Row0 = value; }
+
+        public Accelerator Accelerator => device.Accelerator;
+
+        public void Launch(int rays, ArrayView<RayOutcome> outcomes, ArrayView<DeviceHit<GeodesicSegmentStart>> hits)
+        {
+            GordonKernel.HitsOn(device)(rays, frame, geometry, policy, outcomes, hits);
+            device.Accelerator.Synchronize();
+        }
     }
 
     /// <summary>The Gordon kernel (compiled once per device) over the frame's current band.</summary>

@@ -47,9 +47,11 @@ public sealed class PtxCompileTests
         kernels[Key(blas)] = blas;
         MethodInfo geometry = typeof(GeometryHitKernel).GetMethod(nameof(GeometryHitKernel.ClosestHits))!;
         kernels[Key(geometry)] = geometry;
-        // gordon-flow's Pass-1 kernel (flat Gordon media): one kernel whatever the scene's velocity law.
+        // gordon-flow's Pass-1 and hit kernels (flat Gordon media): one of each whatever the scene's velocity law.
         MethodInfo gordon = typeof(XPrimeRay.GpuBackend.Gordon.GordonKernel).GetMethod(nameof(XPrimeRay.GpuBackend.Gordon.GordonKernel.Trace))!;
         kernels[Key(gordon)] = gordon;
+        MethodInfo gordonHits = typeof(XPrimeRay.GpuBackend.Gordon.GordonKernel).GetMethod(nameof(XPrimeRay.GpuBackend.Gordon.GordonKernel.TraceHits))!;
+        kernels[Key(gordonHits)] = gordonHits;
 
         using var ptx = new PtxCompiler();
         var failures = new List<string>();

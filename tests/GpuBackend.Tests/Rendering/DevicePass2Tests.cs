@@ -41,22 +41,24 @@ public sealed class DevicePass2Tests(SharedDevice shared, Xunit.Abstractions.ITe
                 new PrimitiveDesc { Path = "front", Kind = PrimitiveKind.Box, WorldFromLocal = Affine3.FromTrs(new Double3(40, -9, -4), new Double3(20, 30, 0), new Double3(4, 4, 4)) },
             ],
         };
-        Check(scene, refine, $"{name} with primitives, refinement {(refine ? "on" : "off")}");
+        Check(scene, refine, $"{name} with primitives, refinement {(refine ? "on" : "off")}", refine);
     }
 
     /// <summary>A metric scene with nothing to hit: the kernel runs each ray to its end, all of Pass-2 on the device.</summary>
     [Fact]
-    public void MetricSceneWithoutGeometryRunsPass2OnTheDevice() => Check(Scenes.Load("kerr-disk", 20, 14), true, "kerr-disk");
+    public void MetricSceneWithoutGeometryRunsPass2OnTheDevice() => Check(Scenes.Load("kerr-disk", 20, 14), true, "kerr-disk", false);
 
-    /// <summary>GRIN lenses in front of a mesh (mesh-lens, with its refinement and without) and of primitives (luneburg).</summary>
+    /// <summary>GRIN lenses in front of a mesh (mesh-lens, with its refinement and without) and of primitives (luneburg), and a flat Gordon medium (gordon-flow).</summary>
     [Theory]
-    [InlineData("mesh-lens", true)]
-    [InlineData("mesh-lens", false)]
-    [InlineData("luneburg", true)]
-    public void GrinSceneSplitsPass2AsTheCpuRefines(string name, bool refine) =>
-        Check(Scenes.Load(name, 20, 14), refine, $"{name}, refinement {(refine ? "on" : "off")}");
+    [InlineData("mesh-lens", true, true)]
+    [InlineData("mesh-lens", false, false)]
+    [InlineData("luneburg", true, true)]
+    [InlineData("gordon-flow", true, false)]
+    public void GrinSceneSplitsPass2AsTheCpuRefines(string name, bool refine, bool someRouted) =>
+        Check(Scenes.Load(name, 20, 14), refine, $"{name}, refinement {(refine ? "on" : "off")}", someRouted);
 
-    private void Check(SceneDescription scene, bool refine, string what)
+    /// <summary><paramref name="someRouted"/>: the scene at this size has rays that bend near a surface (the oracle must find some).</summary>
+    private void Check(SceneDescription scene, bool refine, string what, bool someRouted)
     {
         scene = scene with
         {
@@ -76,7 +78,7 @@ public sealed class DevicePass2Tests(SharedDevice shared, Xunit.Abstractions.ITe
         output.WriteLine($"{what}: device {stats.DevicePass2Rays}, host {stats.HostPass2Rays}, oracle {oracle.Routed[0]} of {stats.Rays} rays");
         Assert.Equal(oracle.Routed[0], stats.HostPass2Rays);
         Assert.True(stats.DevicePass2Rays > 0, $"{what}: the device searched no ray");
-        if (refine && snapshot.Instances.Count > 0) Assert.True(stats.HostPass2Rays > 0, $"{what}: no ray was routed to the host");
+        if (someRouted) Assert.True(stats.HostPass2Rays > 0, $"{what}: no ray was routed to the host");
         if (!refine) Assert.Equal(0, stats.HostPass2Rays);
     }
 

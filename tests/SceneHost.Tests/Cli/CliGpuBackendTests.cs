@@ -25,10 +25,17 @@ public class CliGpuBackendTests
         render["footprints"] = false;
         File.WriteAllText(copy, root.ToJsonString());
         string[] common = [copy, "--width", "24", "--height", "16"];
-        CliResult gpu = CliRunner.Run(["render", .. common, "-o", dir.File("gpu.png"), "--linear", dir.File("gpu.pfm"), "--backend", "gpu"]);
+        CliResult gpu = CliRunner.Run(["render", .. common, "-o", dir.File("gpu.png"), "--linear", dir.File("gpu.pfm"), "--stats", dir.File("gpu.json"), "--backend", "gpu"]);
         Assert.True(gpu.ExitCode == 0, gpu.ToString());
-        CliResult core = CliRunner.Run(["render", .. common, "-o", dir.File("core.png"), "--linear", dir.File("core.pfm"), "--backend", "core"]);
+        CliResult core = CliRunner.Run(["render", .. common, "-o", dir.File("core.png"), "--linear", dir.File("core.pfm"), "--stats", dir.File("core.json"), "--backend", "core"]);
         Assert.True(core.ExitCode == 0, core.ToString());
+        // Which Pass-2 ran: the gpu backend's split of the camera rays, in the stats file and the summary; none for core.
+        var stats = System.Text.Json.Nodes.JsonNode.Parse(File.ReadAllText(dir.File("gpu.json")))!;
+        long device = (long)stats["pass2"]!["device_rays"]!, host = (long)stats["pass2"]!["host_rays"]!;
+        Assert.Equal((long)stats["counters"]!["rays"]!, device + host);
+        Assert.Contains($"pass-2 on the device for {device} camera rays, on the host for {host} ", gpu.StdErr);
+        Assert.Null(System.Text.Json.Nodes.JsonNode.Parse(File.ReadAllText(dir.File("core.json")))!["pass2"]);
+        Assert.DoesNotContain("pass-2 on the device", core.StdErr);
         var backend = (XPrimeRay.GpuBackend.GpuRenderBackend)XPrimeRay.RendererCore.RenderBackends.BackendSelector.Create(
             XPrimeRay.RendererCore.RenderBackends.BackendMode.Gpu);
         if (backend.Device.IsCuda) return; // on a card the films agree within the tolerance GpuBackend.Tests states, not byte for byte
