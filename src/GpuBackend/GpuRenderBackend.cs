@@ -187,7 +187,7 @@ public sealed class GpuRenderBackend(GpuDevice device) : IRenderBackend
                 frame.Samples, Math.Min(backend.GrinSlotsPerRay, options.MaxSegmentsPerRay), options.MaxSegmentsPerRay);
             var source = new DeviceHitSource<GeodesicSegmentStart, RayOutcome, GeodesicHitLauncher<TMetric, TIntegrator>, GeodesicChainLauncher<TMetric, TIntegrator>>(
                 hitLauncher, chains, film.Width, frame.Samples);
-            DeviceBandLoop.RunSearched(bands, source, y0 => hitLauncher.FirstRay = launcher.FirstRay = (long)y0 * raysPerRow, film, frame.Sample0, frame.Samples,
+            DeviceBandLoop.Run(bands, source, y0 => hitLauncher.FirstRay = launcher.FirstRay = (long)y0 * raysPerRow, film, frame.Sample0, frame.Samples,
                 rowsPerBand, options, stats);
         }
     }

@@ -6,9 +6,10 @@ using XPrimeRay.RendererCore.Transport;
 namespace XPrimeRay.GpuBackend.Chains;
 
 /// <summary>
-/// One band's chains, traced on the device and handed to the CPU's deferred band renderer (<see cref="IChainSource{TStart}"/>):
-/// every ray asked for traced with <c>slots</c> segment slots, then the rays that needed more traced again with as many as
-/// the longest of them (each ray's transport is deterministic, so the second trace is the same ray).
+/// The chains of a band's rays that the device Pass-2 routed to the host, traced on the device and handed to the CPU's
+/// deferred band renderer (<see cref="IChainSource{TStart}"/>): every ray asked for traced with <c>slots</c> segment slots,
+/// then the rays that needed more traced again with as many as the longest of them (each ray's transport is deterministic,
+/// so the second trace is the same ray).
 /// </summary>
 public sealed class DeviceChainSource<TStart, TOutcome, TLauncher>(TLauncher launcher, int width, int samples, int slots, int maxSegmentsPerRay)
     : IChainSource<TStart>
@@ -19,17 +20,9 @@ public sealed class DeviceChainSource<TStart, TOutcome, TLauncher>(TLauncher lau
     private int[] _mainSlot = [], _overflowSlot = [];
     private int _row0;
 
-    /// <summary>Traces the <paramref name="rays"/> rays of the band starting at row <paramref name="row0"/> (ray = row·width·samples + px·samples + sample).</summary>
-    public void Trace(int row0, int rays)
-    {
-        int[] all = new int[rays];
-        for (int i = 0; i < rays; i++) all[i] = i;
-        Trace(row0, rays, all);
-    }
-
     /// <summary>
     /// Traces the band rays listed in <paramref name="only"/> (of the <paramref name="bandRays"/> of the band starting at row
-    /// <paramref name="row0"/>); <see cref="Append"/> then serves those rays only.
+    /// <paramref name="row0"/>; ray = row·width·samples + px·samples + sample); <see cref="Append"/> then serves those rays only.
     /// </summary>
     public void Trace(int row0, int bandRays, int[] only)
     {

@@ -48,7 +48,7 @@ internal sealed class GordonRenderer<TIntegrator>(GpuDevice device, SceneSnapsho
         var policy = DeviceRefinePolicy.Of(RefinePolicy.Of(snapshot, scalar.CanRetrace));
         var hits = new HitLauncher(device, frame, geometry, policy);
         var source = new DeviceHitSource<GeodesicSegmentStart, RayOutcome, HitLauncher, Launcher>(hits, chains, film.Width, spp);
-        DeviceBandLoop.RunSearched(bands, source, y0 => hits.Row0 = launcher.Row0 = y0, film, 0, spp, rowsPerBand, options, stats);
+        DeviceBandLoop.Run(bands, source, y0 => hits.Row0 = launcher.Row0 = y0, film, 0, spp, rowsPerBand, options, stats);
         return film;
     }
 

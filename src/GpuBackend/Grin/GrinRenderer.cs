@@ -44,7 +44,7 @@ internal sealed class GrinRenderer<TIntegrator>(GpuDevice device, SceneSnapshot 
         DeviceGeometry geometry = DeviceGeometryBuilder.Upload(device.Accelerator, snapshot, owner);
         var hits = new HitLauncher(device, frame, geometry, DeviceRefinePolicy.Of(RefinePolicy.Of(snapshot, transport.CanRetrace)));
         var source = new DeviceHitSource<RayState3, GrinOutcome, HitLauncher, Launcher>(hits, chains, film.Width, spp);
-        DeviceBandLoop.RunSearched(bands, source, y0 => hits.Row0 = launcher.Row0 = y0, film, 0, spp, rowsPerBand, options, stats);
+        DeviceBandLoop.Run(bands, source, y0 => hits.Row0 = launcher.Row0 = y0, film, 0, spp, rowsPerBand, options, stats);
         return film;
     }
 
