@@ -34,9 +34,10 @@ namespace XPrimeRay.GpuBackend;
 /// <see cref="BackendMode.Gpu"/>: the snapshot flattened into a <see cref="GeodesicFrame{TMetric, TIntegrator}"/>, every
 /// camera ray (pixel × sample) traced by <see cref="GeodesicKernel{TMetric, TIntegrator}"/> on the device in batches of
 /// <see cref="BatchRays"/>, and the outcomes shaded on the host in ray order (<see cref="EndShading"/>). Stages: "snapshot",
-/// "trace" (kernel, including upload and download) and "shade". A GRIN (Tier-0) scene runs Pass-1 on the device and the CPU's
-/// own deferred Pass-2 on the host (<see cref="GrinRenderer{TIntegrator}"/>), a Gordon-media scene likewise through
-/// <see cref="GordonRenderer{TIntegrator}"/>. Scenes outside <see cref="GpuSceneSupport"/> are refused.
+/// "trace" (kernel, including upload and download) and "shade". A metric scene with geometry, a GRIN (Tier-0) scene
+/// (<see cref="GrinRenderer{TIntegrator}"/>) and a Gordon-media scene (<see cref="GordonRenderer{TIntegrator}"/>) run Pass-1
+/// and Pass-2 on the device, the rays that need curved-hit refinement the CPU's own Pass-2 on the host, and every ray's
+/// shading on the host; <see cref="RenderStats.HostPass2Rays"/> counts the latter. Scenes outside <see cref="GpuSceneSupport"/> are refused.
 /// </summary>
 public sealed class GpuRenderBackend(GpuDevice device) : IRenderBackend
 {

@@ -15,7 +15,8 @@ namespace XPrimeRay.GpuBackend.Flattening;
 /// What the GPU backend renders, checked before any work: a scene it cannot render exactly as the CPU would is refused
 /// with what is unsupported and what to do instead (a setting that does not apply is an error, never ignored). Metric scenes
 /// without geometry run whole on the device; metric scenes with geometry, GRIN (Tier-0) scenes with analytic fields and
-/// flat Gordon media (transportModel GordonGeodesic, analytic velocities) run Pass-1 there and the CPU's own Pass-2 (geometry, every material) on the host.
+/// flat Gordon media (transportModel GordonGeodesic, analytic velocities) run Pass-1 and Pass-2 there, with the CPU's own
+/// Pass-2 for the rays that need curved-hit refinement and the CPU's shading (every material) on the host.
 /// </summary>
 public static class GpuSceneSupport
 {
@@ -52,7 +53,7 @@ public static class GpuSceneSupport
             throw Refuse("the debug overlay (--debug-pixel, --overlay) records segment chains on the CPU");
     }
 
-    /// <summary>A scene without a metric: the Tier-0 GRIN transport through analytic fields (Pass-1 on the device).</summary>
+    /// <summary>A scene without a metric: the Tier-0 GRIN transport through analytic fields (Pass-1 and Pass-2 on the device).</summary>
     private static void CheckGrin(SceneDescription scene)
     {
         RenderSettingsDesc r = scene.Render;

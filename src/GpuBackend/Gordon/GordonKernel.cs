@@ -13,7 +13,8 @@ namespace XPrimeRay.GpuBackend.Gordon;
 /// Pass-1 of a Gordon-media scene (<c>transportModel GordonGeodesic</c>), one camera ray per kernel thread: the camera ray
 /// (the CPU's jitter), its null launch in the Cartesian chart, then the CPU's own
 /// <see cref="GeodesicTransport{TMetric, TIntegrator}"/> (metric, DOPRI5, step control, straight runs between media boxes,
-/// envelope bounds) over the frame's device buffers, recording the segment chain for the host's Pass-2. A thread's result
+/// envelope bounds) over the frame's device buffers, recording the segment chain for the host's Pass-2 (<see cref="Trace"/>, for
+/// the rays the device Pass-2 routes there) or testing each segment on the device (<see cref="TraceHits"/>). A thread's result
 /// depends only on its ray, never on the launch's grouping or batching.
 /// </summary>
 public static class GordonKernel

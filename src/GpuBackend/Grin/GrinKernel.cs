@@ -10,7 +10,7 @@ namespace XPrimeRay.GpuBackend.Grin;
 /// <summary>
 /// Pass-1 of a GRIN (Tier-0) scene, one camera ray per kernel thread: the camera ray (the CPU's jitter), then the CPU's own
 /// <see cref="GrinTransport"/> (fields, integrator, step control, index jumps, envelope bounds) over the frame's device
-/// buffers, recording the segment chain for the host's Pass-2. A thread's result depends only on its ray, never on the
+/// buffers, recording the segment chain for the host's Pass-2 (of the rays the device Pass-2 routed there). A thread's result depends only on its ray, never on the
 /// launch's grouping or batching.
 /// </summary>
 public static class GrinKernel<TIntegrator> where TIntegrator : unmanaged, IIntegrator<GrinState>

@@ -28,11 +28,11 @@ public sealed class CpuAgreementTests(SharedDevice shared)
 {
     private static readonly string[] MetricNames = ["kerr-disk", "kerr-orbit-shot", "kerr-spiral-shot", "gargantua-disk", "gargantua-orbit", "gargantua-zamo", "wormhole"];
 
-    /// <summary>GRIN (Tier-0) scenes with analytic fields: Pass-1 on the device, the CPU's deferred Pass-2 on the host.</summary>
+    /// <summary>GRIN (Tier-0) scenes with analytic fields: Pass-1 and Pass-2 on the device, the routed rays' Pass-2 and all shading on the host.</summary>
     private static readonly string[] GrinNames = ["box-linear", "box-slab", "default", "eaton", "equirect", "fisheye", "gordon", "luneburg", "luneburg-flythrough", "mesh-lens",
         "optics", "sphere-exponential", "sphere-linear", "sphere-polynomial", "sphere-power"];
 
-    /// <summary>Flat Gordon media (transportModel GordonGeodesic): Pass-1 on the device, the CPU's deferred Pass-2 on the host.</summary>
+    /// <summary>Flat Gordon media (transportModel GordonGeodesic): Pass-1 and Pass-2 on the device, the routed rays' Pass-2 and all shading on the host.</summary>
     private static readonly string[] GordonNames = ["gordon-flow"];
 
     private static readonly string[] SupportedNames = [.. MetricNames, .. GrinNames, .. GordonNames];
@@ -94,7 +94,7 @@ public sealed class CpuAgreementTests(SharedDevice shared)
 
     /// <summary>
     /// A metric scene with geometry (spheres beside and behind the Kerr hole, a box in front, seen through its lensing):
-    /// Pass-1 on the device records each geodesic chain, the CPU's deferred Pass-2 tests and shades them on the host.
+    /// Pass-1 and Pass-2 on the device, the CPU's deferred Pass-2 over the chains of the rays it routes to the host, shading on the host.
     /// </summary>
     [Theory]
     [InlineData(MetricKind.Kerr)]
