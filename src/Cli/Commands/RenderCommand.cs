@@ -34,7 +34,7 @@ internal static class RenderCommand
         var exrType = new Option<string?>("--exr-precision") { Description = "half (default) or float: the precision of an .exr --linear image's R, G, B channels." };
         var tone = new Option<ToneCurve>("--tonemap") { Description = "Tone curve for the PNG: Clamp, Reinhard or AcesFitted.", DefaultValueFactory = _ => ToneCurve.AcesFitted, CustomParser = ValueArguments.Choice<ToneCurve> };
         var quiet = new Option<bool>("--quiet", "-q") { Description = "No progress bar or summary." };
-        var backend = new Option<string>("--backend") { Description = "core (task graph, all parallel), legacy (Pass-2 on one thread, as a host physics engine needs) or gpu (ILGPU kernels: CUDA, else the CPU accelerator; metric scenes, GRIN scenes with analytic fields and flat Gordon media; Pass-2 of scenes with geometry runs on the CPU).", DefaultValueFactory = _ => "core" };
+        var backend = new Option<string>("--backend") { Description = "core (task graph, all parallel), legacy (Pass-2 on one thread, as a host physics engine needs) or gpu (ILGPU kernels: CUDA, else the CPU accelerator; metric scenes, GRIN scenes with analytic fields and flat Gordon media; Pass-2 on the device, the rays that need curved-hit refinement on the CPU; shading on the CPU).", DefaultValueFactory = _ => "core" };
         var budget = new Option<double?>("--time-budget") { Description = "Stop after SECONDS with a valid progressive image (the sample passes finished so far).", CustomParser = r => ValueArguments.FiniteNumber(r) };
         var debugPixel = new Option<Double2Arg[]>("--debug-pixel") { Description = "Record the ray of pixel x,y for --overlay/--polylines; repeatable.", CustomParser = ParsePixels };
         var overlay = new Option<string?>("--overlay") { Description = "PNG of the image with the debug rays (green), hits (yellow) and hit normals (magenta) drawn on it." };
@@ -205,6 +205,7 @@ internal static class RenderCommand
         foreach (var v in o.Violations) Console.Error.WriteLine($"{(o.Config?.StrictInvariants == true ? "error" : "warning")}: invariant '{v.Check}' failed: {v.Detail}");
         Console.Error.WriteLine(string.Create(inv,
             $"rendered {o.Scene.Name}: {o.Film.Width}x{o.Film.Height}, {SamplesText(o)}, rows {o.Film.RowsDone}/{o.Film.Height} in {o.WallSeconds:F2} s — {s.Rays} rays, {s.Steps} steps, {s.Segments} segments, {s.Hits} hits"));
+        if (s.Pass2Summary is { } pass2) Console.Error.WriteLine(pass2);
         if (o.NanPixels > 0) Console.Error.WriteLine($"warning: {o.NanPixels} pixels had NaN radiance and were written black.");
         foreach (string f in o.WrittenFiles) Console.Error.WriteLine($"wrote {f}");
     }

@@ -33,6 +33,8 @@ public static class ArrivingDirection
         int material = snapshot.Instances.MaterialIndex[h.InstanceIndex];
         MaterialKind kind = snapshot.Materials.Kind.Length > material ? snapshot.Materials.Kind[material] : MaterialKind.Diffuse;
         if (kind is not (MaterialKind.Mirror or MaterialKind.Dielectric)) return chord;
-        return DielectricSurface.ArrivingTangent(snapshot.FieldSystem, Unsafe.As<TStart, RayState3>(ref pieceStart), h.Position);
+        ref RayState3 start = ref Unsafe.As<TStart, RayState3>(ref pieceStart);
+        // A search that did not keep the piece's state (none to rebuild the tangent from) leaves the chord.
+        return start.Direction == default ? chord : DielectricSurface.ArrivingTangent(snapshot.FieldSystem, start, h.Position);
     }
 }
