@@ -76,24 +76,45 @@ public sealed class TriangleBvh
         (BlasNode[] nodes, int[] slotTriangle, int depth) = tree;
         int n = slotTriangle.Length;
 
-        ReadOnlySpan<float> pos = mesh.Positions;
-        ReadOnlySpan<int> idx = mesh.Indices;
-        // Every element is written below (the spare lanes of the last group too).
-        float[] groups = GC.AllocateUninitializedArray<float>(WatertightBatch.FloatsFor(n));
-        for (int s = 0; s < n; s++)
+        float[] groups = GC.AllocateUninitializedArray<float>(WatertightBatch.FloatsFor(n)); // WriteCornerGroups writes every element
+        WriteCornerGroups(mesh.Positions, mesh.Indices, slotTriangle, groups);
+        return new TriangleBvh(mesh, nodes, groups, slotTriangle, depth, report);
+    }
+
+    /// <summary>
+    /// Writes the corners of every leaf slot into <see cref="WatertightBatch"/> groups of four slots, and zeros in the spare
+    /// lanes of the last group (finite, though never tested: queries mask them off). One group at a time, through refs:
+    /// computing <see cref="WatertightBatch.IndexOf"/> per float with bounds checks had cost 8 % of a build.
+    /// </summary>
+    [MethodImpl(MethodImplOptions.AggressiveOptimization)] // called once per build, loops over every triangle
+    private static void WriteCornerGroups(ReadOnlySpan<float> positions, ReadOnlySpan<int> indices, int[] slotTriangle, float[] groups)
+    {
+        int n = slotTriangle.Length;
+        ref float pos = ref MemoryMarshal.GetReference(positions);
+        ref int idx = ref MemoryMarshal.GetReference(indices);
+        ref int slots = ref MemoryMarshal.GetArrayDataReference(slotTriangle);
+        for (int g = 0; 4 * g < n; g++)
         {
-            int t = slotTriangle[s];
-            for (int c = 0; c < 3; c++)
+            ref float group = ref groups[WatertightBatch.IndexOf(4 * g, 0)]; // checked once per group: the group's 36 floats follow
+            for (int lane = 0; lane < 4; lane++)
             {
-                int v = 3 * idx[3 * t + c];
-                groups[WatertightBatch.IndexOf(s, 3 * c)] = pos[v];
-                groups[WatertightBatch.IndexOf(s, 3 * c + 1)] = pos[v + 1];
-                groups[WatertightBatch.IndexOf(s, 3 * c + 2)] = pos[v + 2];
+                int s = 4 * g + lane;
+                if (s >= n)
+                {
+                    for (int k = 0; k < 9; k++) Unsafe.Add(ref group, 4 * k + lane) = 0;
+                    continue;
+                }
+                // Indices were validated (Validate), so every read below is in range.
+                int t = Unsafe.Add(ref slots, s);
+                for (int c = 0; c < 3; c++)
+                {
+                    ref float v = ref Unsafe.Add(ref pos, 3 * Unsafe.Add(ref idx, 3 * t + c));
+                    Unsafe.Add(ref group, 12 * c + lane) = v;
+                    Unsafe.Add(ref group, 12 * c + 4 + lane) = Unsafe.Add(ref v, 1);
+                    Unsafe.Add(ref group, 12 * c + 8 + lane) = Unsafe.Add(ref v, 2);
+                }
             }
         }
-        for (int s = n; s < (n + 3) / 4 * 4; s++) // finite, though never tested: queries mask them off
-            for (int k = 0; k < 9; k++) groups[WatertightBatch.IndexOf(s, k)] = 0;
-        return new TriangleBvh(mesh, nodes, groups, slotTriangle, depth, report);
     }
 
     /// <summary>The mesh this BLAS indexes (triangle indices in hits refer to it).</summary>
