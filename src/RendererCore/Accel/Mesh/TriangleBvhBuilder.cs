@@ -31,6 +31,7 @@ namespace XPrimeRay.RendererCore.Accel.Mesh;
 internal sealed class TriangleBvhBuilder
 {
     private const int MaxBins = 16;
+    private const int TwoBinSetsFrom = 64; // items; below, clearing and merging a second set costs more than it saves
     private const float TraversalCost = 1f; // one box-pair test, relative to one triangle test
     private const float NoSplit = float.PositiveInfinity;
 
@@ -207,7 +208,7 @@ internal sealed class TriangleBvhBuilder
         if (count <= TriangleBvh.MinLeafSize) return 0;
 
         float nodeArea = HalfArea(range.Min, range.Max);
-        Span<Bin> bins = stackalloc Bin[3 * MaxBins];
+        Span<Bin> bins = stackalloc Bin[2 * 3 * MaxBins]; // two sets: see BestBinnedSplit
         int binCount = BinCount(count);
         (float cost, int axis, int plane, Vector128<float> lo, Vector128<float> scale) =
             BestBinnedSplit(start, count, range, bins, binCount);
@@ -278,11 +279,36 @@ internal sealed class TriangleBvhBuilder
         if (usable == Vector128<float>.Zero) return (NoSplit, -1, -1, lo, scale);
 
         var empty = new Bin { Min = Vector128.Create(float.PositiveInfinity), Max = Vector128.Create(float.NegativeInfinity) };
-        for (int b = 0; b < 3 * MaxBins; b++) bins[b] = empty;
+        for (int a = 0; a < 3; a++) // only the bins in use: most nodes are small and use 4–5 of the 16
+            for (int b = 0; b < binCount; b++) bins[a * MaxBins + b] = empty;
         ref Bin set = ref MemoryMarshal.GetReference(bins);
         ref PrimRef p = ref Unsafe.Add(ref MemoryMarshal.GetArrayDataReference(_refs), start);
         var last = Vector128.Create(binCount - 1);
-        for (int k = 0; k < count; k++) AddToBins(ref set, Unsafe.Add(ref p, k), lo, scale, last);
+        if (count < TwoBinSetsFrom)
+            for (int k = 0; k < count; k++) AddToBins(ref set, Unsafe.Add(ref p, k), lo, scale, last);
+        else
+        {
+            // Neighbouring items mostly fall into the same bins, so each update waits for the previous one's store;
+            // alternating two sets of bins halves that chain. Min, max and counts are exact, so merging the sets
+            // gives the same bins as one set.
+            ref Bin odd = ref Unsafe.Add(ref set, 3 * MaxBins);
+            for (int a = 0; a < 3; a++)
+                for (int b = 0; b < binCount; b++) Unsafe.Add(ref odd, a * MaxBins + b) = empty;
+            int k = 0;
+            for (; k + 1 < count; k += 2)
+            {
+                AddToBins(ref set, Unsafe.Add(ref p, k), lo, scale, last);
+                AddToBins(ref odd, Unsafe.Add(ref p, k + 1), lo, scale, last);
+            }
+            if (k < count) AddToBins(ref set, Unsafe.Add(ref p, k), lo, scale, last);
+            for (int a = 0; a < 3; a++)
+                for (int b = 0; b < binCount; b++)
+                {
+                    ref Bin x = ref bins[a * MaxBins + b];
+                    ref Bin y = ref Unsafe.Add(ref odd, a * MaxBins + b);
+                    x.Min = Min(x.Min, y.Min); x.Max = Max(x.Max, y.Max); x.Count += y.Count;
+                }
+        }
 
         float bestCost = NoSplit;
         int bestAxis = -1, bestPlane = -1;
