@@ -8,7 +8,8 @@ using XPrimeRay.RendererCore.Common;
 namespace XPrimeRay.SceneHost.Meshes;
 
 /// <summary>
-/// glTF 2.0 (.gltf with external or data-URI buffers, and .glb) through SharpGLTF: the default scene's node
+/// glTF 2.0 (.gltf with external or data-URI buffers, and .glb): <see cref="GltfFastReader"/> for what it covers
+/// (untextured triangle meshes, the common case), SharpGLTF for the rest. Either way: the default scene's node
 /// hierarchy flattened to world transforms (TRS or matrix, composed in double), every mesh primitive in
 /// triangles, strip or fan mode (points/lines are skipped and counted), POSITION / NORMAL / TEXCOORD_0,
 /// indexed or not, and pbrMetallicRoughness base colour and emissive factors and textures. glTF is
@@ -34,6 +35,13 @@ internal static class GltfImporter
         }
         ReadOnlyMemory<byte> json = GltfPreflight.Json(bytes, path, out bool isGlb);
         GltfPreflight.CheckReferences(json, path, isGlb);
+        if (GltfFastReader.TryRead(bytes, json, isGlb, path) is { } fast) return fast;
+        return ImportWithSharpGltf(path);
+    }
+
+    /// <summary>The SharpGLTF path, for files <see cref="GltfFastReader"/> does not cover (and for tests that compare the two).</summary>
+    internal static ImportedScene ImportWithSharpGltf(string path)
+    {
         // SharpGLTF's validation (TryFix repairs what exporters commonly get slightly wrong) catches far more
         // than we check, but names elements tersely. When it rejects a file, re-read it unvalidated and run our
         // own element-level checks: their message wins when they find the defect, SharpGLTF's otherwise.
@@ -69,9 +77,9 @@ internal static class GltfImporter
                 if (m is not null) meshes.Add(m);
             }
         var instances = new List<ImportedInstance>();
-        foreach ((Node node, Affine3 world, string nodePath) in GltfNodes.Flatten(model))
+        foreach ((int node, Affine3 world, string nodePath) in GltfNodes.Flatten(model))
         {
-            if (node.Mesh is not { } mesh) continue;
+            if (model.LogicalNodes[node].Mesh is not { } mesh) continue;
             foreach (MeshPrimitive primitive in mesh.Primitives)
                 if (meshOf[(mesh.LogicalIndex, primitive.LogicalIndex)] is var index and >= 0)
                     instances.Add(new ImportedInstance(index, world, nodePath));

@@ -96,15 +96,7 @@ internal static class GltfPreflight
             uriElement.ValueKind != JsonValueKind.String) return;
         string uri = uriElement.GetString()!;
         if (uri.StartsWith("data:", StringComparison.OrdinalIgnoreCase)) return;
-        string relative;
-        try { relative = Uri.UnescapeDataString(uri); }
-        catch (UriFormatException) { relative = uri; }
-        string resolved;
-        try { resolved = Path.GetFullPath(Path.Combine(directory, relative)); }
-        catch (Exception e) when (e is ArgumentException or NotSupportedException or PathTooLongException)
-        {
-            throw new MeshImportException(path, null, $"{kind} {index} has an unusable uri '{uri}'", e);
-        }
+        string resolved = Resolve(directory, uri) ?? throw new MeshImportException(path, null, $"{kind} {index} has an unusable uri '{uri}'");
         if (Files.ReferencePolicy.Violation(resolved, uri) is { } outside)
             throw new MeshImportException(path, null, $"{kind} {index}: {outside}");
         if (!File.Exists(resolved))
@@ -115,6 +107,16 @@ internal static class GltfPreflight
         if (length < requiredLength)
             throw new MeshImportException(path, null,
                 $"{kind} {index} '{uri}' has {length} bytes but the file declares byteLength {requiredLength} (truncated?)");
+    }
+
+    /// <summary>The full path a relative (percent-encoded) uri names beside the glTF file, or null when it names no usable path.</summary>
+    internal static string? Resolve(string directory, string uri)
+    {
+        string relative;
+        try { relative = Uri.UnescapeDataString(uri); }
+        catch (UriFormatException) { relative = uri; }
+        try { return Path.GetFullPath(Path.Combine(directory, relative)); }
+        catch (Exception e) when (e is ArgumentException or NotSupportedException or PathTooLongException) { return null; }
     }
 
     private static string FirstSentence(string message)

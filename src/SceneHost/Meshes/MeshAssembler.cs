@@ -28,6 +28,29 @@ internal static class MeshAssembler
         return mesh;
     }
 
+    /// <summary>
+    /// <see cref="Assemble(string, float[], List{int}, float[], float[], int, ImportStats)"/> over an index array the
+    /// caller hands over: degenerate triangles are dropped by compacting it in place, so a large mesh is not copied.
+    /// </summary>
+    public static ImportedMesh? Assemble(string name, float[] positions, int[] indices, float[]? normals, float[]? uvs,
+        int materialIndex, ImportStats stats)
+    {
+        int kept = 0;
+        for (int t = 0; t + 2 < indices.Length; t += 3)
+        {
+            int a = indices[t], b = indices[t + 1], c = indices[t + 2];
+            if (IsDegenerate(positions, a, b, c)) { stats.DegenerateTrianglesSkipped++; continue; }
+            indices[kept] = a; indices[kept + 1] = b; indices[kept + 2] = c;
+            kept += 3;
+        }
+        if (kept == 0) { stats.EmptyMeshesSkipped++; return null; }
+        var mesh = new ImportedMesh(name, positions, kept == indices.Length ? indices : indices[..kept], normals, uvs, materialIndex);
+        stats.Meshes++;
+        stats.Triangles += mesh.TriangleCount;
+        stats.Vertices += mesh.VertexCount;
+        return mesh;
+    }
+
     // The same test as RendererCore's TriangleMesh.Classify: the exact double cross product of float corners is zero.
     private static bool IsDegenerate(float[] p, int a, int b, int c)
     {
