@@ -54,7 +54,8 @@ public class ReaderFuzzTests
         load: path => MeshImporter.Import(path.EndsWith(".mtl") ? Path.ChangeExtension(path, ".obj") : path));
 
     [Fact]
-    public void GltfAndGlbFiles() => Fuzz("gltf", 120, Seed + 2, [("quad.gltf", Fixture("quad.gltf")), ("quad.glb", Fixture("quad.glb")), ("cube.gltf", Fixture("cube.gltf"))],
+    public void GltfAndGlbFiles() => Fuzz("gltf", 120, Seed + 2, [("quad.gltf", Fixture("quad.gltf")), ("quad.glb", Fixture("quad.glb")), ("cube.gltf", Fixture("cube.gltf")),
+        ("torus.glb", Repo("godot/models/torus.glb"))], // cube and torus take the fast reader, the textured quads SharpGLTF
         companions: [("cube.bin", Fixture("cube.bin")), ("tex2x2.png", Fixture("tex2x2.png"))],
         load: path => MeshImporter.Import(path));
 
