@@ -26,7 +26,7 @@ internal static class GltfFastReader
     /// <summary>The scene, or null when the file needs SharpGLTF.</summary>
     /// <exception cref="MeshImportException">An element-level defect the SharpGLTF path reports the same way (an index out
     /// of range, a NaN, a primitive without POSITION).</exception>
-    public static ImportedScene? TryRead(byte[] file, ReadOnlyMemory<byte> json, bool isGlb, string path)
+    public static ImportedScene? TryRead(GltfSource file, ReadOnlyMemory<byte> json, bool isGlb, string path)
     {
         try
         {
@@ -40,7 +40,7 @@ internal static class GltfFastReader
         }
     }
 
-    private static ImportedScene Read(JsonElement root, byte[] file, bool isGlb, string path)
+    private static ImportedScene Read(JsonElement root, GltfSource file, bool isGlb, string path)
     {
         JsonElement asset = root.TryGetProperty("asset", out JsonElement a) ? Object(a, "asset") : throw Decline("no asset");
         if (String(asset, "version") != "2.0" || Has(asset, "minVersion")) throw Decline("asset version");
@@ -49,7 +49,7 @@ internal static class GltfFastReader
 
         var stats = new ImportStats();
         List<ImportedMaterial> materials = Materials(root);
-        var buffers = new GltfBuffers(root, file, isGlb, path);
+        using var buffers = new GltfBuffers(root, file, isGlb, path);
         JsonElement[] meshes = Items(root, "meshes");
         var meshList = new List<ImportedMesh>();
         var meshOf = new List<int[]>(); // glTF mesh → its primitives' indices in meshList, −1 where skipped

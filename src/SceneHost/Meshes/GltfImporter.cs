@@ -19,8 +19,8 @@ internal static class GltfImporter
 {
     public static ImportedScene Import(string path)
     {
-        byte[] bytes;
-        try { bytes = Files.InputFile.ReadAllBytes(path, Files.InputLimits.MeshFileBytes, "glTF file"); }
+        GltfSource source;
+        try { source = GltfSource.Open(path, "glTF file"); }
         catch (Exception e) when (e is FileNotFoundException or DirectoryNotFoundException)
         {
             throw new MeshImportException(path, null, "the glTF file does not exist", e);
@@ -33,9 +33,12 @@ internal static class GltfImporter
         {
             throw new MeshImportException(path, null, $"cannot read the glTF file: {e.Message}", e);
         }
-        ReadOnlyMemory<byte> json = GltfPreflight.Json(bytes, path, out bool isGlb);
-        GltfPreflight.CheckReferences(json, path, isGlb);
-        if (GltfFastReader.TryRead(bytes, json, isGlb, path) is { } fast) return fast;
+        using (source)
+        {
+            ReadOnlyMemory<byte> json = GltfPreflight.Json(source.Head, source.Length, path, out bool isGlb);
+            GltfPreflight.CheckReferences(json, path, isGlb);
+            if (GltfFastReader.TryRead(source, json, isGlb, path) is { } fast) return fast;
+        }
         return ImportWithSharpGltf(path);
     }
 

@@ -16,39 +16,42 @@ internal static class GltfPreflight
     private const uint JsonChunk = 0x4E4F534A;     // "JSON"
     private const uint BinChunk = 0x004E4942;      // "BIN\0"
 
-    /// <summary>The JSON text of a .gltf, or of a .glb's JSON chunk.</summary>
-    public static ReadOnlyMemory<byte> Json(byte[] file, string path, out bool isGlb)
+    /// <summary>
+    /// The JSON text of a .gltf, or of a .glb's JSON chunk, from <paramref name="head"/> (the whole file, or a .glb's
+    /// <see cref="GltfSource.Head"/>) and the file's length.
+    /// </summary>
+    public static ReadOnlyMemory<byte> Json(byte[] head, long fileLength, string path, out bool isGlb)
     {
-        isGlb = file.Length >= 4 && BinaryPrimitives.ReadUInt32LittleEndian(file) == GlbMagic;
+        isGlb = head.Length >= 4 && BinaryPrimitives.ReadUInt32LittleEndian(head) == GlbMagic;
         if (!isGlb)
         {
             if (path.EndsWith(".glb", StringComparison.OrdinalIgnoreCase))
                 throw new MeshImportException(path, null, "not a binary glTF: the file does not start with 'glTF'");
-            return file;
+            return head;
         }
-        if (file.Length < 20)
-            throw new MeshImportException(path, null, $"truncated .glb: {file.Length} bytes, less than the 12-byte header and one chunk header");
-        uint version = BinaryPrimitives.ReadUInt32LittleEndian(file.AsSpan(4));
+        if (fileLength < 20)
+            throw new MeshImportException(path, null, $"truncated .glb: {fileLength} bytes, less than the 12-byte header and one chunk header");
+        uint version = BinaryPrimitives.ReadUInt32LittleEndian(head.AsSpan(4));
         if (version != 2)
             throw new MeshImportException(path, null, $"glTF container version {version} is not supported (only 2)");
-        uint declared = BinaryPrimitives.ReadUInt32LittleEndian(file.AsSpan(8));
-        if (declared > file.Length)
-            throw new MeshImportException(path, null, $"truncated .glb: the header declares {declared} bytes but the file has {file.Length}");
-        uint jsonLength = BinaryPrimitives.ReadUInt32LittleEndian(file.AsSpan(12));
-        uint jsonType = BinaryPrimitives.ReadUInt32LittleEndian(file.AsSpan(16));
+        uint declared = BinaryPrimitives.ReadUInt32LittleEndian(head.AsSpan(8));
+        if (declared > fileLength)
+            throw new MeshImportException(path, null, $"truncated .glb: the header declares {declared} bytes but the file has {fileLength}");
+        uint jsonLength = BinaryPrimitives.ReadUInt32LittleEndian(head.AsSpan(12));
+        uint jsonType = BinaryPrimitives.ReadUInt32LittleEndian(head.AsSpan(16));
         if (jsonType != JsonChunk)
             throw new MeshImportException(path, null, "malformed .glb: the first chunk is not the JSON chunk");
         if (20L + jsonLength > declared)
             throw new MeshImportException(path, null, $"truncated .glb: the JSON chunk declares {jsonLength} bytes but only {declared - 20} follow");
         long next = 20L + jsonLength;
-        if (next + 8 <= declared)
+        if (next + 8 <= declared) // then the head holds the BIN chunk's header: it has 28 + jsonLength bytes, or the whole file
         {
-            uint binLength = BinaryPrimitives.ReadUInt32LittleEndian(file.AsSpan((int)next));
-            uint binType = BinaryPrimitives.ReadUInt32LittleEndian(file.AsSpan((int)next + 4));
+            uint binLength = BinaryPrimitives.ReadUInt32LittleEndian(head.AsSpan((int)next));
+            uint binType = BinaryPrimitives.ReadUInt32LittleEndian(head.AsSpan((int)next + 4));
             if (binType == BinChunk && next + 8 + binLength > declared)
                 throw new MeshImportException(path, null, $"truncated .glb: the BIN chunk declares {binLength} bytes but only {declared - next - 8} follow");
         }
-        return file.AsMemory(20, (int)jsonLength);
+        return head.AsMemory(20, (int)jsonLength);
     }
 
     /// <summary>Parses the JSON and checks every external buffer and image it names.</summary>

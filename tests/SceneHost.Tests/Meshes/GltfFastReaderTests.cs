@@ -87,16 +87,16 @@ public class GltfFastReaderTests
     /// <summary>Reads <paramref name="file"/> both ways and asserts the same outcome; says which reader <see cref="MeshImporter"/> uses.</summary>
     private static Reader Compare(string file)
     {
-        byte[] bytes = File.ReadAllBytes(file);
+        using GltfSource source = GltfSource.Open(file, "glTF file");
         ReadOnlyMemory<byte> json;
         bool isGlb;
         try
         {
-            json = GltfPreflight.Json(bytes, file, out isGlb);
+            json = GltfPreflight.Json(source.Head, source.Length, file, out isGlb);
             GltfPreflight.CheckReferences(json, file, isGlb);
         }
         catch (MeshImportException) { return Reader.Preflight; } // refused before either reader runs
-        (ImportedScene? fast, string? fastError) = Outcome(() => GltfFastReader.TryRead(bytes, json, isGlb, file));
+        (ImportedScene? fast, string? fastError) = Outcome(() => GltfFastReader.TryRead(source, json, isGlb, file));
         (ImportedScene? sharp, string? sharpError) = Outcome(() => GltfImporter.ImportWithSharpGltf(file));
         if (fast is null && fastError is null) return Reader.SharpGltf; // declined
         Assert.Equal(sharpError, fastError);
