@@ -76,7 +76,7 @@ public sealed class TriangleBvh
         (BlasNode[] nodes, int[] slotTriangle, int depth) = tree;
         int n = slotTriangle.Length;
 
-        float[] groups = GC.AllocateUninitializedArray<float>(WatertightBatch.FloatsFor(n)); // WriteCornerGroups writes every element
+        float[] groups = LargeArrays.Allocate<float>(WatertightBatch.FloatsFor(n)); // WriteCornerGroups writes every element
         WriteCornerGroups(mesh.Positions, mesh.Indices, slotTriangle, groups);
         return new TriangleBvh(mesh, nodes, groups, slotTriangle, depth, report);
     }

@@ -79,6 +79,8 @@ internal sealed class TriangleBvhBuilder
         _n = n;
         _refs = ArrayPool<PrimRef>.Shared.Rent(n);
         _temp = ArrayPool<BlasNode>.Shared.Rent(2 * n - 1);
+        LargeArrays.Advise(_refs); // fresh on a process's first build: fault them in 2 MiB at a time
+        LargeArrays.Advise(_temp);
         _parallel = new ParallelOptions { MaxDegreeOfParallelism = options.MaxDegreeOfParallelism };
         _parallelThreshold = Math.Max(2, options.ParallelThreshold);
     }
@@ -426,7 +428,7 @@ internal sealed class TriangleBvhBuilder
     [MethodImpl(MethodImplOptions.AggressiveOptimization)]
     private BlasNode[] Pack(int nodeCount)
     {
-        BlasNode[] output = GC.AllocateUninitializedArray<BlasNode>(nodeCount); // the walk writes every slot
+        BlasNode[] output = LargeArrays.Allocate<BlasNode>(nodeCount); // the walk writes every slot
         // Each interior node pops one entry and pushes two, so the stack never exceeds MaxDepth + 2.
         Span<int> pendingTemp = stackalloc int[TriangleBvh.MaxDepth + 2];
         Span<int> pendingOut = stackalloc int[TriangleBvh.MaxDepth + 2];

@@ -40,8 +40,8 @@ public sealed class TriangleMesh
             throw new ArgumentException($"normals must be empty or hold 3 × {vertices} values", nameof(normals));
         if (!uvs.IsEmpty && uvs.Length != 2 * vertices)
             throw new ArgumentException($"uvs must be empty or hold 2 × {vertices} values", nameof(uvs));
-        _positions = positions.ToArray();
-        _indices = indices.ToArray();
+        _positions = LargeArrays.Copy(positions); // large meshes: 2 MiB pages, see LargeArrays
+        _indices = LargeArrays.Copy(indices);
         _normals = normals.ToArray();
         _uvs = uvs.ToArray();
     }
