@@ -4,6 +4,7 @@ using System.Collections.Generic;
 using System.IO;
 using System.Runtime.InteropServices;
 using System.Text.Json;
+using XPrimeRay.RendererCore.Accel.Mesh;
 using static XPrimeRay.SceneHost.Meshes.GltfJson;
 
 namespace XPrimeRay.SceneHost.Meshes;
@@ -48,7 +49,7 @@ internal sealed class GltfBuffers : IDisposable
     public float[] Vectors(int accessor, int dims)
     {
         (Bytes buffer, long start, int count, int stride) = Elements(accessor, dims == 3 ? "VEC3" : "VEC2", Float, 4 * dims);
-        float[] result = GC.AllocateUninitializedArray<float>(dims * count); // every element written below
+        float[] result = LargeArrays.Allocate<float>(dims * count); // every element written below; 2 MiB pages when large
         if (stride == 4 * dims) Copy(buffer, start, MemoryMarshal.AsBytes(result.AsSpan()));
         else
         {
@@ -65,7 +66,7 @@ internal sealed class GltfBuffers : IDisposable
         int componentType = (int)Integer(Accessor(accessor), "componentType", -1);
         int size = componentType switch { UnsignedByte => 1, UnsignedShort => 2, UnsignedInt => 4, _ => throw Decline("index component type") };
         (Bytes buffer, long start, int count, int stride) = Elements(accessor, "SCALAR", componentType, size);
-        int[] result = GC.AllocateUninitializedArray<int>(count); // every element written below
+        int[] result = LargeArrays.Allocate<int>(count); // every element written below; 2 MiB pages when large
         if (size == 4 && stride == 4) { Copy(buffer, start, MemoryMarshal.AsBytes(result.AsSpan())); return result; }
         byte[] range = Range(buffer, start, count, stride, size);
         for (int i = 0; i < count; i++)

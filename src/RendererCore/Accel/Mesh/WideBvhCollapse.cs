@@ -22,7 +22,8 @@ internal sealed class WideBvhCollapse
     {
         // Node 0 on a 64-byte boundary, so every node covers four whole cache lines; the exact size is known
         // from a first pass, so the nodes are written once, in place.
-        _out = LargeArrays.Allocate<float>(WideBvh.NodeFloats * nodes + 16);
+        _out = GC.AllocateUninitializedArray<float>(WideBvh.NodeFloats * nodes + 16, pinned: true); // pinned whatever its size: _base depends on its address
+        LargeArrays.Advise(_out);
         int misalign = (int)((nuint)Unsafe.AsPointer(ref MemoryMarshal.GetArrayDataReference(_out)) % 64);
         _base = misalign == 0 ? 0 : (64 - misalign) / sizeof(float);
     }
