@@ -30,7 +30,7 @@ internal static class GltfFastReader
     {
         try
         {
-            using JsonDocument doc = JsonDocument.Parse(json, new JsonDocumentOptions { MaxDepth = 256 });
+            using var doc = JsonDocument.Parse(json, new JsonDocumentOptions { MaxDepth = 256 });
             return Read(Object(doc.RootElement, "the document"), file, isGlb, path);
         }
         catch (MeshImportException) { throw; }
@@ -163,11 +163,11 @@ internal static class GltfFastReader
     {
         JsonElement[] items = Items(root, "nodes");
         int n = items.Length;
-        var children = new int[n][];
-        var names = new string?[n];
+        int[][] children = new int[n][];
+        string?[] names = new string?[n];
         var locals = new Affine3[n];
-        var mesh = new int[n];
-        var parent = new int[n];
+        int[] mesh = new int[n];
+        int[] parent = new int[n];
         Array.Fill(parent, -1);
         for (int i = 0; i < n; i++)
         {

@@ -14,8 +14,8 @@ internal static class GltfNodes
     public static List<(int Node, Affine3 World, string Path)> Flatten(ModelRoot model)
     {
         IReadOnlyList<Node> nodes = model.LogicalNodes;
-        var children = new int[nodes.Count][];
-        var names = new string?[nodes.Count];
+        int[][] children = new int[nodes.Count][];
+        string?[] names = new string?[nodes.Count];
         var locals = new Affine3[nodes.Count];
         for (int i = 0; i < nodes.Count; i++)
         {
@@ -62,7 +62,7 @@ internal static class GltfNodes
     /// <summary>A scene-less file: every node that is nobody's child is a root (the glTF spec leaves this to the application).</summary>
     public static IEnumerable<int> RootsWithoutScene(IReadOnlyList<int[]> children)
     {
-        var isChild = new bool[children.Count];
+        bool[] isChild = new bool[children.Count];
         foreach (int[] kids in children)
             foreach (int k in kids) isChild[k] = true;
         for (int i = 0; i < children.Count; i++)

@@ -5,8 +5,8 @@ using System.Linq;
 using System.Runtime.InteropServices;
 using System.Text;
 using XPrimeRay.SceneHost.Meshes;
-using XPrimeRay.SceneHost.Tests.SceneFile;
 using XPrimeRay.SceneHost.Tests.Output;
+using XPrimeRay.SceneHost.Tests.SceneFile;
 using Xunit;
 
 namespace XPrimeRay.SceneHost.Tests.Meshes;
@@ -87,7 +87,7 @@ public class GltfFastReaderTests
     /// <summary>Reads <paramref name="file"/> both ways and asserts the same outcome; says which reader <see cref="MeshImporter"/> uses.</summary>
     private static Reader Compare(string file)
     {
-        using GltfSource source = GltfSource.Open(file, "glTF file");
+        using var source = GltfSource.Open(file, "glTF file");
         ReadOnlyMemory<byte> json;
         bool isGlb;
         try

@@ -292,7 +292,8 @@ internal sealed class TriangleBvhBuilder
         {
             // Neighbouring items mostly fall into the same bins, so each update waits for the previous one's store;
             // alternating two sets of bins halves that chain. Min, max and counts are exact, so merging the sets
-            // gives the same bins as one set.
+            // gives the same bins as one set (up to which of +0 and −0 a bound keeps where a bin holds both: minps
+            // returns its second operand on equal inputs, and no comparison of the slab tests tells them apart).
             ref Bin odd = ref Unsafe.Add(ref set, 3 * MaxBins);
             for (int a = 0; a < 3; a++)
                 for (int b = 0; b < binCount; b++) Unsafe.Add(ref odd, a * MaxBins + b) = empty;
