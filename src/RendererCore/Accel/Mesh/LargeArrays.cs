@@ -19,13 +19,13 @@ public static partial class LargeArrays
     private static bool _unavailable = !OperatingSystem.IsLinux();
 
     /// <summary>
-    /// An uninitialised array; one of at least 4 MiB is pinned (so its pages stay where they were advised) and advised as
-    /// above, a smaller one is a plain array.
+    /// An uninitialised array, advised as above. Not pinned: large arrays live on the large-object heap, which is not
+    /// compacted unless asked to (and a moved array only loses the advice); a pinned one would come from the pinned-object
+    /// heap, whose freed memory later builds reused less readily (their best-of-5 one-thread build went 0.10 → 0.12 s CPU).
     /// </summary>
     public static T[] Allocate<T>(int length) where T : unmanaged
     {
-        if (length * (long)Unsafe.SizeOf<T>() < 2 * (long)HugePage) return GC.AllocateUninitializedArray<T>(length);
-        T[] array = GC.AllocateUninitializedArray<T>(length, pinned: true);
+        T[] array = GC.AllocateUninitializedArray<T>(length);
         Advise(array);
         return array;
     }
