@@ -170,8 +170,8 @@ public static class ConfigResolver
         if (atlas is not null)
         {
             values["atlas.compositing"] = atlas.Compositing == AtlasCompositing.Film ? I(atlas.FilmWidth) + "x" + I(atlas.FilmHeight) + " film" : "perRay";
-            // Unset, the passage is chosen here from the scene's geometry, so the banner, stats and hash name what runs.
-            (AtlasPassage passage, string why) = Snapshot.AtlasPassageChoice.Choose(scene with { Atlas = atlas });
+            // Unset, the passage is chosen here from the scene's geometry and the resolved SoftGate, so the banner, stats and hash name what runs.
+            (AtlasPassage passage, string why) = Snapshot.AtlasPassageChoice.Choose(scene with { Atlas = atlas, Render = r });
             atlas = atlas with { Passage = passage };
             values["atlas.passage"] = (passage == AtlasPassage.Tabled ? "tabled" : "integrated") + (why == "set" ? "" : $" ({why})");
         }

@@ -66,8 +66,8 @@ public sealed class ThroatComposite
                 };
                 SceneSnapshot view = snapshot.WithCamera(camera);
                 var film = new FilmBuffer(camera.Width, camera.Height);
-                var bands = new BandRenderer<MouthFilmTransport<CompactFlareProfile, DormandPrince5<RayState4>>, RayState3, AtlasGeometryQueryProvider>(
-                    view, AtlasTransportSelector.ForMouthFilm(atlas, graph, w, side), geometry, film, maxSegmentsPerRay);
+                var bands = new BandRenderer<MouthFilmTransport<CompactFlareProfile, DormandPrince5<RayState4>>, AtlasSegmentStart, AtlasGeometryQueryProvider>(
+                    view, AtlasTransportSelector.ForMouthFilm(atlas, graph, w, side, snapshot.Atlas.OccupiedMouths), geometry, film, maxSegmentsPerRay);
                 var stats = new RenderStats();
                 FrameRenderer.Render(bands, view, new RenderOptions { Threads = threads, MaxSegmentsPerRay = maxSegmentsPerRay }, stats);
                 rays += (long)camera.Width * camera.Height;

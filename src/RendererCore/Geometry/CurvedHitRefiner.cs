@@ -27,7 +27,7 @@ public struct CurvedHitRefiner<TTransport, TStart, TGeometry> : ISegmentSink, IS
     private readonly TTransport _transport;
     private readonly TGeometry _geometry;
     private readonly double _tau;
-    private readonly int _depth;
+    private readonly int _depth, _geometryUniverses;
     private TStart _pending;
     private double _traveledA;
 
@@ -41,9 +41,10 @@ public struct CurvedHitRefiner<TTransport, TStart, TGeometry> : ISegmentSink, IS
     public TStart HitPieceState;
     public long SubChords, Unresolved, Steps;
 
-    public CurvedHitRefiner(TTransport transport, TGeometry geometry, double tau, int depth, double traveledA)
+    /// <summary>A refiner of one piece at <paramref name="depth"/>; pieces in universes 0 … <paramref name="geometryUniverses"/> − 1 are tested (an atlas's universes each have geometry; a lone wormhole's far side has none).</summary>
+    public CurvedHitRefiner(TTransport transport, TGeometry geometry, double tau, int depth, double traveledA, int geometryUniverses = 1)
     {
-        _transport = transport; _geometry = geometry; _tau = tau; _depth = depth; _traveledA = traveledA;
+        _transport = transport; _geometry = geometry; _tau = tau; _depth = depth; _traveledA = traveledA; _geometryUniverses = geometryUniverses;
         _pending = default; Hit = false; HitInfo = default; PathToHit = -1; HitPiece = default; HitPieceState = default;
         SubChords = Unresolved = Steps = 0;
     }
@@ -54,9 +55,9 @@ public struct CurvedHitRefiner<TTransport, TStart, TGeometry> : ISegmentSink, IS
 
     /// <summary>Refines one chain segment from its start state; true with the hit when the path meets a surface.</summary>
     public static bool Refine(in TTransport transport, in TGeometry geometry, double tau, in TStart start, in RaySeg segment,
-        double traveledA, out CurvedHitRefiner<TTransport, TStart, TGeometry> result)
+        double traveledA, out CurvedHitRefiner<TTransport, TStart, TGeometry> result, int geometryUniverses = 1)
     {
-        result = new CurvedHitRefiner<TTransport, TStart, TGeometry>(transport, geometry, tau, 0, traveledA);
+        result = new CurvedHitRefiner<TTransport, TStart, TGeometry>(transport, geometry, tau, 0, traveledA, geometryUniverses);
         double length = segment.TraveledB - traveledA;
         TransportResult r = transport.Retrace(in start, length, length / PiecesFor(segment.RadiusBound, tau), ref result);
         result.Steps += r.Steps;
@@ -68,9 +69,9 @@ public struct CurvedHitRefiner<TTransport, TStart, TGeometry> : ISegmentSink, IS
     public bool Accept(in RaySeg piece)
     {
         double length = piece.TraveledB - _traveledA;
-        if (!piece.InSceneUniverse)
+        if (piece.Universe >= _geometryUniverses)
         {
-            // Past a wormhole's throat: the scene's geometry is not there.
+            // Past a lone wormhole's throat: the scene's geometry is not there.
             _traveledA = piece.TraveledB;
             return true;
         }
@@ -78,7 +79,7 @@ public struct CurvedHitRefiner<TTransport, TStart, TGeometry> : ISegmentSink, IS
         {
             if (_depth < MaxDepth)
             {
-                var child = new CurvedHitRefiner<TTransport, TStart, TGeometry>(_transport, _geometry, _tau, _depth + 1, _traveledA);
+                var child = new CurvedHitRefiner<TTransport, TStart, TGeometry>(_transport, _geometry, _tau, _depth + 1, _traveledA, _geometryUniverses);
                 TransportResult r = _transport.Retrace(in _pending, length, length / PiecesFor(piece.RadiusBound, _tau), ref child);
                 SubChords += child.SubChords; Unresolved += child.Unresolved; Steps += child.Steps + r.Steps;
                 if (child.Hit)

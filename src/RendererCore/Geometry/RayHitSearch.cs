@@ -64,7 +64,7 @@ public struct RayHitSearch<TTransport, TStart, TGeometry>
         if (curved && Tally.RowLeft > 0 && Tally.PixelLeft > 0)
         {
             Tally.RowLeft--; Tally.PixelLeft--; Tally.Refined++;
-            found = CurvedHitRefiner<TTransport, TStart, TGeometry>.Refine(_transport, _geometry, _tau, start, seg, traveledA, out var r);
+            found = CurvedHitRefiner<TTransport, TStart, TGeometry>.Refine(_transport, _geometry, _tau, start, seg, traveledA, out var r, _geometryUniverses);
             Tally.SubChords += r.SubChords; Tally.Unresolved += r.Unresolved; Tally.Steps += r.Steps;
             h = r.HitInfo;
             if (found) { pathToHit = r.PathToHit; direction = r.HitPiece.B - r.HitPiece.A; pieceStart = r.HitPiece.A; pieceState = r.HitPieceState; }

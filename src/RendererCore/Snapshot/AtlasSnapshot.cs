@@ -9,9 +9,18 @@ public sealed class AtlasSnapshot
 {
     private readonly SceneSnapshot[] _children;
 
-    private AtlasSnapshot(AtlasDesc desc, SceneSnapshot[] children) { Desc = desc; _children = children; }
+    private AtlasSnapshot(AtlasDesc desc, SceneSnapshot[] children, bool[] occupied) { Desc = desc; _children = children; _occupied = occupied; }
+
+    private readonly bool[] _occupied;
 
     public AtlasDesc Desc { get; }
+
+    /// <summary>
+    /// Per mouth (index 2·wormhole for mouth A, + 1 for B): whether an object reaches into its ball
+    /// (<see cref="AtlasPassageChoice.OccupiedMouths"/>; every mouth when built from the atlas alone, without the root scene's objects).
+    /// A copy.
+    /// </summary>
+    public bool[] OccupiedMouths => (bool[])_occupied.Clone();
     public int UniverseCount => _children.Length + 1;
 
     /// <summary>Universe <paramref name="universe"/>'s snapshot: <paramref name="root"/> for 0, else the child scene's.</summary>
@@ -28,11 +37,13 @@ public sealed class AtlasSnapshot
     public static AtlasSnapshot Build(SceneDescription root, int maxThreads = -1)
     {
         AtlasDesc desc = root.Atlas ?? throw new ArgumentException("the scene has no atlas", nameof(root));
-        return Build(desc with { Passage = AtlasPassageChoice.Choose(root).Passage }, maxThreads);
+        return Build(desc with { Passage = AtlasPassageChoice.Choose(root).Passage }, maxThreads, AtlasPassageChoice.OccupiedMouths(root));
     }
 
     /// <exception cref="SnapshotBuildException">A universe holds an atlas of its own, a metric (all universes are declared by the root, and are flat) or point lights.</exception>
-    public static AtlasSnapshot Build(AtlasDesc desc, int maxThreads = -1)
+    public static AtlasSnapshot Build(AtlasDesc desc, int maxThreads = -1) => Build(desc, maxThreads, null);
+
+    private static AtlasSnapshot Build(AtlasDesc desc, int maxThreads, bool[]? occupied)
     {
         for (int i = 0; i < desc.Universes.Count; i++)
         {
@@ -45,6 +56,7 @@ public sealed class AtlasSnapshot
                 throw new SnapshotBuildException($"atlas/universes/{i + 1}", $"universe {i + 1} ('{desc.Universes[i].Name}') has {desc.Universes[i].Light.Points.Count} point light(s), but an atlas scene's rays start only from the camera, "
                     + "so nothing would cast their shadows; remove its 'light.points' and light it with its directional light");
         }
-        return new AtlasSnapshot(desc, desc.Universes.Select(u => SnapshotBuilder.Build(u, null, maxThreads)).ToArray());
+        occupied ??= Enumerable.Repeat(true, 2 * desc.Wormholes.Count).ToArray();
+        return new AtlasSnapshot(desc, desc.Universes.Select(u => SnapshotBuilder.Build(u, null, maxThreads)).ToArray(), occupied);
     }
 }

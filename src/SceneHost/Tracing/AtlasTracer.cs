@@ -21,10 +21,10 @@ internal static class AtlasTracer
         WormholeAtlasTransport<CompactFlareProfile, DormandPrince5<RayState4>> transport = AtlasTransportSelector.Build(snapshot, allowCompositing: false);
         var policy = RefinePolicy.Of(snapshot, transport.CanRetrace);
         var segments = new List<RaySeg>();
-        var sink = new RefinedFirstHitSink<WormholeAtlasTransport<CompactFlareProfile, DormandPrince5<RayState4>>, RayState3, AtlasGeometryQueryProvider, SegmentListSink>(
+        var sink = new RefinedFirstHitSink<WormholeAtlasTransport<CompactFlareProfile, DormandPrince5<RayState4>>, AtlasSegmentStart, AtlasGeometryQueryProvider, SegmentListSink>(
             new(transport, new AtlasGeometryQueryProvider(snapshot), policy, policy.SingleRay), new SegmentListSink(segments));
         var log = new CrossingList { Crossings = [] };
-        AtlasResult result = transport.Trace(start, transport.StartUniverse, ref sink, ref log);
+        AtlasResult result = transport.Trace(start, transport.StartUniverse, ref sink, ref log, ref sink);
         bool hit = sink.Search.Hit;
         int hitUniverse = sink.Search.HitUniverse;
         SceneSnapshot hitScene = snapshot.Atlas!.Universe(snapshot, hitUniverse);

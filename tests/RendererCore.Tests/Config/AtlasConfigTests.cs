@@ -30,7 +30,10 @@ public class AtlasConfigTests
         Assert.Equal("integrated", integratedFilm.Values["atlas.passage"]);
     }
 
-    /// <summary>Unset, the passage is tabled unless an object reaches into a mouth's ball (radius ρ + w/2 = 1.5 here, at the origin).</summary>
+    /// <summary>
+    /// Unset, the passage is tabled unless an object reaches into a mouth's ball (radius ρ + w/2 = 1.5 here, at the origin)
+    /// and curved-hit refinement is off; with it on (the default) the tabled path is re-integrated there instead.
+    /// </summary>
     [Fact]
     public void UnsetPassageIsChosenFromTheGeometryAndNamed()
     {
@@ -44,8 +47,11 @@ public class AtlasConfigTests
             Primitives = [new PrimitiveDesc { Path = "ball", Kind = PrimitiveKind.Sphere, WorldFromLocal = Affine3.Translation(new Double3(x, 0, 0)) }],
         };
         EffectiveConfig inside = Resolve(Near(2.4), new AtlasOverrides());
-        Assert.Equal("integrated (auto: ball reaches into a mouth's ball)", inside.Values["atlas.passage"]);
-        Assert.Equal(AtlasPassage.Integrated, inside.Scene.Atlas!.Passage);
+        Assert.Equal("tabled (auto: ball reaches into a mouth's ball, whose tabled path is re-integrated where it can touch a surface)", inside.Values["atlas.passage"]);
+        Assert.Equal(AtlasPassage.Tabled, inside.Scene.Atlas!.Passage);
+        EffectiveConfig unrefined = Resolve(Near(2.4) with { Render = new RenderSettingsDesc { RefineRelativeTolerance = 0 } }, new AtlasOverrides());
+        Assert.Equal("integrated (auto: ball reaches into a mouth's ball and curved-hit refinement is off)", unrefined.Values["atlas.passage"]);
+        Assert.Equal(AtlasPassage.Integrated, unrefined.Scene.Atlas!.Passage);
         Assert.StartsWith("tabled", Resolve(Near(2.6), new AtlasOverrides()).Values["atlas.passage"]);
         // A floor plane 1.6 below the centre stays out; 1.4 below it reaches in.
         SceneDescription Floor(double y) => AtlasScene with
@@ -53,7 +59,8 @@ public class AtlasConfigTests
             Primitives = [new PrimitiveDesc { Path = "floor", Kind = PrimitiveKind.Plane, WorldFromLocal = Affine3.Translation(new Double3(0, -y, 0)) }],
         };
         Assert.StartsWith("tabled", Resolve(Floor(1.6), new AtlasOverrides()).Values["atlas.passage"]);
-        Assert.StartsWith("integrated", Resolve(Floor(1.4), new AtlasOverrides()).Values["atlas.passage"]);
+        Assert.Contains("floor reaches into a mouth's ball, whose tabled path", Resolve(Floor(1.4), new AtlasOverrides()).Values["atlas.passage"]);
+        Assert.StartsWith("integrated", Resolve(Floor(1.4) with { Render = new RenderSettingsDesc { RefinePixelBudget = 0 } }, new AtlasOverrides()).Values["atlas.passage"]);
     }
 
     [Fact]

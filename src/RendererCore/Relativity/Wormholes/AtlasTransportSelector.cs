@@ -53,7 +53,7 @@ public static class AtlasTransportSelector
         {
             return new WormholeAtlasTransport<CompactFlareProfile, DormandPrince5<RayState4>>(graph, Settings(atlas), atlas.CameraUniverse, atlas.CrossingBudget,
                 atlas.EscapeRadius, composite: allowCompositing && atlas.Compositing == AtlasCompositing.Film,
-                tabled: allowCompositing && atlas.EffectivePassage == AtlasPassage.Tabled);
+                tabled: allowCompositing && atlas.EffectivePassage == AtlasPassage.Tabled, occupied: snapshot.Atlas.OccupiedMouths);
         }
         catch (ArgumentException e) { throw new MetricSetupException($"atlas: {e.Message}", e); }
     }
@@ -61,14 +61,15 @@ public static class AtlasTransportSelector
     /// <summary>
     /// The per-ray transport of the compositing film of <paramref name="graph"/>'s mouth on <paramref name="side"/> of
     /// wormhole <paramref name="wormhole"/>: rays from that mouth's centre, started outside its ball, with the crossing budget
-    /// less the throat the composited ray already passed.
+    /// less the throat the composited ray already passed; <paramref name="occupied"/> (null: none) marks the mouths an object
+    /// reaches into (<see cref="AtlasSnapshot.OccupiedMouths"/>).
     /// </summary>
     public static MouthFilmTransport<CompactFlareProfile, DormandPrince5<RayState4>> ForMouthFilm(AtlasDesc atlas, WormholeSceneGraph<CompactFlareProfile> graph,
-        int wormhole, int side)
+        int wormhole, int side, bool[]? occupied = null)
     {
         ref readonly WormholeChart<CompactFlareProfile> w = ref graph.Wormhole(wormhole);
         var inner = new WormholeAtlasTransport<CompactFlareProfile, DormandPrince5<RayState4>>(graph, Settings(atlas), w.Mouth(side).Universe,
-            Math.Max(0, atlas.CrossingBudget - 1), atlas.EscapeRadius, tabled: atlas.EffectivePassage == AtlasPassage.Tabled);
+            Math.Max(0, atlas.CrossingBudget - 1), atlas.EscapeRadius, tabled: atlas.EffectivePassage == AtlasPassage.Tabled, occupied: occupied);
         return new MouthFilmTransport<CompactFlareProfile, DormandPrince5<RayState4>>(inner, w.WorldRadius(side));
     }
 
@@ -77,5 +78,5 @@ public static class AtlasTransportSelector
 
     /// <summary>Hands the scene's atlas transport to <paramref name="consumer"/>.</summary>
     public static void Run<TConsumer>(SceneSnapshot snapshot, TConsumer consumer) where TConsumer : ITransportConsumer =>
-        consumer.Run<WormholeAtlasTransport<CompactFlareProfile, DormandPrince5<RayState4>>, RayState3>(Build(snapshot));
+        consumer.Run<WormholeAtlasTransport<CompactFlareProfile, DormandPrince5<RayState4>>, AtlasSegmentStart>(Build(snapshot));
 }

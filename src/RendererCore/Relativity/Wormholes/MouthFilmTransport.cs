@@ -12,7 +12,7 @@ namespace XPrimeRay.RendererCore.Relativity.Wormholes;
 /// by the atlas transport in the mouth's universe. This is what a ray that left the mouth in that direction would see,
 /// had it left from the centre.
 /// </summary>
-public readonly struct MouthFilmTransport<TProfile, TIntegrator> : IRayTransport<RayState3>
+public readonly struct MouthFilmTransport<TProfile, TIntegrator> : IRayTransport<AtlasSegmentStart>
     where TProfile : struct, IWormholeProfile
     where TIntegrator : struct, IIntegrator<RayState4>
 {
@@ -29,18 +29,19 @@ public readonly struct MouthFilmTransport<TProfile, TIntegrator> : IRayTransport
         _startDistance = mouthWorldRadius * (1 + 1e-9);
     }
 
-    public bool CanRetrace => false;
+    /// <summary>As the inner transport's: a film ray's segments are the atlas's own.</summary>
+    public bool CanRetrace => _inner.CanRetrace;
 
     public TransportResult Advance<TSink>(RayState3 start, ref TSink sink) where TSink : struct, ISegmentSink =>
         _inner.Advance(Outside(start), ref sink);
 
     public TransportResult Advance<TSink, TStarts>(RayState3 start, ref TSink sink, ref TStarts starts)
-        where TSink : struct, ISegmentSink where TStarts : struct, ISegmentStartSink<RayState3> =>
+        where TSink : struct, ISegmentSink where TStarts : struct, ISegmentStartSink<AtlasSegmentStart> =>
         _inner.Advance(Outside(start), ref sink, ref starts);
 
-    public TransportResult Retrace<TSink>(in RayState3 from, double arcLength, double maxPieceLength, ref TSink sink)
-        where TSink : struct, ISegmentSink, ISegmentStartSink<RayState3> =>
-        throw new NotSupportedException("mouth-film segments cannot be re-traced (CanRetrace is false)");
+    public TransportResult Retrace<TSink>(in AtlasSegmentStart from, double arcLength, double maxPieceLength, ref TSink sink)
+        where TSink : struct, ISegmentSink, ISegmentStartSink<AtlasSegmentStart> =>
+        _inner.Retrace(in from, arcLength, maxPieceLength, ref sink);
 
     private RayState3 Outside(in RayState3 start) => new(start.Position + start.Direction * _startDistance, start.Direction);
 }

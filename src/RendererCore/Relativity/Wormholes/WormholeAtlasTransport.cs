@@ -1,4 +1,5 @@
 using System;
+using System.Runtime.CompilerServices;
 using XPrimeRay.RendererCore.Common;
 using XPrimeRay.RendererCore.Integrators;
 using XPrimeRay.RendererCore.Relativity.Geodesics;
@@ -21,9 +22,11 @@ namespace XPrimeRay.RendererCore.Relativity.Wormholes;
 /// <see cref="TerminationCode.MaxSteps"/> after <see cref="MaxMouthVisits"/> balls, or when a ball's own step limit runs out;
 /// <see cref="TerminationCode.Composited"/> (with compositing on) when it leaves a far mouth after passing its throat;
 /// otherwise what the chart integration ended with. Observers are static and Φ ≡ 0 where universes meet, so escaped rays
-/// have g = 1. Segments are not re-traceable (<see cref="CanRetrace"/> false): curved-hit refinement does not apply.
+/// have g = 1. Segments are re-traceable (<see cref="Retrace{TSink}"/>): curved-hit refinement re-integrates an in-ball
+/// segment whose capsule touches a surface, from the chart state it starts at or, for the tabled passage's chords, from
+/// the ball entry or the path's middle.
 /// </remarks>
-public readonly struct WormholeAtlasTransport<TProfile, TIntegrator> : IRayTransport<RayState3>
+public readonly partial struct WormholeAtlasTransport<TProfile, TIntegrator> : IRayTransport<AtlasSegmentStart>
     where TProfile : struct, IWormholeProfile
     where TIntegrator : struct, IIntegrator<RayState4>
 {
@@ -36,6 +39,8 @@ public readonly struct WormholeAtlasTransport<TProfile, TIntegrator> : IRayTrans
     /// first visit, so a render whose rays never reach a mouth pays nothing for its table.
     /// </summary>
     private readonly Lazy<ThroatDeflection>[]? _deflections;
+    /// <summary>Per mouth (2·wormhole, + 1 for mouth B): whether an object reaches into its ball (null: none does).</summary>
+    private readonly bool[]? _occupied;
 
     /// <param name="graph">The universes and mouths.</param>
     /// <param name="settings">Integration inside the balls (its escape radius is replaced by each mouth's radius).</param>
@@ -46,10 +51,14 @@ public readonly struct WormholeAtlasTransport<TProfile, TIntegrator> : IRayTrans
     /// far mouth of the first throat it passes (its exit point and direction in <see cref="TransportResult.Final"/>).</param>
     /// <param name="tabled">A ray entering a ball from outside passes it by its wormhole's <see cref="ThroatDeflection"/>
     /// table instead of being integrated: through the throat with no segment inside the ball, or turned back as one chord
-    /// whose bound, the ball's diameter, holds whatever the path.</param>
-    /// <exception cref="ArgumentException">Bad universe, budget or radius, or a mouth beyond the escape radius.</exception>
+    /// whose bound (<see cref="TabledPathBound"/>) holds whatever the path.</param>
+    /// <param name="occupied">With <paramref name="tabled"/>: per mouth (index 2·wormhole, + 1 for mouth B), whether an object
+    /// reaches into its ball; a tabled visit there hands on its path as two bounded halves that curved-hit refinement can
+    /// re-integrate (null: no mouth is).</param>
+    /// <exception cref="ArgumentException">Bad universe, budget or radius, a mouth beyond the escape radius, an occupancy
+    /// list of the wrong length, or occupied mouths of a profile other than the compact flare.</exception>
     public WormholeAtlasTransport(WormholeSceneGraph<TProfile> graph, GeodesicSettings settings, int startUniverse, int crossingBudget, double escapeRadius,
-        bool composite = false, bool tabled = false)
+        bool composite = false, bool tabled = false, bool[]? occupied = null)
     {
         ArgumentNullException.ThrowIfNull(graph);
         if (startUniverse < 0 || startUniverse >= graph.UniverseCount)
@@ -59,6 +68,12 @@ public readonly struct WormholeAtlasTransport<TProfile, TIntegrator> : IRayTrans
         for (int u = 0; u < graph.UniverseCount; u++)
             if (graph.Extent(u) >= escapeRadius)
                 throw new ArgumentException($"universe {u} has a mouth reaching {graph.Extent(u):R} from its origin, beyond the escape radius {escapeRadius:R}: rays would escape before meeting it; raise the escape radius", nameof(escapeRadius));
+        if (occupied is not null && occupied.Length != 2 * graph.Wormholes.Length)
+            throw new ArgumentException($"the occupancy list has {occupied.Length} entries, but there are {2 * graph.Wormholes.Length} mouths", nameof(occupied));
+        // The halves meet at the middle of a symmetric path at radius ρ or b: true of an even r(ℓ) with Φ ≡ 0.
+        if (occupied is not null && Array.IndexOf(occupied, true) >= 0 && typeof(TProfile) != typeof(CompactFlareProfile))
+            throw new ArgumentException($"tabled passages through occupied mouths need the compact-flare profile (even r(ℓ), Φ ≡ 0), not {typeof(TProfile).Name}; use the integrated passage", nameof(occupied));
+        _occupied = tabled && occupied is not null ? (bool[])occupied.Clone() : null;
         _graph = graph;
         StartUniverse = startUniverse; CrossingBudget = crossingBudget; EscapeRadius = escapeRadius;
         _composite = composite;
@@ -94,24 +109,25 @@ public readonly struct WormholeAtlasTransport<TProfile, TIntegrator> : IRayTrans
     /// <summary>A ray that has entered this many mouth balls ends as <see cref="TerminationCode.MaxSteps"/> (orbits between mouths).</summary>
     public const int MaxMouthVisits = 256;
 
-    public bool CanRetrace => false;
+    /// <summary>Whether an object reaches into the ball of <paramref name="wormhole"/>'s mouth on <paramref name="side"/> (tabled passage only).</summary>
+    public bool Occupied(int wormhole, int side) => _occupied is not null && _occupied[2 * wormhole + (side > 0 ? 0 : 1)];
+
+    /// <summary>True: every in-ball segment is re-integrated from its start (<see cref="AtlasSegmentStart"/>); straight ones have RadiusBound 0.</summary>
+    public bool CanRetrace => true;
 
     public TransportResult Advance<TSink>(RayState3 start, ref TSink sink) where TSink : struct, ISegmentSink
     {
         NoCrossings none = default;
-        return Trace(start, StartUniverse, ref sink, ref none).Transport;
+        NoSegmentStarts<AtlasSegmentStart> starts = default;
+        return Trace(start, StartUniverse, ref sink, ref none, ref starts).Transport;
     }
 
     public TransportResult Advance<TSink, TStarts>(RayState3 start, ref TSink sink, ref TStarts starts)
-        where TSink : struct, ISegmentSink where TStarts : struct, ISegmentStartSink<RayState3>
+        where TSink : struct, ISegmentSink where TStarts : struct, ISegmentStartSink<AtlasSegmentStart>
     {
         NoCrossings none = default;
-        return Trace(start, StartUniverse, ref sink, ref none).Transport;
+        return Trace(start, StartUniverse, ref sink, ref none, ref starts).Transport;
     }
-
-    public TransportResult Retrace<TSink>(in RayState3 from, double arcLength, double maxPieceLength, ref TSink sink)
-        where TSink : struct, ISegmentSink, ISegmentStartSink<RayState3> =>
-        throw new NotSupportedException("wormhole-atlas segments cannot be re-traced (CanRetrace is false)");
 
     /// <summary>
     /// Traces a ray from <paramref name="start"/> in <paramref name="universe"/>, streaming world segments into
@@ -119,6 +135,18 @@ public readonly struct WormholeAtlasTransport<TProfile, TIntegrator> : IRayTrans
     /// </summary>
     public AtlasResult Trace<TSink, TCrossings>(RayState3 start, int universe, ref TSink sink, ref TCrossings crossings)
         where TSink : struct, ISegmentSink where TCrossings : struct, ICrossingSink
+    {
+        NoSegmentStarts<AtlasSegmentStart> starts = default;
+        return Trace(start, universe, ref sink, ref crossings, ref starts);
+    }
+
+    /// <summary>
+    /// As <see cref="Trace{TSink, TCrossings}(RayState3, int, ref TSink, ref TCrossings)"/>, handing <paramref name="starts"/>
+    /// each segment's start state before the segment (what <see cref="Retrace{TSink}"/> re-integrates it from); the sink
+    /// and the start sink may be one variable.
+    /// </summary>
+    public AtlasResult Trace<TSink, TCrossings, TStarts>(RayState3 start, int universe, ref TSink sink, ref TCrossings crossings, ref TStarts starts)
+        where TSink : struct, ISegmentSink where TCrossings : struct, ICrossingSink where TStarts : struct, ISegmentStartSink<AtlasSegmentStart>
     {
         var result = new AtlasResult();
         ref TransportResult t = ref result.Transport;
@@ -136,6 +164,7 @@ public readonly struct WormholeAtlasTransport<TProfile, TIntegrator> : IRayTrans
                 {
                     Double3 q = p + d * run;
                     t.Steps++; t.Segments++;
+                    starts.SegmentStart(AtlasSegmentStart.Straight(universe, new RayState3 { Position = p, Direction = d, PathLength = traveled }), t.Steps);
                     bool go = sink.Accept(new RaySeg(p, q, traveled + run, 0, universe));
                     p = q; traveled += run;
                     if (!go) return Finish(ref result, TerminationCode.Stopped, p, d, traveled, universe);
@@ -147,7 +176,7 @@ public readonly struct WormholeAtlasTransport<TProfile, TIntegrator> : IRayTrans
             if (++result.MouthVisits > MaxMouthVisits) return Finish(ref result, TerminationCode.MaxSteps, p, d, traveled, universe);
             if (_deflections is not null && entered)
             {
-                if (TabledPassage(ref result, ref sink, ref p, ref d, ref traveled, ref universe, wormhole, side) is { } end) return end;
+                if (TabledPassage(ref result, ref sink, ref starts, ref p, ref d, ref traveled, ref universe, wormhole, side) is { } end) return end;
                 continue;
             }
 
@@ -155,12 +184,16 @@ public readonly struct WormholeAtlasTransport<TProfile, TIntegrator> : IRayTrans
             Vector4d x = chart.WorldToChart(p, side);
             Vector4d k = chart.DirectionToChart(in x, d);
             var launch = new RayState4(in x, new Vector4d(_timeDirection * k[0], k[1], k[2], k[3]));
-            var placed = new MouthSink<TSink, TCrossings>(sink, crossings, in chart, wormhole, side, traveled, CrossingBudget - result.Crossings);
+            // RefinedFirstHitSink is handed over as both sinks: then the chart's start states go to the one copy the mouth sink holds.
+            bool aliased = Unsafe.AreSame(ref Unsafe.As<TSink, byte>(ref sink), ref Unsafe.As<TStarts, byte>(ref starts));
+            var placed = new MouthSink<TSink, TCrossings, TStarts>(sink, crossings, starts, aliased, in chart, wormhole, side, traveled, CrossingBudget - result.Crossings,
+                new RayState3 { Position = p, Direction = d, PathLength = traveled }, t.Steps);
             GeodesicResult g = _charts[wormhole].Advance(in launch, ref placed, ref placed);
             Double3 local = chart.Metric.ToScene(in g.Final.X, out int endSide);
             // A last step that ran from one side across the throat and out of the ball reports its crossing only here.
             if (!placed.OverBudget && endSide != placed.Side) placed.Record(endSide, placed.LastStart);
             sink = placed.Inner;
+            if (!aliased) starts = placed.Starts;
             crossings = placed.Crossings;
             traveled = placed.Traveled;
             result.Crossings += placed.Crossed;
@@ -180,30 +213,64 @@ public readonly struct WormholeAtlasTransport<TProfile, TIntegrator> : IRayTrans
 
     /// <summary>
     /// A ball visit from its table: the exit point on the ball (the entry point turned by the tabled sweep in the ray's
-    /// plane) and the exit direction (outward, at the same impact parameter). A ray that passes the throat flies on in the
-    /// far universe (or ends there as composited) with no segment in the ball; one that turns back is handed on as one
-    /// chord whose bound, the ball's diameter, holds whatever the path. Null when the ray flies on.
+    /// plane) and the exit direction (outward, at the same impact parameter). Where no object reaches into the ball, a ray
+    /// that passes the throat flies on in the far universe (or ends there as composited) with no segment in the ball, and
+    /// one that turns back is handed on as one chord; in a ball an object reaches into (<see cref="Occupied"/>) the path is
+    /// handed on as two chords, entry to middle and middle to exit, so that curved-hit refinement re-integrates the halves
+    /// whose capsule touches a surface (<see cref="Retrace{TSink}"/>). Every chord's bound is
+    /// <see cref="TabledPathBound"/>. Null when the ray flies on.
     /// </summary>
-    private AtlasResult? TabledPassage<TSink>(ref AtlasResult result, ref TSink sink, ref Double3 p, ref Double3 d, ref double traveled, ref int universe,
-        int wormhole, int side) where TSink : struct, ISegmentSink
+    private AtlasResult? TabledPassage<TSink, TStarts>(ref AtlasResult result, ref TSink sink, ref TStarts starts, ref Double3 p, ref Double3 d, ref double traveled,
+        ref int universe, int wormhole, int side) where TSink : struct, ISegmentSink where TStarts : struct, ISegmentStartSink<AtlasSegmentStart>
     {
         ref readonly WormholeChart<TProfile> w = ref _graph.Wormhole(wormhole);
         MouthPlacement entry = w.Mouth(side);
         Double3 local = entry.PointToLocal(p), momentum = Double3.Cross(local, entry.DirectionToLocal(d));
         double b = momentum.Length();
-        bool crosses = _deflections![wormhole].Value.Passage(b, out double sweep, out double length);
+        ThroatDeflection table = _deflections![wormhole].Value;
+        bool crosses = table.Passage(b, out double sweep, out double length);
         if (crosses && result.Crossings >= CrossingBudget) return Finish(ref result, TerminationCode.CrossingBudget, p, d, traveled, universe);
         Double3 e1 = local.Normalized();
         // A radial ray's plane is any plane through it; it sweeps nothing.
         Double3 axis = b > 1e-12 * local.Length() ? momentum / b : Double3.Cross(e1, Math.Abs(e1.X) < 0.9 ? Double3.UnitX : Double3.UnitY).Normalized();
+        Double3 e2 = Double3.Cross(axis, e1);
         (double sin, double cos) = Math.SinCos(sweep);
-        Double3 outward = e1 * cos + Double3.Cross(axis, e1) * sin;
-        double sinExit = Math.Min(1, b / w.MouthRadius);
+        Double3 outward = e1 * cos + e2 * sin;
+        double radius = w.MouthRadius, sinExit = Math.Min(1, b / radius);
         Double3 exitDirection = outward * Math.Sqrt(1 - sinExit * sinExit) + Double3.Cross(axis, outward) * sinExit;
         MouthPlacement exit = w.Mouth(crosses ? -side : side);
-        Double3 q = exit.PointToWorld(outward * w.MouthRadius);
+        Double3 q = exit.PointToWorld(outward * radius);
+        var entryState = new RayState3 { Position = p, Direction = d, PathLength = traveled };
         d = exit.DirectionToWorld(exitDirection);
         result.Transport.Steps++;
+        // The path's least radius: the throat's for a crossing ray, the turning point r = b for one turned back (Φ ≡ 0).
+        double inner = crosses ? table.Critical : b;
+        double margin = table.MeetsTolerance ? SweepMargin * Math.Max(1, sweep) : double.PositiveInfinity;
+        if (Occupied(wormhole, side))
+        {
+            // Halves meet at the middle of the symmetric path: half the sweep, the least radius, half the length.
+            (double sh, double ch) = Math.SinCos(0.5 * sweep);
+            Double3 middle = (e1 * ch + e2 * sh) * inner;
+            Double3 m = entry.PointToWorld(middle);
+            double half = 0.5 * length;
+            result.Transport.Segments++;
+            starts.SegmentStart(new AtlasSegmentStart(AtlasSegmentKind.TabledEntryHalf, universe, wormhole, side, in entryState, traveled, default), result.Transport.Steps);
+            traveled += half * entry.Scale;
+            double bound = TabledPathBound(0, 0.5 * sweep + margin, inner, radius, new Double3(radius, 0, 0), new Double3(inner * ch, inner * sh, 0)) * entry.Scale;
+            if (!sink.Accept(new RaySeg(p, m, traveled, bound, universe))) return Finish(ref result, TerminationCode.Stopped, m, d, traveled, universe);
+            if (crosses) result.Crossings++;
+            universe = exit.Universe;
+            result.Transport.Segments++;
+            starts.SegmentStart(new AtlasSegmentStart(AtlasSegmentKind.TabledExitHalf, universe, wormhole, side, in entryState, traveled, default), result.Transport.Steps);
+            traveled += half * exit.Scale;
+            bound = TabledPathBound(0.5 * sweep - margin, sweep + 2 * margin, inner, radius, new Double3(inner * ch, inner * sh, 0), new Double3(radius * cos, radius * sin, 0)) * exit.Scale;
+            Double3 mExit = exit.PointToWorld(middle);
+            bool on = sink.Accept(new RaySeg(mExit, q, traveled, bound, universe));
+            p = q;
+            if (!on) return Finish(ref result, TerminationCode.Stopped, p, d, traveled, universe);
+            if (crosses && _composite) return Finish(ref result, TerminationCode.Composited, p, d, traveled, universe);
+            return null;
+        }
         if (crosses)
         {
             result.Crossings++;
@@ -217,11 +284,14 @@ public readonly struct WormholeAtlasTransport<TProfile, TIntegrator> : IRayTrans
             p = q + d * hair;
             traveled += hair;
             result.Transport.Segments++;
+            starts.SegmentStart(AtlasSegmentStart.Straight(universe, new RayState3 { Position = q, Direction = d, PathLength = traveled - hair }), result.Transport.Steps);
             return sink.Accept(new RaySeg(q, p, traveled, 0, universe)) ? null : Finish(ref result, TerminationCode.Stopped, p, d, traveled, universe);
         }
-        traveled += length * entry.Scale;
         result.Transport.Segments++;
-        bool go = sink.Accept(new RaySeg(p, q, traveled, 2 * w.WorldRadius(side), universe));
+        starts.SegmentStart(new AtlasSegmentStart(AtlasSegmentKind.TabledPassage, universe, wormhole, side, in entryState, traveled, default), result.Transport.Steps);
+        traveled += length * entry.Scale;
+        double chordBound = TabledPathBound(0, sweep + 2 * margin, inner, radius, new Double3(radius, 0, 0), new Double3(radius * cos, radius * sin, 0)) * entry.Scale;
+        bool go = sink.Accept(new RaySeg(p, q, traveled, chordBound, universe));
         p = q;
         return go ? null : Finish(ref result, TerminationCode.Stopped, p, d, traveled, universe);
     }
@@ -247,13 +317,17 @@ public readonly struct WormholeAtlasTransport<TProfile, TIntegrator> : IRayTrans
     /// Places a chart's segments in the world of the side each starts on (scaled lengths and bounds, that side's universe),
     /// reports throat passages and enforces the crossing budget (declining the first segment beyond it).
     /// </summary>
-    private struct MouthSink<TSink, TCrossings> : ISegmentSink, ISegmentStartSink<GeodesicSegmentStart>
-        where TSink : struct, ISegmentSink where TCrossings : struct, ICrossingSink
+    private struct MouthSink<TSink, TCrossings, TStarts> : ISegmentSink, ISegmentStartSink<GeodesicSegmentStart>
+        where TSink : struct, ISegmentSink where TCrossings : struct, ICrossingSink where TStarts : struct, ISegmentStartSink<AtlasSegmentStart>
     {
         public TSink Inner;
         public TCrossings Crossings;
+        /// <summary>Where start states go, unless <see cref="_aliased"/>: then <see cref="Inner"/> is the start sink too.</summary>
+        public TStarts Starts;
+        private readonly bool _aliased;
         private readonly WormholeChart<TProfile> _chart;
-        private readonly int _wormhole;
+        private readonly int _wormhole, _entrySide, _stepsBefore;
+        private readonly RayState3 _entry;
         private double _chartTraveled;
         private GeodesicSegmentStart _previousStart;
         public GeodesicSegmentStart LastStart;
@@ -261,9 +335,11 @@ public readonly struct WormholeAtlasTransport<TProfile, TIntegrator> : IRayTrans
         public double Traveled;
         public bool OverBudget;
 
-        public MouthSink(TSink inner, TCrossings crossings, in WormholeChart<TProfile> chart, int wormhole, int side, double traveled, int left)
+        public MouthSink(TSink inner, TCrossings crossings, TStarts starts, bool aliased, in WormholeChart<TProfile> chart, int wormhole, int side, double traveled, int left,
+            in RayState3 entry, int stepsBefore)
         {
-            Inner = inner; Crossings = crossings; _chart = chart; _wormhole = wormhole; Side = side; Traveled = traveled; Left = left;
+            Inner = inner; Crossings = crossings; Starts = starts; _aliased = aliased; _chart = chart; _wormhole = wormhole; _entrySide = Side = side;
+            Traveled = traveled; Left = left; _entry = entry; _stepsBefore = stepsBefore;
             _chartTraveled = 0; Crossed = 0; OverBudget = false; _previousStart = LastStart = default;
         }
 
@@ -271,6 +347,10 @@ public readonly struct WormholeAtlasTransport<TProfile, TIntegrator> : IRayTrans
         {
             _previousStart = LastStart;
             LastStart = start;
+            int side = start.State.X[1] < 0 ? -1 : 1;
+            var atlas = new AtlasSegmentStart(AtlasSegmentKind.Chart, _chart.Mouth(side).Universe, _wormhole, _entrySide, in _entry, Traveled, in start);
+            if (_aliased) Unsafe.As<TSink, TStarts>(ref Inner).SegmentStart(in atlas, _stepsBefore + steps);
+            else Starts.SegmentStart(in atlas, _stepsBefore + steps);
         }
 
         public bool Accept(in RaySeg segment)
