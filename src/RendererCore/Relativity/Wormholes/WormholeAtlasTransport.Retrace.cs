@@ -15,10 +15,11 @@ namespace XPrimeRay.RendererCore.Relativity.Wormholes;
 public readonly partial struct WormholeAtlasTransport<TProfile, TIntegrator>
 {
     /// <summary>
-    /// Uncertainty of a tabled sweep that the chord bounds allow for, in rad per max(1, Δψ): 100 times the table's refinement
-    /// bound (<see cref="ThroatDeflection.Tolerance"/>), which every check ray meets; the largest check-ray miss measured at the
-    /// default settings is 1.6e-5 rad at Δψ ≈ 20 (docs/VALIDATION.md), below this margin's 2e-3 there. A table that did not meet
-    /// its tolerance gets no margin at all: its chords take the ball's bound.
+    /// Uncertainty of a tabled sweep that the chord bounds allow for, in rad per max(1, Δψ), on top of ten times the table's
+    /// largest measured miss (<see cref="ThroatDeflection.MaxSweepError"/>, absolute): 100 times the table's refinement
+    /// bound (<see cref="ThroatDeflection.Tolerance"/>). The largest check-ray miss measured at the default settings is
+    /// 1.6e-5 rad at Δψ ≈ 20 (docs/VALIDATION.md), where this margin alone is 2e-3; the rays a table may miss by more than its
+    /// tolerance are those within 1e-6 of b_c, whose sweep is far beyond <see cref="MaxBoundedSweep"/>, so they take the ball's bound.
     /// </summary>
     public const double SweepMargin = 1e-4;
 
@@ -52,6 +53,48 @@ public readonly partial struct WormholeAtlasTransport<TProfile, TIntegrator>
             far = Math.Max(far, DistanceToSegment(new Double3(r * c, r * s, 0), a, b));
         }
         return Math.Min(ball, far) + 1e-9 * outer;
+    }
+
+    /// <summary>
+    /// A bound on how far the entry half of a tabled passage strays from its chord, from the entry (R, 0) to the tabled
+    /// middle (<paramref name="inner"/>, <paramref name="halfSweep"/>) in the ray's plane (mouth-frame chart units); the exit
+    /// half, its mirror image about the middle's radius, takes the same bound plus 2·<paramref name="margin"/>·R.
+    /// </summary>
+    /// <remarks>
+    /// Why the half lies where this bounds it: besides the sector of <see cref="TabledPathBound"/> (r from <paramref name="inner"/>
+    /// to R, φ growing from 0 to the middle's α), the flare never opens faster than flat space (|dr/dℓ| ≤ 1: the compact
+    /// flare's dr/dℓ is a smoothstep), so along the path |dφ/dr| = (b/r²)(1 − b²/r²)^(−1/2)·dℓ/dr is at least the straight
+    /// line's. From the entry down to radius r the ray therefore sweeps at least what the straight line of impact parameter b
+    /// through the entry point sweeps, and from r down to the middle at least what the straight line of impact parameter b
+    /// through the middle sweeps: the half lies between those two lines (each at distance b from the centre). With α at most
+    /// the tabled half-sweep plus <paramref name="margin"/>, the region's convex hull has the corners: the entry; the outer
+    /// arc's end on the second line and its tangent point; the middle; and where the first line meets the inner circle (or
+    /// the middle's radius). The distance from the chord is convex, so its largest value over the hull is at a corner. The
+    /// exit half is the entry half mirrored about the true middle's radius (the profile is even, the geodesic reversible),
+    /// which lies within the margin of the tabled one: mirroring about it instead turns points by at most 2·margin, so by
+    /// 2·margin·R. Where the lines do not close a region (only when the table misses by more than its margin) or the
+    /// outer arc is wider than <see cref="MaxBoundedSweep"/>, it is <see cref="TabledPathBound"/>'s sector bound.
+    /// </remarks>
+    public static double HalfPathBound(double b, double inner, double outer, double halfSweep, double margin)
+    {
+        double high = halfSweep + margin;
+        (double sm, double cm) = Math.SinCos(halfSweep);
+        Double3 entry = new(outer, 0, 0), middle = new(inner * cm, inner * sm, 0);
+        double sector = TabledPathBound(0, high, inner, outer, entry, middle);
+        double atOuter = Math.Asin(Math.Min(1, b / outer)), atInner = Math.Asin(Math.Min(1, b / inner));
+        // The second line (through the middle) meets the ball's sphere at φ = α − (asin(b/inner) − asin(b/R)).
+        double arcEnd = high - (atInner - atOuter);
+        if (!(arcEnd >= 0) || !(arcEnd <= MaxBoundedSweep)) return sector;
+        // The first line (the entry's straight continuation) reaches the inner circle at φ = asin(b/inner) − asin(b/R), or the middle's radius first.
+        double firstAtInner = atInner - atOuter;
+        (double r1, double phi1) = firstAtInner <= high ? (inner, firstAtInner) : (b / Math.Sin(Math.Min(0.5 * Math.PI, high + atOuter)), high);
+        double far = 0;
+        foreach ((double r, double phi) in (ReadOnlySpan<(double, double)>)[(outer, arcEnd), (outer / Math.Cos(0.5 * arcEnd), 0.5 * arcEnd), (inner, high), (r1, phi1)])
+        {
+            (double s, double c) = Math.SinCos(phi);
+            far = Math.Max(far, DistanceToSegment(new Double3(r * c, r * s, 0), entry, middle));
+        }
+        return Math.Min(sector, far + 1e-9 * outer);
     }
 
     private static double DistanceToSegment(Double3 x, Double3 a, Double3 b)

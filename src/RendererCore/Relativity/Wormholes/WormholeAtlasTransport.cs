@@ -217,8 +217,8 @@ public readonly partial struct WormholeAtlasTransport<TProfile, TIntegrator> : I
     /// that passes the throat flies on in the far universe (or ends there as composited) with no segment in the ball, and
     /// one that turns back is handed on as one chord; in a ball an object reaches into (<see cref="Occupied"/>) the path is
     /// handed on as two chords, entry to middle and middle to exit, so that curved-hit refinement re-integrates the halves
-    /// whose capsule touches a surface (<see cref="Retrace{TSink}"/>). Every chord's bound is
-    /// <see cref="TabledPathBound"/>. Null when the ray flies on.
+    /// whose capsule touches a surface (<see cref="Retrace{TSink}"/>). The halves' bound is <see cref="HalfPathBound"/>, the
+    /// whole chord's <see cref="TabledPathBound"/>. Null when the ray flies on.
     /// </summary>
     private AtlasResult? TabledPassage<TSink, TStarts>(ref AtlasResult result, ref TSink sink, ref TStarts starts, ref Double3 p, ref Double3 d, ref double traveled,
         ref int universe, int wormhole, int side) where TSink : struct, ISegmentSink where TStarts : struct, ISegmentStartSink<AtlasSegmentStart>
@@ -245,7 +245,7 @@ public readonly partial struct WormholeAtlasTransport<TProfile, TIntegrator> : I
         result.Transport.Steps++;
         // The path's least radius: the throat's for a crossing ray, the turning point r = b for one turned back (Φ ≡ 0).
         double inner = crosses ? table.Critical : b;
-        double margin = table.MeetsTolerance ? SweepMargin * Math.Max(1, sweep) : double.PositiveInfinity;
+        double margin = SweepMargin * Math.Max(1, sweep) + 10 * table.MaxSweepError;
         if (Occupied(wormhole, side))
         {
             // Halves meet at the middle of the symmetric path: half the sweep, the least radius, half the length.
@@ -256,14 +256,15 @@ public readonly partial struct WormholeAtlasTransport<TProfile, TIntegrator> : I
             result.Transport.Segments++;
             starts.SegmentStart(new AtlasSegmentStart(AtlasSegmentKind.TabledEntryHalf, universe, wormhole, side, in entryState, traveled, default), result.Transport.Steps);
             traveled += half * entry.Scale;
-            double bound = TabledPathBound(0, 0.5 * sweep + margin, inner, radius, new Double3(radius, 0, 0), new Double3(inner * ch, inner * sh, 0)) * entry.Scale;
+            double halfBound = HalfPathBound(b, inner, radius, 0.5 * sweep, margin);
+            double bound = halfBound * entry.Scale;
             if (!sink.Accept(new RaySeg(p, m, traveled, bound, universe))) return Finish(ref result, TerminationCode.Stopped, m, d, traveled, universe);
             if (crosses) result.Crossings++;
             universe = exit.Universe;
             result.Transport.Segments++;
             starts.SegmentStart(new AtlasSegmentStart(AtlasSegmentKind.TabledExitHalf, universe, wormhole, side, in entryState, traveled, default), result.Transport.Steps);
             traveled += half * exit.Scale;
-            bound = TabledPathBound(0.5 * sweep - margin, sweep + 2 * margin, inner, radius, new Double3(inner * ch, inner * sh, 0), new Double3(radius * cos, radius * sin, 0)) * exit.Scale;
+            bound = Math.Min(2 * radius, halfBound + 2 * margin * radius) * exit.Scale;
             Double3 mExit = exit.PointToWorld(middle);
             bool on = sink.Accept(new RaySeg(mExit, q, traveled, bound, universe));
             p = q;

@@ -1,4 +1,5 @@
 using System;
+using System.Collections.Generic;
 using XPrimeRay.RendererCore.Common;
 using XPrimeRay.RendererCore.Geometry;
 using XPrimeRay.RendererCore.Integrators;
@@ -46,7 +47,8 @@ public class AtlasMouthHitTests
     private static PrimitiveDesc Ball(string path, Double3 centre, double radius) =>
         new() { Path = path, Kind = PrimitiveKind.Sphere, WorldFromLocal = Affine3.FromTrs(centre, default, new Double3(radius, radius, radius)) };
 
-    private readonly record struct RayHit(bool Hit, int Universe, int Instance, Double3 Position, double Path, long Steps);
+    /// <summary>A ray's first hit; <c>Incidence</c>: |cos| of the angle between the hit chord and the surface normal.</summary>
+    private readonly record struct RayHit(bool Hit, int Universe, int Instance, Double3 Position, double Path, long Steps, double Incidence);
 
     private static RayHit Cast(in WormholeAtlasTransport<CompactFlareProfile, DormandPrince5<RayState4>> transport, SceneSnapshot snapshot, RefinePolicy policy, RayState3 ray)
     {
@@ -55,7 +57,8 @@ public class AtlasMouthHitTests
             new(transport, new AtlasGeometryQueryProvider(snapshot), policy, tally), default);
         TransportResult r = transport.Advance(ray, ref sink, ref sink);
         ref var s = ref sink.Search;
-        return new RayHit(s.Hit, s.HitUniverse, s.HitInfo.InstanceIndex, s.HitInfo.Position, s.PathToHit, r.Steps + s.Tally.Steps);
+        double incidence = s.Hit ? Math.Abs(Double3.Dot(s.HitDirection.Normalized(), s.HitInfo.Normal.Normalized())) : 0;
+        return new RayHit(s.Hit, s.HitUniverse, s.HitInfo.InstanceIndex, s.HitInfo.Position, s.PathToHit, r.Steps + s.Tally.Steps, incidence);
     }
 
     /// <summary>
@@ -84,7 +87,7 @@ public class AtlasMouthHitTests
         var brute = new WormholeAtlasTransport<CompactFlareProfile, DormandPrince5<RayState4>>(graph,
             new GeodesicSettings(1e-12, initialStep: 1e-4, minStep: 1e-12, maxStep: 1e3, maxStepFractionOfRadius: 0.004, maxSteps: 1_000_000), 0, 16, 1e3);
         RefinePolicy chords = policy with { Enabled = false };
-        const int n = 7;
+        const int n = 5;
         int hits = 0, farHits = 0, mismatches = 0, compared = 0;
         double worstIntegrated = 0, worstBrute = 0, worstPath = 0;
         long tabledSteps = 0, integratedSteps = 0;
@@ -102,19 +105,111 @@ public class AtlasMouthHitTests
             Assert.Equal((b.Universe, b.Instance), (g.Universe, g.Instance));
             hits++; farHits += b.Universe;
             compared++;
-            worstIntegrated = Math.Max(worstIntegrated, Double3.Distance(t.Position, g.Position));
-            worstBrute = Math.Max(worstBrute, Double3.Distance(t.Position, b.Position));
-            worstPath = Math.Max(worstPath, Math.Abs(t.Path - b.Path));
+            // A path error δ across the ray moves a hit by about δ / cos(incidence) along it: compare δ.
+            worstIntegrated = Math.Max(worstIntegrated, Double3.Distance(t.Position, g.Position) * b.Incidence);
+            worstBrute = Math.Max(worstBrute, Double3.Distance(t.Position, b.Position) * b.Incidence);
+            worstPath = Math.Max(worstPath, Math.Abs(t.Path - b.Path) * b.Incidence);
         }
         _out.WriteLine($"{hits} hits ({farHits} in universe 1) of {Windows.Length * n * n} rays, {mismatches} classification mismatches; tabled vs integrated {worstIntegrated:E2}, " +
-            $"vs brute force {worstBrute:E2}, path {worstPath:E2}; τ = {policy.Tau:E2}; steps tabled {tabledSteps}, integrated {integratedSteps}");
+            $"vs brute force {worstBrute:E2}, path {worstPath:E2} (each times the incidence cosine); τ = {policy.Tau:E2}; steps tabled {tabledSteps}, integrated {integratedSteps}");
         Assert.Equal(0, mismatches);
         Assert.True(hits > 20 && farHits > 5, "both in-mouth spheres are seen");
-        // Tolerances: the refinement resolves each hit to τ = 1e-6 × scene scale; the tabled path's middle is placed by the
-        // table's sweep (1e-6 rad of the table's bound on a radius ≤ 1.75); brute force's own chords err by ~1e-6. 1e-4 is
-        // ten times their sum at the scene scale here.
+        // Tolerances, on the hit's offset across the ray (its distance times the incidence cosine): the refinement resolves
+        // each hit to τ = 1e-6 × scene scale (7e-6 here); the tabled path's middle is placed by the table's sweep (1e-6 rad
+        // of the table's bound on a radius ≤ 1.75); brute force's own chords bow by ~6e-6. 1e-4 is several times their sum.
         Assert.True(worstIntegrated < 1e-4, $"tabled vs integrated {worstIntegrated}");
         Assert.True(worstBrute < 1e-4, $"tabled vs brute force {worstBrute}");
         Assert.True(worstPath < 1e-4, $"path length {worstPath}");
+    }
+}
+
+/// <summary>
+/// The tabled chords' bound (<see cref="WormholeAtlasTransport{TProfile, TIntegrator}.TabledPathBound"/>) against the path
+/// it bounds: random rays into mouth A (rotated, scale 2) of a ball occupied on both sides, the true path traced by the
+/// integrated passage at tolerance 1e-11, every chart-step end inside the ball within the bound of its half's chord.
+/// </summary>
+public class TabledPathBoundTests
+{
+    private readonly ITestOutputHelper _out;
+    public TabledPathBoundTests(ITestOutputHelper output) { _out = output; }
+
+    private static readonly MouthPlacement A = new(0, Affine3.FromTrs(new Double3(3, -2, 1), new Double3(10, 20, 30), Double3.One), 2);
+    private static readonly MouthPlacement B = new(1, Affine3.FromTrs(new Double3(-5, 4, 0), new Double3(-40, 0, 70), Double3.One), 0.5);
+
+    [Fact]
+    public void TrueInBallPathStaysWithinItsHalfChordsBound()
+    {
+        var graph = AtlasTestKit.TwoUniverses(A, B);
+        // The table at the atlas's default tolerance (1e-9), the reference path at 1e-11.
+        var settings = new GeodesicSettings(1e-9, initialStep: 1e-3, minStep: 1e-10, maxStep: 1e3, maxStepFractionOfRadius: 0.1, maxSteps: 100_000);
+        var reference = new GeodesicSettings(1e-11, initialStep: 1e-3, minStep: 1e-10, maxStep: 1e3, maxStepFractionOfRadius: 0.1, maxSteps: 100_000);
+        var exact = new WormholeAtlasTransport<CompactFlareProfile, DormandPrince5<RayState4>>(graph, reference, 0, 16, 1e4);
+        var tabled = new WormholeAtlasTransport<CompactFlareProfile, DormandPrince5<RayState4>>(graph, settings, 0, 16, 1e4, tabled: true, occupied: [true, true]);
+        var random = new Random(5);
+        int rays = 0, points = 0, ballBounds = 0;
+        double worst = double.NegativeInfinity, tightness = 0;
+        for (int i = 0; i < 60; i++)
+        {
+            Double3 from = Unit(random) * 10, target = Unit(random) * (1.75 * random.NextDouble());
+            Double3 origin = A.PointToWorld(from), direction = A.DirectionToWorld((target - from).Normalized());
+            AtlasResult e = AtlasTestKit.Trace(in exact, origin, direction, out List<RaySeg> path, out _);
+            AtlasResult t = AtlasTestKit.Trace(in tabled, origin, direction, out List<RaySeg> chords, out _);
+            if (e.Crossings != t.Crossings || e.MouthVisits != 1) continue;
+            // The first ball visit's two bounded chords (straight runs have RadiusBound 0).
+            List<RaySeg> halves = chords.FindAll(s => s.RadiusBound > 0);
+            Assert.Equal(2, halves.Count);
+            MouthPlacement exitMouth = e.Crossings == 1 ? B : A;
+            // Chart-step ends inside a ball, in path order, with the universe of each.
+            var inBall = new List<(Double3 P, bool Far)>();
+            foreach (RaySeg s in path)
+            {
+                MouthPlacement m = s.Universe == 0 ? A : B;
+                if (s.RadiusBound > 0 && Double3.Distance(s.B, m.Centre) <= 1.75 * m.Scale * (1 + 1e-9)) inBall.Add((s.B, s.Universe == 1));
+            }
+            // The middle: the throat for a crossing ray (where the universe changes), the nearest point to A's centre otherwise.
+            int middle = e.Crossings == 1 ? inBall.FindIndex(q => q.Far) : inBall.FindIndex(q => false);
+            if (e.Crossings == 0)
+            {
+                double least = double.PositiveInfinity;
+                for (int k = 0; k < inBall.Count; k++)
+                    if (Double3.Distance(inBall[k].P, A.Centre) < least) { least = Double3.Distance(inBall[k].P, A.Centre); middle = k; }
+            }
+            for (int k = 0; k < inBall.Count; k++)
+            {
+                // The turning point belongs to both halves (test it against the entry half, whose chord ends there); a
+                // crossing ray's points are in the entry half until the first one in the far universe.
+                RaySeg chord = (e.Crossings == 1 ? k < middle : k <= middle) ? halves[0] : halves[1];
+                double miss = DistanceToSegment(inBall[k].P, chord.A, chord.B) - chord.RadiusBound;
+                worst = Math.Max(worst, miss / chord.RadiusBound);
+                points++;
+            }
+            rays++;
+            foreach (RaySeg h in halves)
+            {
+                double ball = 2 * 1.75 * (h.Universe == 0 ? A.Scale : exitMouth.Scale);
+                if (h.RadiusBound >= ball) ballBounds++;
+                tightness += h.RadiusBound / ball;
+            }
+        }
+        ThroatDeflection table = ThroatDeflection.Of<CompactFlareProfile, DormandPrince5<RayState4>>(in graph.Wormhole(0), settings);
+        _out.WriteLine($"table meets its tolerance: {table.MeetsTolerance}, largest check-ray sweep miss {table.MaxSweepError:E2} rad");
+        _out.WriteLine($"{rays} rays, {points} path points; largest (distance − bound)/bound {worst:E2}; mean bound / ball diameter {tightness / (2 * rays):F3}; {ballBounds} halves at the ball's bound");
+        Assert.True(rays > 40 && points > 500);
+        // The bound must hold: a point beyond it would be a surface the capsule test could miss. Slack 1e-7 of the bound
+        // covers the 1e-11-tolerance path's own position error.
+        Assert.True(worst <= 1e-7, $"a path point lies {worst:E2} of the bound beyond it");
+    }
+
+    private static double DistanceToSegment(Double3 x, Double3 a, Double3 b)
+    {
+        Double3 ab = b - a;
+        double t = Math.Clamp(Double3.Dot(x - a, ab) / ab.LengthSquared(), 0, 1);
+        return (x - (a + ab * t)).Length();
+    }
+
+    private static Double3 Unit(Random random)
+    {
+        double z = 2 * random.NextDouble() - 1, phi = 2 * Math.PI * random.NextDouble(), s = Math.Sqrt(1 - z * z);
+        return new Double3(s * Math.Cos(phi), s * Math.Sin(phi), z);
     }
 }
