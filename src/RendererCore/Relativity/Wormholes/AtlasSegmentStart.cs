@@ -10,8 +10,6 @@ public enum AtlasSegmentKind : byte
     Straight,
     /// <summary>One step of a wormhole chart's integration (the integrated passage, or a piece of a re-integrated one).</summary>
     Chart,
-    /// <summary>The tabled passage's chord across a ball no object reaches into, from entry to exit of a ray turned back.</summary>
-    TabledPassage,
     /// <summary>The tabled passage's chord from the ball entry to the path's middle (the throat, or the turning point).</summary>
     TabledEntryHalf,
     /// <summary>The tabled passage's chord from the path's middle to the ball exit.</summary>

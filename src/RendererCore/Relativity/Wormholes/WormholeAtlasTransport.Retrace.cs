@@ -106,8 +106,8 @@ public readonly partial struct WormholeAtlasTransport<TProfile, TIntegrator>
 
     /// <summary>
     /// Re-integrates a segment from its start: a straight run as one piece; a chart step in pieces of one integrator step each
-    /// (<see cref="GeodesicTransport{TMetric, TIntegrator}.Retrace{TSink}"/>); a tabled chord by integrating the chart from the
-    /// ball entry (to the path's middle for the entry half, out of the ball for a whole passage) or from the middle's state
+    /// (<see cref="GeodesicTransport{TMetric, TIntegrator}.Retrace{TSink}"/>); a tabled half by integrating the chart from the
+    /// ball entry to the path's middle, or from the middle's state
     /// (built from the table: at half the sweep, at radius ρ or b, moving as impact parameter b and Φ ≡ 0 say) out of the
     /// ball. A tabled chord's pieces are the chart's accepted steps, each with its own bound and start, whatever
     /// <paramref name="arcLength"/> and <paramref name="maxPieceLength"/> say; they may run a little past the chord's end

@@ -50,8 +50,8 @@ public readonly partial struct WormholeAtlasTransport<TProfile, TIntegrator> : I
     /// <param name="composite">Throat compositing: end a ray as <see cref="TerminationCode.Composited"/> where it leaves the
     /// far mouth of the first throat it passes (its exit point and direction in <see cref="TransportResult.Final"/>).</param>
     /// <param name="tabled">A ray entering a ball from outside passes it by its wormhole's <see cref="ThroatDeflection"/>
-    /// table instead of being integrated: through the throat with no segment inside the ball, or turned back as one chord
-    /// whose bound (<see cref="TabledPathBound"/>) holds whatever the path.</param>
+    /// table instead of being integrated: with no segment inside a ball no object reaches into, as two bounded chords in one
+    /// an object does (<paramref name="occupied"/>).</param>
     /// <param name="occupied">With <paramref name="tabled"/>: per mouth (index 2·wormhole, + 1 for mouth B), whether an object
     /// reaches into its ball; a tabled visit there hands on its path as two bounded halves that curved-hit refinement can
     /// re-integrate (null: no mouth is).</param>
@@ -213,12 +213,12 @@ public readonly partial struct WormholeAtlasTransport<TProfile, TIntegrator> : I
 
     /// <summary>
     /// A ball visit from its table: the exit point on the ball (the entry point turned by the tabled sweep in the ray's
-    /// plane) and the exit direction (outward, at the same impact parameter). Where no object reaches into the ball, a ray
-    /// that passes the throat flies on in the far universe (or ends there as composited) with no segment in the ball, and
-    /// one that turns back is handed on as one chord; in a ball an object reaches into (<see cref="Occupied"/>) the path is
+    /// plane) and the exit direction (outward, at the same impact parameter). Where no object reaches into the ball, the ray
+    /// flies on from there (in the far universe once it passed the throat, or ends there as composited) with no segment in
+    /// the ball; in a ball an object reaches into (<see cref="Occupied"/>) the path is
     /// handed on as two chords, entry to middle and middle to exit, so that curved-hit refinement re-integrates the halves
-    /// whose capsule touches a surface (<see cref="Retrace{TSink}"/>). The halves' bound is <see cref="HalfPathBound"/>, the
-    /// whole chord's <see cref="TabledPathBound"/>. Null when the ray flies on.
+    /// whose capsule touches a surface (<see cref="Retrace{TSink}"/>), each with the bound <see cref="HalfPathBound"/>. Null
+    /// when the ray flies on.
     /// </summary>
     private AtlasResult? TabledPassage<TSink, TStarts>(ref AtlasResult result, ref TSink sink, ref TStarts starts, ref Double3 p, ref Double3 d, ref double traveled,
         ref int universe, int wormhole, int side) where TSink : struct, ISegmentSink where TStarts : struct, ISegmentStartSink<AtlasSegmentStart>
@@ -272,29 +272,20 @@ public readonly partial struct WormholeAtlasTransport<TProfile, TIntegrator> : I
             if (crosses && _composite) return Finish(ref result, TerminationCode.Composited, p, d, traveled, universe);
             return null;
         }
-        if (crosses)
-        {
-            result.Crossings++;
-            // Half the path in each mouth's units (the throat is the middle of a symmetric passage).
-            traveled += 0.5 * length * (entry.Scale + exit.Scale);
-            universe = exit.Universe;
-            if (_composite) return Finish(ref result, TerminationCode.Composited, q, d, traveled, universe);
-            // A hit's path length is interpolated from the previous segment's end (FirstHitSink), so the ball's length must
-            // end a segment before the far side's run starts: a step of 1e-9 mouth radii out of the far mouth carries it.
-            double hair = 1e-9 * w.WorldRadius(-side);
-            p = q + d * hair;
-            traveled += hair;
-            result.Transport.Segments++;
-            starts.SegmentStart(AtlasSegmentStart.Straight(universe, new RayState3 { Position = q, Direction = d, PathLength = traveled - hair }), result.Transport.Steps);
-            return sink.Accept(new RaySeg(q, p, traveled, 0, universe)) ? null : Finish(ref result, TerminationCode.Stopped, p, d, traveled, universe);
-        }
+        // No object reaches into the ball, so nothing there can be hit: the ray moves to its exit with no segment inside.
+        if (crosses) result.Crossings++;
+        // Half the path in each mouth's units (the middle of the symmetric passage is where it changes sides).
+        traveled += 0.5 * length * (entry.Scale + exit.Scale);
+        universe = exit.Universe;
+        if (crosses && _composite) return Finish(ref result, TerminationCode.Composited, q, d, traveled, universe);
+        // A hit's path length is interpolated from the previous segment's end (FirstHitSink), so the ball's length must
+        // end a segment before the next straight run starts: a step of 1e-9 mouth radii out of the exit mouth carries it.
+        double hair = 1e-9 * exit.Scale * radius;
+        p = q + d * hair;
+        traveled += hair;
         result.Transport.Segments++;
-        starts.SegmentStart(new AtlasSegmentStart(AtlasSegmentKind.TabledPassage, universe, wormhole, side, in entryState, traveled, default), result.Transport.Steps);
-        traveled += length * entry.Scale;
-        double chordBound = TabledPathBound(0, sweep + 2 * margin, inner, radius, new Double3(radius, 0, 0), new Double3(radius * cos, radius * sin, 0)) * entry.Scale;
-        bool go = sink.Accept(new RaySeg(p, q, traveled, chordBound, universe));
-        p = q;
-        return go ? null : Finish(ref result, TerminationCode.Stopped, p, d, traveled, universe);
+        starts.SegmentStart(AtlasSegmentStart.Straight(universe, new RayState3 { Position = q, Direction = d, PathLength = traveled - hair }), result.Transport.Steps);
+        return sink.Accept(new RaySeg(q, p, traveled, 0, universe)) ? null : Finish(ref result, TerminationCode.Stopped, p, d, traveled, universe);
     }
 
     private static AtlasResult Finish(ref AtlasResult result, TerminationCode code, Double3 p, Double3 d, double traveled, int universe)
