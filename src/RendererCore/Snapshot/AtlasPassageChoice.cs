@@ -46,7 +46,7 @@ public static class AtlasPassageChoice
     private static string?[] Reaching(SceneDescription scene)
     {
         AtlasDesc atlas = scene.Atlas ?? throw new ArgumentException("the scene has no atlas", nameof(scene));
-        var reaching = new string?[2 * atlas.Wormholes.Count];
+        string?[] reaching = new string?[2 * atlas.Wormholes.Count];
         for (int w = 0; w < atlas.Wormholes.Count; w++)
         {
             WormholeDesc wormhole = atlas.Wormholes[w];

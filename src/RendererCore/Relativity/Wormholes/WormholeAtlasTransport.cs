@@ -233,7 +233,7 @@ public readonly partial struct WormholeAtlasTransport<TProfile, TIntegrator> : I
         Double3 e1 = local.Normalized();
         // A radial ray's plane is any plane through it; it sweeps nothing.
         Double3 axis = b > 1e-12 * local.Length() ? momentum / b : Double3.Cross(e1, Math.Abs(e1.X) < 0.9 ? Double3.UnitX : Double3.UnitY).Normalized();
-        Double3 e2 = Double3.Cross(axis, e1);
+        var e2 = Double3.Cross(axis, e1);
         (double sin, double cos) = Math.SinCos(sweep);
         Double3 outward = e1 * cos + e2 * sin;
         double radius = w.MouthRadius, sinExit = Math.Min(1, b / radius);

@@ -121,6 +121,31 @@ public class AtlasMouthHitTests
         Assert.True(worstBrute < 1e-4, $"tabled vs brute force {worstBrute}");
         Assert.True(worstPath < 1e-4, $"path length {worstPath}");
     }
+
+    [Fact]
+    public void RefinedTabledPassageIntegratesLessThanTheIntegratedOne()
+    {
+        // Over a 9 × 9 grid spanning the whole ball (most rays pass far from the three spheres), the integration steps each
+        // passage takes, its re-integrations for refinement included: the tabled one integrates only the halves whose bound
+        // touches a sphere. A deterministic count, not a timing.
+        SceneSnapshot tabledScene = SnapshotBuilder.Build(Scene(null)), integratedScene = SnapshotBuilder.Build(Scene(AtlasPassage.Integrated));
+        var tabled = AtlasTransportSelector.Build(tabledScene);
+        var integrated = AtlasTransportSelector.Build(integratedScene);
+        var policy = RefinePolicy.Of(tabledScene, true);
+        long tabledSteps = 0, integratedSteps = 0;
+        const int n = 9;
+        for (int j = 0; j < n; j++)
+        for (int i = 0; i < n; i++)
+        {
+            RayState3 ray = Ray((0, 0, 0.3), i, j, n);
+            RayHit t = Cast(tabled, tabledScene, policy, ray), g = Cast(integrated, integratedScene, policy, ray);
+            Assert.Equal(g.Hit, t.Hit);
+            tabledSteps += t.Steps; integratedSteps += g.Steps;
+        }
+        _out.WriteLine($"steps over {n * n} rays: tabled {tabledSteps}, integrated {integratedSteps} ({(double)tabledSteps / integratedSteps:F2})");
+        // Measured 0.66 (1,949 against 2,931); 0.8 leaves room for a change of τ or of the table without hiding a return to integrating every ball visit.
+        Assert.True(tabledSteps < 0.8 * integratedSteps, $"tabled {tabledSteps} against integrated {integratedSteps}");
+    }
 }
 
 /// <summary>
@@ -191,7 +216,7 @@ public class TabledPathBoundTests
                 tightness += h.RadiusBound / ball;
             }
         }
-        ThroatDeflection table = ThroatDeflection.Of<CompactFlareProfile, DormandPrince5<RayState4>>(in graph.Wormhole(0), settings);
+        var table = ThroatDeflection.Of<CompactFlareProfile, DormandPrince5<RayState4>>(in graph.Wormhole(0), settings);
         _out.WriteLine($"table meets its tolerance: {table.MeetsTolerance}, largest check-ray sweep miss {table.MaxSweepError:E2} rad");
         _out.WriteLine($"{rays} rays, {points} path points; largest (distance − bound)/bound {worst:E2}; mean bound / ball diameter {tightness / (2 * rays):F3}; {ballBounds} halves at the ball's bound");
         Assert.True(rays > 40 && points > 500);
