@@ -142,8 +142,9 @@ public readonly partial struct WormholeAtlasTransport<TProfile, TIntegrator> : I
 
     /// <summary>
     /// As <see cref="Trace{TSink, TCrossings}(RayState3, int, ref TSink, ref TCrossings)"/>, handing <paramref name="starts"/>
-    /// each segment's start state before the segment (what <see cref="Retrace{TSink}"/> re-integrates it from); the sink
-    /// and the start sink may be one variable.
+    /// the start state of each segment in a ball before the segment (what <see cref="Retrace{TSink}"/> re-integrates it
+    /// from); the sink and the start sink may be one variable. A straight run between mouths reports none: its RadiusBound
+    /// is 0, so refinement never re-integrates it, and a ray that meets no mouth pays no start-state copy per segment.
     /// </summary>
     public AtlasResult Trace<TSink, TCrossings, TStarts>(RayState3 start, int universe, ref TSink sink, ref TCrossings crossings, ref TStarts starts)
         where TSink : struct, ISegmentSink where TCrossings : struct, ICrossingSink where TStarts : struct, ISegmentStartSink<AtlasSegmentStart>
@@ -164,7 +165,7 @@ public readonly partial struct WormholeAtlasTransport<TProfile, TIntegrator> : I
                 {
                     Double3 q = p + d * run;
                     t.Steps++; t.Segments++;
-                    starts.SegmentStart(AtlasSegmentStart.Straight(universe, new RayState3 { Position = p, Direction = d, PathLength = traveled }), t.Steps);
+                    // No start state: a straight run (RadiusBound 0) is never re-integrated, and a straight ray pays no copy for one.
                     bool go = sink.Accept(new RaySeg(p, q, traveled + run, 0, universe));
                     p = q; traveled += run;
                     if (!go) return Finish(ref result, TerminationCode.Stopped, p, d, traveled, universe);
