@@ -21,7 +21,8 @@ public enum AtlasPassage
     /// <summary>
     /// From a table of the passage by impact parameter, built once per wormhole by integrating a few hundred rays (the
     /// wormhole is spherically symmetric) and refined until its check rays agree with the integrated passage to 1e-6 of
-    /// the swept azimuth: O(1) per visit; no geometry is tested inside the ball.
+    /// the swept azimuth: O(1) per visit; in a ball an object reaches into, the path is handed on as two bounded chords
+    /// that curved-hit refinement re-integrates where they could touch a surface.
     /// </summary>
     Tabled,
 }

@@ -26,7 +26,8 @@ public sealed record AtlasDesc
     public AtlasCompositing Compositing { get; init; } = AtlasCompositing.PerRay;
     /// <summary>
     /// How a ray crosses a mouth's ball; null: chosen from the scene when its config is resolved or its snapshot built
-    /// (<c>Snapshot.AtlasPassageChoice</c>: tabled under film compositing or where no object reaches into a ball, else integrated).
+    /// (<c>Snapshot.AtlasPassageChoice</c>: tabled under film compositing, where no object reaches into a ball, or where one
+    /// does with curved-hit refinement on; else integrated).
     /// </summary>
     public AtlasPassage? Passage { get; init; }
     /// <summary>
