@@ -17,7 +17,7 @@ namespace XPrimeRay.RendererCore.Transport.Grin;
 public static class GrinTransport
 {
     /// <summary>How far past a field box's face a free-flying ray is placed so that it is inside.</summary>
-    private const double EntryNudge = 1e-9;
+    internal const double EntryNudge = 1e-9;
 
     public static TransportResult Advance<TField, TIntegrator, TSink, TVolumes>(in TField field, ref TIntegrator integrator,
         RayState3 start, in TransportSettings settings, in TVolumes volumes, ref TSink sink)
@@ -186,7 +186,7 @@ public static class GrinTransport
     }
 
     /// <summary>Counts an interface event and multiplies the followed branch's power weight by <paramref name="weight"/>.</summary>
-    private static void Record(ref TransportResult result, double weight)
+    internal static void Record(ref TransportResult result, double weight)
     {
         result.InterfaceEvents++;
         result.InterfaceLoss = 1 - (1 - result.InterfaceLoss) * weight;
@@ -198,7 +198,7 @@ public static class GrinTransport
         return sink.Accept(in seg);
     }
 
-    private static TransportResult Finish(ref TransportResult result, TerminationCode code, Double3 x, Double3 d, double s)
+    internal static TransportResult Finish(ref TransportResult result, TerminationCode code, Double3 x, Double3 d, double s)
     {
         result.Termination = code;
         result.Final = new RayState3(x, d, s);
