@@ -187,6 +187,10 @@ internal static class RenderCommand
         finally { Console.CancelKeyPress -= onCancel; }
     }
 
+    /// <summary>How many rays ran several per SIMD register (XPRIMERAY_RAY_LANES switches it), empty where none did.</summary>
+    private static string LanesText(XPrimeRay.RendererCore.Telemetry.RenderStats s) =>
+        s.LaneRays > 0 ? string.Create(CultureInfo.InvariantCulture, $" ({s.LaneRays} in {XPrimeRay.RendererCore.Film.RayLaneSwitch.Width}-ray lanes)") : "";
+
     private static void PrintSummary(RenderOutcome o, RenderRequest request)
     {
         var s = o.Stats;
@@ -204,7 +208,7 @@ internal static class RenderCommand
         }
         foreach (var v in o.Violations) Console.Error.WriteLine($"{(o.Config?.StrictInvariants == true ? "error" : "warning")}: invariant '{v.Check}' failed: {v.Detail}");
         Console.Error.WriteLine(string.Create(inv,
-            $"rendered {o.Scene.Name}: {o.Film.Width}x{o.Film.Height}, {SamplesText(o)}, rows {o.Film.RowsDone}/{o.Film.Height} in {o.WallSeconds:F2} s — {s.Rays} rays, {s.Steps} steps, {s.Segments} segments, {s.Hits} hits"));
+            $"rendered {o.Scene.Name}: {o.Film.Width}x{o.Film.Height}, {SamplesText(o)}, rows {o.Film.RowsDone}/{o.Film.Height} in {o.WallSeconds:F2} s — {s.Rays} rays{LanesText(s)}, {s.Steps} steps, {s.Segments} segments, {s.Hits} hits"));
         if (o.NanPixels > 0) Console.Error.WriteLine($"warning: {o.NanPixels} pixels had NaN radiance and were written black.");
         foreach (string f in o.WrittenFiles) Console.Error.WriteLine($"wrote {f}");
     }

@@ -14,6 +14,7 @@ using XPrimeRay.RendererCore.Scene;
 using XPrimeRay.RendererCore.Snapshot;
 using XPrimeRay.RendererCore.Telemetry;
 using XPrimeRay.RendererCore.Transport;
+using XPrimeRay.RendererCore.Transport.Grin;
 
 namespace XPrimeRay.RendererCore.Film;
 
@@ -58,6 +59,11 @@ public sealed class BandRenderer<TTransport, TStart, TGeometry> : IBandRenderer
     /// <summary>Whether camera rays trace their ray bundle where a lookup uses it (render.footprints, on by default), and the box side a sample stands for.</summary>
     private readonly bool _footprints;
     private readonly double _footprintScale;
+    /// <summary>The lane-parallel form of a GRIN transport (<see cref="GrinLanesApply"/>), and whether the transport has one.</summary>
+    private readonly GrinLaneTransport _grinLanes;
+    private readonly bool _hasGrinLanes;
+    /// <summary>Whether lane-parallel rows may run at all (<see cref="RayLaneSwitch"/>).</summary>
+    private readonly bool _laneSwitch;
     private readonly object _slotGate = new();
     private readonly Dictionary<int, BandSlot> _slots = new();
 
@@ -105,6 +111,8 @@ public sealed class BandRenderer<TTransport, TStart, TGeometry> : IBandRenderer
         // Above one sample a sample stands for a half-pixel box (a quarter of the pixel, as at 4 spp) whatever the count,
         // so a pixel's samples do not depend on the frame's spp (progressive passes add the samples of a larger frame).
         _footprintScale = snapshot.Camera.SamplesPerPixel > 1 ? 0.5 : 1;
+        _laneSwitch = RayLaneSwitch.Enabled;
+        _hasGrinLanes = GrinLaneTransport.TryCreate(in transport, out _grinLanes, out _);
     }
 
     /// <summary>Stats stage of a streaming renderer's Pass-1, which runs Pass-2 on each segment as it is produced.</summary>
@@ -141,7 +149,7 @@ public sealed class BandRenderer<TTransport, TStart, TGeometry> : IBandRenderer
     public void Pass1(int slot, int y0, int rows, int sample0, int samples, int threads, RenderStats stats)
     {
         rows = Math.Min(rows, _film.Height - y0);
-        bool lanes = LanesApply;
+        bool lanes = LanesApply, grinLanes = GrinLanesApply;
         BandSlot b = Slot(slot, rows, _deferPass2 ? _film.Width * samples : 0);
         b.Y0 = y0; b.Rows = rows; b.Sample0 = sample0; b.Samples = samples;
         // Stage names say what ran: "trace" is integration and geometry fused, "pass1"/"pass2" the deferred passes.
@@ -149,6 +157,7 @@ public sealed class BandRenderer<TTransport, TStart, TGeometry> : IBandRenderer
         {
             if (_deferPass2) ForRows(rows, threads, r => BufferRow(y0 + r, sample0, samples, b.Buffers[r], b.Records[r]));
             else if (lanes) ForRows(rows, threads, r => LaneRow(y0 + r, sample0, samples, ref b.Counters[r]));
+            else if (grinLanes) ForRows(rows, threads, r => GrinLaneRow(y0 + r, sample0, samples, ref b.Counters[r]));
             else ForRows(rows, threads, r => StreamRow(y0 + r, sample0, samples, ref b.Counters[r]));
         }
     }
@@ -319,7 +328,7 @@ public sealed class BandRenderer<TTransport, TStart, TGeometry> : IBandRenderer
     /// a CPU with 256- or 512-bit vectors): only where a whole ray is needed anyway, with nothing to hit (no surfaces, so no
     /// ray would stop early), no adaptive sampling and no overlay recording. The image is the streaming path's, byte for byte.
     /// </summary>
-    private bool LanesApply => GeodesicLanes.Runs<TTransport>() && !_adaptive.Enabled && Overlay is null && Composite is null
+    private bool LanesApply => _laneSwitch && GeodesicLanes.Runs<TTransport>() && !_adaptive.Enabled && Overlay is null && Composite is null
         && _snapshot.Atlas is null && _snapshot.Instances.Count == 0;
 
     /// <summary>
@@ -349,6 +358,44 @@ public sealed class BandRenderer<TTransport, TStart, TGeometry> : IBandRenderer
         }
         var feed = new LaneRowFeed(scratch, count, row, records, _maxSegmentsPerRay);
         GeodesicLanes.Advance(in _transport, ref feed);
+        counters.LaneRays += count;
+        ShadeBufferedRow(py, sample0, samples, (SegmentChainBuffer<TStart>)(object)row, records, ref counters);
+    }
+
+    /// <summary>
+    /// Whether rows go through the lane-parallel GRIN transport (<see cref="GrinLaneTransport"/>: analytic fields it takes,
+    /// DOPRI5, a CPU with 256- or 512-bit vectors), with no adaptive sampling and no overlay recording. Rays are traced
+    /// whole, past their first hit: a GRIN ray that has left the fields flies straight to the next field or out of the scene
+    /// in one segment, so the waste is a segment or two per ray (more only where a surface stands in front of a field).
+    /// The image is the streaming path's, byte for byte.
+    /// </summary>
+    private bool GrinLanesApply => _laneSwitch && _hasGrinLanes && GrinLaneTransport.HardwareAccelerated && !_adaptive.Enabled && Overlay is null
+        && Composite is null && _snapshot.Atlas is null;
+
+    /// <summary>A row through the lane-parallel GRIN transport, then shaded as a deferred row is (as <see cref="LaneRow"/>).</summary>
+    private void GrinLaneRow(int py, int sample0, int samples, ref RowCounters counters)
+    {
+        var scratch = GrinLaneRowScratch.ForThread();
+        scratch.Ensure(_film.Width * samples);
+        SegmentChainBuffer<RayState3> row = scratch.Row;
+        RayRecord[] records = scratch.Records;
+        row.Clear();
+        int count = 0;
+        for (int px = 0; px < _film.Width; px++)
+        for (int k = 0; k < samples; k++)
+        {
+            int slot = px * samples + k;
+            if (!CameraRay(px, py, sample0 + k, out RayState3 ray, out double weight))
+            {
+                records[slot] = new RayRecord { Start = row.Count, Count = 0, Result = new TransportResult { Termination = TerminationCode.NoRay } };
+                continue;
+            }
+            scratch.Rays[count] = ray; scratch.Slot[count] = slot; scratch.Weight[count] = weight;
+            count++;
+        }
+        var feed = new GrinLaneRowFeed(scratch, count, row, records, _maxSegmentsPerRay);
+        _grinLanes.Advance(ref feed);
+        counters.LaneRays += count;
         ShadeBufferedRow(py, sample0, samples, (SegmentChainBuffer<TStart>)(object)row, records, ref counters);
     }
 

@@ -6,7 +6,7 @@ namespace XPrimeRay.RendererCore.Telemetry;
 /// <summary>Counters and per-stage timings of one render (charter §12 PerfScope/FramePerf). Thread-safe adds.</summary>
 public sealed class RenderStats
 {
-    private long _rays, _steps, _segments, _candidates, _hits, _rejectedSteps, _escaped, _maxSteps, _failures, _secondary, _secondarySteps, _depthLimited;
+    private long _rays, _steps, _segments, _candidates, _hits, _rejectedSteps, _escaped, _maxSteps, _failures, _secondary, _secondarySteps, _depthLimited, _laneRays;
     private readonly object _gate = new();
     private readonly Dictionary<string, double> _stageMs = new();
 
@@ -20,6 +20,8 @@ public sealed class RenderStats
     public long RejectedSteps => Interlocked.Read(ref _rejectedSteps);
     public long Escaped => Interlocked.Read(ref _escaped);
     public long MaxStepsReached => Interlocked.Read(ref _maxSteps);
+    /// <summary>Camera rays integrated several per SIMD register (<see cref="RowCounters.LaneRays"/>); 0 when every row ran one ray at a time.</summary>
+    public long LaneRays => Interlocked.Read(ref _laneRays);
     public long NumericalFailures => Interlocked.Read(ref _failures);
     /// <summary>Rays spawned at mirror and dielectric surfaces.</summary>
     public long SecondaryRays => Interlocked.Read(ref _secondary);
@@ -67,6 +69,7 @@ public sealed class RenderStats
             Rays = other.Rays, Steps = other.Steps, Segments = other.Segments, Candidates = other.Candidates, Hits = other.Hits,
             RejectedSteps = other.RejectedSteps, Escaped = other.Escaped, MaxSteps = other.MaxStepsReached, Failures = other.NumericalFailures,
             SecondaryRays = other.SecondaryRays, SecondarySteps = other.SecondarySteps, PathDepthLimited = other.PathDepthLimited, MaxConstraintDrift = other.MaxConstraintDrift, MaxSegmentsPerRay = other.MaxSegmentsPerRay,
+            LaneRays = other.LaneRays,
         });
         foreach (var (stage, ms) in other.StageMilliseconds) AddStage(stage, ms);
     }
@@ -86,6 +89,7 @@ public sealed class RenderStats
         Interlocked.Add(ref _secondary, c.SecondaryRays);
         Interlocked.Add(ref _secondarySteps, c.SecondarySteps);
         Interlocked.Add(ref _depthLimited, c.PathDepthLimited);
+        Interlocked.Add(ref _laneRays, c.LaneRays);
         long segSeen = Interlocked.Read(ref _maxSegments);
         while (c.MaxSegmentsPerRay > segSeen)
         {
@@ -111,4 +115,6 @@ public struct RowCounters
     public long SecondaryRays, SecondarySteps, PathDepthLimited;
     public double MaxConstraintDrift;
     public long MaxSegmentsPerRay;
+    /// <summary>Camera rays integrated several per SIMD register (the lane-parallel Kerr–Schild and GRIN rows; also in <see cref="Rays"/>).</summary>
+    public long LaneRays;
 }

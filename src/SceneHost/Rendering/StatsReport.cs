@@ -39,6 +39,7 @@ public static class StatsReport
             w.WriteNumber("secondary_steps", s.SecondarySteps);
             w.WriteNumber("path_depth_limited", s.PathDepthLimited);
             w.WriteNumber("rejected_steps", s.RejectedSteps);
+            w.WriteNumber("lane_rays", s.LaneRays);
             w.WriteEndObject();
             w.WriteStartObject("stage_ms");
             foreach (var (stage, ms) in s.StageMilliseconds) w.WriteNumber(stage, ms);

@@ -16,7 +16,7 @@ namespace XPrimeRay.RendererCore.Tests.Transport;
 /// <summary>
 /// The lane-parallel GRIN transport against the scalar one (oracle: <see cref="GrinTransport"/> itself, tolerance zero):
 /// for rays through each analytic profile the lanes take (the default scene's Luneburg lens and fish-eye; Eaton, skewed
-/// Linear and Polynomial fields with index jumps, a Gordon-model field, overlaps), every segment (A, B, TraveledB,
+/// Linear and Polynomial fields with index jumps, a Gordon-model field, Power and Exponential curves, overlaps), every segment (A, B, TraveledB,
 /// RadiusBound, end event), start state, step count and result field is equal bit for bit, on 8 (AVX-512), 4 (AVX2) and
 /// 1 lane; rays stopped by their sink, at the step limit and with constraint projection included.
 /// </summary>
@@ -38,6 +38,12 @@ public class GrinLanesTests
             WorldFromLocal = Affine3.FromTrs(new Double3(0.55, 1.1, -0.2), default, Double3.One) },
         new FieldSourceDesc { Path = "d-gordon", Model = MetricModel.GordonMetric, Curve = FieldCurveType.MaxwellFishEye, Amplitude = 1.3, ROuter = 0.5, ProfileRadius = 0.9,
             WorldFromLocal = Affine3.FromTrs(new Double3(1.4, 1.0, 1.2), default, Double3.One) });
+
+    /// <summary>Power and Exponential curves (evaluated lane by lane by the scalar law), overlapping, with jumps at their edges.</summary>
+    private static SceneSnapshot Curves() => TransportHarness.Snapshot(
+        new FieldSourceDesc { Path = "a-power", Curve = FieldCurveType.Power, A = 0.8, B = 2.5, C = 0.1, Amplitude = 0.3, ROuter = 0.8,
+            WorldFromLocal = Affine3.FromTrs(new Double3(-0.4, 1.1, 1.0), default, Double3.One) },
+        new FieldSourceDesc { Path = "b-exp", Curve = FieldCurveType.Exponential, A = 0.9, B = 2.2, C = -0.05, Amplitude = 0.25, RInner = 0.1, ROuter = 0.7, WorldFromLocal = Skewed });
 
     private static TransportSettings Settings(int maxSteps = 4000, bool project = false) =>
         new(IntegratorKind.DOPRI5, 1e-7, 0.04, 1e-4, 0.5, 0, 1, 4, maxSteps, 50, project);
@@ -73,6 +79,7 @@ public class GrinLanesTests
         foreach ((SceneSnapshot scene, TransportSettings settings, int seed) in new[]
                  {
                      (Lenses(), Settings(), 1), (Mixed(), Settings(), 2), (Mixed(), Settings(maxSteps: 40), 3), (Lenses(), Settings(project: true), 4),
+                     (Curves(), Settings(), 5),
                  })
         {
             RayState3[] rays = Rays(scene, 120, seed);

@@ -9,8 +9,9 @@ namespace XPrimeRay.RendererCore.Transport.Grin;
 /// <summary>
 /// <see cref="FieldSystem.IndexAt"/> for several points at once, one per lane, for the fields it can take: at most
 /// <see cref="MaxFields"/> enabled SphereRadial fields (the count below which <see cref="FieldSystem"/> sums every field
-/// in order, with no candidate tree) with a lens profile (Luneburg, Maxwell fish-eye, Eaton) or a Linear or Polynomial
-/// curve. Each field's contribution is computed in every lane and added only where the scalar code adds it (the point
+/// in order, with no candidate tree) with a lens profile (Luneburg, Maxwell fish-eye, Eaton) or a Linear, Polynomial,
+/// Power or Exponential curve (the last two evaluated lane by lane by <see cref="FieldCurves.Eval"/>, for Math.Pow's and
+/// Math.Exp's bits). Each field's contribution is computed in every lane and added only where the scalar code adds it (the point
 /// in the field's box, inside its support and profile radius); adding 0 leaves n and ∇n unchanged bit for bit (neither
 /// sum can be −0: both start at +0 or 1 and IEEE sums that cancel give +0), so every lane gets the scalar sum's bits.
 /// Operations are <see cref="FieldEvaluation.Contribution{TTable}"/>'s and <see cref="LensProfiles.TryEval"/>'s in their
@@ -50,9 +51,9 @@ public readonly struct FieldLanes
             if ((table.Flags(i) & FieldFlags.Disabled) != 0) continue; // contributes 0: skipping it keeps the sums' bits
             if (table.Shape(i) != FieldShapeType.SphereRadial) { reason = $"field {i} is a {table.Shape(i)} (lanes take SphereRadial fields)"; return false; }
             FieldCurveType curve = table.Curve(i);
-            if (curve is not (FieldCurveType.Luneburg or FieldCurveType.MaxwellFishEye or FieldCurveType.Eaton or FieldCurveType.Linear or FieldCurveType.Polynomial))
+            if (curve == FieldCurveType.Expression)
             {
-                reason = $"field {i} has a {curve} profile (lanes take Luneburg, MaxwellFishEye, Eaton, Linear and Polynomial)";
+                reason = $"field {i} has an Expression profile (lanes take the named lens profiles and the Linear, Polynomial, Power and Exponential curves)";
                 return false;
             }
             records[n++] = FieldLaneRecord.Of(in table, i);
@@ -126,7 +127,7 @@ public readonly struct FieldLanes
             }
             default:
             {
-                // Linear or Polynomial over u = (ρ − rInner)/(rOuter − rInner), clamped at 0 (with no slope) inside rInner.
+                // A curve over u = (ρ − rInner)/(rOuter − rInner), clamped at 0 (with no slope) inside rInner.
                 T u = (rho - T.Broadcast(f.RInner)) / T.Broadcast(f.Span);
                 T below = LaneMasks.LessOrEqual(u, zero);
                 u = LaneMasks.Select(below, zero, u);
@@ -134,11 +135,21 @@ public readonly struct FieldLanes
                 T a = T.Broadcast(f.A), b = T.Broadcast(f.B);
                 T value, dfdu;
                 if (f.Curve == FieldCurveType.Linear) { dfdu = b; value = a + b * u; }
+                else if (f.Curve != FieldCurveType.Polynomial) { dfdu = default; value = default; }
                 else
                 {
                     T c = T.Broadcast(f.C);
                     dfdu = b + T.Broadcast(2 * f.C) * u;
                     value = a + b * u + c * u * u;
+                }
+                if (f.Curve is FieldCurveType.Power or FieldCurveType.Exponential)
+                {
+                    // Math.Pow and Math.Exp have no lane form with their bits: FieldCurves.Eval itself, lane by lane.
+                    for (int lane = 0; lane < T.Count; lane++)
+                    {
+                        value[lane] = FieldCurves.Eval(f.Curve, u[lane], f.A, f.B, f.C, out double slopeU);
+                        dfdu[lane] = slopeU;
+                    }
                 }
                 T amplitude = T.Broadcast(f.Amplitude);
                 dn = amplitude * value;
