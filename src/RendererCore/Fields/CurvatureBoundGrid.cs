@@ -21,6 +21,11 @@ public sealed class CurvatureBoundGrid
     private const int SamplesPerAxis = 3;
 
     private readonly double[] _kmax;
+    /// <summary>
+    /// Range maxima along x (a sparse table per row of cells): level L holds, at each cell, the maximum of the 2^L cells
+    /// from it along its row (fewer at the row's end), so any run of a row is the maximum of two overlapping entries.
+    /// </summary>
+    private readonly double[][] _rowMax;
 
     /// <summary>The lattice (box, cell counts and size), blittable for GPU kernels.</summary>
     public CurvatureGridShape Shape { get; }
@@ -39,6 +44,7 @@ public sealed class CurvatureBoundGrid
     private CurvatureBoundGrid(Aabb3 bounds, int nx, int ny, int nz, double[] kmax)
     {
         Shape = new CurvatureGridShape(bounds, nx, ny, nz); _kmax = kmax;
+        _rowMax = RowMaxima(kmax, nx);
         double g = 0;
         foreach (double k in kmax) g = Math.Max(g, k);
         GlobalMax = g;
@@ -102,7 +108,47 @@ public sealed class CurvatureBoundGrid
     }
 
     /// <summary>Upper bound of ray curvature anywhere in <paramref name="region"/> (0 where the region misses the grid).</summary>
-    public double MaxCurvatureIn(in Aabb3 region) => Shape.MaxIn(new ArrayValues<double>(_kmax), in region);
+    /// <remarks>
+    /// The maximum over the same cells as <see cref="CurvatureGridShape.MaxIn"/> (which GPU kernels run), the same bits
+    /// (Math.Max is exact, commutative and associative, NaN-propagating, +0 above −0), but two reads per row of cells
+    /// instead of one per cell: a segment's region often spans most of the grid, where the per-cell walk was the GRIN
+    /// transport's largest cost.
+    /// </remarks>
+    public double MaxCurvatureIn(in Aabb3 region)
+    {
+        if (_kmax.Length == 0 || !Shape.CellRange(in region, out int x0, out int x1, out int y0, out int y1, out int z0, out int z1)) return 0;
+        int nx = Shape.NX, ny = Shape.NY, run = x1 - x0 + 1;
+        int level = 31 - System.Numerics.BitOperations.LeadingZeroCount((uint)run), width = 1 << level;
+        double[] table = _rowMax[level];
+        double k = 0;
+        for (int iz = z0; iz <= z1; iz++)
+        for (int iy = y0; iy <= y1; iy++)
+        {
+            int row = (iz * ny + iy) * nx;
+            k = Math.Max(k, Math.Max(table[row + x0], table[row + x1 - width + 1]));
+        }
+        return k;
+    }
+
+    /// <summary>The sparse tables of <see cref="_rowMax"/>: level 0 is the cells themselves.</summary>
+    private static double[][] RowMaxima(double[] cells, int nx)
+    {
+        int levels = nx == 0 ? 1 : 32 - System.Numerics.BitOperations.LeadingZeroCount((uint)nx);
+        var tables = new double[levels][];
+        tables[0] = cells;
+        for (int level = 1; level < levels; level++)
+        {
+            double[] below = tables[level - 1], t = new double[cells.Length];
+            int half = 1 << (level - 1);
+            for (int i = 0; i < cells.Length; i++)
+            {
+                int x = i % nx;
+                t[i] = x + half < nx ? Math.Max(below[i], below[i + half]) : below[i];
+            }
+            tables[level] = t;
+        }
+        return tables;
+    }
 
     /// <summary>Bound of the cell containing <paramref name="p"/> (0 outside the grid).</summary>
     public double MaxCurvatureAt(Double3 p) => Bounds.Contains(p) ? MaxCurvatureIn(new Aabb3(p, p)) : 0;

@@ -22,16 +22,24 @@ public readonly struct CurvatureGridShape
     /// <summary>Upper bound of ray curvature anywhere in <paramref name="region"/> (0 where the region misses the grid).</summary>
     public double MaxIn<TCells>(in TCells cells, in Aabb3 region) where TCells : struct, IValueList<double>
     {
-        if (cells.Count == 0 || !region.Overlaps(Bounds)) return 0;
-        int x0 = CellIndex(region.Min.X, Bounds.Min.X, CellSize.X, NX), x1 = CellIndex(region.Max.X, Bounds.Min.X, CellSize.X, NX);
-        int y0 = CellIndex(region.Min.Y, Bounds.Min.Y, CellSize.Y, NY), y1 = CellIndex(region.Max.Y, Bounds.Min.Y, CellSize.Y, NY);
-        int z0 = CellIndex(region.Min.Z, Bounds.Min.Z, CellSize.Z, NZ), z1 = CellIndex(region.Max.Z, Bounds.Min.Z, CellSize.Z, NZ);
+        if (cells.Count == 0 || !CellRange(in region, out int x0, out int x1, out int y0, out int y1, out int z0, out int z1)) return 0;
         double k = 0;
         for (int iz = z0; iz <= z1; iz++)
         for (int iy = y0; iy <= y1; iy++)
         for (int ix = x0; ix <= x1; ix++)
             k = Math.Max(k, cells[(iz * NY + iy) * NX + ix]);
         return k;
+    }
+
+    /// <summary>The cells <paramref name="region"/> touches, as inclusive index ranges per axis; false where it misses the grid.</summary>
+    public bool CellRange(in Aabb3 region, out int x0, out int x1, out int y0, out int y1, out int z0, out int z1)
+    {
+        x0 = x1 = y0 = y1 = z0 = z1 = 0;
+        if (!region.Overlaps(Bounds)) return false;
+        x0 = CellIndex(region.Min.X, Bounds.Min.X, CellSize.X, NX); x1 = CellIndex(region.Max.X, Bounds.Min.X, CellSize.X, NX);
+        y0 = CellIndex(region.Min.Y, Bounds.Min.Y, CellSize.Y, NY); y1 = CellIndex(region.Max.Y, Bounds.Min.Y, CellSize.Y, NY);
+        z0 = CellIndex(region.Min.Z, Bounds.Min.Z, CellSize.Z, NZ); z1 = CellIndex(region.Max.Z, Bounds.Min.Z, CellSize.Z, NZ);
+        return true;
     }
 
     private static int CellIndex(double v, double min, double size, int n) =>
