@@ -88,7 +88,7 @@ public static class FieldJumpEvaluation
     }
 
     /// <summary>The support radius at which field <paramref name="i"/> may jump, or NaN where its n reaches the edge continuously.</summary>
-    private static double JumpRadius<TTable>(in TTable table, int i) where TTable : struct, IFieldTable
+    internal static double JumpRadius<TTable>(in TTable table, int i) where TTable : struct, IFieldTable
     {
         if ((table.Flags(i) & FieldFlags.Disabled) != 0) return double.NaN;
         int o = table.ParamOffset(i);

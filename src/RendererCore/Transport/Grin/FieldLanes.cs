@@ -25,8 +25,15 @@ public readonly struct FieldLanes
     private readonly FieldLaneRecord _f0, _f1, _f2, _f3;
     private readonly int _count;
 
-    private FieldLanes(ReadOnlySpan<FieldLaneRecord> fields)
+    /// <summary>
+    /// Whether any field may jump at its edge (<see cref="FieldJumpEvaluation.JumpRadius{TTable}"/> not NaN); where none
+    /// can, <see cref="FieldSystem.FirstJumpCrossing"/> is false for every chord and the transport need not ask it.
+    /// </summary>
+    public bool CanJump { get; }
+
+    private FieldLanes(ReadOnlySpan<FieldLaneRecord> fields, bool canJump)
     {
+        CanJump = canJump;
         _count = fields.Length;
         _f0 = _count > 0 ? fields[0] : default; _f1 = _count > 1 ? fields[1] : default;
         _f2 = _count > 2 ? fields[2] : default; _f3 = _count > 3 ? fields[3] : default;
@@ -46,8 +53,10 @@ public readonly struct FieldLanes
         if (table.Count > MaxFields) { reason = $"{table.Count} fields (lanes take at most {MaxFields})"; return false; }
         Span<FieldLaneRecord> records = stackalloc FieldLaneRecord[MaxFields];
         int n = 0;
+        bool canJump = false;
         for (int i = 0; i < table.Count; i++)
         {
+            canJump |= !double.IsNaN(FieldJumpEvaluation.JumpRadius(in table, i));
             if ((table.Flags(i) & FieldFlags.Disabled) != 0) continue; // contributes 0: skipping it keeps the sums' bits
             if (table.Shape(i) != FieldShapeType.SphereRadial) { reason = $"field {i} is a {table.Shape(i)} (lanes take SphereRadial fields)"; return false; }
             FieldCurveType curve = table.Curve(i);
@@ -58,7 +67,7 @@ public readonly struct FieldLanes
             }
             records[n++] = FieldLaneRecord.Of(in table, i);
         }
-        lanes = new FieldLanes(records[..n]);
+        lanes = new FieldLanes(records[..n], canJump);
         reason = "";
         return true;
     }

@@ -152,7 +152,7 @@ public readonly struct GrinLaneTransport
                 Double3 xn = x + d * t;
                 result.Steps++;
                 feed.SegmentStart(lane, new RayState3 { Position = x, Direction = d, PathLength = s, InterfaceLoss = result.InterfaceLoss }, result.Steps);
-                if (_field.FirstJumpCrossing(x, xn, out int face, out double tc))
+                if (_lanes.CanJump && _field.FirstJumpCrossing(x, xn, out int face, out double tc))
                 {
                     Double3 xs = x + (xn - x) * tc;
                     InterfaceEvent e = GrinInterfaces.Cross(in _field, face, xs, x, d, out Double3 xOut, out Double3 dOut, out double w, out _);
@@ -246,7 +246,7 @@ public readonly struct GrinLaneTransport
         r.HNext = nextStep;
         ref GrinState y = ref r.Y;
         if (!next.IsFinite()) return End(ref result, TerminationCode.NumericalFailure, y.X, y.P.Normalized(), y.S);
-        if (_field.FirstJumpCrossing(y.X, next.X, out int surface, out double chordT))
+        if (_lanes.CanJump && _field.FirstJumpCrossing(y.X, next.X, out int surface, out double chordT))
         {
             // Locate retakes the step from y at fractions of it; a fresh integrator computes the same f(y) the scalar one reuses.
             DormandPrince5<GrinState> integrator = default;
