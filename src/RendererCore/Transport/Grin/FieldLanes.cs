@@ -83,6 +83,42 @@ public readonly struct FieldLanes
         if (_count > 3) Add(in _f3, x, y, z, ref n, ref gx, ref gy, ref gz);
     }
 
+    /// <summary>
+    /// All bits set in the lanes whose chord from a to b may cross a jump surface: some field that can jump has one end
+    /// inside its jump radius and the other not, by <see cref="FieldJumpEvaluation.FirstJumpCrossing{TTable}"/>'s own
+    /// test (the local radius of each end, in its operations). Where the mask is clear that method finds no crossing, so
+    /// the transport skips it.
+    /// </summary>
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    public T MayCrossJump<T>(T ax, T ay, T az, T bx, T by, T bz) where T : struct, IDoubleLanes<T>
+    {
+        T any = T.Broadcast(0);
+        if (_count > 0 && _f0.CanJump) any = LaneMasks.Or(any, SidesDiffer(in _f0, ax, ay, az, bx, by, bz));
+        if (_count > 1 && _f1.CanJump) any = LaneMasks.Or(any, SidesDiffer(in _f1, ax, ay, az, bx, by, bz));
+        if (_count > 2 && _f2.CanJump) any = LaneMasks.Or(any, SidesDiffer(in _f2, ax, ay, az, bx, by, bz));
+        if (_count > 3 && _f3.CanJump) any = LaneMasks.Or(any, SidesDiffer(in _f3, ax, ay, az, bx, by, bz));
+        return any;
+    }
+
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    private static T SidesDiffer<T>(in FieldLaneRecord f, T ax, T ay, T az, T bx, T by, T bz) where T : struct, IDoubleLanes<T>
+    {
+        T radius = T.Broadcast(f.JumpRadius);
+        T a = LaneMasks.LessThan(LocalRadius(in f, ax, ay, az), radius), b = LaneMasks.LessThan(LocalRadius(in f, bx, by, bz), radius);
+        return LaneMasks.Or(LaneMasks.And(a, LaneMasks.Not(b)), LaneMasks.And(LaneMasks.Not(a), b));
+    }
+
+    /// <summary>|L·p| (a SphereRadial field's ρ), as TransformPoint and Length compute it.</summary>
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    private static T LocalRadius<T>(in FieldLaneRecord f, T x, T y, T z) where T : struct, IDoubleLanes<T>
+    {
+        Affine3 m = f.LocalFromWorld;
+        T qx = T.Broadcast(m.M00) * x + T.Broadcast(m.M01) * y + T.Broadcast(m.M02) * z + T.Broadcast(m.T.X);
+        T qy = T.Broadcast(m.M10) * x + T.Broadcast(m.M11) * y + T.Broadcast(m.M12) * z + T.Broadcast(m.T.Y);
+        T qz = T.Broadcast(m.M20) * x + T.Broadcast(m.M21) * y + T.Broadcast(m.M22) * z + T.Broadcast(m.T.Z);
+        return T.Sqrt(qx * qx + qy * qy + qz * qz);
+    }
+
     /// <summary>One field's δn and world gradient added where the scalar sum adds them.</summary>
     [MethodImpl(MethodImplOptions.NoInlining)]
     private static void Add<T>(in FieldLaneRecord f, T x, T y, T z, ref T n, ref T gx, ref T gy, ref T gz) where T : struct, IDoubleLanes<T>
@@ -187,10 +223,14 @@ internal readonly struct FieldLaneRecord
     public readonly FieldCurveType Curve;
     public readonly bool Gordon;
     public readonly double RInner, ROuter, Amplitude, A, B, C, Radius, Span;
+    /// <summary>The radius where the field's n may jump (<see cref="FieldJumpEvaluation.JumpRadius{TTable}"/>; NaN: nowhere).</summary>
+    public readonly double JumpRadius;
+    public bool CanJump => !double.IsNaN(JumpRadius);
 
     private FieldLaneRecord(Aabb3 bounds, Affine3 localFromWorld, FieldCurveType curve, bool gordon, double rInner, double rOuter, double amplitude,
-        double a, double b, double c, double radius)
+        double a, double b, double c, double radius, double jumpRadius)
     {
+        JumpRadius = jumpRadius;
         Bounds = bounds; LocalFromWorld = localFromWorld; Curve = curve; Gordon = gordon;
         RInner = rInner; ROuter = rOuter; Amplitude = amplitude; A = a; B = b; C = c; Radius = radius; Span = rOuter - rInner;
     }
@@ -202,6 +242,6 @@ internal readonly struct FieldLaneRecord
         if (!(radius > 0)) radius = rOuter;
         return new FieldLaneRecord(table.WorldBounds(i), table.LocalFromWorld(i), table.Curve(i), table.Model(i) == MetricModel.GordonMetric,
             table.Param(o + PackedParamBuffer.RInner), rOuter, table.Param(o + PackedParamBuffer.Amplitude), table.Param(o + PackedParamBuffer.A),
-            table.Param(o + PackedParamBuffer.B), table.Param(o + PackedParamBuffer.C), radius);
+            table.Param(o + PackedParamBuffer.B), table.Param(o + PackedParamBuffer.C), radius, FieldJumpEvaluation.JumpRadius(in table, i));
     }
 }

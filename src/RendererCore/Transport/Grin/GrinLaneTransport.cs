@@ -82,13 +82,15 @@ public readonly struct GrinLaneTransport
             for (int lane = 0; lane < n; lane++)
                 if (rays[lane].Active && rays[lane].NeedsSlope) { k1.Set(lane, system.Derivative(in rays[lane].Y)); rays[lane].NeedsSlope = false; }
             stepper.Step(in _lanes, in y, in k1, h, _settings.Tolerance, _settings.Tolerance, out T error);
+            T mayCross = _lanes.MayCrossJump(y.X, y.Y, y.Z, stepper.Y1.X, stepper.Y1.Y, stepper.Y1.Z);
             for (int lane = 0; lane < n; lane++)
             {
                 ref GrinLaneRay r = ref rays[lane];
                 if (!r.Active) continue;
                 if (!Control(ref r, in factors, error[lane], out double taken, out double nextStep)) { h[lane] = r.Trial; continue; }
                 var g1 = new Double3(stepper.Gx1[lane], stepper.Gy1[lane], stepper.Gz1[lane]);
-                Outcome o = AfterStep(ref r, ref system, ref feed, lane, stepper.Y1.Get(lane), taken, nextStep, stepper.N1[lane], g1);
+                bool jumpTest = BitConverter.DoubleToInt64Bits(mayCross[lane]) != 0;
+                Outcome o = AfterStep(ref r, ref system, ref feed, lane, stepper.Y1.Get(lane), taken, nextStep, stepper.N1[lane], g1, jumpTest);
                 if (o == Outcome.Stepping)
                 {
                     y.Set(lane, in r.Y);
@@ -238,15 +240,19 @@ public readonly struct GrinLaneTransport
         return false;
     }
 
-    /// <summary>The scalar inner loop's body after an accepted step to <paramref name="next"/> (n and ∇n there from the lanes).</summary>
+    /// <summary>
+    /// The scalar inner loop's body after an accepted step to <paramref name="next"/> (n and ∇n there from the lanes);
+    /// <paramref name="jumpTest"/> false where the lanes found that the step's chord crosses no jump surface
+    /// (<see cref="FieldLanes.MayCrossJump{T}"/>).
+    /// </summary>
     private Outcome AfterStep<TFeed>(ref GrinLaneRay r, ref GrinRaySystem<FieldSystem> system, ref TFeed feed, int lane, GrinState next,
-        double hTaken, double nextStep, double n, Double3 g) where TFeed : struct, IGrinRayFeed
+        double hTaken, double nextStep, double n, Double3 g, bool jumpTest) where TFeed : struct, IGrinRayFeed
     {
         ref TransportResult result = ref r.Result;
         r.HNext = nextStep;
         ref GrinState y = ref r.Y;
         if (!next.IsFinite()) return End(ref result, TerminationCode.NumericalFailure, y.X, y.P.Normalized(), y.S);
-        if (_lanes.CanJump && _field.FirstJumpCrossing(y.X, next.X, out int surface, out double chordT))
+        if (jumpTest && _field.FirstJumpCrossing(y.X, next.X, out int surface, out double chordT))
         {
             // Locate retakes the step from y at fractions of it; a fresh integrator computes the same f(y) the scalar one reuses.
             DormandPrince5<GrinState> integrator = default;
