@@ -262,7 +262,11 @@ public sealed class BandRenderer<TTransport, TStart, TGeometry> : IBandRenderer
         if (!_footprints || !SurfaceFootprint.IsUsedAt(scene, in h, out bool textured)) return default;
         int instance = h.InstanceIndex;
         FilmPoint(px, py, s, out double x, out double y, out double lu, out double lv, out _);
-        if (!RayBundle.TrySurface(_transport, _camera, x, y, lu, lv, h.Position, h.Normal, _footprintScale, out SurfaceFootprint f, universe)) return default;
+        SurfaceFootprint f;
+        bool traced = LaneBundle(px, py, s, out BundleReplay<TTransport> replay)
+            ? RayBundle.TrySurface(replay, _camera, x, y, lu, lv, h.Position, h.Normal, _footprintScale, out f, universe)
+            : RayBundle.TrySurface(_transport, _camera, x, y, lu, lv, h.Position, h.Normal, _footprintScale, out f, universe);
+        if (!traced) return default;
         if (!textured) return f;
         var mesh = scene.Meshes[scene.Instances.MeshId[instance]].Mesh;
         return f.WithMeshUv(mesh, scene.Instances.LocalFromWorld[instance], h.PrimitiveId);
@@ -281,8 +285,25 @@ public sealed class BandRenderer<TTransport, TStart, TGeometry> : IBandRenderer
     {
         if (!_footprints || !sky.UsesFootprint) return sky.Radiance(r.Final.Direction);
         FilmPoint(px, py, s, out double x, out double y, out double lu, out double lv, out _);
-        RayBundle.TrySky(_transport, _camera, x, y, lu, lv, r.Final.Direction.Normalized(), r.Universe, _footprintScale, out SkyFootprint f);
+        SkyFootprint f;
+        if (LaneBundle(px, py, s, out BundleReplay<TTransport> replay))
+            RayBundle.TrySky(replay, _camera, x, y, lu, lv, r.Final.Direction.Normalized(), r.Universe, _footprintScale, out f);
+        else RayBundle.TrySky(_transport, _camera, x, y, lu, lv, r.Final.Direction.Normalized(), r.Universe, _footprintScale, out f);
         return sky.Radiance(r.Final.Direction, in f);
+    }
+
+    /// <summary>
+    /// The bundle neighbours of camera sample <paramref name="s"/> of pixel (<paramref name="px"/>, <paramref name="py"/>)
+    /// as traced in lanes by <see cref="GrinLaneRow"/>, while that row is being shaded on this thread; false otherwise.
+    /// </summary>
+    private bool LaneBundle(int px, int py, int s, out BundleReplay<TTransport> replay)
+    {
+        replay = default;
+        if (!_hasGrinLanes || GrinLaneRowScratch.OfThread is not { } row || row.ShadingRow != py) return false;
+        int k = s - row.Sample0;
+        if (k < 0 || k >= row.Samples) return false;
+        replay = new BundleReplay<TTransport>(_transport, row, px * row.Samples + k);
+        return true;
     }
 
     /// <summary>Whether pixel <paramref name="pixel"/> has met the adaptive noise target with the samples it holds.</summary>
@@ -372,31 +393,52 @@ public sealed class BandRenderer<TTransport, TStart, TGeometry> : IBandRenderer
     private bool GrinLanesApply => _laneSwitch && _hasGrinLanes && GrinLaneTransport.HardwareAccelerated && !_adaptive.Enabled && Overlay is null
         && Composite is null && _snapshot.Atlas is null;
 
-    /// <summary>A row through the lane-parallel GRIN transport, then shaded as a deferred row is (as <see cref="LaneRow"/>).</summary>
+    /// <summary>
+    /// A row through the lane-parallel GRIN transport, then shaded as a deferred row is (as <see cref="LaneRow"/>). With
+    /// footprints on, each camera sample's two bundle neighbours (film x and y + <see cref="RayBundle.Offset"/>, the ones
+    /// <see cref="RayBundle"/> traces first) go through the lanes with it, interleaved, and the shading replays their
+    /// chains (<see cref="LaneBundle"/>) instead of tracing them one at a time.
+    /// </summary>
     private void GrinLaneRow(int py, int sample0, int samples, ref RowCounters counters)
     {
         var scratch = GrinLaneRowScratch.ForThread();
         scratch.Ensure(_film.Width * samples);
-        SegmentChainBuffer<RayState3> row = scratch.Row;
-        RayRecord[] records = scratch.Records;
-        row.Clear();
-        int count = 0;
+        scratch.Row.Clear(); scratch.Bundle.Clear();
+        int count = 0, cameraRays = 0;
         for (int px = 0; px < _film.Width; px++)
         for (int k = 0; k < samples; k++)
         {
             int slot = px * samples + k;
-            if (!CameraRay(px, py, sample0 + k, out RayState3 ray, out double weight))
+            var none = new RayRecord { Result = new TransportResult { Termination = TerminationCode.NoRay } };
+            scratch.Records[slot] = none;
+            scratch.BundleRecords[2 * slot] = scratch.BundleRecords[2 * slot + 1] = none;
+            if (!CameraRay(px, py, sample0 + k, out RayState3 ray, out double weight)) continue;
+            Add(scratch, ref count, ray, slot, weight, bundle: false);
+            cameraRays++;
+            if (!_footprints) continue;
+            FilmPoint(px, py, sample0 + k, out double x, out double y, out double lu, out double lv, out _);
+            // RayBundle's first neighbours: side +1 along film x, then along film y (x + h·ax, y + h·ay with h = Offset).
+            for (int axis = 0; axis < 2; axis++)
             {
-                records[slot] = new RayRecord { Start = row.Count, Count = 0, Result = new TransportResult { Termination = TerminationCode.NoRay } };
-                continue;
+                int ax = axis == 0 ? 1 : 0, ay = 1 - ax;
+                double h = 1 * RayBundle.Offset;
+                if (!_camera.TryGenerateRay(x + h * ax, y + h * ay, lu, lv, out RayState3 neighbour)) continue;
+                scratch.BundleStarts[2 * slot + axis] = neighbour;
+                Add(scratch, ref count, neighbour, 2 * slot + axis, 0, bundle: true);
             }
-            scratch.Rays[count] = ray; scratch.Slot[count] = slot; scratch.Weight[count] = weight;
+        }
+        var feed = new GrinLaneRowFeed(scratch, count, _maxSegmentsPerRay);
+        _grinLanes.Advance(ref feed);
+        counters.LaneRays += cameraRays;
+        scratch.ShadingRow = py; scratch.Sample0 = sample0; scratch.Samples = samples;
+        try { ShadeBufferedRow(py, sample0, samples, (SegmentChainBuffer<TStart>)(object)scratch.Row, scratch.Records, ref counters); }
+        finally { scratch.ShadingRow = -1; }
+
+        static void Add(GrinLaneRowScratch s, ref int count, in RayState3 ray, int slot, double weight, bool bundle)
+        {
+            s.Rays[count] = ray; s.Slot[count] = slot; s.Weight[count] = weight; s.IsBundle[count] = bundle;
             count++;
         }
-        var feed = new GrinLaneRowFeed(scratch, count, row, records, _maxSegmentsPerRay);
-        _grinLanes.Advance(ref feed);
-        counters.LaneRays += count;
-        ShadeBufferedRow(py, sample0, samples, (SegmentChainBuffer<TStart>)(object)row, records, ref counters);
     }
 
     /// <summary>Pass-1 of a deferred row: chains, their start states and step counts into the row's buffer.</summary>
