@@ -134,7 +134,7 @@ public sealed class CurvatureBoundGrid
     private static double[][] RowMaxima(double[] cells, int nx)
     {
         int levels = nx == 0 ? 1 : 32 - System.Numerics.BitOperations.LeadingZeroCount((uint)nx);
-        var tables = new double[levels][];
+        double[][] tables = new double[levels][];
         tables[0] = cells;
         for (int level = 1; level < levels; level++)
         {

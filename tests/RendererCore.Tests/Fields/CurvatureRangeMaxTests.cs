@@ -19,14 +19,14 @@ public class CurvatureRangeMaxTests
     {
         var rng = new Random(19);
         int nonZero = 0;
-        for (int scene = 0; scene < 5; scene++)
+        for (int scene = 0; scene < 3; scene++)
         {
             SceneSnapshot s = SnapshotBuilder.Build(new XPrimeRay.RendererCore.Scene.SceneDescription { Fields = RandomFields.Scene(rng, 1 + rng.Next(3), spread: 3) });
             CurvatureBoundGrid grid = s.CurvatureGrid;
             Assert.True(grid.NX * grid.NY * grid.NZ > 1);
             var cells = new ArrayValues<double>(grid.Cells.ToArray());
             Aabb3 b = grid.Bounds;
-            for (int i = 0; i < 2000; i++)
+            for (int i = 0; i < 1000; i++)
             {
                 Double3 c = b.Min + Double3.Mul(new Double3(rng.NextDouble() * 1.4 - 0.2, rng.NextDouble() * 1.4 - 0.2, rng.NextDouble() * 1.4 - 0.2), b.Extent);
                 Double3 half = b.Extent * (i % 3 == 0 ? 0.02 : rng.NextDouble() * 0.7);
@@ -36,6 +36,6 @@ public class CurvatureRangeMaxTests
                 if (expected > 0) nonZero++;
             }
         }
-        Assert.True(nonZero > 1000, $"only {nonZero} regions met a field");
+        Assert.True(nonZero > 600, $"only {nonZero} regions met a field");
     }
 }

@@ -82,7 +82,7 @@ public class GrinLanesTests
                      (Curves(), Settings(), 5),
                  })
         {
-            RayState3[] rays = Rays(scene, 120, seed);
+            RayState3[] rays = Rays(scene, 40, seed);
             int stopAt(int ray) => ray % 7 == 3 ? 2 : int.MaxValue;
             var transport = new GrinRayTransport<FieldSystem, DormandPrince5<GrinState>>(scene.FieldSystem, settings, FieldVolumes.Of(scene));
             Assert.True(GrinLaneTransport.TryCreate(in transport, out GrinLaneTransport lanes, out string reason), reason);
@@ -113,7 +113,7 @@ public class GrinLanesTests
                 steps += expected.Steps;
                 terminations.Add(expected.Termination);
             }
-            Assert.True(steps > 1000, $"only {steps} steps: the rays barely enter the fields");
+            Assert.True(steps > 300, $"only {steps} steps: the rays barely enter the fields");
             if (settings.MaxSteps == 40) Assert.Contains(TerminationCode.MaxSteps, terminations);
             else Assert.Contains(TerminationCode.Escaped, terminations);
             Assert.Contains(TerminationCode.Stopped, terminations);

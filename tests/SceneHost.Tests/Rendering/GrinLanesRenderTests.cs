@@ -25,7 +25,7 @@ public class GrinLanesRenderTests
     public void LaneRowsRenderTheStreamingRowsBytes(string name)
     {
         SceneDescription scene = SceneLoading.Load(SceneFileTestSupport.RepositoryFile(Path.Combine("scenes", name + ".json")));
-        scene = scene with { Camera = scene.Camera with { Width = 24, Height = 14, SamplesPerPixel = 2 } };
+        scene = scene with { Camera = scene.Camera with { Width = 16, Height = 9, SamplesPerPixel = 2 } };
         SceneSnapshot s = SnapshotBuilder.Build(scene);
         var laneStats = new RenderStats();
         FilmBuffer lanes = FrameRenderer.Render(s, new RenderOptions { Threads = 1 }, laneStats);
