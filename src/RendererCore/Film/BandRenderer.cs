@@ -299,7 +299,7 @@ public sealed class BandRenderer<TTransport, TStart, TGeometry> : IBandRenderer
     private bool LaneBundle(int px, int py, int s, out BundleReplay<TTransport> replay)
     {
         replay = default;
-        if (!_hasGrinLanes || GrinLaneRowScratch.OfThread is not { } row || row.ShadingRow != py) return false;
+        if (!_hasGrinLanes || GrinLaneRowScratch.OfThread is not { } row || row.ShadingRow != py || !ReferenceEquals(row.ShadingOwner, this)) return false;
         int k = s - row.Sample0;
         if (k < 0 || k >= row.Samples) return false;
         replay = new BundleReplay<TTransport>(_transport, row, px * row.Samples + k);
@@ -430,9 +430,9 @@ public sealed class BandRenderer<TTransport, TStart, TGeometry> : IBandRenderer
         var feed = new GrinLaneRowFeed(scratch, count, _maxSegmentsPerRay);
         _grinLanes.Advance(ref feed);
         counters.LaneRays += cameraRays;
-        scratch.ShadingRow = py; scratch.Sample0 = sample0; scratch.Samples = samples;
+        scratch.ShadingRow = py; scratch.Sample0 = sample0; scratch.Samples = samples; scratch.ShadingOwner = this;
         try { ShadeBufferedRow(py, sample0, samples, (SegmentChainBuffer<TStart>)(object)scratch.Row, scratch.Records, ref counters); }
-        finally { scratch.ShadingRow = -1; }
+        finally { scratch.ShadingRow = -1; scratch.ShadingOwner = null; }
 
         static void Add(GrinLaneRowScratch s, ref int count, in RayState3 ray, int slot, double weight, bool bundle)
         {

@@ -82,6 +82,9 @@ internal sealed class GrinLaneRowScratch
     /// <summary>The film row whose bundle neighbours are traced here while it is shaded (−1: none), and its samples.</summary>
     public int ShadingRow = -1, Sample0, Samples;
 
+    /// <summary>The renderer shading <see cref="ShadingRow"/> (another renderer on this thread must not read its neighbours).</summary>
+    public object? ShadingOwner;
+
     public GrinLaneRowScratch()
     {
         for (int i = 0; i < Chains.Length; i++) Chains[i] = new SegmentChainBuffer<RayState3>();
