@@ -26,6 +26,7 @@ internal static class ErrorReporting
         catch (FileNotFoundException e) { return Fail($"error: {e.Message}", ExitCodes.BadInput); }
         catch (OutputException e) { return Fail($"error: {e.Message}", ExitCodes.OutputError); }
         catch (XPrimeRay.RendererCore.Config.ConfigRefusedException e) { return Fail($"error: {e.Message}", ExitCodes.BadInput); }
+        catch (XPrimeRay.RendererCore.Film.RayLaneSwitchException e) { return Fail($"error: {e.Message}", ExitCodes.BadInput); }
         catch (Exception e) { return Fail(InternalError(e), ExitCodes.InternalError); }
     }
 

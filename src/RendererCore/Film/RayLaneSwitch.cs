@@ -18,16 +18,19 @@ public static class RayLaneSwitch
     public const string Variable = "XPRIMERAY_RAY_LANES";
 
     /// <summary>Whether lane-parallel rows may run.</summary>
-    /// <exception cref="ArgumentException">The variable holds something other than on or off.</exception>
+    /// <exception cref="RayLaneSwitchException">The variable holds something other than on or off.</exception>
     public static bool Enabled => Read(Environment.GetEnvironmentVariable(Variable));
 
     /// <summary><see cref="Enabled"/> for a value of the variable (null: unset).</summary>
-    /// <exception cref="ArgumentException"><paramref name="value"/> is neither on nor off.</exception>
+    /// <exception cref="RayLaneSwitchException"><paramref name="value"/> is neither on nor off.</exception>
     public static bool Read(string? value) => value switch
     {
         null or "" or "on" => true,
         "off" => false,
-        _ => throw new ArgumentException($"{Variable}='{value}' is not a setting: use {Variable}=on (the default: rows trace several rays per register where they can) "
+        _ => throw new RayLaneSwitchException($"{Variable}='{value}' is not a setting: use {Variable}=on (the default: rows trace several rays per register where they can) "
             + $"or {Variable}=off (one ray at a time), or unset it"),
     };
 }
+
+/// <summary>A value of <see cref="RayLaneSwitch.Variable"/> that is not a setting; the message says which values are.</summary>
+public sealed class RayLaneSwitchException(string message) : ArgumentException(message);

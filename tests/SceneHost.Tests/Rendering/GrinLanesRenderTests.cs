@@ -47,7 +47,7 @@ public class GrinLanesRenderTests
         Assert.True(RayLaneSwitch.Read(null));
         Assert.True(RayLaneSwitch.Read("on"));
         Assert.False(RayLaneSwitch.Read("off"));
-        var e = Assert.Throws<System.ArgumentException>(() => RayLaneSwitch.Read("0"));
+        var e = Assert.Throws<RayLaneSwitchException>(() => RayLaneSwitch.Read("0"));
         Assert.Contains(RayLaneSwitch.Variable + "=off", e.Message);
     }
 }
