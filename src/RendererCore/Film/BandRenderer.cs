@@ -14,6 +14,7 @@ using XPrimeRay.RendererCore.Scene;
 using XPrimeRay.RendererCore.Snapshot;
 using XPrimeRay.RendererCore.Telemetry;
 using XPrimeRay.RendererCore.Transport;
+using XPrimeRay.RendererCore.Transport.Grin;
 
 namespace XPrimeRay.RendererCore.Film;
 
@@ -63,6 +64,11 @@ public sealed partial class BandRenderer<TTransport, TStart, TGeometry> : IBandR
     /// sample per pixel and no lens sample: <see cref="SkyNeighbour"/>); rows are then shaded in runs, bottom row first.
     /// </summary>
     private readonly bool _skyNeighbours;
+    /// <summary>The lane-parallel form of a GRIN transport (<see cref="GrinLanesApply"/>), and whether the transport has one.</summary>
+    private readonly GrinLaneTransport _grinLanes;
+    private readonly bool _hasGrinLanes;
+    /// <summary>Whether lane-parallel rows may run at all (<see cref="RayLaneSwitch"/>).</summary>
+    private readonly bool _laneSwitch;
     private readonly object _slotGate = new();
     private readonly Dictionary<int, BandSlot> _slots = new();
 
@@ -111,6 +117,8 @@ public sealed partial class BandRenderer<TTransport, TStart, TGeometry> : IBandR
         // so a pixel's samples do not depend on the frame's spp (progressive passes add the samples of a larger frame).
         _footprintScale = snapshot.Camera.SamplesPerPixel > 1 ? 0.5 : 1;
         _skyNeighbours = _footprints && snapshot.Camera.SamplesPerPixel == 1 && !_camera.UsesLens;
+        _laneSwitch = RayLaneSwitch.Enabled;
+        _hasGrinLanes = GrinLaneTransport.TryCreate(in transport, out _grinLanes, out _);
     }
 
     /// <summary>Stats stage of a streaming renderer's Pass-1, which runs Pass-2 on each segment as it is produced.</summary>
@@ -176,7 +184,7 @@ public sealed partial class BandRenderer<TTransport, TStart, TGeometry> : IBandR
     public void Pass1(int slot, int y0, int rows, int sample0, int samples, int threads, RenderStats stats)
     {
         rows = Math.Min(rows, _film.Height - y0);
-        bool lanes = LanesApply;
+        bool lanes = LanesApply, grinLanes = GrinLanesApply;
         BandSlot b = Slot(slot, rows, _deferPass2 ? _film.Width * samples : 0);
         b.Y0 = y0; b.Rows = rows; b.Sample0 = sample0; b.Samples = samples;
         // Stage names say what ran: "trace" is integration and geometry fused, "pass1"/"pass2" the deferred passes.
@@ -184,6 +192,7 @@ public sealed partial class BandRenderer<TTransport, TStart, TGeometry> : IBandR
         {
             if (_deferPass2) ForRows(rows, threads, r => BufferRow(y0 + r, sample0, samples, b.Buffers[r], b.Records[r]));
             else if (lanes) ForRowRuns(rows, threads, (r, below, here) => LaneRow(y0 + r, sample0, samples, ref b.Counters[r], below, here));
+            else if (grinLanes) ForRowRuns(rows, threads, (r, below, here) => GrinLaneRow(y0 + r, sample0, samples, ref b.Counters[r], below, here));
             else ForRowRuns(rows, threads, (r, below, here) => StreamRow(y0 + r, sample0, samples, ref b.Counters[r], below, here));
         }
     }
@@ -302,7 +311,11 @@ public sealed partial class BandRenderer<TTransport, TStart, TGeometry> : IBandR
         if (!_footprints || !SurfaceFootprint.IsUsedAt(scene, in h, out bool textured)) return default;
         int instance = h.InstanceIndex;
         FilmPoint(px, py, s, out double x, out double y, out double lu, out double lv, out _);
-        if (!RayBundle.TrySurface(_transport, _camera, x, y, lu, lv, h.Position, h.Normal, _footprintScale, out SurfaceFootprint f, universe)) return default;
+        SurfaceFootprint f;
+        bool traced = LaneBundle(px, py, s, out BundleReplay<TTransport> replay)
+            ? RayBundle.TrySurface(replay, _camera, x, y, lu, lv, h.Position, h.Normal, _footprintScale, out f, universe)
+            : RayBundle.TrySurface(_transport, _camera, x, y, lu, lv, h.Position, h.Normal, _footprintScale, out f, universe);
+        if (!traced) return default;
         if (!textured) return f;
         var mesh = scene.Meshes[scene.Instances.MeshId[instance]].Mesh;
         return f.WithMeshUv(mesh, scene.Instances.LocalFromWorld[instance], h.PrimitiveId);
@@ -322,8 +335,26 @@ public sealed partial class BandRenderer<TTransport, TStart, TGeometry> : IBandR
         if (!_footprints || !sky.UsesFootprint) return sky.Radiance(r.Final.Direction);
         FilmPoint(px, py, s, out double x, out double y, out double lu, out double lv, out _);
         SkyNeighbour left = here is not null && px > 0 ? here[px - 1] : default, under = below is not null ? below[px] : default;
-        RayBundle.TrySky(_transport, _camera, x, y, lu, lv, r.Final.Direction.Normalized(), r.Universe, _footprintScale, out SkyFootprint f, in left, in under, py, px);
+        Double3 end = r.Final.Direction.Normalized();
+        SkyFootprint f;
+        if (LaneBundle(px, py, s, out BundleReplay<TTransport> replay))
+            RayBundle.TrySky(replay, _camera, x, y, lu, lv, end, r.Universe, _footprintScale, out f, in left, in under, py, px);
+        else RayBundle.TrySky(_transport, _camera, x, y, lu, lv, end, r.Universe, _footprintScale, out f, in left, in under, py, px);
         return sky.Radiance(r.Final.Direction, in f);
+    }
+
+    /// <summary>
+    /// The bundle neighbours of camera sample <paramref name="s"/> of pixel (<paramref name="px"/>, <paramref name="py"/>)
+    /// as traced in lanes by <see cref="GrinLaneRow"/>, while that row is being shaded on this thread; false otherwise.
+    /// </summary>
+    private bool LaneBundle(int px, int py, int s, out BundleReplay<TTransport> replay)
+    {
+        replay = default;
+        if (!_hasGrinLanes || GrinLaneRowScratch.OfThread is not { } row || row.ShadingRow != py || !ReferenceEquals(row.ShadingOwner, this)) return false;
+        int k = s - row.Sample0;
+        if (k < 0 || k >= row.Samples) return false;
+        replay = new BundleReplay<TTransport>(_transport, row, px * row.Samples + k);
+        return true;
     }
 
     /// <summary>Whether pixel <paramref name="pixel"/> has met the adaptive noise target with the samples it holds.</summary>
@@ -369,7 +400,7 @@ public sealed partial class BandRenderer<TTransport, TStart, TGeometry> : IBandR
     /// a CPU with 256- or 512-bit vectors): only where a whole ray is needed anyway, with nothing to hit (no surfaces, so no
     /// ray would stop early), no adaptive sampling and no overlay recording. The image is the streaming path's, byte for byte.
     /// </summary>
-    private bool LanesApply => GeodesicLanes.Runs<TTransport>() && !_adaptive.Enabled && Overlay is null && Composite is null
+    private bool LanesApply => _laneSwitch && GeodesicLanes.Runs<TTransport>() && !_adaptive.Enabled && Overlay is null && Composite is null
         && _snapshot.Atlas is null && _snapshot.Instances.Count == 0;
 
     /// <summary>
@@ -400,7 +431,66 @@ public sealed partial class BandRenderer<TTransport, TStart, TGeometry> : IBandR
         // Pass-2 reads a chain only to test it against geometry or record it for the overlay; LanesApply rules out both.
         var feed = new LaneRowFeed(scratch, count, row, records, _maxSegmentsPerRay, keepChains: _refine.AnyGeometry || Overlay is not null);
         GeodesicLanes.Advance(in _transport, ref feed);
+        counters.LaneRays += count;
         ShadeBufferedRow(py, sample0, samples, (SegmentChainBuffer<TStart>)(object)row, records, ref counters, below, here);
+    }
+
+    /// <summary>
+    /// Whether rows go through the lane-parallel GRIN transport (<see cref="GrinLaneTransport"/>: analytic fields it takes,
+    /// DOPRI5, a CPU with 256- or 512-bit vectors), with no adaptive sampling and no overlay recording. Rays are traced
+    /// whole, past their first hit: a GRIN ray that has left the fields flies straight to the next field or out of the scene
+    /// in one segment, so the waste is a segment or two per ray (more only where a surface stands in front of a field).
+    /// The image is the streaming path's, byte for byte.
+    /// </summary>
+    private bool GrinLanesApply => _laneSwitch && _hasGrinLanes && GrinLaneTransport.HardwareAccelerated && !_adaptive.Enabled && Overlay is null
+        && Composite is null && _snapshot.Atlas is null;
+
+    /// <summary>
+    /// A row through the lane-parallel GRIN transport, then shaded as a deferred row is (as <see cref="LaneRow"/>). With
+    /// footprints on, each camera sample's two bundle neighbours (film x and y + <see cref="RayBundle.Offset"/>, the ones
+    /// <see cref="RayBundle"/> traces first) go through the lanes with it, interleaved, and the shading replays their
+    /// chains (<see cref="LaneBundle"/>) instead of tracing them one at a time.
+    /// </summary>
+    private void GrinLaneRow(int py, int sample0, int samples, ref RowCounters counters, SkyNeighbour[]? below, SkyNeighbour[]? here)
+    {
+        var scratch = GrinLaneRowScratch.ForThread();
+        scratch.Ensure(_film.Width * samples);
+        scratch.Row.Clear(); scratch.Bundle.Clear();
+        int count = 0, cameraRays = 0;
+        for (int px = 0; px < _film.Width; px++)
+        for (int k = 0; k < samples; k++)
+        {
+            int slot = px * samples + k;
+            var none = new RayRecord { Result = new TransportResult { Termination = TerminationCode.NoRay } };
+            scratch.Records[slot] = none;
+            scratch.BundleRecords[2 * slot] = scratch.BundleRecords[2 * slot + 1] = none;
+            if (!CameraRay(px, py, sample0 + k, out RayState3 ray, out double weight)) continue;
+            Add(scratch, ref count, ray, slot, weight, bundle: false);
+            cameraRays++;
+            if (!_footprints) continue;
+            FilmPoint(px, py, sample0 + k, out double x, out double y, out double lu, out double lv, out _);
+            // RayBundle's first neighbours: side +1 along film x, then along film y (x + h·ax, y + h·ay with h = Offset).
+            for (int axis = 0; axis < 2; axis++)
+            {
+                int ax = axis == 0 ? 1 : 0, ay = 1 - ax;
+                double h = 1 * RayBundle.Offset;
+                if (!_camera.TryGenerateRay(x + h * ax, y + h * ay, lu, lv, out RayState3 neighbour)) continue;
+                scratch.BundleStarts[2 * slot + axis] = neighbour;
+                Add(scratch, ref count, neighbour, 2 * slot + axis, 0, bundle: true);
+            }
+        }
+        var feed = new GrinLaneRowFeed(scratch, count, _maxSegmentsPerRay);
+        _grinLanes.Advance(ref feed);
+        counters.LaneRays += cameraRays;
+        scratch.ShadingRow = py; scratch.Sample0 = sample0; scratch.Samples = samples; scratch.ShadingOwner = this;
+        try { ShadeBufferedRow(py, sample0, samples, (SegmentChainBuffer<TStart>)(object)scratch.Row, scratch.Records, ref counters, below, here); }
+        finally { scratch.ShadingRow = -1; scratch.ShadingOwner = null; }
+
+        static void Add(GrinLaneRowScratch s, ref int count, in RayState3 ray, int slot, double weight, bool bundle)
+        {
+            s.Rays[count] = ray; s.Slot[count] = slot; s.Weight[count] = weight; s.IsBundle[count] = bundle;
+            count++;
+        }
     }
 
     /// <summary>Pass-1 of a deferred row: chains, their start states and step counts into the row's buffer.</summary>
