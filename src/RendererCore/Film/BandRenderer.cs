@@ -14,6 +14,7 @@ using XPrimeRay.RendererCore.Scene;
 using XPrimeRay.RendererCore.Snapshot;
 using XPrimeRay.RendererCore.Telemetry;
 using XPrimeRay.RendererCore.Transport;
+using XPrimeRay.RendererCore.Transport.Grin;
 
 namespace XPrimeRay.RendererCore.Film;
 
@@ -63,6 +64,9 @@ public sealed partial class BandRenderer<TTransport, TStart, TGeometry> : IBandR
     /// sample per pixel and no lens sample: <see cref="SkyNeighbour"/>); rows are then shaded in runs, bottom row first.
     /// </summary>
     private readonly bool _skyNeighbours;
+    /// <summary>Whether every ray of the transport is one straight segment (<see cref="StraightFlight"/>), and that flight.</summary>
+    private readonly bool _fliesStraight;
+    private readonly StraightFlight _flight;
     private readonly object _slotGate = new();
     private readonly Dictionary<int, BandSlot> _slots = new();
 
@@ -107,6 +111,7 @@ public sealed partial class BandRenderer<TTransport, TStart, TGeometry> : IBandR
         _rowBudget = (long)_refine.FrameBudgetPerPixel * film.Width;
         _paths = new SurfacePaths<TTransport, TStart, TGeometry>(snapshot, transport, geometry, _sky, _refine, maxSegmentsPerRay);
         _footprints = snapshot.Render.Footprints ?? true;
+        _fliesStraight = transport is IStraightFlightTransport straight && straight.TryStraightFlight(out _flight);
         // Above one sample a sample stands for a half-pixel box (a quarter of the pixel, as at 4 spp) whatever the count,
         // so a pixel's samples do not depend on the frame's spp (progressive passes add the samples of a larger frame).
         _footprintScale = snapshot.Camera.SamplesPerPixel > 1 ? 0.5 : 1;
@@ -343,6 +348,8 @@ public sealed partial class BandRenderer<TTransport, TStart, TGeometry> : IBandR
     {
         RefineTally tally = BeginRow(py, sample0);
         int width = _film.Width;
+        // Straight flights share one search per row: no transport loop or sink, no copy of the transport and geometry per ray.
+        var straight = _fliesStraight ? new RayHitSearch<TTransport, TStart, TGeometry>(_transport, _geometry, _refine, tally) : default;
         for (int px = 0; px < width; px++)
         {
             int pixel = py * width + px;
@@ -353,6 +360,14 @@ public sealed partial class BandRenderer<TTransport, TStart, TGeometry> : IBandR
                 int s = sample0 + k;
                 if (!CameraRay(px, py, s, out RayState3 ray, out double weight)) { FinishNoRay(px, py, s); continue; }
                 List<RaySeg>? recorded = s == 0 && Overlay is { } o && o.Watches(px, py) ? new List<RaySeg>() : null;
+                if (_fliesStraight && recorded is null)
+                {
+                    straight.Restart(in tally);
+                    TransportResult flown = StraightRayHits.Trace(in _flight, in ray, _maxSegmentsPerRay, ref straight);
+                    Finish(px, py, s, weight, in flown, ref straight, default, ref counters, below, here);
+                    tally = straight.Tally;
+                    continue;
+                }
                 var sink = new RefinedFirstHitSink<TTransport, TStart, TGeometry, CappedRecorder>(
                     new RayHitSearch<TTransport, TStart, TGeometry>(_transport, _geometry, _refine, tally), new CappedRecorder(_maxSegmentsPerRay, recorded));
                 TransportResult result = _transport.Advance(ray, ref sink, ref sink);

@@ -23,6 +23,8 @@ public readonly struct MeshSurface
     /// </summary>
     public static MeshSurface At(TriangleMesh mesh, in Affine3 localFromWorld, int triangle, double b1, double b2, Double3 facingGeometric)
     {
+        // Nothing to interpolate: the facing geometric normal, without reading the triangle's corners.
+        if (!mesh.HasNormals && !mesh.HasUvs) return new MeshSurface(facingGeometric, false, 0, 0);
         var idx = mesh.Indices;
         int i0 = idx[3 * triangle], i1 = idx[3 * triangle + 1], i2 = idx[3 * triangle + 2];
         double b0 = 1 - b1 - b2;

@@ -6,6 +6,7 @@ using XPrimeRay.RendererCore.Scene;
 using XPrimeRay.RendererCore.Snapshot;
 using XPrimeRay.RendererCore.Telemetry;
 using XPrimeRay.RendererCore.Transport;
+using XPrimeRay.RendererCore.Transport.Grin;
 
 namespace XPrimeRay.RendererCore.Film;
 
@@ -41,6 +42,9 @@ public sealed partial class SurfacePaths<TTransport, TStart, TGeometry>
     private readonly CameraModel.FilmCamera _camera;
     /// <summary>Whether paths bend in the scene's fields (<see cref="ArrivingDirection.BendsInFields{TTransport}"/>).</summary>
     private readonly bool _bends;
+    /// <summary>Whether every ray of the transport is one straight segment (<see cref="StraightFlight"/>), and that flight.</summary>
+    private readonly bool _fliesStraight;
+    private readonly StraightFlight _flight;
 
     public SurfacePaths(SceneSnapshot snapshot, TTransport transport, TGeometry geometry, Background sky, RefinePolicy refine, int maxSegmentsPerRay)
     {
@@ -53,6 +57,7 @@ public sealed partial class SurfacePaths<TTransport, TStart, TGeometry>
         _points = [.. snapshot.Light.Points];
         _camera = new CameraModel.FilmCamera(snapshot.Camera);
         _bends = ArrivingDirection.BendsInFields<TTransport>(snapshot);
+        _fliesStraight = transport is IStraightFlightTransport straight && straight.TryStraightFlight(out _flight);
         _interiors = new InteriorTracer<TGeometry>?[snapshot.Materials.Count];
         for (int m = 0; m < _interiors.Length; m++)
             if (snapshot.InteriorOf(m) is { } medium) _interiors[m] = InteriorTracer<TGeometry>.For(medium, geometry);
@@ -223,6 +228,13 @@ public sealed partial class SurfacePaths<TTransport, TStart, TGeometry>
     /// <summary>The light's shadow ray from <paramref name="from"/>: true when it escapes without meeting a surface.</summary>
     private bool Lit(Double3 from, ref RefineTally tally, ref RowCounters c)
     {
+        if (_fliesStraight)
+        {
+            // The transport's one segment tested directly: the same hit test and counts, without a sink or a search.
+            bool meets = StraightRayHits.Meets(in _flight, new RayState3(from, _toLight), in _geometry, in _refine, out int candidates);
+            c.Steps++; c.SecondarySteps++; c.Segments++; c.Candidates += candidates;
+            return !meets && _maxSegmentsPerRay > 1;
+        }
         var sink = new RefinedFirstHitSink<TTransport, TStart, TGeometry, SegmentCap>(
             new RayHitSearch<TTransport, TStart, TGeometry>(_transport, _geometry, _refine, tally), new SegmentCap(_maxSegmentsPerRay));
         TransportResult r = _transport.Advance(new RayState3(from, _toLight), ref sink, ref sink);

@@ -48,6 +48,17 @@ public struct RayHitSearch<TTransport, TStart, TGeometry>
         Hit = false; HitInfo = default; HitDirection = default; HitPieceStart = default; HitPieceState = default; PathToHit = -1; HitSegment = -1; HitSteps = 0; Candidates = 0;
     }
 
+    /// <summary>
+    /// Ready for a new ray with budgets <paramref name="tally"/>: the state a new search over the same transport, geometry
+    /// and policy starts in, without copying them again (a row's rays can share one search).
+    /// </summary>
+    public void Restart(in RefineTally tally)
+    {
+        Tally = tally; HitUniverse = 0;
+        _traveledA = 0; _index = 0;
+        Hit = false; HitInfo = default; HitDirection = default; HitPieceStart = default; HitPieceState = default; PathToHit = -1; HitSegment = -1; HitSteps = 0; Candidates = 0;
+    }
+
     /// <summary>Tests the next segment (start state <paramref name="start"/>, <paramref name="steps"/> taken to its end); false once it hit.</summary>
     public bool Offer(in RaySeg seg, in TStart start, int steps)
     {

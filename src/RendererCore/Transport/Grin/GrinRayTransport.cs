@@ -4,7 +4,7 @@ using XPrimeRay.RendererCore.Integrators;
 namespace XPrimeRay.RendererCore.Transport.Grin;
 
 /// <summary>Tier-0 GRIN transport for one field representation and one integrator (a fresh integrator per ray).</summary>
-public readonly struct GrinRayTransport<TField, TIntegrator> : IRayTransport<RayState3>
+public readonly struct GrinRayTransport<TField, TIntegrator> : IRayTransport<RayState3>, IStraightFlightTransport
     where TField : struct, IIndexJumpField
     where TIntegrator : struct, IIntegrator<GrinState>
 {
@@ -36,6 +36,16 @@ public readonly struct GrinRayTransport<TField, TIntegrator> : IRayTransport<Ray
     }
 
     public bool CanRetrace => true;
+
+    /// <summary>
+    /// Straight flight where no field is bound: no field box (the transport never leaves its vacuum branch) and no field
+    /// whose edge could be a jump surface on the way.
+    /// </summary>
+    public bool TryStraightFlight(out StraightFlight flight)
+    {
+        flight = new StraightFlight(_settings.EscapeRadius);
+        return _volumes.Boxes.Length == 0 && _field is FieldSystem { FieldCount: 0 };
+    }
 
     public TransportResult Retrace<TSink>(in RayState3 from, double arcLength, double maxPieceLength, ref TSink sink)
         where TSink : struct, ISegmentSink, ISegmentStartSink<RayState3>
