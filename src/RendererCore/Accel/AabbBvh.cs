@@ -48,6 +48,8 @@ public sealed class AabbBvh
     private readonly Aabb3[] _slotBoxes;
     private readonly int[] _unbounded;
     private readonly Aabb3[] _unboundedBoxes;
+    /// <summary>One item whose box is the whole tree's (or its only unbounded or empty box): a segment query is that box's test.</summary>
+    private readonly bool _singleItem;
 
     private AabbBvh(Aabb3[] itemBoxes, BvhNode[] nodes, int depth, int[] itemOrder, int[] unbounded)
     {
@@ -62,6 +64,8 @@ public sealed class AabbBvh
         Aabb3 all = nodes.Length > 0 ? nodes[0].Bounds : Aabb3.Empty;
         foreach (Aabb3 b in _unboundedBoxes) all = Aabb3.Union(all, b);
         Bounds = all;
+        _singleItem = itemBoxes.Length == 1 && (nodes.Length == 0
+            || (nodes.Length == 1 && nodes[0].Count == 1 && nodes[0].Bounds.Min == itemBoxes[0].Min && nodes[0].Bounds.Max == itemBoxes[0].Max));
     }
 
     /// <summary>Builds the hierarchy over <paramref name="boxes"/>; item i is the box at index i.</summary>
@@ -157,6 +161,14 @@ public sealed class AabbBvh
     /// <summary>Segment counterpart of <see cref="CollectPoint"/>, same truncation contract.</summary>
     public int CollectSegment(Double3 a, Double3 b, double radius, Span<int> output)
     {
+        // A scene of one instance: the walk would apply the same test to the same box (the root's, or the unbounded
+        // list's; an empty box fails it), so apply it directly.
+        if (_singleItem)
+        {
+            if (!_itemBoxes[0].OverlapsSegment(a, b, radius)) return 0;
+            if (output.Length > 0) output[0] = 0;
+            return 1;
+        }
         var test = new SegmentTest(a, b, radius);
         return Collect(ref test, output);
     }

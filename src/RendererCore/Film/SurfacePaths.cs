@@ -34,6 +34,8 @@ public sealed partial class SurfacePaths<TTransport, TStart, TGeometry>
     private readonly int _maxSegmentsPerRay, _maxDepth;
     private readonly bool _shadows;
     private readonly Double3 _toLight;
+    /// <summary>The shadow ray's start direction: <see cref="_toLight"/> as <see cref="RayState3"/>'s constructor normalises it, once.</summary>
+    private readonly Double3 _shadowDirection;
     private readonly LightDesc _light;
     private readonly PointLightDesc[] _points;
     /// <summary>Per material: the transport inside a dielectric filled by a field, or null.</summary>
@@ -53,6 +55,7 @@ public sealed partial class SurfacePaths<TTransport, TStart, TGeometry>
         _maxDepth = snapshot.Render.MaxPathDepth;
         _shadows = CastsShadows(snapshot);
         _toLight = -snapshot.Light.Direction.Normalized();
+        _shadowDirection = new RayState3(default, _toLight).Direction;
         _light = snapshot.Light;
         _points = [.. snapshot.Light.Points];
         _camera = new CameraModel.FilmCamera(snapshot.Camera);
@@ -231,7 +234,8 @@ public sealed partial class SurfacePaths<TTransport, TStart, TGeometry>
         if (_fliesStraight)
         {
             // The transport's one segment tested directly: the same hit test and counts, without a sink or a search.
-            bool meets = StraightRayHits.Meets(in _flight, new RayState3(from, _toLight), in _geometry, in _refine, out int candidates);
+            var start = new RayState3 { Position = from, Direction = _shadowDirection };
+            bool meets = StraightRayHits.Meets(in _flight, in start, in _geometry, in _refine, out int candidates);
             c.Steps++; c.SecondarySteps++; c.Segments++; c.Candidates += candidates;
             return !meets && _maxSegmentsPerRay > 1;
         }

@@ -72,6 +72,43 @@ public class AabbBvhQueryTests
         }
     }
 
+    public static IEnumerable<object[]> SingleBoxes() => new[]
+    {
+        new Aabb3(new Double3(-1, -2, -0.5), new Double3(2, 1, 0.5)), // bounded: the root's box
+        new Aabb3(new Double3(-1, -1, -1), new Double3(-1, 1, 1)), // zero extent on one axis, still in the tree
+        Aabb3.Infinite, // unbounded: kept in the unbounded list
+        new Aabb3(new Double3(double.NegativeInfinity, -1, -1), new Double3(1, 1, 1)), // half-unbounded
+        new Aabb3(new Double3(double.NaN, -1, -1), new Double3(1, 1, 1)), // widened to −∞ on that side
+        Aabb3.Empty, // never reported
+    }.Select(b => new object[] { b.Min.X, b.Min.Y, b.Min.Z, b.Max.X, b.Max.Y, b.Max.Z });
+
+    /// <summary>A one-item tree answers a segment query with its box's test alone; the walk and brute force are the oracle.</summary>
+    [Theory]
+    [MemberData(nameof(SingleBoxes))]
+    public void OneItemSegmentQueryEqualsTheWalkAndBruteForce(double x0, double y0, double z0, double x1, double y1, double z1)
+    {
+        Aabb3[] boxes = [new Aabb3(new Double3(x0, y0, z0), new Double3(x1, y1, z1))];
+        var bvh = AabbBvh.Build(boxes);
+        var rng = new Random(31);
+        int[] buffer = new int[1];
+        int found = 0;
+        for (int q = 0; q < 200; q++)
+        {
+            Double3 a = BvhTestData.Point(rng, 4), b = q % 5 == 0 ? a : BvhTestData.Point(rng, 4);
+            double radius = q % 3 == 0 ? 0 : BvhTestData.Uniform(rng, 0, 1);
+            List<int> expected = BvhTestData.BruteForceSegment(boxes, a, b, radius);
+            var rec = BvhTestData.NewRecorder();
+            bvh.QuerySegment(a, b, radius, ref rec);
+            int n = bvh.CollectSegment(a, b, radius, buffer);
+            Assert.Equal(expected, rec.Items);
+            Assert.Equal(expected, buffer.Take(n));
+            Assert.Equal(n, bvh.CollectSegment(a, b, radius, Span<int>.Empty));
+            found += n;
+        }
+        // Not vacuous: every box but the empty one (never reported) is met by some of the segments.
+        if (!boxes[0].IsEmpty) Assert.True(found > 0, "no segment met the box");
+    }
+
     [Fact]
     public void NaNBoundsAreWidenedSoTheItemIsNeverMissed()
     {
