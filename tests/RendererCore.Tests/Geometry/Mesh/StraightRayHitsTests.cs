@@ -57,7 +57,7 @@ public sealed class StraightRayHitsTests
             Assert.True(transport is IStraightFlightTransport t && t.TryStraightFlight(out _), "a scene without fields flies straight");
             ((IStraightFlightTransport)transport).TryStraightFlight(out StraightFlight flight);
             var geometry = new BVHGeometryQueryProvider(snapshot);
-            RefinePolicy policy = RefinePolicy.Of(snapshot, transport.CanRetrace);
+            var policy = RefinePolicy.Of(snapshot, transport.CanRetrace);
             RefineTally tally = policy.SingleRay;
             // One search restarted for every ray, as a row shares it.
             var shared = new RayHitSearch<TTransport, TStart, BVHGeometryQueryProvider>(transport, geometry, policy, tally);
