@@ -69,6 +69,9 @@ public sealed partial class BandRenderer<TTransport, TStart, TGeometry> : IBandR
     private readonly bool _hasGrinLanes;
     /// <summary>Whether lane-parallel rows may run at all (<see cref="RayLaneSwitch"/>).</summary>
     private readonly bool _laneSwitch;
+    /// <summary>Whether every ray of the transport is one straight segment (<see cref="StraightFlight"/>), and that flight.</summary>
+    private readonly bool _fliesStraight;
+    private readonly StraightFlight _flight;
     private readonly object _slotGate = new();
     private readonly Dictionary<int, BandSlot> _slots = new();
 
@@ -113,6 +116,7 @@ public sealed partial class BandRenderer<TTransport, TStart, TGeometry> : IBandR
         _rowBudget = (long)_refine.FrameBudgetPerPixel * film.Width;
         _paths = new SurfacePaths<TTransport, TStart, TGeometry>(snapshot, transport, geometry, _sky, _refine, maxSegmentsPerRay);
         _footprints = snapshot.Render.Footprints ?? true;
+        _fliesStraight = transport is IStraightFlightTransport straight && straight.TryStraightFlight(out _flight);
         // Above one sample a sample stands for a half-pixel box (a quarter of the pixel, as at 4 spp) whatever the count,
         // so a pixel's samples do not depend on the frame's spp (progressive passes add the samples of a larger frame).
         _footprintScale = snapshot.Camera.SamplesPerPixel > 1 ? 0.5 : 1;
@@ -374,6 +378,8 @@ public sealed partial class BandRenderer<TTransport, TStart, TGeometry> : IBandR
     {
         RefineTally tally = BeginRow(py, sample0);
         int width = _film.Width;
+        // Straight flights share one search per row: no transport loop or sink, no copy of the transport and geometry per ray.
+        var straight = _fliesStraight ? new RayHitSearch<TTransport, TStart, TGeometry>(_transport, _geometry, _refine, tally) : default;
         for (int px = 0; px < width; px++)
         {
             int pixel = py * width + px;
@@ -384,6 +390,14 @@ public sealed partial class BandRenderer<TTransport, TStart, TGeometry> : IBandR
                 int s = sample0 + k;
                 if (!CameraRay(px, py, s, out RayState3 ray, out double weight)) { FinishNoRay(px, py, s); continue; }
                 List<RaySeg>? recorded = s == 0 && Overlay is { } o && o.Watches(px, py) ? new List<RaySeg>() : null;
+                if (_fliesStraight && recorded is null)
+                {
+                    straight.Restart(in tally);
+                    TransportResult flown = StraightRayHits.Trace(in _flight, in ray, _maxSegmentsPerRay, ref straight);
+                    Finish(px, py, s, weight, in flown, ref straight, default, ref counters, below, here);
+                    tally = straight.Tally;
+                    continue;
+                }
                 var sink = new RefinedFirstHitSink<TTransport, TStart, TGeometry, CappedRecorder>(
                     new RayHitSearch<TTransport, TStart, TGeometry>(_transport, _geometry, _refine, tally), new CappedRecorder(_maxSegmentsPerRay, recorded));
                 TransportResult result = _transport.Advance(ray, ref sink, ref sink);
@@ -443,7 +457,7 @@ public sealed partial class BandRenderer<TTransport, TStart, TGeometry> : IBandR
     /// The image is the streaming path's, byte for byte.
     /// </summary>
     private bool GrinLanesApply => _laneSwitch && _hasGrinLanes && GrinLaneTransport.HardwareAccelerated && !_adaptive.Enabled && Overlay is null
-        && Composite is null && _snapshot.Atlas is null;
+        && Composite is null && _snapshot.Atlas is null && !_fliesStraight; // a ray that is one straight segment needs no lanes (StreamRow's straight flight)
 
     /// <summary>
     /// A row through the lane-parallel GRIN transport, then shaded as a deferred row is (as <see cref="LaneRow"/>). With
