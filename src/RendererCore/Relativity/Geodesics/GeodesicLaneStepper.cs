@@ -40,21 +40,21 @@ public struct GeodesicLaneStepper<T> where T : struct, IDoubleLanes<T>
     {
         Y0 = y; K1 = k1; H = h;
         RayLanes<T> s, k2;
-        Sum(out s, in y, in k1, h * T.Broadcast(DP.A21));
+        LaneSums<T>.Sum(out s, in y, in k1, h * T.Broadcast(DP.A21));
         Derivative(in field, in s, out k2);
-        Sum(out s, in y, in k1, h * T.Broadcast(DP.A31), in k2, h * T.Broadcast(DP.A32));
+        LaneSums<T>.Sum(out s, in y, in k1, h * T.Broadcast(DP.A31), in k2, h * T.Broadcast(DP.A32));
         Derivative(in field, in s, out K3);
-        Sum(out s, in y, in k1, h * T.Broadcast(DP.A41), in k2, h * T.Broadcast(DP.A42), in K3, h * T.Broadcast(DP.A43));
+        LaneSums<T>.Sum(out s, in y, in k1, h * T.Broadcast(DP.A41), in k2, h * T.Broadcast(DP.A42), in K3, h * T.Broadcast(DP.A43));
         Derivative(in field, in s, out K4);
-        Sum(out s, in y, in k1, h * T.Broadcast(DP.A51), in k2, h * T.Broadcast(DP.A52), in K3, h * T.Broadcast(DP.A53), in K4, h * T.Broadcast(DP.A54));
+        LaneSums<T>.Sum(out s, in y, in k1, h * T.Broadcast(DP.A51), in k2, h * T.Broadcast(DP.A52), in K3, h * T.Broadcast(DP.A53), in K4, h * T.Broadcast(DP.A54));
         Derivative(in field, in s, out K5);
-        Sum(out s, in y, in k1, h * T.Broadcast(DP.A61), in k2, h * T.Broadcast(DP.A62), in K3, h * T.Broadcast(DP.A63), in K4, h * T.Broadcast(DP.A64),
+        LaneSums<T>.Sum(out s, in y, in k1, h * T.Broadcast(DP.A61), in k2, h * T.Broadcast(DP.A62), in K3, h * T.Broadcast(DP.A63), in K4, h * T.Broadcast(DP.A64),
             in K5, h * T.Broadcast(DP.A65));
         Derivative(in field, in s, out K6);
-        Sum(out Y1, in y, in k1, h * T.Broadcast(DP.B1), in K3, h * T.Broadcast(DP.B3), in K4, h * T.Broadcast(DP.B4), in K5, h * T.Broadcast(DP.B5),
+        LaneSums<T>.Sum(out Y1, in y, in k1, h * T.Broadcast(DP.B1), in K3, h * T.Broadcast(DP.B3), in K4, h * T.Broadcast(DP.B4), in K5, h * T.Broadcast(DP.B5),
             in K6, h * T.Broadcast(DP.B6));
         Derivative(in field, in Y1, out K7);
-        Sum(out s, in k1, in K3, T.Broadcast(DP.E3 / DP.E1), in K4, T.Broadcast(DP.E4 / DP.E1), in K5, T.Broadcast(DP.E5 / DP.E1),
+        LaneSums<T>.Sum(out s, in k1, in K3, T.Broadcast(DP.E3 / DP.E1), in K4, T.Broadcast(DP.E4 / DP.E1), in K5, T.Broadcast(DP.E5 / DP.E1),
             in K6, T.Broadcast(DP.E6 / DP.E1), in K7, T.Broadcast(DP.E7 / DP.E1));
         errorNorm = T.Abs(h * T.Broadcast(DP.E1)) * ErrorNorm(in s, in Y1, in y, T.Broadcast(absTol), T.Broadcast(relTol));
         return Y1;
@@ -67,51 +67,6 @@ public struct GeodesicLaneStepper<T> where T : struct, IDoubleLanes<T>
         d.X0 = y.K0; d.X1 = y.K1; d.X2 = y.K2; d.X3 = y.K3;
         field.Acceleration(y.X1, y.X2, y.X3, y.K0, y.K1, y.K2, y.K3, out d.K0, out d.K1, out d.K2, out d.K3);
         d.Lambda = T.Broadcast(1);
-    }
-
-    /// <summary>The nine components of a state, in declaration order (λ last), as one run of <typeparamref name="T"/>.</summary>
-    [MethodImpl(MethodImplOptions.AggressiveInlining)]
-    private static ref T At(in RayLanes<T> s, int i) => ref Unsafe.Add(ref Unsafe.AsRef(in s.X0), i);
-
-    private const int Components = 9;
-
-    // y + a·ca (+ b·cb …), summed left to right as the scalar chain y.AddScaled(a, ca).AddScaled(b, cb)… does.
-    [MethodImpl(MethodImplOptions.AggressiveInlining)]
-    private static void Sum(out RayLanes<T> s, in RayLanes<T> y, in RayLanes<T> a, T ca)
-    {
-        Unsafe.SkipInit(out s);
-        for (int i = 0; i < Components; i++) At(in s, i) = At(in y, i) + At(in a, i) * ca;
-    }
-
-    [MethodImpl(MethodImplOptions.AggressiveInlining)]
-    private static void Sum(out RayLanes<T> s, in RayLanes<T> y, in RayLanes<T> a, T ca, in RayLanes<T> b, T cb)
-    {
-        Unsafe.SkipInit(out s);
-        for (int i = 0; i < Components; i++) At(in s, i) = At(in y, i) + At(in a, i) * ca + At(in b, i) * cb;
-    }
-
-    [MethodImpl(MethodImplOptions.AggressiveInlining)]
-    private static void Sum(out RayLanes<T> s, in RayLanes<T> y, in RayLanes<T> a, T ca, in RayLanes<T> b, T cb, in RayLanes<T> c, T cc)
-    {
-        Unsafe.SkipInit(out s);
-        for (int i = 0; i < Components; i++) At(in s, i) = At(in y, i) + At(in a, i) * ca + At(in b, i) * cb + At(in c, i) * cc;
-    }
-
-    [MethodImpl(MethodImplOptions.AggressiveInlining)]
-    private static void Sum(out RayLanes<T> s, in RayLanes<T> y, in RayLanes<T> a, T ca, in RayLanes<T> b, T cb, in RayLanes<T> c, T cc,
-        in RayLanes<T> d, T cd)
-    {
-        Unsafe.SkipInit(out s);
-        for (int i = 0; i < Components; i++) At(in s, i) = At(in y, i) + At(in a, i) * ca + At(in b, i) * cb + At(in c, i) * cc + At(in d, i) * cd;
-    }
-
-    [MethodImpl(MethodImplOptions.AggressiveInlining)]
-    private static void Sum(out RayLanes<T> s, in RayLanes<T> y, in RayLanes<T> a, T ca, in RayLanes<T> b, T cb, in RayLanes<T> c, T cc,
-        in RayLanes<T> d, T cd, in RayLanes<T> e, T ce)
-    {
-        Unsafe.SkipInit(out s);
-        for (int i = 0; i < Components; i++)
-            At(in s, i) = At(in y, i) + At(in a, i) * ca + At(in b, i) * cb + At(in c, i) * cc + At(in d, i) * cd + At(in e, i) * ce;
     }
 
     /// <summary><see cref="RayState4.ErrorNorm"/> lane by lane, components in its order (λ, x^μ, k^μ).</summary>

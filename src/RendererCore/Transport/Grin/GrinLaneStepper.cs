@@ -36,69 +36,23 @@ public struct GrinLaneStepper<T> where T : struct, IDoubleLanes<T>
     public void Step(in FieldLanes field, in GrinStateLanes<T> y, in GrinStateLanes<T> k1, T h, double absTol, double relTol, out T errorNorm)
     {
         GrinStateLanes<T> s, k2, k3, k4, k5, k6;
-        Sum(out s, in y, in k1, h * T.Broadcast(DP.A21));
+        LaneSums<T>.Sum(out s, in y, in k1, h * T.Broadcast(DP.A21));
         Derivative(in field, in s, out k2, out _, out _, out _, out _);
-        Sum(out s, in y, in k1, h * T.Broadcast(DP.A31), in k2, h * T.Broadcast(DP.A32));
+        LaneSums<T>.Sum(out s, in y, in k1, h * T.Broadcast(DP.A31), in k2, h * T.Broadcast(DP.A32));
         Derivative(in field, in s, out k3, out _, out _, out _, out _);
-        Sum(out s, in y, in k1, h * T.Broadcast(DP.A41), in k2, h * T.Broadcast(DP.A42), in k3, h * T.Broadcast(DP.A43));
+        LaneSums<T>.Sum(out s, in y, in k1, h * T.Broadcast(DP.A41), in k2, h * T.Broadcast(DP.A42), in k3, h * T.Broadcast(DP.A43));
         Derivative(in field, in s, out k4, out _, out _, out _, out _);
-        Sum(out s, in y, in k1, h * T.Broadcast(DP.A51), in k2, h * T.Broadcast(DP.A52), in k3, h * T.Broadcast(DP.A53), in k4, h * T.Broadcast(DP.A54));
+        LaneSums<T>.Sum(out s, in y, in k1, h * T.Broadcast(DP.A51), in k2, h * T.Broadcast(DP.A52), in k3, h * T.Broadcast(DP.A53), in k4, h * T.Broadcast(DP.A54));
         Derivative(in field, in s, out k5, out _, out _, out _, out _);
-        Sum(out s, in y, in k1, h * T.Broadcast(DP.A61), in k2, h * T.Broadcast(DP.A62), in k3, h * T.Broadcast(DP.A63), in k4, h * T.Broadcast(DP.A64),
+        LaneSums<T>.Sum(out s, in y, in k1, h * T.Broadcast(DP.A61), in k2, h * T.Broadcast(DP.A62), in k3, h * T.Broadcast(DP.A63), in k4, h * T.Broadcast(DP.A64),
             in k5, h * T.Broadcast(DP.A65));
         Derivative(in field, in s, out k6, out _, out _, out _, out _);
-        Sum(out Y1, in y, in k1, h * T.Broadcast(DP.B1), in k3, h * T.Broadcast(DP.B3), in k4, h * T.Broadcast(DP.B4), in k5, h * T.Broadcast(DP.B5),
+        LaneSums<T>.Sum(out Y1, in y, in k1, h * T.Broadcast(DP.B1), in k3, h * T.Broadcast(DP.B3), in k4, h * T.Broadcast(DP.B4), in k5, h * T.Broadcast(DP.B5),
             in k6, h * T.Broadcast(DP.B6));
         Derivative(in field, in Y1, out K7, out N1, out Gx1, out Gy1, out Gz1);
-        Sum(out s, in k1, in k3, T.Broadcast(DP.E3 / DP.E1), in k4, T.Broadcast(DP.E4 / DP.E1), in k5, T.Broadcast(DP.E5 / DP.E1),
+        LaneSums<T>.Sum(out s, in k1, in k3, T.Broadcast(DP.E3 / DP.E1), in k4, T.Broadcast(DP.E4 / DP.E1), in k5, T.Broadcast(DP.E5 / DP.E1),
             in k6, T.Broadcast(DP.E6 / DP.E1), in K7, T.Broadcast(DP.E7 / DP.E1));
         errorNorm = T.Abs(h * T.Broadcast(DP.E1)) * ErrorNorm(in s, in Y1, in y, T.Broadcast(absTol), T.Broadcast(relTol));
-    }
-
-    /// <summary>The seven components of a state, in declaration order, as one run of <typeparamref name="T"/>.</summary>
-    [MethodImpl(MethodImplOptions.AggressiveInlining)]
-    private static ref T At(in GrinStateLanes<T> s, int i) => ref Unsafe.Add(ref Unsafe.AsRef(in s.X), i);
-
-    private const int Components = 7;
-
-    // y + a·ca (+ b·cb …), summed left to right as the scalar chain y.AddScaled(a, ca).AddScaled(b, cb)… does.
-    [MethodImpl(MethodImplOptions.AggressiveInlining)]
-    private static void Sum(out GrinStateLanes<T> s, in GrinStateLanes<T> y, in GrinStateLanes<T> a, T ca)
-    {
-        Unsafe.SkipInit(out s);
-        for (int i = 0; i < Components; i++) At(in s, i) = At(in y, i) + At(in a, i) * ca;
-    }
-
-    [MethodImpl(MethodImplOptions.AggressiveInlining)]
-    private static void Sum(out GrinStateLanes<T> s, in GrinStateLanes<T> y, in GrinStateLanes<T> a, T ca, in GrinStateLanes<T> b, T cb)
-    {
-        Unsafe.SkipInit(out s);
-        for (int i = 0; i < Components; i++) At(in s, i) = At(in y, i) + At(in a, i) * ca + At(in b, i) * cb;
-    }
-
-    [MethodImpl(MethodImplOptions.AggressiveInlining)]
-    private static void Sum(out GrinStateLanes<T> s, in GrinStateLanes<T> y, in GrinStateLanes<T> a, T ca, in GrinStateLanes<T> b, T cb,
-        in GrinStateLanes<T> c, T cc)
-    {
-        Unsafe.SkipInit(out s);
-        for (int i = 0; i < Components; i++) At(in s, i) = At(in y, i) + At(in a, i) * ca + At(in b, i) * cb + At(in c, i) * cc;
-    }
-
-    [MethodImpl(MethodImplOptions.AggressiveInlining)]
-    private static void Sum(out GrinStateLanes<T> s, in GrinStateLanes<T> y, in GrinStateLanes<T> a, T ca, in GrinStateLanes<T> b, T cb,
-        in GrinStateLanes<T> c, T cc, in GrinStateLanes<T> d, T cd)
-    {
-        Unsafe.SkipInit(out s);
-        for (int i = 0; i < Components; i++) At(in s, i) = At(in y, i) + At(in a, i) * ca + At(in b, i) * cb + At(in c, i) * cc + At(in d, i) * cd;
-    }
-
-    [MethodImpl(MethodImplOptions.AggressiveInlining)]
-    private static void Sum(out GrinStateLanes<T> s, in GrinStateLanes<T> y, in GrinStateLanes<T> a, T ca, in GrinStateLanes<T> b, T cb,
-        in GrinStateLanes<T> c, T cc, in GrinStateLanes<T> d, T cd, in GrinStateLanes<T> e, T ce)
-    {
-        Unsafe.SkipInit(out s);
-        for (int i = 0; i < Components; i++)
-            At(in s, i) = At(in y, i) + At(in a, i) * ca + At(in b, i) * cb + At(in c, i) * cc + At(in d, i) * cd + At(in e, i) * ce;
     }
 
     /// <summary><see cref="GrinState.ErrorNorm"/> lane by lane, components in its order (x, p, s); its leading max with 0 is the first component itself.</summary>
