@@ -54,6 +54,7 @@ public sealed class GpuRenderBackend(GpuDevice device) : IRenderBackend
         SceneSnapshot snapshot = SnapshotBuilder.Build(scene, stats);
         GpuSceneSupport.Check(snapshot);
         if (snapshot.Metric is null) return RenderGrin(snapshot, options, stats);
+        if (TransportSelector.HasMedia(snapshot)) return CurvedGordonRenderer.Render(device, snapshot, options, stats, GrinBatchRays, GrinSlotsPerRay);
         var film = new FilmBuffer(snapshot.Camera.Width, snapshot.Camera.Height);
         int spp = Math.Max(1, snapshot.Camera.SamplesPerPixel);
         var run = new Launch(this, snapshot, film, stats, options);

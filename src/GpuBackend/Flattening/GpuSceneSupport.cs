@@ -15,8 +15,9 @@ namespace XPrimeRay.GpuBackend.Flattening;
 /// What the GPU backend renders, checked before any work: a scene it cannot render exactly as the CPU would is refused
 /// with what is unsupported and what to do instead (a setting that does not apply is an error, never ignored). Metric scenes
 /// without geometry run whole on the device; metric scenes with geometry, GRIN (Tier-0) scenes with analytic fields and
-/// flat Gordon media (transportModel GordonGeodesic, analytic velocities) run Pass-1 and Pass-2 there, with the CPU's own
-/// Pass-2 for the rays that need curved-hit refinement and the CPU's shading (every material) on the host.
+/// Gordon media (flat: transportModel GordonGeodesic; curved: fields on a metric; analytic fields and velocities) run Pass-1
+/// and Pass-2 there, with the CPU's own Pass-2 for the rays that need curved-hit refinement and the CPU's shading (every
+/// material) on the host.
 /// </summary>
 public static class GpuSceneSupport
 {
@@ -76,24 +77,20 @@ public static class GpuSceneSupport
     /// <exception cref="ConfigRefusedException">The snapshot uses something the GPU kernels do not implement.</exception>
     public static void Check(SceneSnapshot snapshot)
     {
-        if (snapshot.Metric is null)
-        {
+        bool media = snapshot.Metric is not null && TransportSelector.HasMedia(snapshot);
+        if (snapshot.Metric is null || media)
             for (int i = 0; i < snapshot.Fields.Count; i++)
                 if (snapshot.Fields.Curve[i] == FieldCurveType.Expression && (snapshot.Fields.Flags[i] & FieldFlags.Disabled) == 0)
                     throw Refuse($"field '{snapshot.Fields.Paths[i]}' has an Expression curve, an interpreted expression tree (classes) that GPU kernels cannot run; " +
                         "use one of the analytic curves or lens profiles");
-            return;
-        }
-        if (TransportSelector.HasMedia(snapshot))
-            throw Refuse($"the scene places GRIN media on its metric (fields {string.Join(", ", EnabledFields(snapshot))} on metric.type {snapshot.Metric.Kind} "
-                + "form a curved Gordon medium), which the gpu backend does not trace (it traces flat Gordon media, transportModel GordonGeodesic without a metric); "
-                + "remove the fields or the metric");
-    }
-
-    private static System.Collections.Generic.IEnumerable<string> EnabledFields(SceneSnapshot snapshot)
-    {
-        for (int i = 0; i < snapshot.Fields.Count; i++)
-            if ((snapshot.Fields.Flags[i] & FieldFlags.Disabled) == 0) yield return $"'{snapshot.Fields.Paths[i]}'";
+        if (!media) return;
+        // GRIN media on the metric: a curved Gordon medium (Pass-1 and Pass-2 kernels over device tables of the medium).
+        if (snapshot.FieldGrid is not null)
+            throw Refuse("render.useFieldGrid (the cached CachedFieldGrid of n) has no GPU kernel for media on a metric (the gpu backend evaluates the analytic fields); remove useFieldGrid");
+        foreach (FieldSourceDesc f in snapshot.FieldSources)
+            if (f.Velocity?.Kind == MediumVelocityKind.Expression && (f.Flags & FieldFlags.Disabled) == 0)
+                throw Refuse($"field '{f.Path}' has an Expression velocity (velocity.kind Expression), interpreted formulas (classes) that GPU kernels cannot run; " +
+                    "use velocity.kind Uniform, RigidRotation or Vortex");
     }
 
     private static bool IsSupported(MetricKind kind) =>

@@ -69,7 +69,7 @@ public static class TransportSelector
     /// <summary>
     /// As above with an explicit launch (single-ray traces from any position). With <paramref name="media"/>, the
     /// snapshot's enabled GRIN fields (and their medium velocities) become a Gordon medium on the metric
-    /// (<see cref="CurvedGordonMetric{TBackground, TIndex}"/>), validated first: a Cartesian chart, and a medium 4-velocity
+    /// (<see cref="CurvedGordonMetric{TBackground, TIndex, TMedium}"/>), validated first: a Cartesian chart, and a medium 4-velocity
     /// that is timelike over every support box (<see cref="CurvedGordonValidation"/>).
     /// </summary>
     /// <exception cref="SnapshotBuildException">The media cannot be placed on this metric (the message names the field).</exception>
@@ -132,7 +132,7 @@ public static class TransportSelector
     private readonly struct OnMedia<TConsumer>(MetricDesc m, GeodesicSettings s, Placed p, TConsumer c) : ICurvedGordonConsumer
         where TConsumer : IGeodesicTransportConsumer
     {
-        public void Run<TBackground, TIndex>(CurvedGordonMetric<TBackground, TIndex> metric)
+        public void Run<TBackground, TIndex>(CurvedGordonMetric<TBackground, TIndex, CurvedMedium> metric)
             where TBackground : struct, IMetricField where TIndex : struct, IRefractiveIndexField =>
             WithGeodesicIntegrator(metric, m, s, p, c);
     }

@@ -32,8 +32,11 @@ public sealed class CpuAgreementTests(SharedDevice shared)
     private static readonly string[] GrinNames = ["box-linear", "box-slab", "default", "eaton", "equirect", "fisheye", "gordon", "luneburg", "luneburg-flythrough", "mesh-lens",
         "optics", "sphere-exponential", "sphere-linear", "sphere-polynomial", "sphere-power"];
 
-    /// <summary>Flat Gordon media (transportModel GordonGeodesic): Pass-1 and Pass-2 on the device, the routed rays' Pass-2 and all shading on the host.</summary>
-    private static readonly string[] GordonNames = ["gordon-flow"];
+    /// <summary>
+    /// Gordon media, flat (transportModel GordonGeodesic) and curved (a Luneburg lens on the Kerr metric): Pass-1 and Pass-2 on
+    /// the device, the routed rays' Pass-2 and all shading on the host.
+    /// </summary>
+    private static readonly string[] GordonNames = ["gordon-flow", "kerr-lens"];
 
     private static readonly string[] SupportedNames = [.. MetricNames, .. GrinNames, .. GordonNames];
 
@@ -90,6 +93,29 @@ public sealed class CpuAgreementTests(SharedDevice shared)
         scene = scene with { Fields = [scene.Fields[0] with { Velocity = velocity }] };
         (FilmBuffer cpu, FilmBuffer gpu) = RenderBoth(scene);
         AssertAgree(cpu, gpu, $"gordon-flow with velocity {kind?.ToString() ?? "at rest"}");
+    }
+
+    /// <summary>The curved medium moving (uniform drift, rigid rotation about its centre) and on Schwarzschild with RK4.</summary>
+    [Theory]
+    [InlineData(MediumVelocityKind.Uniform, MetricKind.Kerr, IntegratorKind.DOPRI5)]
+    [InlineData(MediumVelocityKind.RigidRotation, MetricKind.Kerr, IntegratorKind.DOPRI5)]
+    [InlineData(null, MetricKind.Schwarzschild, IntegratorKind.RK4)]
+    public void CurvedGordonVariantsMatchTheCpuBackend(MediumVelocityKind? kind, MetricKind metric, IntegratorKind integrator)
+    {
+        SceneDescription scene = Scenes.Load("kerr-lens", 16, 16);
+        MediumVelocityDesc? velocity = kind switch
+        {
+            MediumVelocityKind.Uniform => new MediumVelocityDesc { Kind = MediumVelocityKind.Uniform, Velocity = new Double3(0, 0.2, -0.1) },
+            MediumVelocityKind.RigidRotation => new MediumVelocityDesc { Kind = MediumVelocityKind.RigidRotation, AngularVelocity = new Double3(0, 0, 0.05) },
+            _ => null,
+        };
+        scene = scene with
+        {
+            Fields = [scene.Fields[0] with { Velocity = velocity }],
+            Metric = scene.Metric! with { Kind = metric, Integrator = integrator },
+        };
+        (FilmBuffer cpu, FilmBuffer gpu) = RenderBoth(scene);
+        AssertAgree(cpu, gpu, $"kerr-lens as {metric} with {integrator}, velocity {kind?.ToString() ?? "at rest"}");
     }
 
     /// <summary>

@@ -18,7 +18,6 @@ public sealed class RefusalTests(SharedDevice shared)
     [Theory]
     [InlineData("sphere-expression", "has an Expression curve")]
     [InlineData("analytic-bend", "render.transport AnalyticBend")]
-    [InlineData("kerr-lens", "on metric.type Kerr form a curved Gordon medium")]
     public void UnsupportedBundledScenesNameWhatIsMissing(string scene, string reason) =>
         Assert.Contains(reason, Refused(Scenes.Load(scene, 8, 8)));
 
@@ -66,6 +65,16 @@ public sealed class RefusalTests(SharedDevice shared)
         Assert.Contains("velocity.kind Expression", message);
         Assert.Contains("use velocity.kind Uniform, RigidRotation or Vortex", message);
         Assert.Contains("render.useFieldGrid", Refused(s with { Render = s.Render with { UseFieldGrid = true } }));
+    }
+
+    [Fact]
+    public void ACameraInsideTheMediaOnAMetricIsRefused()
+    {
+        SceneDescription s = Scenes.Load("kerr-lens", 8, 8);
+        FieldSourceDesc lens = s.Fields[0];
+        string message = Refused(s with { Fields = [lens with { WorldFromLocal = Affine3.Translation(s.Camera.WorldFromCamera.T) }] });
+        Assert.Contains("is inside the box of the media on the metric (fields fields/lens)", message);
+        Assert.Contains("move the camera out of the media's box", message);
     }
 
     [Fact]

@@ -41,9 +41,9 @@ public class CurvedGordonMetricTests
 
     private static readonly KerrSchildMetric Kerr = new(1, 0.9);
 
-    private static CurvedGordonMetric<TBackground, BumpIndex> Medium<TBackground>(TBackground background, VelocityProfile profile,
+    private static CurvedGordonMetric<TBackground, BumpIndex, CurvedMedium> Medium<TBackground>(TBackground background, VelocityProfile profile,
         Affine3 sceneFromChart, Double3 centre) where TBackground : struct, IMetricField =>
-        new(background, new BumpIndex(0.6, centre, 1.5), new MediumVelocityField([VelocityRegion.Everywhere(profile)]),
+        CurvedGordonMetric.Create(background, new BumpIndex(0.6, centre, 1.5), new MediumVelocityField([VelocityRegion.Everywhere(profile)]),
             CurvedMediaSupport.Everywhere(), sceneFromChart);
 
     /// <summary>A time-dependent, non-diagonal Expression background, so ∂_t ĝ comes from ∂_t g.</summary>
@@ -128,7 +128,7 @@ public class CurvedGordonMetricTests
             var index = new BumpIndex(0.6, ChartCentre, 1.5);
             var velocity = new MediumVelocityField([VelocityRegion.Everywhere(profile)]);
             var flat = new GordonMetric<BumpIndex, MediumVelocityField, FieldVolumes>(index, velocity);
-            var curved = new CurvedGordonMetric<MinkowskiMetric, BumpIndex>(default, index, velocity, CurvedMediaSupport.Everywhere(), Affine3.Identity);
+            var curved = CurvedGordonMetric.Create<MinkowskiMetric, BumpIndex>(default, index, velocity, CurvedMediaSupport.Everywhere(), Affine3.Identity);
             foreach (Vector4d x in Points)
             {
                 flat.MetricDerivatives(in x, out Metric4 g0, out Metric4 i0, out MetricDerivative4 d0);
@@ -148,7 +148,7 @@ public class CurvedGordonMetricTests
     public void OutsideTheMediaEveryCallIsTheBackgroundsOwn()
     {
         var media = new CurvedMediaSupport([new Aabb3(new Double3(4, 0, -1), new Double3(8, 4, 3))], ["fields/lens"]);
-        var m = new CurvedGordonMetric<KerrSchildMetric, BumpIndex>(Kerr, new BumpIndex(0.6, ChartCentre, 1.5),
+        var m = CurvedGordonMetric.Create<KerrSchildMetric, BumpIndex>(Kerr, new BumpIndex(0.6, ChartCentre, 1.5),
             new MediumVelocityField([VelocityRegion.Everywhere(Profiles[0])]), media, Affine3.Identity);
         var outside = new Vector4d(2, -3, 5, 1);
         var k = new Vector4d(1, 0.3, -0.7, 0.2);
@@ -174,13 +174,13 @@ public class CurvedGordonMetricTests
     {
         var media = new CurvedMediaSupport([new Aabb3(new Double3(4, -1, -1), new Double3(6, 1, 1))], ["fields/lens"]);
         var index = new BumpIndex(0.6, new Double3(5, 0, 0), 0.3);
-        var flat = new CurvedGordonMetric<MinkowskiMetric, BumpIndex>(default, index, MediumVelocityField.AtRest, media, Affine3.Identity);
+        var flat = CurvedGordonMetric.Create<MinkowskiMetric, BumpIndex>(default, index, MediumVelocityField.AtRest, media, Affine3.Identity);
         var k = new Vector4d(2, 2, 0, 0);
         // From x = 1 along +x the box starts at 4: a 3-unit straight run; inside the box none.
         Assert.Equal(3, flat.FlatRunLength(new Vector4d(0, 1, 0, 0), in k), 1e-12);
         Assert.Equal(0, flat.FlatRunLength(new Vector4d(0, 5, 0, 0), in k));
         Assert.Equal(double.PositiveInfinity, flat.FlatRunLength(new Vector4d(0, 7, 0, 0), in k));
-        var curved = new CurvedGordonMetric<KerrSchildMetric, BumpIndex>(Kerr, index, MediumVelocityField.AtRest, media, Affine3.Identity);
+        var curved = CurvedGordonMetric.Create<KerrSchildMetric, BumpIndex>(Kerr, index, MediumVelocityField.AtRest, media, Affine3.Identity);
         Assert.Equal(0, curved.FlatRunLength(new Vector4d(0, 1, 0, 0), in k));
     }
 
@@ -189,7 +189,7 @@ public class CurvedGordonMetricTests
     {
         var index = new BumpIndex(0.6, ChartCentre, 1.5);
         var bl = Assert.Throws<SnapshotBuildException>(() =>
-            new CurvedGordonMetric<BoyerLindquistKerrMetric, BumpIndex>(new BoyerLindquistKerrMetric(1, 0.9), index, MediumVelocityField.AtRest,
+            CurvedGordonMetric.Create<BoyerLindquistKerrMetric, BumpIndex>(new BoyerLindquistKerrMetric(1, 0.9), index, MediumVelocityField.AtRest,
                 CurvedMediaSupport.Everywhere(), Affine3.Identity));
         Assert.Contains("KerrBL", bl.Message);
         Assert.Contains("\"type\": \"Kerr\"", bl.Message);
@@ -200,7 +200,7 @@ public class CurvedGordonMetricTests
         var schwarzschild = Assert.Throws<SnapshotBuildException>(() => CurvedGordonValidation.RequireCartesianChart(new SchwarzschildMetric(1)));
         Assert.Contains("\"type\": \"Schwarzschild\"", schwarzschild.Message);
         // A scaled placement would change lengths between chart and scene.
-        Assert.Throws<ArgumentException>(() => new CurvedGordonMetric<KerrSchildMetric, BumpIndex>(Kerr, index, MediumVelocityField.AtRest,
+        Assert.Throws<ArgumentException>(() => CurvedGordonMetric.Create<KerrSchildMetric, BumpIndex>(Kerr, index, MediumVelocityField.AtRest,
             CurvedMediaSupport.Everywhere(), Affine3.FromTrs(default, default, new Double3(2, 2, 2))));
     }
 
@@ -220,7 +220,7 @@ public class CurvedGordonMetricTests
         var velocity = new MediumVelocityField([new VelocityRegion(VelocityProfile.RigidRotation(new Double3(0, 0, 0.05), new Double3(10, 0, 0)),
             Affine3.Translation(new Double3(10, 0, 0)), FieldShapeType.SphereRadial, 2)]);
         var metric = CurvedGordonMedia.Exact(Kerr, snapshot, velocity, Affine3.Identity);
-        var t = new GeodesicTransport<CurvedGordonMetric<KerrSchildMetric, FieldSystem>, DormandPrince5<RayState4>>(metric,
+        var t = new GeodesicTransport<CurvedGordonMetric<KerrSchildMetric, FieldSystem, CurvedMedium>, DormandPrince5<RayState4>>(metric,
             new GeodesicSettings(tolerance: 1e-8, escapeRadius: 40, timeDirection: -1));
         var sink = new CountingSink();
         for (int i = 0; i < 30; i++) t.Advance(new RayState3(new Double3(5, 0.5, 0.2), Double3.UnitX), ref sink); // JIT warm-up (tiering)

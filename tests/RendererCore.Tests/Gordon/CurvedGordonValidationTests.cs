@@ -135,7 +135,7 @@ public class CurvedGordonValidationTests
 
     private readonly struct AccelerationAt(Vector4d x, Vector4d k, Vector4d expected) : ICurvedGordonConsumer
     {
-        public void Run<TBackground, TIndex>(CurvedGordonMetric<TBackground, TIndex> metric)
+        public void Run<TBackground, TIndex>(CurvedGordonMetric<TBackground, TIndex, CurvedMedium> metric)
             where TBackground : struct, IMetricField where TIndex : struct, IRefractiveIndexField
         {
             Assert.Equal(typeof(FieldGridIndex), typeof(TIndex));

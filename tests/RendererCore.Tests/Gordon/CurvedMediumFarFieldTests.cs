@@ -19,7 +19,7 @@ namespace XPrimeRay.RendererCore.Tests.Gordon;
 
 /// <summary>
 /// Far from the hole a medium must refract as in flat space: a Luneburg lens (radius 1, at the scene origin) traced as
-/// a null geodesic of <see cref="CurvedGordonMetric{TBackground, TIndex}"/> over Schwarzschild against the Tier-0 GRIN
+/// a null geodesic of <see cref="CurvedGordonMetric{TBackground, TIndex, TMedium}"/> over Schwarzschild against the Tier-0 GRIN
 /// ray through the same field. The hole sits at scene (0, −D, 0), D = 100, in a chart rotated against the scene
 /// (sceneFromChart = translation · rotation), so the placement path is exercised too.
 /// </summary>

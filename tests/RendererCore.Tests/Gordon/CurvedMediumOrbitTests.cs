@@ -16,7 +16,7 @@ namespace XPrimeRay.RendererCore.Tests.Gordon;
 
 /// <summary>
 /// A spherically symmetric medium at rest around a Schwarzschild hole (M = 1), traced as null geodesics of
-/// <see cref="CurvedGordonMetric{TBackground, TIndex}"/> in the Kerr–Schild chart and compared with the optical
+/// <see cref="CurvedGordonMetric{TBackground, TIndex, TMedium}"/> in the Kerr–Schild chart and compared with the optical
 /// (Fermat) geometry of ĝ.
 /// </summary>
 /// <remarks>
@@ -57,7 +57,7 @@ public class CurvedMediumOrbitTests
 
     private static double CriticalImpactParameter(double r) => Index(1 / r) * r / Math.Sqrt(1 - 2 * M / r);
 
-    private static CurvedGordonMetric<KerrSchildMetric, FieldSystem> Metric()
+    private static CurvedGordonMetric<KerrSchildMetric, FieldSystem, CurvedMedium> Metric()
     {
         SceneSnapshot snapshot = TransportHarness.Snapshot(new FieldSourceDesc
         {

@@ -6,7 +6,7 @@ using XPrimeRay.RendererCore.Snapshot;
 namespace XPrimeRay.RendererCore.Relativity.Gordon;
 
 /// <summary>
-/// Builds <see cref="CurvedGordonMetric{TBackground, TIndex}"/> for a snapshot's fields on a background metric: the
+/// Builds <see cref="CurvedGordonMetric{TBackground, TIndex, TMedium}"/> for a snapshot's fields on a background metric: the
 /// cached <see cref="CachedFieldGrid"/> when the snapshot has one (boxes grown by a cell, see
 /// <see cref="CurvedMediaSupport.Of"/>), the exact <see cref="FieldSystem"/> otherwise. It does not validate: call
 /// <see cref="GordonMedium"/>.From and
@@ -24,13 +24,13 @@ public static class CurvedGordonMedia
     {
         var media = CurvedMediaSupport.Of(snapshot);
         if (snapshot.FieldGrid is { } grid)
-            consumer.Run(new CurvedGordonMetric<TBackground, FieldGridIndex>(background, grid.AsField(), velocity, media, sceneFromChart));
+            consumer.Run(CurvedGordonMetric.Create(background, grid.AsField(), velocity, media, sceneFromChart));
         else
-            consumer.Run(new CurvedGordonMetric<TBackground, FieldSystem>(background, snapshot.FieldSystem, velocity, media, sceneFromChart));
+            consumer.Run(CurvedGordonMetric.Create(background, snapshot.FieldSystem, velocity, media, sceneFromChart));
     }
 
     /// <summary>The exact-index metric of a snapshot's fields (no grid), for callers that need the concrete type.</summary>
-    public static CurvedGordonMetric<TBackground, FieldSystem> Exact<TBackground>(TBackground background, SceneSnapshot snapshot,
+    public static CurvedGordonMetric<TBackground, FieldSystem, CurvedMedium> Exact<TBackground>(TBackground background, SceneSnapshot snapshot,
         MediumVelocityField velocity, Affine3 sceneFromChart) where TBackground : struct, IMetricField =>
-        new(background, snapshot.FieldSystem, velocity, CurvedMediaSupport.Of(snapshot), sceneFromChart);
+        CurvedGordonMetric.Create(background, snapshot.FieldSystem, velocity, CurvedMediaSupport.Of(snapshot), sceneFromChart);
 }

@@ -15,8 +15,10 @@ namespace XPrimeRay.RendererCore.Relativity.Gordon;
 /// u is the medium's 4-velocity, u = U/√N with U = ξ_t + v^i ∂_i = (1, v) (v = dx^i/dt, the coordinate velocity;
 /// v = 0: the static observer) and N = −g(U, U) &gt; 0. With W_μ = g_μν U^ν this is ĝ = g + (1 − 1/n²)/N · W W,
 /// and the inverse is closed form, ĝ^μν = g^μν − (n² − 1)/N · U^μ U^ν (g(u, u) = −1). n is evaluated at the scene
-/// point sceneFromChart·(x¹, x², x³); v comes from <see cref="MediumVelocityField"/> in scene axes and is rotated
-/// into the chart. Exact first partials from ∂g, ∇n and ∂v (see <see cref="MetricDerivatives"/>).
+/// point sceneFromChart·(x¹, x², x³); v comes from <typeparamref name="TMedium"/> in scene axes and is rotated
+/// into the chart. One copy for every backend: the CPU instantiates it over <see cref="CurvedMedium"/> and the
+/// snapshot's <see cref="FieldSystem"/>, a GPU kernel over <see cref="FlatCurvedMedium{TBoxes, TRegions}"/> and a field
+/// table in device buffers. Exact first partials from ∂g, ∇n and ∂v (see <see cref="MetricDerivatives"/>).
 /// </summary>
 /// <remarks>
 /// Outside the media boxes (<see cref="CurvedMediaSupport"/>), and wherever n = 1 with ∇n = 0, ĝ = g and every
@@ -28,45 +30,34 @@ namespace XPrimeRay.RendererCore.Relativity.Gordon;
 /// Kerr–Schild Kerr and Schwarzschild, Expression): the index and velocity live in Euclidean scene coordinates.
 /// The metric assumes N &gt; 0 wherever n ≠ 1; <see cref="CurvedGordonValidation"/> checks that at set-up.
 /// </remarks>
-public readonly struct CurvedGordonMetric<TBackground, TIndex> : IMetricField
+public readonly struct CurvedGordonMetric<TBackground, TIndex, TMedium> : IMetricField
     where TBackground : struct, IMetricField
     where TIndex : struct, IRefractiveIndexField
+    where TMedium : struct, ICurvedMedium
 {
     private readonly TBackground _background;
     private readonly TIndex _index;
-    // Velocity, media boxes and placement behind one reference: transports call several members per step on a
-    // readonly field of the metric's (generic) type, which C# copies for each call, so the struct is kept small.
-    private readonly Medium _medium;
-
-    private sealed class Medium(MediumVelocityField velocity, CurvedMediaSupport media, MetricPlacement placement)
-    {
-        public readonly MediumVelocityField Velocity = velocity;
-        public readonly CurvedMediaSupport Media = media;
-        public readonly MetricPlacement Placement = placement;
-    }
+    private readonly TMedium _medium;
+    // Whether the background is Minkowski (exactly flat between media), decided once here: kernels cannot compare types.
+    private readonly byte _flatBackground;
 
     /// <param name="background">The spacetime g (Cartesian chart).</param>
     /// <param name="index">n and ∇n in scene coordinates.</param>
-    /// <param name="velocity">The medium's v(x) in scene coordinates (|v| &lt; 1).</param>
-    /// <param name="media">Scene boxes outside which n ≡ 1.</param>
-    /// <param name="sceneFromChart">
-    /// Rigid map from chart (x¹, x², x³) to scene coordinates: the metric's placement
-    /// (<see cref="MetricPlacement.SceneFromMetric"/>), identity for a metric at the origin with its axis on +z.
+    /// <param name="medium">
+    /// The medium's v(x) (|v| &lt; 1) and support boxes in scene coordinates, and the rigid map from chart (x¹, x², x³) to scene
+    /// coordinates: the metric's placement (<see cref="MetricPlacement.SceneFromMetric"/>).
     /// </param>
     /// <exception cref="Snapshot.SnapshotBuildException">The background's chart is not Cartesian (the message names the fix).</exception>
-    /// <exception cref="ArgumentException"><paramref name="sceneFromChart"/> is not a rotation plus translation (<see cref="MetricPlacement"/>).</exception>
-    public CurvedGordonMetric(TBackground background, TIndex index, MediumVelocityField velocity, CurvedMediaSupport media,
-        Affine3 sceneFromChart)
+    public CurvedGordonMetric(TBackground background, TIndex index, TMedium medium)
     {
         CurvedGordonValidation.RequireCartesianChart(in background);
-        _background = background; _index = index; _medium = new Medium(velocity, media, new MetricPlacement(sceneFromChart));
+        _background = background; _index = index; _medium = medium;
+        _flatBackground = typeof(TBackground) == typeof(MinkowskiMetric) ? (byte)1 : (byte)0;
     }
 
     public TBackground Background => _background;
     public TIndex Index => _index;
-    public MediumVelocityField Velocity => _medium.Velocity;
-    public CurvedMediaSupport Media => _medium.Media;
-    public Affine3 SceneFromChart => _medium.Placement.SceneFromMetric;
+    public TMedium Medium => _medium;
 
     public MetricChart Chart => _background.Chart;
     public double HorizonRadius => _background.HorizonRadius;
@@ -87,21 +78,22 @@ public readonly struct CurvedGordonMetric<TBackground, TIndex> : IMetricField
 
     /// <summary>The scene point of chart point x: sceneFromChart·(x¹, x², x³).</summary>
     [MethodImpl(MethodImplOptions.AggressiveInlining)]
-    public Double3 ScenePoint(in Vector4d x) => _medium.Placement.PointToScene(new Double3(x[1], x[2], x[3]));
+    public Double3 ScenePoint(in Vector4d x) => _medium.PointToScene(new Double3(x[1], x[2], x[3]));
 
     /// <summary>
     /// Only over an exactly flat background (Minkowski) and between media: the distance to the next medium box along
     /// k's spatial direction, as <see cref="GordonMetric{TIndex, TVelocity, TVolumes}.FlatRunLength"/>; 0 otherwise.
     /// </summary>
     [MethodImpl(MethodImplOptions.AggressiveInlining)]
-    public double FlatRunLength(in Vector4d x, in Vector4d k)
+    public double FlatRunLength(in Vector4d at, in Vector4d along)
     {
-        if (typeof(TBackground) != typeof(MinkowskiMetric)) return 0;
+        Vector4d x = at, k = along; // see Metric
+        if (_flatBackground == 0) return 0;
         Double3 p = ScenePoint(in x);
-        Double3 d = _medium.Placement.VectorToScene(new Double3(k[1], k[2], k[3]));
+        Double3 d = _medium.VectorToScene(new Double3(k[1], k[2], k[3]));
         double len = d.Length();
-        if (!(len > 0) || _medium.Media.Contains(p)) return 0;
-        return _medium.Media.EntryDistance(p, d / len);
+        if (!(len > 0) || _medium.Contains(p)) return 0;
+        return _medium.EntryDistance(p, d / len);
     }
 
     /// <summary>
@@ -119,13 +111,13 @@ public readonly struct CurvedGordonMetric<TBackground, TIndex> : IMetricField
     }
 
     [MethodImpl(MethodImplOptions.AggressiveInlining)]
-    public void Metric(in Vector4d x, out Metric4 g)
+    public void Metric(in Vector4d at, out Metric4 g)
     {
+        Vector4d x = at; // a local: ILGPU's compiler fails on a caller's field address passed on through this metric
         _background.Metric(in x, out g);
         if (InMediaBox(in x, out Double3 p)) AddMediumMetric(p, ref g);
     }
 
-    [MethodImpl(MethodImplOptions.NoInlining)]
     private void AddMediumMetric(Double3 p, ref Metric4 g)
     {
         if (!MediumAt(p, out double n, out _, out Double3 v, out _)) return;
@@ -135,8 +127,9 @@ public readonly struct CurvedGordonMetric<TBackground, TIndex> : IMetricField
         AddOuter(ref g, c, in W);
     }
 
-    public void InverseMetric(in Vector4d x, out Metric4 inverse)
+    public void InverseMetric(in Vector4d at, out Metric4 inverse)
     {
+        Vector4d x = at; // see Metric
         _background.InverseMetric(in x, out inverse);
         if (!InMediaBox(in x, out Double3 p) || !MediumAt(p, out double n, out _, out Double3 v, out _)) return;
         var U = new Vector4d(1, v.X, v.Y, v.Z);
@@ -149,15 +142,17 @@ public readonly struct CurvedGordonMetric<TBackground, TIndex> : IMetricField
     /// ∂_α W_μ = ∂_α g_μν U^ν + g_μi ∂_α v^i, ∂_α N = −(∂_α g(U, U) + 2 W_i ∂_α v^i),
     /// ∂_α c = (2 ∂_α n/n³ − c ∂_α N)/N; n and v do not depend on t, ∂_t g comes from the background.
     /// </summary>
-    public void MetricDerivatives(in Vector4d x, out Metric4 g, out Metric4 inverse, out MetricDerivative4 dg)
+    public void MetricDerivatives(in Vector4d at, out Metric4 g, out Metric4 inverse, out MetricDerivative4 dg)
     {
+        Vector4d x = at; // see Metric
         _background.MetricDerivatives(in x, out g, out inverse, out dg);
         if (InMediaBox(in x, out Double3 p) && MediumAt(p, out double n, out Double3 dn, out Double3 v, out VelocityGradient jv))
             AddMedium(n, dn, v, in jv, ref g, ref inverse, ref dg);
     }
 
-    public void Christoffel(in Vector4d x, out Christoffel4 gamma)
+    public void Christoffel(in Vector4d at, out Christoffel4 gamma)
     {
+        Vector4d x = at; // see Metric
         if (!InMediaBox(in x, out Double3 p) || !MediumAt(p, out double n, out Double3 dn, out Double3 v, out VelocityGradient jv))
         {
             _background.Christoffel(in x, out gamma);
@@ -170,10 +165,12 @@ public readonly struct CurvedGordonMetric<TBackground, TIndex> : IMetricField
 
     /// <summary>Outside the media boxes the background's own (often specialised) acceleration, after a box test.</summary>
     [MethodImpl(MethodImplOptions.AggressiveInlining)]
-    public Vector4d GeodesicAcceleration(in Vector4d x, in Vector4d k) =>
-        InMediaBox(in x, out Double3 p) ? MediumAcceleration(in x, in k, p) : _background.GeodesicAcceleration(in x, in k);
+    public Vector4d GeodesicAcceleration(in Vector4d at, in Vector4d along)
+    {
+        Vector4d x = at, k = along; // see Metric
+        return InMediaBox(in x, out Double3 p) ? MediumAcceleration(in x, in k, p) : _background.GeodesicAcceleration(in x, in k);
+    }
 
-    [MethodImpl(MethodImplOptions.NoInlining)]
     private Vector4d MediumAcceleration(in Vector4d x, in Vector4d k, Double3 p)
     {
         if (!MediumAt(p, out double n, out Double3 dn, out Double3 v, out VelocityGradient jv))
@@ -187,9 +184,8 @@ public readonly struct CurvedGordonMetric<TBackground, TIndex> : IMetricField
     [MethodImpl(MethodImplOptions.AggressiveInlining)]
     private bool InMediaBox(in Vector4d x, out Double3 p)
     {
-        Medium medium = _medium;
-        p = medium.Placement.PointToScene(new Double3(x[1], x[2], x[3]));
-        return medium.Media.Contains(p);
+        p = _medium.PointToScene(new Double3(x[1], x[2], x[3]));
+        return _medium.Contains(p);
     }
 
     /// <summary>
@@ -197,21 +193,19 @@ public readonly struct CurvedGordonMetric<TBackground, TIndex> : IMetricField
     /// </summary>
     private bool MediumAt(Double3 p, out double n, out Double3 dn, out Double3 v, out VelocityGradient jv)
     {
-        Medium medium = _medium;
         n = _index.IndexAt(p, out dn);
         if (n == 1 && dn == default) { v = default; jv = default; return false; }
-        v = medium.Velocity.At(p, out jv);
-        ref readonly MetricPlacement placement = ref medium.Placement;
-        if (placement.IsPlaced)
+        v = _medium.At(p, out jv);
+        if (_medium.IsPlaced)
         {
             // Scene = R·chart + T with R orthogonal: ∇n_c = Rᵀ∇n, v_c = Rᵀv, and column j of ∂v_c/∂x_c is Rᵀ(∂v/∂x)(R e_j).
-            dn = placement.VectorToMetric(dn);
-            v = placement.VectorToMetric(v);
-            Double3 r0 = placement.VectorToScene(Double3.UnitX), r1 = placement.VectorToScene(Double3.UnitY), r2 = placement.VectorToScene(Double3.UnitZ);
+            dn = _medium.VectorToMetric(dn);
+            v = _medium.VectorToMetric(v);
+            Double3 r0 = _medium.VectorToScene(Double3.UnitX), r1 = _medium.VectorToScene(Double3.UnitY), r2 = _medium.VectorToScene(Double3.UnitZ);
             jv = new VelocityGradient(
-                placement.VectorToMetric(jv.Dx * r0.X + jv.Dy * r0.Y + jv.Dz * r0.Z),
-                placement.VectorToMetric(jv.Dx * r1.X + jv.Dy * r1.Y + jv.Dz * r1.Z),
-                placement.VectorToMetric(jv.Dx * r2.X + jv.Dy * r2.Y + jv.Dz * r2.Z));
+                _medium.VectorToMetric(jv.Dx * r0.X + jv.Dy * r0.Y + jv.Dz * r0.Z),
+                _medium.VectorToMetric(jv.Dx * r1.X + jv.Dy * r1.Y + jv.Dz * r1.Z),
+                _medium.VectorToMetric(jv.Dx * r2.X + jv.Dy * r2.Y + jv.Dz * r2.Z));
         }
         return true;
     }
@@ -250,5 +244,27 @@ public readonly struct CurvedGordonMetric<TBackground, TIndex> : IMetricField
         for (int mu = 0; mu < 4; mu++)
             for (int nu = mu; nu < 4; nu++)
                 t[mu, nu] += s * w[mu] * w[nu];
+    }
+}
+
+/// <summary>Builds the CPU's <see cref="CurvedGordonMetric{TBackground, TIndex, TMedium}"/> (over <see cref="CurvedMedium"/>).</summary>
+public static class CurvedGordonMetric
+{
+    /// <param name="background">The spacetime g (Cartesian chart).</param>
+    /// <param name="index">n and ∇n in scene coordinates.</param>
+    /// <param name="velocity">The medium's v(x) in scene coordinates (|v| &lt; 1).</param>
+    /// <param name="media">Scene boxes outside which n ≡ 1.</param>
+    /// <param name="sceneFromChart">
+    /// Rigid map from chart (x¹, x², x³) to scene coordinates: the metric's placement
+    /// (<see cref="MetricPlacement.SceneFromMetric"/>), identity for a metric at the origin with its axis on +z.
+    /// </param>
+    /// <exception cref="Snapshot.SnapshotBuildException">The background's chart is not Cartesian (the message names the fix).</exception>
+    /// <exception cref="ArgumentException"><paramref name="sceneFromChart"/> is not a rotation plus translation (<see cref="MetricPlacement"/>).</exception>
+    public static CurvedGordonMetric<TBackground, TIndex, CurvedMedium> Create<TBackground, TIndex>(TBackground background, TIndex index,
+        MediumVelocityField velocity, CurvedMediaSupport media, Affine3 sceneFromChart)
+        where TBackground : struct, IMetricField where TIndex : struct, IRefractiveIndexField
+    {
+        CurvedGordonValidation.RequireCartesianChart(in background); // before the placement's rigidity check, as the refusals expect
+        return new(background, index, new CurvedMedium(velocity, media, sceneFromChart));
     }
 }

@@ -9,7 +9,7 @@ using XPrimeRay.RendererCore.Snapshot;
 namespace XPrimeRay.RendererCore.Relativity.Gordon;
 
 /// <summary>
-/// Set-up checks for media in curved spacetime (<see cref="CurvedGordonMetric{TBackground, TIndex}"/>): the
+/// Set-up checks for media in curved spacetime (<see cref="CurvedGordonMetric{TBackground, TIndex, TMedium}"/>): the
 /// background's chart is Cartesian, and the medium's 4-velocity direction U = ξ_t + v^i ∂_i is timelike over every
 /// medium box, so u = U/√(−g(U, U)) exists wherever the metric may need it. Refusals are
 /// <see cref="SnapshotBuildException"/>s (the CLI's exit 2) naming the field and the fix. Run

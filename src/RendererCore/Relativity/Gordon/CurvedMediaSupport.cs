@@ -8,7 +8,7 @@ namespace XPrimeRay.RendererCore.Relativity.Gordon;
 
 /// <summary>
 /// Where the media of a curved-spacetime scene may differ from vacuum, in scene coordinates: one box per enabled
-/// field with its path, and their union. Outside every box <see cref="CurvedGordonMetric{TBackground, TIndex}"/> is
+/// field with its path, and their union. Outside every box <see cref="CurvedGordonMetric{TBackground, TIndex, TMedium}"/> is
 /// the background metric exactly, and <see cref="CurvedGordonValidation"/> certifies the medium's 4-velocity over
 /// exactly these boxes, so the metric never needs u where it was not checked.
 /// </summary>
@@ -66,7 +66,11 @@ public readonly struct CurvedMediaSupport
     public ReadOnlySpan<string> Paths => _paths;
 
     /// <summary>True inside some medium box (the union box is tested first, so points far from media cost six compares).</summary>
-    public bool Contains(Double3 p) => Union.Contains(p) && (_boxes.Length == 1 || _volumes.Contains(p));
+    public bool Contains(Double3 p) => Contains(Union, new ArrayValues<Aabb3>(_boxes), p);
+
+    /// <summary>The one membership rule over any store of the boxes (CPU arrays or device buffers).</summary>
+    public static bool Contains<TBoxes>(Aabb3 union, TBoxes boxes, Double3 p) where TBoxes : struct, IValueList<Aabb3> =>
+        union.Contains(p) && (boxes.Count == 1 || FieldBoxQueries.Contains(in boxes, p));
 
     /// <summary>Smallest t ≥ 0 at which p + t·d (unit d) enters a medium box; +∞ if none lies ahead.</summary>
     public double EntryDistance(Double3 p, Double3 d) => _volumes.EntryDistance(p, d);

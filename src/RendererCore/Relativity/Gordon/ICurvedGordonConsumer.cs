@@ -9,7 +9,7 @@ namespace XPrimeRay.RendererCore.Relativity.Gordon;
 /// </summary>
 public interface ICurvedGordonConsumer
 {
-    void Run<TBackground, TIndex>(CurvedGordonMetric<TBackground, TIndex> metric)
+    void Run<TBackground, TIndex>(CurvedGordonMetric<TBackground, TIndex, CurvedMedium> metric)
         where TBackground : struct, IMetricField
         where TIndex : struct, IRefractiveIndexField;
 }
