@@ -4,13 +4,16 @@ using System.Linq;
 using System.Reflection;
 using XPrimeRay.GpuBackend.Devices;
 using XPrimeRay.GpuBackend.Flattening;
+using XPrimeRay.GpuBackend.Gordon;
 using XPrimeRay.GpuBackend.Grin;
 using XPrimeRay.GpuBackend.Kernels;
 using XPrimeRay.GpuBackend.Tests.Support;
 using XPrimeRay.GpuBackend.Traversal;
+using XPrimeRay.RendererCore.CameraModel;
 using XPrimeRay.RendererCore.Fields;
 using XPrimeRay.RendererCore.Integrators;
 using XPrimeRay.RendererCore.Relativity.Geodesics;
+using XPrimeRay.RendererCore.Relativity.Gordon;
 using XPrimeRay.RendererCore.Relativity.Metrics;
 using XPrimeRay.RendererCore.Snapshot;
 using XPrimeRay.RendererCore.Tiers;
@@ -52,6 +55,10 @@ public sealed class PtxCompileTests
         kernels[Key(gordon)] = gordon;
         MethodInfo gordonHits = typeof(XPrimeRay.GpuBackend.Gordon.GordonKernel).GetMethod(nameof(XPrimeRay.GpuBackend.Gordon.GordonKernel.TraceHits))!;
         kernels[Key(gordonHits)] = gordonHits;
+        // kerr-lens's chain and hit kernels (a curved Gordon medium): the background the CPU's selector picks for the scene's metric.
+        SceneSnapshot lens = SnapshotBuilder.Build(Scenes.Load("kerr-lens", 8, 6));
+        TransportSelector.RunGeodesic(lens.Metric!, TetradLaunch.ForCamera(lens.Camera, lens.Metric!.Observer, lens.Metric.OrbitRadius),
+            new CurvedGordonKernels(kernels), lens);
 
         using var ptx = new PtxCompiler();
         var failures = new List<string>();
@@ -86,6 +93,23 @@ public sealed class PtxCompileTests
             }
             MethodInfo hits = typeof(GeodesicHitKernel<,>).MakeGenericType(typeof(TMetric), typeof(TIntegrator)).GetMethod(nameof(GeodesicHitKernel<KerrSchildMetric, RungeKutta4<RayState4>>.Trace))!;
             found[Key(hits)] = hits;
+        }
+    }
+
+    private readonly struct CurvedGordonKernels(SortedDictionary<string, MethodInfo> found) : IGeodesicTransportConsumer
+    {
+        public void Run<TMetric, TIntegrator>(GeodesicTransport<TMetric, TIntegrator> transport)
+            where TMetric : struct, IMetricField where TIntegrator : struct, IIntegrator<RayState4>
+        {
+            Type m = typeof(TMetric);
+            Assert.True(m.IsGenericType && m.GetGenericTypeDefinition() == typeof(CurvedGordonMetric<,,>), m.Name);
+            Assert.Equal(IntegratorKind.DOPRI5, default(TIntegrator).Kind);
+            Type kernel = typeof(CurvedGordonKernel<,>).MakeGenericType(m.GetGenericArguments()[0], typeof(ScalarStateIntegrator<DormandPrince5<ScalarRayState4>>));
+            foreach (string name in new[] { "Trace", "TraceHits" })
+            {
+                MethodInfo k = kernel.GetMethod(name)!;
+                found[Key(k)] = k;
+            }
         }
     }
 

@@ -59,6 +59,29 @@ public sealed class DevicePass2Tests(SharedDevice shared, Xunit.Abstractions.ITe
         Check(Scenes.Load(name, 20, 14), refine, $"{name}, refinement {(refine ? "on" : "off")}", someRouted);
 
     /// <summary>
+    /// A curved Gordon medium (kerr-lens: a Luneburg lens on the Kerr metric) given a sphere behind the lens and one beside
+    /// the hole: the curved-medium hit kernel tests each segment as it is produced, in and outside the medium.
+    /// </summary>
+    [Fact]
+    public void ACurvedMediumWithGeometrySplitsPass2AsTheCpuRefines()
+    {
+        SceneDescription scene = Scenes.Load("kerr-lens", 20, 14);
+        scene = scene with
+        {
+            Primitives =
+            [
+                new PrimitiveDesc { Path = "through-lens", Kind = PrimitiveKind.Sphere, WorldFromLocal = Affine3.FromTrs(new Double3(40, 11, 7), default, new Double3(4, 4, 4)) },
+                new PrimitiveDesc { Path = "beside", Kind = PrimitiveKind.Sphere, WorldFromLocal = Affine3.FromTrs(new Double3(20, -15, 0), default, new Double3(5, 5, 5)) },
+            ],
+        };
+        Check(scene, true, "kerr-lens with primitives", false);
+        FilmBuffer cpu = new CoreBackend().RenderFrame(scene, new RenderOptions { Threads = 2 }, new RenderStats());
+        int[] seen = new int[2];
+        foreach (int id in cpu.InstanceId) if (id >= 0) seen[id]++;
+        Assert.True(seen[0] > 3 && seen[1] > 3, $"pixels seeing each sphere: {seen[0]}, {seen[1]}");
+    }
+
+    /// <summary>
     /// A plane mirror inside a GRIN lens (MirrorInFieldRenderTests' scene): the host shades the device's hits with the
     /// path's tangent rebuilt from the hit piece's start state, as the CPU does (reflecting the chord moved edges by pixels).
     /// </summary>
