@@ -23,8 +23,9 @@ public struct CurvedGordonFrame<TBackground, TIntegrator>
     public GeodesicTransport<CurvedGordonMetric<TBackground, TableField<DeviceFieldTable>, FlatCurvedMedium<ViewValues<Aabb3>, ViewValues<FlatVelocityRegion>>>, TIntegrator> Transport;
     /// <summary>The transport's metric again, outside it: the launch reads it from here (see CurvedGordonKernel.TraceRay).</summary>
     public CurvedGordonMetric<TBackground, TableField<DeviceFieldTable>, FlatCurvedMedium<ViewValues<Aabb3>, ViewValues<FlatVelocityRegion>>> Metric;
-    /// <summary>The transport's tetrad launch and time direction, likewise outside it.</summary>
-    public XPrimeRay.RendererCore.CameraModel.TetradLaunch Launch;
+    /// <summary>The transport's tetrad launch, camera tetrad (built on the host) and time direction, likewise outside it.</summary>
+    public TetradLaunch Launch;
+    public ObserverTetrad CameraTetrad;
     public int TimeDirection;
     public PinholeCamera Camera;
     public ulong Seed;

@@ -79,9 +79,10 @@ public static class CurvedGordonKernel<TBackground, TIntegrator>
         where TSink : struct, ISegmentSink, ISegmentStartSink<GeodesicSegmentStart>
     {
         RayState3 start = CameraRays.Of(in f.Camera, f.Seed, f.SamplesPerPixel, px, py, sample);
-        // GeodesicTransport.LaunchFromCamera's arithmetic, with the metric read from the frame: ILGPU 1.5.3 throws in LowerStructures
-        // when a metric holding device views is called through the transport's own field there.
-        ObserverTetrad tetrad = f.Transport.CameraTetrad;
+        // GeodesicTransport.LaunchFromCamera's arithmetic, with the metric and camera tetrad read from the frame: ILGPU 1.5.3 throws
+        // in LowerStructures (CPU accelerator) when a metric holding device views is called through the transport's own field there,
+        // and in the PTX backend's PointerAlignments when the tetrad is copied out of the transport through its property.
+        ObserverTetrad tetrad = f.CameraTetrad;
         var launch = new RayState4(in tetrad.Position, tetrad.Momentum(f.Launch.ToLocal(start.Direction), f.TimeDirection));
         f.Metric.Metric(in launch.X, out Metric4 g);
         double observerFrequency = g.Dot(in launch.K, in tetrad.U);
