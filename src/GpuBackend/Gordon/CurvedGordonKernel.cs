@@ -14,7 +14,7 @@ using XPrimeRay.RendererCore.Transport;
 namespace XPrimeRay.GpuBackend.Gordon;
 
 /// <summary>
-/// Pass-1 of a scene whose GRIN media sit on its metric (a curved Gordon medium), one camera ray per kernel thread: the
+/// Pass-1 and Pass-2 of a scene whose GRIN media sit on its metric (a curved Gordon medium), one camera ray per kernel thread: the
 /// camera ray (the CPU's jitter), its launch through the camera's observer tetrad, and the CPU's own
 /// <see cref="GeodesicTransport{TMetric, TIntegrator}"/> over the device instance of the one curved Gordon metric, recording
 /// the segment chain for the host's Pass-2 (<see cref="Trace"/>, for the rays the device Pass-2 routes there) or testing each
