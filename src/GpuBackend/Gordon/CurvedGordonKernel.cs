@@ -6,9 +6,9 @@ using XPrimeRay.GpuBackend.Kernels;
 using XPrimeRay.GpuBackend.Traversal;
 using XPrimeRay.RendererCore.CameraModel;
 using XPrimeRay.RendererCore.Integrators;
-using XPrimeRay.RendererCore.Relativity.Tensors;
 using XPrimeRay.RendererCore.Relativity.Geodesics;
 using XPrimeRay.RendererCore.Relativity.Metrics;
+using XPrimeRay.RendererCore.Relativity.Tensors;
 using XPrimeRay.RendererCore.Transport;
 
 namespace XPrimeRay.GpuBackend.Gordon;
