@@ -11,7 +11,7 @@ using XPrimeRay.RendererCore.Relativity.Metrics;
 namespace XPrimeRay.GpuBackend.Gordon;
 
 /// <summary>
-/// Everything the curved-medium Pass-1 kernel reads, passed by value as a kernel argument: the CPU's own
+/// Everything the curved-medium kernels (Pass-1, and Pass-1 with Pass-2) read, passed by value as a kernel argument: the CPU's own
 /// <see cref="GeodesicTransport{TMetric, TIntegrator}"/> over the one <see cref="CurvedGordonMetric{TBackground, TIndex, TMedium}"/>,
 /// instantiated on device tables (n from a <see cref="TableField{TTable}"/> over <see cref="DeviceFieldTable"/>, velocity,
 /// boxes and placement from a <see cref="FlatCurvedMedium{TBoxes, TRegions}"/>) with the background metric's own parameters,

@@ -91,7 +91,8 @@ internal static class CurvedGordonRenderer
             var frame = new CurvedGordonFrame<TBackground, TScalar>
             {
                 // The camera lies outside the media's box (checked above), so the tetrad built here reads no device table.
-                Transport = new(metric, t.Settings, t.Launch, t.Disk, t.Placement), Metric = metric, Launch = t.Launch, CameraTetrad = t.CameraTetrad, TimeDirection = t.Settings.TimeDirection,
+                Transport = new(metric, t.Settings, t.Launch, t.Disk, t.Placement), Metric = metric,
+                Launch = t.Launch, CameraTetrad = t.CameraTetrad, TimeDirection = t.Settings.TimeDirection,
                 Camera = new PinholeCamera(snapshot.Camera), Seed = snapshot.Render.Seed, Width = snapshot.Camera.Width,
                 SamplesPerPixel = spp, Samples = spp, MaxSegmentsPerRay = options.MaxSegmentsPerRay,
             };
