@@ -34,7 +34,9 @@ public class MetricSceneCliTests(ITestOutputHelper output)
     {
         if (!CliProcess.Supported) { output.WriteLine("skipped: needs Linux and setsid"); return; }
         using var dir = new OutputFolder();
-        const int size = 768;
+        // Large enough that the render is far from done at its first progress line (~2 s in) on a fast machine too:
+        // the interrupt stops it there, so the size costs nothing beyond that.
+        const int size = 1536;
         using var cli = new CliProcess("render", BundledScenes.Scene("kerr-disk"), "-o", dir.File("int.png"), "--width", $"{size}", "--height",
             $"{size}", "--threads", "2", "--stats", dir.File("int.json"));
         Assert.True(cli.WaitForLine("rendering kerr-disk: ", TimeSpan.FromSeconds(120)),
