@@ -1,5 +1,4 @@
 using System;
-using System.Reflection;
 using ILGPU;
 using ILGPU.Runtime;
 using XPrimeRay.GpuBackend.Chains;
@@ -35,7 +34,6 @@ namespace XPrimeRay.GpuBackend.Tests.Gordon;
 [Collection(DeviceCollection.Name)]
 public sealed class GordonSingleRayTests(SharedDevice shared)
 {
-    private const double Relative = 1e-9;
     private const int W = 8, H = 6, Slots = 512;
 
     [Fact]
@@ -108,27 +106,5 @@ public sealed class GordonSingleRayTests(SharedDevice shared)
         }
     }
 
-    /// <summary>Every public field equal: integers exactly, doubles (and those of nested structs) to <see cref="Relative"/>; on the CPU accelerator bit for bit.</summary>
-    private void AssertSame(object cpu, object gpu, string where)
-    {
-        foreach (FieldInfo f in cpu.GetType().GetFields(BindingFlags.Public | BindingFlags.Instance))
-        {
-            object? a = f.GetValue(cpu), b = f.GetValue(gpu);
-            string name = $"{where}: {f.Name}";
-            switch (a)
-            {
-                case double x:
-                    double y = (double)b!;
-                    if (!shared.Device.IsCuda) Assert.True(BitConverter.DoubleToInt64Bits(x) == BitConverter.DoubleToInt64Bits(y), $"{name}: {x:R} vs {y:R}");
-                    else Assert.True(x == y || Math.Abs(x - y) <= Relative * (1 + Math.Abs(x)), $"{name}: {x:R} vs {y:R}");
-                    break;
-                case Double3 or RayState3 or RayState4: AssertSame(a, b!, name); break;
-                case Vector4d u:
-                    var v = (Vector4d)b!;
-                    for (int mu = 0; mu < 4; mu++) AssertSame(new Double3(u[mu], 0, 0), new Double3(v[mu], 0, 0), $"{name}[{mu}]");
-                    break;
-                default: Assert.Equal(a, b); break;
-            }
-        }
-    }
+    private void AssertSame(object cpu, object gpu, string where) => FieldAgreement.Assert(shared.Device, cpu, gpu, where);
 }

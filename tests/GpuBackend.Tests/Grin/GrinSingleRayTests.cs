@@ -1,6 +1,5 @@
 using System;
 using System.Collections.Generic;
-using System.Reflection;
 using ILGPU;
 using ILGPU.Runtime;
 using XPrimeRay.GpuBackend.Chains;
@@ -33,7 +32,6 @@ namespace XPrimeRay.GpuBackend.Tests.Grin;
 [Collection(DeviceCollection.Name)]
 public sealed class GrinSingleRayTests(SharedDevice shared)
 {
-    private const double Relative = 1e-9;
     private const int W = 16, H = 12;
 
     [Fact]
@@ -110,23 +108,5 @@ public sealed class GrinSingleRayTests(SharedDevice shared)
         return found;
     }
 
-    /// <summary>Every public field equal: integers exactly, doubles (and those of nested structs) to <see cref="Relative"/>; on the CPU accelerator bit for bit.</summary>
-    private void AssertSame(object cpu, object gpu, string where)
-    {
-        foreach (FieldInfo f in cpu.GetType().GetFields(BindingFlags.Public | BindingFlags.Instance))
-        {
-            object? a = f.GetValue(cpu), b = f.GetValue(gpu);
-            string name = $"{where}: {f.Name}";
-            switch (a)
-            {
-                case double x:
-                    double y = (double)b!;
-                    if (!shared.Device.IsCuda) Assert.True(BitConverter.DoubleToInt64Bits(x) == BitConverter.DoubleToInt64Bits(y), $"{name}: {x:R} vs {y:R}");
-                    else Assert.True(x == y || Math.Abs(x - y) <= Relative * (1 + Math.Abs(x)), $"{name}: {x:R} vs {y:R}");
-                    break;
-                case Double3 or RayState3: AssertSame(a, b!, name); break;
-                default: Assert.Equal(a, b); break;
-            }
-        }
-    }
+    private void AssertSame(object cpu, object gpu, string where) => FieldAgreement.Assert(shared.Device, cpu, gpu, where);
 }
