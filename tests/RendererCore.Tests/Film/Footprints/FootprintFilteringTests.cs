@@ -145,6 +145,20 @@ public class FootprintFilteringTests(ITestOutputHelper output)
         }
     }
 
+    /// <summary>An equirect sky of 2-texel checker cells, 512 × 256 texels (values 0.1 and 0.9, blue at half).</summary>
+    private static BackgroundDesc CheckerSky()
+    {
+        const int w = 512, h = 256;
+        float[] pixels = new float[3 * w * h];
+        for (int y = 0; y < h; y++)
+        for (int x = 0; x < w; x++)
+        {
+            float v = ((x / 2 + y / 2) & 1) == 0 ? 0.9f : 0.1f;
+            pixels[3 * (y * w + x)] = v; pixels[3 * (y * w + x) + 1] = v; pixels[3 * (y * w + x) + 2] = 0.5f * v;
+        }
+        return new BackgroundDesc { Kind = BackgroundKind.Equirect, ImagePixels = pixels, ImageWidth = w, ImageHeight = h };
+    }
+
     /// <summary>
     /// The equirect checker sky of the test below seen in a tilted mirror filling most of a 32 × 24 frame: the sky's
     /// footprint at the end of a spawned ray is the camera bundle reflected at each neighbour's own hit. RMS over the
@@ -155,21 +169,13 @@ public class FootprintFilteringTests(ITestOutputHelper output)
     [Fact]
     public void SkySeenInAMirrorMatchesTheSupersampledReference()
     {
-        const int w = 512, h = 256;
-        float[] pixels = new float[3 * w * h];
-        for (int y = 0; y < h; y++)
-        for (int x = 0; x < w; x++)
-        {
-            float v = ((x / 2 + y / 2) & 1) == 0 ? 0.9f : 0.1f;
-            pixels[3 * (y * w + x)] = v; pixels[3 * (y * w + x) + 1] = v; pixels[3 * (y * w + x) + 2] = 0.5f * v;
-        }
         var scene = new SceneDescription
         {
             Camera = new CameraDesc { WorldFromCamera = Affine3.FromTrs(new Double3(0, 0, 3), default, Double3.One), FovYDegrees = 50, Width = 32, Height = 24 },
             Primitives = [new PrimitiveDesc { Path = "objects/mirror", Kind = PrimitiveKind.Box, MaterialIndex = 1,
                 WorldFromLocal = Affine3.FromTrs(default, new Double3(-15, 25, 0), new Double3(3, 3, 0.05)) }],
             Materials = [new MaterialDesc(), new MaterialDesc { Name = "mirror", Kind = MaterialKind.Mirror, BaseColor = Double3.One }],
-            Background = new BackgroundDesc { Kind = BackgroundKind.Equirect, ImagePixels = pixels, ImageWidth = w, ImageHeight = h },
+            Background = CheckerSky(),
             Render = new RenderSettingsDesc { Shadows = false },
         };
         FilmBuffer Frame(int spp, bool footprints) => FrameRenderer.Render(SnapshotBuilder.Build(scene with
@@ -209,18 +215,10 @@ public class FootprintFilteringTests(ITestOutputHelper output)
     [Fact]
     public void FilteredEquirectSkyMatchesTheSupersampledReference()
     {
-        const int w = 512, h = 256;
-        float[] pixels = new float[3 * w * h];
-        for (int y = 0; y < h; y++)
-        for (int x = 0; x < w; x++)
-        {
-            float v = ((x / 2 + y / 2) & 1) == 0 ? 0.9f : 0.1f;
-            pixels[3 * (y * w + x)] = v; pixels[3 * (y * w + x) + 1] = v; pixels[3 * (y * w + x) + 2] = 0.5f * v;
-        }
         var scene = new SceneDescription
         {
             Camera = new CameraDesc { WorldFromCamera = Affine3.FromTrs(default, new Double3(10, 20, 0), Double3.One), FovYDegrees = 60, Width = Width, Height = Height },
-            Background = new BackgroundDesc { Kind = BackgroundKind.Equirect, ImagePixels = pixels, ImageWidth = w, ImageHeight = h },
+            Background = CheckerSky(),
         };
         (double filtered, double unfiltered) = Errors(scene, "equirect sky");
         Assert.True(filtered < 0.03, $"filtered sky RMS {filtered:F4} ≥ 0.03");
