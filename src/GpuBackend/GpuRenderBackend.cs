@@ -51,6 +51,9 @@ public sealed class GpuRenderBackend(GpuDevice device) : IRenderBackend
     public FilmBuffer RenderFrame(SceneDescription scene, RenderOptions options, RenderStats stats)
     {
         GpuSceneSupport.Check(scene, options);
+        // Footprints off unless set (the check refuses true): the host's shading of device rays then reads every lookup at
+        // the ray's centre, whatever the tier, as the banner's "default (cpu backends on, gpu off)" says.
+        scene = scene with { Render = scene.Render with { Footprints = false } };
         SceneSnapshot snapshot = SnapshotBuilder.Build(scene, stats);
         GpuSceneSupport.Check(snapshot);
         if (snapshot.Metric is null) return RenderGrin(snapshot, options, stats);

@@ -35,6 +35,9 @@ public static class GpuSceneSupport
             throw Refuse($"camera.filter {scene.Camera.Filter.Kind} (radius {scene.Camera.Filter.Radius}) has no GPU kernel (the gpu backend samples through the box filter of radius 0.5)");
         if (scene.Camera.Adaptive.Enabled)
             throw Refuse("adaptive sampling (camera.adaptive, --quality final) stops pixels on the CPU's running variance, which the gpu backend does not keep");
+        if (scene.Render.Footprints == true)
+            throw Refuse("render.footprints (ray bundles filtering the sky and surfaces and splatting stars with their magnification) has no GPU kernel; "
+                + "the gpu backend reads textures, checkers and the sky along each ray's centre, as with render.footprints false");
         if (scene.Metric is not { } metric)
         {
             CheckGrin(scene);
@@ -47,9 +50,6 @@ public static class GpuSceneSupport
                 (metric.Kind == MetricKind.Expression ? "; Expression metrics evaluate an interpreted expression tree (classes), which kernels cannot run" : ""));
         if (metric.Integrator is not (IntegratorKind.DOPRI5 or IntegratorKind.RK4 or IntegratorKind.RKF45))
             throw Refuse($"metric.integrator {metric.Integrator} has no GPU kernel (use DOPRI5, RK4 or RKF45)");
-        if (scene.Render.Footprints == true)
-            throw Refuse("render.footprints (ray bundles filtering the sky and splatting stars with their magnification) has no GPU kernel; "
-                + "the gpu backend reads the sky along each ray's centre, as with render.footprints false");
         if (options.Overlay is not null)
             throw Refuse("the debug overlay (--debug-pixel, --overlay) records segment chains on the CPU");
     }

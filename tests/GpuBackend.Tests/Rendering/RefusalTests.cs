@@ -33,10 +33,14 @@ public sealed class RefusalTests(SharedDevice shared)
             Refused(s with { Camera = s.Camera with { SamplesPerPixel = 8, Adaptive = new AdaptiveSampling(4, 0.02) } }));
     }
 
-    [Fact]
-    public void RayFootprintsAreRefusedWhenAskedFor()
+    /// <summary>In every tier: a GRIN or Gordon scene's host shading could trace bundles, and once took them unasked.</summary>
+    [Theory]
+    [InlineData("kerr-disk")]
+    [InlineData("luneburg")]
+    [InlineData("gordon-flow")]
+    public void RayFootprintsAreRefusedWhenAskedFor(string name)
     {
-        SceneDescription s = Scenes.Load("kerr-disk", 8, 8);
+        SceneDescription s = Scenes.Load(name, 8, 8);
         Assert.Contains("render.footprints", Refused(s with { Render = s.Render with { Footprints = true } }));
     }
 
